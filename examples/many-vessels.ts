@@ -4,7 +4,8 @@
 import psvText from '../specs/psv.json?raw';
 import bargeText from '../specs/barge.json?raw';
 import type { Group } from 'three';
-import { parseShipSpec, type ShipSpec } from '../src/io/shipSpec.js';
+import { parseShipSpec } from '../src/io/shipSpec.js';
+import type { ShipSpec } from '../src/ship/spec.js';
 import { Ship } from '../src/ship/Ship.js';
 import { RegularWave } from '../src/environment/waves.js';
 import { JensenFleet, type FleetVessel } from '../src/motion/fleet.js';

@@ -8,7 +8,8 @@
 export * from './math/complex.js';
 export * from './math/rotation.js';
 
-// --- warnings ---
+// --- errors and warnings ---
+export * from './errors.js';
 export * from './warnings.js';
 
 // --- environment (waves, spectra) ---
@@ -19,6 +20,7 @@ export * from './environment/irregular.js';
 export * from './environment/waves.js';
 
 // --- ship entities, spec I/O, hydrostatics, weights ---
+export * from './ship/spec.js';
 export * from './io/shipSpec.js';
 export * from './ship/weight.js';
 export * from './ship/Hull.js';
@@ -38,13 +40,14 @@ export * from './motion/fleet.js';
 
 // --- imported hydrodynamics: WAMIT/Nemoh/RAO readers, RAO tables, frequency solver ---
 export { WamitParseError } from './io/wamitError.js';
+export * from './hydro/database.js';
 export * from './io/wamit.js';
 export * from './io/nemoh.js';
 export * from './io/raoTable.js';
 export * from './math/linear.js';
-export * from './motion/massMatrix.js';
-export * from './motion/rao.js';
-export * from './motion/frequency.js';
+export * from './hydro/massMatrix.js';
+export * from './hydro/raoTable.js';
+export * from './hydro/frequency.js';
 
 // --- mooring lines, hawsers, stiffness ---
 export * from './mooring/errors.js';

@@ -9,7 +9,8 @@ import barge3 from '../../data/barge/barge.3?raw';
 import bargeHst from '../../data/barge/barge.hst?raw';
 import { bargeCoefficients } from '../../src/motion/bargeCoefficients.js';
 import { bemCoefficients } from '../../src/motion/timeDomain.js';
-import { readWamit, type HydroDatabase } from '../../src/io/wamit.js';
+import { readWamit } from '../../src/io/wamit.js';
+import type { HydroDatabase } from '../../src/hydro/database.js';
 
 interface BargeBody {
   name: string;

@@ -7,7 +7,8 @@
  */
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
 import { parseFortranNumber, SortedKeys, WamitParseError } from './wamitError.js';
-import { HydroDatabase, type Wamit1Data, type WamitTransferData } from './wamit.js';
+import { HydroDatabase, type WamitTransferData } from '../hydro/database.js';
+import type { Wamit1Data } from './wamit.js';
 
 /** Options of the Nemoh readers. */
 export interface NemohOptions {

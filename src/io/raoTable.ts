@@ -14,7 +14,7 @@
  * (optionally with a body number: `heave2`). Translations are in m per m of wave amplitude.
  */
 import { parseFortranNumber, SortedKeys, WamitParseError } from './wamitError.js';
-import type { WamitTransferData } from './wamit.js';
+import type { WamitTransferData } from '../hydro/database.js';
 
 /** Units declared in a plain RAO table header. */
 export interface RaoTableUnits {

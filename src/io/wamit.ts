@@ -8,6 +8,7 @@
  */
 import type { Complex } from '../math/complex.js';
 import { dispersionOmega } from '../environment/waves.js';
+import { HydroDatabase, flatToMatrix, type WamitForceMatrices, type WamitTransferData } from '../hydro/database.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
 import { parseFortranNumber, scanRows, SortedKeys, WamitParseError, type TextRow } from './wamitError.js';
 
@@ -74,20 +75,6 @@ export interface Wamit1Data {
   addedMassInfiniteFrequency: Float64Array | null;
 }
 
-/**
- * Complex transfer functions on a period × heading grid, per metre of wave amplitude: exciting forces
- * (`.2`, `.3`, `.3fk`, `.3sc`) [N, N·m] or motion RAOs (`.4`) [m, rad].
- */
-export interface WamitTransferData {
-  /** Wave periods [s], ascending. */
-  periods: Float64Array;
-  /** Wave propagation directions β [rad], ascending as found (not necessarily a regular grid). */
-  headings: Float64Array;
-  /** 6N. */
-  dofCount: number;
-  /** Interleaved (re, im) at index 2·((iPeriod·nHeadings + iHeading)·dofCount + dof). Missing rows are zero. */
-  values: Float64Array;
-}
 
 /** Dimensional exciting forces of a `.2`/`.3`/`.3fk`/`.3sc` file. */
 export type Wamit3Data = WamitTransferData;
@@ -363,28 +350,6 @@ export function parseWamitHst(text: string, opts?: WamitOptions): WamitHstData {
   return { dofCount: n, restoring };
 }
 
-/** Mass and external force matrices of one body from a WAMIT `.frc` or `.mmx` file (dimensional, 6×6, SI). */
-export interface WamitForceMatrices {
-  /** Rigid-body (or external) mass matrix [kg, kg·m, kg·m²], or null when the file does not give one. */
-  mass: number[][] | null;
-  /** External damping matrix Bᴱ [N·s/m …], or null. */
-  externalDamping: number[][] | null;
-  /** External stiffness matrix Cᴱ [N/m …], or null. */
-  externalStiffness: number[][] | null;
-  /** `.frc` alternative 1 only: vertical centre of gravity VCG [m] relative to the body origin. */
-  vcg?: number;
-  /** `.frc` alternative 1 only: the radii of gyration matrix XPRDCT [m] (3×3). */
-  radiiOfGyration?: number[][];
-  /**
-   * `.frc` alternative 1 only: VCG and XPRDCT of every body when the file lists several (VCG(1), XPRDCT(1),
-   * VCG(2), XPRDCT(2) …, as WEC-Sim's multibody examples do); the first entry equals `vcg` / `radiiOfGyration`.
-   */
-  bodies?: { vcg: number; radiiOfGyration: number[][] }[];
-  /** `.frc` alternative 2 only: centre of gravity (XCG, YCG, ZCG) [m] as given. */
-  centreOfGravity?: [number, number, number];
-  /** `.frc` alternative 2 only: the water density RHO [kg/m³] as given. */
-  rho?: number;
-}
 
 function numericLines(text: string): { line: number; values: number[] }[] {
   const out: { line: number; values: number[] }[] = [];
@@ -527,148 +492,7 @@ export function parseWamitMmx(text: string, opts?: Pick<WamitOptions, 'fileName'
   return { mass: found.mass ? matrices.mass : null, externalDamping: found.damping ? matrices.damping : null, externalStiffness: found.stiffness ? matrices.stiffness : null };
 }
 
-/** Converts a row-major Float64Array(n·n) into a fresh number[n][n]. */
-export function flatToMatrix(flat: ArrayLike<number>, n: number): number[][] {
-  const out: number[][] = [];
-  for (let i = 0; i < n; i++) {
-    const row = new Array<number>(n);
-    for (let j = 0; j < n; j++) row[j] = flat[i * n + j]!;
-    out.push(row);
-  }
-  return out;
-}
 
-/**
- * Hydrodynamic coefficients of one or several bodies on a period × heading grid, dimensional (SI), e^{+iωt},
- * phases relative to the incident wave at the earth origin. Matrices are 6N×6N in the DOF order of CONVENTIONS.md.
- */
-export class HydroDatabase {
-  /** Wave periods [s], ascending. */
-  readonly periods: Float64Array;
-  /** Circular frequencies ω = 2π/T [rad/s], matching `periods`. */
-  readonly omegas: Float64Array;
-  /** Wave propagation directions β [rad], ascending. */
-  readonly headings: Float64Array;
-  /** 6N. */
-  readonly dofCount: number;
-  /** Restoring C (6N×6N) [N/m, N, N·m/rad], from `.hst`: hydrostatics plus weight. */
-  readonly restoring: number[][];
-  /** Added mass at ω = 0 (WAMIT PER = −1), row-major n×n, or null when the source has none. */
-  readonly addedMassZeroFrequencyFlat: Float64Array | null;
-  /** Added mass at ω = ∞ (WAMIT PER = 0), row-major n×n, or null when the source has none. */
-  readonly addedMassInfiniteFrequencyFlat: Float64Array | null;
-  /** Mass and external matrices found in `.frc` / `.mmx`, if any were given. */
-  readonly forceMatrices: WamitForceMatrices | null;
-  /** Motion RAOs of the `.4` file when one was given (e.g. for `raoTableFromWamit4`), else null. */
-  readonly motionRaos: Wamit4Data | null;
-  private readonly addedMassFlat: Float64Array[];
-  private readonly dampingFlat: Float64Array[];
-  private readonly excitationFlat: Float64Array;
-  private readonly restoringFlat: Float64Array;
-
-  /** Wraps dimensional SI data (kept, not copied): per-period 6N×6N added mass [kg, kg·m, kg·m²] and damping, interleaved excitation per (period, heading, DOF), row-major restoring; throws RangeError for mismatched sizes or unsorted periods. */
-  constructor(data: {
-    periods: Float64Array;
-    headings: Float64Array;
-    dofCount: number;
-    addedMass: Float64Array[];
-    damping: Float64Array[];
-    excitation: Float64Array;
-    restoring: Float64Array;
-    addedMassZeroFrequency?: Float64Array | null;
-    addedMassInfiniteFrequency?: Float64Array | null;
-    forceMatrices?: WamitForceMatrices | null;
-    motionRaos?: Wamit4Data | null;
-  }) {
-    const n = data.dofCount;
-    const nP = data.periods.length;
-    const nH = data.headings.length;
-    if (data.addedMass.length !== nP || data.damping.length !== nP) throw new RangeError('HydroDatabase: one added-mass and one damping matrix per period are required.');
-    if (data.excitation.length !== nP * nH * n * 2) throw new RangeError(`HydroDatabase: excitation must hold ${nP}×${nH}×${n} complex values.`);
-    if (data.restoring.length !== n * n) throw new RangeError(`HydroDatabase: restoring must be ${n}×${n}.`);
-    for (let i = 1; i < nP; i++) if (!(data.periods[i]! > data.periods[i - 1]!)) throw new RangeError('HydroDatabase: periods must be strictly ascending.');
-    this.periods = data.periods;
-    this.omegas = Float64Array.from(data.periods, (period) => (2 * Math.PI) / period);
-    this.headings = data.headings;
-    this.dofCount = n;
-    this.addedMassFlat = data.addedMass;
-    this.dampingFlat = data.damping;
-    this.excitationFlat = data.excitation;
-    this.restoringFlat = data.restoring;
-    this.restoring = flatToMatrix(data.restoring, n);
-    this.addedMassZeroFrequencyFlat = data.addedMassZeroFrequency ?? null;
-    this.addedMassInfiniteFrequencyFlat = data.addedMassInfiniteFrequency ?? null;
-    this.forceMatrices = data.forceMatrices ?? null;
-    this.motionRaos = data.motionRaos ?? null;
-  }
-
-  /** Number of bodies N (dofCount / 6). */
-  get bodyCount(): number {
-    return this.dofCount / 6;
-  }
-
-  /** Added mass A(ω) at period index `iPeriod` as a new 6N×6N array [kg, kg·m, kg·m²]. */
-  addedMass(iPeriod: number): number[][] {
-    return flatToMatrix(this.addedMassRowMajor(iPeriod), this.dofCount);
-  }
-
-  /** Radiation damping B(ω) at period index `iPeriod` as a new 6N×6N array [kg/s, kg·m/s, kg·m²/s]. */
-  damping(iPeriod: number): number[][] {
-    return flatToMatrix(this.dampingRowMajor(iPeriod), this.dofCount);
-  }
-
-  /** Exciting force per metre of wave amplitude X(ω, β) [N/m, N·m/m] for every DOF, as new Complex values. */
-  excitation(iPeriod: number, iHeading: number): Complex[] {
-    const n = this.dofCount;
-    const base = this.excitationOffset(iPeriod, iHeading);
-    const out: Complex[] = [];
-    for (let dof = 0; dof < n; dof++) out.push({ re: this.excitationFlat[base + 2 * dof]!, im: this.excitationFlat[base + 2 * dof + 1]! });
-    return out;
-  }
-
-  /** Added mass at ω = ∞ (6N×6N), e.g. for a time-domain model, or null when the source had none. */
-  get addedMassInfiniteFrequency(): number[][] | null {
-    return this.addedMassInfiniteFrequencyFlat && flatToMatrix(this.addedMassInfiniteFrequencyFlat, this.dofCount);
-  }
-
-  /** Added mass at ω = 0 (6N×6N), or null when the source had none. */
-  get addedMassZeroFrequency(): number[][] | null {
-    return this.addedMassZeroFrequencyFlat && flatToMatrix(this.addedMassZeroFrequencyFlat, this.dofCount);
-  }
-
-  /** Row-major read-only view of A at `iPeriod` (no copy; for solvers). */
-  addedMassRowMajor(iPeriod: number): Float64Array {
-    return this.checkedPeriod(this.addedMassFlat, iPeriod);
-  }
-
-  /** Row-major read-only view of B at `iPeriod` (no copy; for solvers). */
-  dampingRowMajor(iPeriod: number): Float64Array {
-    return this.checkedPeriod(this.dampingFlat, iPeriod);
-  }
-
-  /** Row-major view of C (no copy). */
-  restoringRowMajor(): Float64Array {
-    return this.restoringFlat;
-  }
-
-  /** Interleaved (re, im) excitation of all periods × headings × DOFs (no copy); see {@link excitationOffset}. */
-  excitationInterleaved(): Float64Array {
-    return this.excitationFlat;
-  }
-
-  /** Index in {@link excitationInterleaved} of the real part of DOF 0 at (iPeriod, iHeading). */
-  excitationOffset(iPeriod: number, iHeading: number): number {
-    if (!(iPeriod >= 0 && iPeriod < this.periods.length && Number.isInteger(iPeriod))) throw new RangeError(`HydroDatabase: period index ${iPeriod} outside 0..${this.periods.length - 1}.`);
-    if (!(iHeading >= 0 && iHeading < this.headings.length && Number.isInteger(iHeading))) throw new RangeError(`HydroDatabase: heading index ${iHeading} outside 0..${this.headings.length - 1}.`);
-    return 2 * (iPeriod * this.headings.length + iHeading) * this.dofCount;
-  }
-
-  private checkedPeriod(list: Float64Array[], iPeriod: number): Float64Array {
-    const matrix = list[iPeriod];
-    if (matrix === undefined) throw new RangeError(`HydroDatabase: period index ${iPeriod} outside 0..${this.periods.length - 1}.`);
-    return matrix;
-  }
-}
 
 /** The texts of a WAMIT run, keyed by file extension (without the dot). */
 export interface WamitFiles {

@@ -16,7 +16,7 @@ import { ignoreWarnings } from '../warnings.js';
 import type { Ship } from '../ship/Ship.js';
 import type { ShipState } from '../ship/ShipState.js';
 import { midshipBodyOrigin } from '../ship/frames.js';
-import { rigidBodyMassMatrix } from './massMatrix.js';
+import { rigidBodyMassMatrix } from '../hydro/massMatrix.js';
 
 /** Main particulars of a box-shaped barge. */
 export interface BargeParticulars {

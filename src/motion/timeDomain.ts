@@ -10,7 +10,7 @@
  * (Fossen 2011, Sect. 5.2); they are added unrotated, like the linear restoring C η they balance.
  */
 import type { Complex } from '../math/complex.js';
-import type { HydroDatabase } from '../io/wamit.js';
+import type { HydroDatabase } from '../hydro/database.js';
 import type { WarningHandler } from '../warnings.js';
 import { ignoreWarnings } from '../warnings.js';
 import type { CoriolisTerms, ForceFunction } from './fossen.js';

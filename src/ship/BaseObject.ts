@@ -1,4 +1,4 @@
-import { cloneSpecJson, type BaseObjectSpec } from '../io/shipSpec.js';
+import { cloneSpecJson, type BaseObjectSpec } from './spec.js';
 import type { ShipWeight } from './weight.js';
 
 /**
@@ -18,7 +18,7 @@ export class BaseObject {
 
   /**
    * Wraps one entry of `baseObjects`.
-   * @param spec a validated entry of `baseObjects` (see `parseShipSpec`); kept by reference, so do not modify it
+   * @param spec a validated entry of `baseObjects` (see `validateShipSpec`); kept by reference, so do not modify it
    *   afterwards. `toSpec()` returns a copy.
    */
   constructor(spec: BaseObjectSpec) {

@@ -1,4 +1,4 @@
-import { cloneSpecJson, type DerivedObjectSpec } from '../io/shipSpec.js';
+import { cloneSpecJson, type DerivedObjectSpec } from './spec.js';
 import type { BaseObject } from './BaseObject.js';
 
 /** One instance of a base object placed in the ship (Vessel.js `DerivedObject`). */

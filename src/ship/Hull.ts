@@ -1,4 +1,4 @@
-import { cloneSpecJson, validateHullSpec, type HullAttributesSpec, type HullSpec, type HalfBreadthsSpec } from '../io/shipSpec.js';
+import { cloneSpecJson, validateHullSpec, type HullAttributesSpec, type HullSpec, type HalfBreadthsSpec } from './spec.js';
 
 /** Bounds of a partial waterplane (a deck plate) [m, spec frame]; missing sides are unbounded. */
 export interface WaterplaneBounds {

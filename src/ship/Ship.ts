@@ -1,5 +1,5 @@
 import { defaultEnvironment, type Environment } from '../environment/environment.js';
-import { cloneSpecJson, parseShipSpec, type ParseShipSpecOptions, type ShipSpec } from '../io/shipSpec.js';
+import { cloneSpecJson, validateShipSpec, type ParseShipSpecOptions, type ShipSpec } from './spec.js';
 import type { WarningHandler } from '../warnings.js';
 import { BaseObject } from './BaseObject.js';
 import { DerivedObject } from './DerivedObject.js';
@@ -86,7 +86,7 @@ export class Ship {
     const parseOptions: ParseShipSpecOptions = {};
     if (options.fileName !== undefined) parseOptions.fileName = options.fileName;
     if (options.onWarning !== undefined) parseOptions.onWarning = options.onWarning;
-    const parsed = parseShipSpec(spec, parseOptions);
+    const parsed = validateShipSpec(spec, parseOptions);
     this.onWarning = options.onWarning;
     this.rest = parsed;
     this.structure = new Structure(parsed.structure);

@@ -5,7 +5,7 @@ import {
   type ObjectOverrideSpec,
   type ObjectOverridesSpec,
   type ShipStateSpec,
-} from '../io/shipSpec.js';
+} from './spec.js';
 import type { DerivedObject } from './DerivedObject.js';
 
 /** State of one derived object in a load state: position [m, spec frame], fullness in [0, 1], existence. */

@@ -1,4 +1,4 @@
-import { cloneSpecJson, SpecError, type BulkheadSpec, type DeckSpec, type StructureSpec } from '../io/shipSpec.js';
+import { cloneSpecJson, SpecError, type BulkheadSpec, type DeckSpec, type StructureSpec } from './spec.js';
 import type { WarningHandler } from '../warnings.js';
 import { Hull } from './Hull.js';
 import { hullSteelWeight } from './hullSteelWeight.js';

@@ -1,4 +1,4 @@
-import { parseShipSpec, type ShipSpec } from '../io/shipSpec.js';
+import { validateShipSpec, type ShipSpec } from './spec.js';
 
 /** Linear scale factors of the main dimensions (default 1). */
 export interface ScaleFactors {
@@ -36,7 +36,7 @@ export function scaleShip(spec: ShipSpec, factors: ScaleFactors, options: ScaleS
   for (const [name, f] of [['length', fl], ['beam', fb], ['depth', fd]] as const) {
     if (!(f > 0) || !Number.isFinite(f)) throw new RangeError(`scaleShip: the ${name} factor must be a positive number, got ${f}.`);
   }
-  const out = parseShipSpec(spec); // a validated private copy
+  const out = validateShipSpec(spec); // a validated private copy
   const ha = out.structure.hull.attributes;
   ha.LOA *= fl;
   ha.BOA *= fb;
@@ -85,5 +85,5 @@ export function scaleShip(spec: ShipSpec, factors: ScaleFactors, options: ScaleS
     if (typeof r.kyy === 'number') r.kyy *= fl;
     if (typeof r.kzz === 'number') r.kzz *= fl;
   }
-  return parseShipSpec(out);
+  return validateShipSpec(out);
 }

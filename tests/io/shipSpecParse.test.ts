@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { parseShipSpec, SpecError, type ShipSpec } from '../../src/io/shipSpec.js';
+import { parseShipSpec } from '../../src/io/shipSpec.js';
+import { SpecError, type ShipSpec } from '../../src/ship/spec.js';
 import { Ship } from '../../src/ship/Ship.js';
 import { Hull } from '../../src/ship/Hull.js';
 import type { HydroWarning } from '../../src/warnings.js';

@@ -5,9 +5,10 @@
  */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { readWamit, type HydroDatabase } from '../../src/io/wamit.js';
+import { readWamit } from '../../src/io/wamit.js';
+import type { HydroDatabase } from '../../src/hydro/database.js';
 import { cabs } from '../../src/math/complex.js';
-import { naturalPeriod, solveRaos } from '../../src/motion/frequency.js';
+import { naturalPeriod, solveRaos } from '../../src/hydro/frequency.js';
 import type { MooringLineSpec } from '../../src/mooring/line.js';
 import { mooringStiffness } from '../../src/mooring/system.js';
 

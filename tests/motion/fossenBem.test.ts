@@ -7,7 +7,7 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { cabs, carg } from '../../src/math/complex.js';
 import { parseWamit4, readWamit } from '../../src/io/wamit.js';
-import { solveRaos } from '../../src/motion/frequency.js';
+import { solveRaos } from '../../src/hydro/frequency.js';
 import { FossenModel } from '../../src/motion/fossen.js';
 import { bemCoefficients, combineForces, earthFrameForces, regularWaveForcesFromDatabase } from '../../src/motion/timeDomain.js';
 import type { HydroWarning } from '../../src/warnings.js';

@@ -8,7 +8,8 @@
  * Expected numbers come from closed forms (box volumes and areas), not from the code under test.
  */
 import { describe, expect, it } from 'vitest';
-import { parseShipSpec, SpecError } from '../../src/io/shipSpec.js';
+import { parseShipSpec } from '../../src/io/shipSpec.js';
+import { SpecError } from '../../src/ship/spec.js';
 import { Ship } from '../../src/ship/Ship.js';
 import { Hull } from '../../src/ship/Hull.js';
 import { hullHydrostatics } from '../../src/ship/hydrostatics.js';

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { Hull } from '../../src/ship/Hull.js';
 import { draftAtMass, hullHydrostatics, HydrostaticsError } from '../../src/ship/hydrostatics.js';
 import { Environment } from '../../src/environment/environment.js';
-import type { HullSpec } from '../../src/io/shipSpec.js';
+import type { HullSpec } from '../../src/ship/spec.js';
 
 /** Relative error helper: |a − b| / |b|. */
 function rel(a: number, b: number): number {

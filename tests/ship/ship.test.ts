@@ -2,7 +2,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import type { ShipSpec } from '../../src/io/shipSpec.js';
+import type { ShipSpec } from '../../src/ship/spec.js';
 import { Ship } from '../../src/ship/Ship.js';
 import { ShipState } from '../../src/ship/ShipState.js';
 import { hullSteelWeight } from '../../src/ship/hullSteelWeight.js';

@@ -5,7 +5,7 @@
  */
 import type { Complex } from '../math/complex.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
-import type { WamitTransferData } from '../io/wamit.js';
+import type { WamitTransferData } from './database.js';
 import { waveNumber } from '../environment/waves.js';
 
 /** Grid data a table is built from; the shape of `parseWamit4`'s result and of the plain RAO table reader. */

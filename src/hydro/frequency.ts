@@ -5,9 +5,9 @@
  * the user's (viscous roll damping, moorings, hawsers), so changing a mooring gives new RAOs without a BEM rerun.
  */
 import { complexLuFactor, complexLuSolve } from '../math/linear.js';
-import type { HydroDatabase } from '../io/wamit.js';
+import type { HydroDatabase } from './database.js';
 import type { WarningHandler } from '../warnings.js';
-import { RaoTable } from './rao.js';
+import { RaoTable } from './raoTable.js';
 
 /** Matrices the user adds to the BEM coefficients, 6N×6N in the DOF order of CONVENTIONS.md. */
 export interface SolveRaosOptions {
