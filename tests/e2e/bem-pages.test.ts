@@ -12,7 +12,6 @@ import { pixelStats } from './images.js';
 
 const root = resolve(import.meta.dirname, '../..');
 const shotsDir = resolve(root, 'test-results/screenshots');
-const ci = process.env.CI === 'true';
 const browser = findChromium();
 
 /** One row of the verification table of the pages (plotted units). */
@@ -53,13 +52,13 @@ function rao4At(text: string, period: number, headingDeg: number, dof: number): 
   return Math.hypot(lo.re + t * (hi.re - lo.re), lo.im + t * (hi.im - lo.im));
 }
 
-describe.skipIf(!browser && !ci)('BEM pages in Chromium', () => {
+describe('BEM pages in Chromium', () => {
   let server: StaticServer;
   let context: BrowserContext;
   let closeBrowser: () => Promise<void>;
 
   beforeAll(async () => {
-    if (!browser) throw new Error(`CI=true and ${INSTALL_HINT}`);
+    if (!browser) throw new Error(INSTALL_HINT); // a missing browser fails the run, never skips it
     const site = builtSite();
     server = await serveStatic(site, { csp: SITE_CSP });
     ({ context, close: closeBrowser } = await launchChromium(browser.path));

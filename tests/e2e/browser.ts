@@ -34,7 +34,10 @@ function onPath(name: string): string | undefined {
   return undefined;
 }
 
-/** Path of the browser to use, and where it was found; undefined when there is none. */
+/**
+ * Path of the browser to use, and where it was found; undefined when there is none — the browser test files then
+ * fail with INSTALL_HINT (everywhere, not only under CI: a run without a browser must not look green).
+ */
 export function findChromium(): { path: string; source: string } | undefined {
   const env = process.env.CHROMIUM_PATH;
   if (env) {

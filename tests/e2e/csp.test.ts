@@ -14,7 +14,6 @@ import { serveStatic, SITE_CSP, type StaticServer } from './server.js';
 import type {} from '../../examples/shared/hook.js';
 
 const root = resolve(import.meta.dirname, '../..');
-const ci = process.env.CI === 'true';
 const STRICT_CSP = "default-src 'self'; script-src 'self'";
 
 /** Pages that integrate in time (FossenModel / the ODE integrator) and may therefore load numeric. */
@@ -94,9 +93,8 @@ function numericChain(graph: ChunkGraph, page: string, withDynamic: boolean): st
 }
 
 const browser = findChromium();
-if (!browser && !ci) process.stderr.write(`\n[e2e] skipped: ${INSTALL_HINT}\n\n`);
 
-describe.skipIf(!browser && !ci)('hardened site: CSP, numeric only where needed, safe uploads', () => {
+describe('hardened site: CSP, numeric only where needed, safe uploads', () => {
   let site = '';
   let server: StaticServer;
   let strictServer: StaticServer;
@@ -107,7 +105,7 @@ describe.skipIf(!browser && !ci)('hardened site: CSP, numeric only where needed,
   const notes = new Set<string>();
 
   beforeAll(async () => {
-    if (!browser) throw new Error(`CI=true and ${INSTALL_HINT}`);
+    if (!browser) throw new Error(INSTALL_HINT); // a missing browser fails the run, never skips it
     site = builtSite();
     // Snapshot the build: other test files (or a developer) may rebuild dist-site/ while these tests run.
     scratch = mkdtempSync(join(tmpdir(), 'vessel-hydro-csp-'));

@@ -11,11 +11,9 @@ import { serveStatic, SITE_CSP, type StaticServer } from './server.js';
 import { pixelStats } from './images.js';
 
 const root = resolve(import.meta.dirname, '../..');
-const ci = process.env.CI === 'true';
 const browser = findChromium();
-if (!browser && !ci) process.stderr.write(`\n[e2e] skipped: ${INSTALL_HINT}\n\n`);
 
-describe.skipIf(!browser && !ci)('documentation pages in Chromium', () => {
+describe('documentation pages in Chromium', () => {
   let site = '';
   let scratch = '';
   let server: StaticServer;
@@ -24,7 +22,7 @@ describe.skipIf(!browser && !ci)('documentation pages in Chromium', () => {
   let docs: string[] = [];
 
   beforeAll(async () => {
-    if (!browser) throw new Error(`CI=true and ${INSTALL_HINT}`);
+    if (!browser) throw new Error(INSTALL_HINT); // a missing browser fails the run, never skips it
     site = builtSite();
     // Snapshot: another test file may rebuild dist-site/ meanwhile.
     scratch = mkdtempSync(join(tmpdir(), 'vessel-hydro-docs-'));

@@ -14,9 +14,7 @@ import type {} from '../../examples/shared/hook.js';
 
 const root = resolve(import.meta.dirname, '../..');
 const shotsDir = resolve(root, 'test-results/screenshots');
-const ci = process.env.CI === 'true';
 const browser = findChromium();
-if (!browser && !ci) process.stderr.write(`\n[e2e] skipped: ${INSTALL_HINT}\n\n`);
 
 /** The page's hook extensions (examples/irregular-sea.ts). */
 interface IrregularHook {
@@ -28,7 +26,7 @@ interface IrregularHook {
   criteria(): string[];
 }
 
-describe.skipIf(!browser && !ci)('irregular-sea.html in Chromium', () => {
+describe('irregular-sea.html in Chromium', () => {
   let server: StaticServer;
   let context: BrowserContext;
   let closeBrowser: () => Promise<void>;
@@ -36,7 +34,7 @@ describe.skipIf(!browser && !ci)('irregular-sea.html in Chromium', () => {
   const problems: string[] = [];
 
   beforeAll(async () => {
-    if (!browser) throw new Error(`CI=true and ${INSTALL_HINT}`);
+    if (!browser) throw new Error(INSTALL_HINT); // a missing browser fails the run, never skips it
     const site = builtSite();
     expect(readdirSync(site)).toContain('irregular-sea.html');
     server = await serveStatic(site, { csp: SITE_CSP });

@@ -3,7 +3,7 @@
 // window.vesselHydro.setParams changes the plotted motion. Screenshots go to test-results/screenshots/;
 // UPDATE_SCREENSHOTS=1 also writes the index thumbnails in examples/screenshots/.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { existsSync, mkdirSync, readdirSync, writeFileSync } from 'node:fs';
+import { mkdirSync, readdirSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { BrowserContext, Page } from 'playwright-core';
 import { findChromium, launchChromium, INSTALL_HINT, builtSite, watchPageProblems } from './browser.js';
@@ -15,7 +15,6 @@ import type {} from '../../examples/shared/hook.js';
 const root = resolve(import.meta.dirname, '../..');
 const shotsDir = resolve(root, 'test-results/screenshots');
 const thumbsDir = resolve(root, 'examples/screenshots');
-const ci = process.env.CI === 'true';
 
 /** How a page's slider test runs: which parameter moves, which plotted curve must change and how. */
 interface SliderCheck {
@@ -75,16 +74,15 @@ const FALLBACK: SliderCheck = {
 };
 
 const browser = findChromium();
-if (!browser && !ci) process.stderr.write(`\n[e2e] skipped: ${INSTALL_HINT}\n\n`);
 
-describe.skipIf(!browser && !ci)('example site in Chromium', () => {
+describe('example site in Chromium', () => {
   let server: StaticServer;
   let context: BrowserContext;
   let closeBrowser: () => Promise<void>;
   let pages: string[] = [];
 
   beforeAll(async () => {
-    if (!browser) throw new Error(`CI=true and ${INSTALL_HINT}`);
+    if (!browser) throw new Error(INSTALL_HINT); // a missing browser fails the run, never skips it
     const site = builtSite();
     pages = readdirSync(site).filter((f) => f.endsWith('.html')).sort();
     server = await serveStatic(site, { csp: SITE_CSP });
@@ -158,8 +156,7 @@ describe.skipIf(!browser && !ci)('example site in Chromium', () => {
     await page.waitForFunction(() => /broken\.json/.test(document.querySelector('[data-testid="upload-message"]')?.textContent ?? '') &&
       document.querySelector('[data-testid="upload-message"]')!.classList.contains('vh-error'));
     expect(await count()).toBe(3);
-    const specPath = resolve(root, 'specs/barge.json');
-    await input.setInputFiles(existsSync(specPath) ? specPath : resolve(root, 'specs/psv.json'));
+    await input.setInputFiles(resolve(root, 'specs/barge.json')); // in the repository: a missing file fails
     await page.waitForFunction(() => document.querySelector('[data-testid="upload-message"]')?.classList.contains('vh-ok'));
     await page.waitForFunction(() => window.vesselHydro!.bodies().length === 4);
     await page.screenshot({ path: resolve(shotsDir, 'many-vessels-upload.png') });

@@ -93,7 +93,35 @@ describe('parseShipSpec: valid input', () => {
     const spec = valid();
     spec.designState.calculationParameters.speed = '';
     spec.designState.objectOverrides.common.fullness = '';
-    expect(() => parseShipSpec(spec)).not.toThrow();
+    delete spec.designState.objectOverrides.derivedByID; // let the blank common fullness reach the tank
+    const parsed = parseShipSpec(spec);
+    // Kept as written (round trip), and read as 0, which is what Vessel.js's arithmetic makes of "".
+    expect(parsed.designState!.calculationParameters!.speed).toBe('');
+    const ship = new Ship(parsed);
+    expect(ship.designState.parameter('speed', 99)).toBe(99); // blank is "not given": the caller's fallback
+    expect(ship.designState.parameter('speed')).toBe(0);
+    const steelAt = (speed: number | ''): { mass: number; cg: { x: number } } => {
+      const s = valid();
+      s.designState.calculationParameters.speed = speed;
+      const sh = new Ship(parseShipSpec(s));
+      return sh.structure.hullSteel(sh.designState)!;
+    };
+    // Hull steel (Watson–Gilfillan): the speed only moves its LCG; Fn = 0 gives LCG = 0.516 L − 0.15 L/100 from
+    // the aft end, 0.5145 × 20 m = 10.29 m, and blank speed gives exactly that, not the value at 8 kn.
+    expect(steelAt('').cg.x).toBeCloseTo(0.5145 * 20, 12);
+    expect(steelAt('')).toEqual(steelAt(0));
+    const fn8 = (8 * 1852) / 3600 / Math.sqrt(9.81 * 20);
+    expect(steelAt(8).cg.x).toBeCloseTo(0.5 * 20 + ((9.7 - 45 * fn8) * 20) / 100 - 0.15 * 0.2, 12);
+    // Blank common fullness: the tank (4 m³ of 1000 kg/m³ content) is empty, so the ship weighs as at fullness 0
+    // and 4000 kg less than full.
+    const massAt = (fullness: number | ''): number => {
+      const s = valid();
+      s.designState.objectOverrides = { common: { fullness } };
+      const sh = new Ship(parseShipSpec(s));
+      return sh.weight(sh.designState).mass;
+    };
+    expect(ship.weight(ship.designState).mass).toBe(massAt(0));
+    expect(massAt(1) - massAt('')).toBeCloseTo(1000 * 4, 6);
   });
   it('accepts an inline base object in a derived object, as Vessel.js', () => {
     const spec = valid();

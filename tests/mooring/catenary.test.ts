@@ -41,6 +41,54 @@ function numericStiffness(input: CatenaryInput, step: number): number[][] {
   ];
 }
 
+/**
+ * Checks that `sol.profileType` is the profile its own forces imply, from statics alone: the line's weight in
+ * water w·L against the fairlead's vertical pull V says whether the anchor lifts (suspended/taut: V ≥ wL, nothing
+ * on the seabed, anchor pull V − wL) or the line rests on the seabed (touchdown: L − V/w on the bottom, anchor
+ * pull H − μ w L_b, or zero when friction takes it all: touchdown-friction).
+ */
+function expectProfileFromStatics(input: CatenaryInput, sol: CatenarySolution): void {
+  const w = input.weight;
+  const wl = w * input.length;
+  const scale = sol.fairleadTension + wl;
+  const mu = input.seabedFriction ?? 0;
+  const distance = Math.hypot(input.horizontalSpan, input.verticalSpan);
+  switch (sol.profileType) {
+    case 'suspended':
+    case 'taut':
+      expect(sol.fairleadVertical).toBeGreaterThanOrEqual(wl - 1e-9 * scale);
+      expect(sol.lengthOnSeabed).toBe(0);
+      expect(Math.abs(sol.anchorVertical - (sol.fairleadVertical - wl))).toBeLessThanOrEqual(1e-9 * scale);
+      expect(Math.abs(sol.anchorHorizontal - sol.fairleadHorizontal)).toBeLessThanOrEqual(1e-9 * scale);
+      expect(sol.profileType).toBe(distance >= input.length ? 'taut' : 'suspended');
+      break;
+    case 'touchdown':
+    case 'touchdown-friction': {
+      expect(sol.fairleadVertical).toBeLessThan(wl);
+      const lb = input.length - sol.fairleadVertical / w;
+      expect(Math.abs(sol.lengthOnSeabed - lb)).toBeLessThanOrEqual(1e-9 * input.length);
+      expect(sol.anchorVertical).toBe(0);
+      const anchor = Math.max(sol.fairleadHorizontal - mu * w * lb, 0);
+      expect(Math.abs(sol.anchorHorizontal - anchor)).toBeLessThanOrEqual(1e-9 * scale);
+      expect(sol.profileType).toBe(anchor > 0 ? 'touchdown' : 'touchdown-friction');
+      break;
+    }
+    case 'slack': // no horizontal pull; the fairlead holds the hanging part only
+      expect(sol.fairleadHorizontal).toBe(0);
+      expect(Math.abs(sol.fairleadVertical - w * (input.length - sol.lengthOnSeabed))).toBeLessThanOrEqual(1e-9 * scale);
+      break;
+    case 'seabed': // fairlead on the seabed: the whole line lies on it
+      expect(input.verticalSpan).toBe(0);
+      expect(sol.fairleadVertical).toBe(0);
+      expect(sol.lengthOnSeabed).toBe(input.length);
+      break;
+    case 'vertical': // fairlead straight above the anchor
+      expect(input.horizontalSpan).toBeLessThan(1e-6 * input.verticalSpan);
+      expect(Math.abs(sol.anchorVertical - Math.max(sol.fairleadVertical - wl, 0))).toBeLessThanOrEqual(1e-9 * scale);
+      break;
+  }
+}
+
 describe('solveCatenary: analytic solutions', () => {
   it('inextensible touchdown equals the closed form of CONVENTIONS.md', () => {
     const w = 1200;
@@ -201,6 +249,7 @@ describe('solveCatenary: invariants over random configurations', () => {
     for (const input of inputs) {
       const sol = solveCatenary(input);
       seen.add(sol.profileType);
+      expectProfileFromStatics(input, sol);
       const values = [sol.fairleadHorizontal, sol.fairleadVertical, sol.anchorHorizontal, sol.anchorVertical, sol.lengthOnSeabed, ...sol.stiffness.flat()];
       for (const v of values) expect(Number.isFinite(v)).toBe(true);
       const d = Math.hypot(input.horizontalSpan, input.verticalSpan);
@@ -261,7 +310,11 @@ describe('solveCatenary: invariants over random configurations', () => {
       const scale = reference.fairleadTension + input.weight * input.length;
       expect(Math.abs(solver.fairleadHorizontal - reference.fairleadHorizontal)).toBeLessThan(1e-6 * scale);
       expect(Math.abs(solver.fairleadVertical - reference.fairleadVertical)).toBeLessThan(1e-6 * scale);
-      expect(cold.profileType).toBeDefined();
+      // The cold solve's profile is the one its forces imply; the in-place solver and the warm start agree with it.
+      expectProfileFromStatics(input, cold);
+      expectProfileFromStatics(moved, reference);
+      expect(solver.profileType).toBe(reference.profileType);
+      expect(Math.abs(solver.lengthOnSeabed - reference.lengthOnSeabed)).toBeLessThan(1e-6 * input.length);
       // initialGuess does the same from a previous solution object.
       const guessed = solveCatenary({ ...moved, initialGuess: cold });
       expect(Math.abs(guessed.fairleadHorizontal - reference.fairleadHorizontal)).toBeLessThan(1e-6 * scale);

@@ -1,13 +1,12 @@
-// The closed-form model against Capytaine (BEM) RAOs of the 100 × 20 × 5 m box barge in ../shared/bem
+// The closed-form model against Capytaine (BEM) RAOs of the 100 × 20 × 5 m box barge in data/barge
 // (WAMIT .4 format, e^{+iωt}, phase a lead relative to the crest at the body origin, as here). Jensen's
 // heave/pitch model *is* a box, so for λ/L ≳ 1.5 it must agree in modulus and, above all, in phase.
-import { existsSync, readFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, it, expect } from 'vitest';
 import { jensenMotions, type Complex, type JensenHullParams } from '../../src/index.js';
 
-const candidates = ['../../../shared/bem/barge/barge.4', '../../data/barge/barge.4'].map((p) => fileURLToPath(new URL(p, import.meta.url)));
-const file = candidates.find((p) => existsSync(p));
+const file = fileURLToPath(new URL('../../data/barge/barge.4', import.meta.url));
 
 /** (period, heading°, dof 1..6) → complex RAO, parsed independently of the library's WAMIT reader. */
 function readDotFour(path: string): Map<string, Complex> {
@@ -35,8 +34,8 @@ const phaseDeg = (z: Complex): number => (Math.atan2(z.im, z.re) * 180) / Math.P
 const phaseGap = (a: Complex, b: Complex): number => Math.abs(((phaseDeg(a) - phaseDeg(b) + 540) % 360) - 180);
 const abs = (z: Complex): number => Math.hypot(z.re, z.im);
 
-describe.skipIf(!file)('jensenMotions vs Capytaine box-barge RAOs', () => {
-  const bem = file ? readDotFour(file) : new Map<string, Complex>();
+describe('jensenMotions vs Capytaine box-barge RAOs', () => {
+  const bem = readDotFour(file);
   const at = (period: number, heading: number, dof: number): Complex => {
     const z = bem.get(`${period}|${heading}|${dof}`);
     if (!z) throw new Error(`no BEM value for T = ${period} s, β = ${heading}°, dof ${dof}`);

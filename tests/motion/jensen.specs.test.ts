@@ -1,6 +1,6 @@
-// The closed-form model on the real Vessel.js specifications in ../shared/vesseljs-specs (skipped when that
-// folder is absent): from spec to floating condition to motions, as the single- and many-vessel pages do.
-import { existsSync, readFileSync, readdirSync } from 'node:fs';
+// The closed-form model on the real Vessel.js specifications copied into tests/fixtures/vesseljs (MIT, see its
+// README; a missing file fails): from spec to floating condition to motions, as the single- and many-vessel pages do.
+import { readFileSync, readdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, it, expect } from 'vitest';
 import {
@@ -14,16 +14,17 @@ import {
   type JensenHullParams,
 } from '../../src/index.js';
 
-const folder = fileURLToPath(new URL('../../../shared/vesseljs-specs/', import.meta.url));
-const files = existsSync(folder) ? readdirSync(folder).filter((f) => f.endsWith('.json')) : [];
+const folder = fileURLToPath(new URL('../fixtures/vesseljs/', import.meta.url));
+const files = readdirSync(folder).filter((f) => f.endsWith('.json'));
 
-describe.skipIf(files.length === 0)('jensenMotions on Vessel.js specifications', () => {
+describe('jensenMotions on Vessel.js specifications', () => {
+  it('has the three fixture files', () => expect([...files].sort()).toEqual(['PX121.json', 'blockCase.json', 'gunnerus.json']));
   for (const name of files) {
     it(`${name}: finite motions at every heading and period, heave → 1 and pitch → slope in long waves, roll resonance phase at T_N`, () => {
       const spec = parseShipSpec(JSON.parse(readFileSync(folder + name, 'utf8')), { fileName: name });
       const ship = new Ship(spec);
       const fc = ship.floatingCondition();
-      if (!(fc.gmt > 0)) return; // an unstable loading has no roll period; nothing to check
+      expect(fc.gmt).toBeGreaterThan(0); // all three fixtures are stable at their design state (a roll period exists)
       const ratio = spec.structure.hull.attributes.prismaticLengthRatio;
       const params: JensenHullParams = jensenParamsFromFloatingCondition(fc, {
         prismaticLengthRatio: typeof ratio === 'number' && ratio < fc.cwp ? ratio : undefined,

@@ -3,7 +3,8 @@
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, writeFileSync, rmSync, readdirSync, readFileSync, mkdirSync, copyFileSync } from 'node:fs';
-import { Ship, parseShipSpec } from '../../src/index.js';
+import * as sourceEntry from '../../src/index.js';
+import { Ship, cabs, jensenMotions, jensenParamsFromFloatingCondition, parseShipSpec, solveCatenary } from '../../src/index.js';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 
@@ -36,12 +37,13 @@ describe('npm package', () => {
         "import * as core from 'vessel-hydro';",
         "import * as scene from 'vessel-hydro/three';",
         'const env = new core.Environment({ depth: 50 });',
-        "console.log(JSON.stringify({ rho: env.rho, exports: Object.keys(core).length, three: typeof scene }));",
+        "console.log(JSON.stringify({ rho: env.rho, exports: Object.keys(core).sort(), three: typeof scene }));",
       ].join('\n'),
     );
     const out = JSON.parse(run('node', ['use.mjs'], scratch));
     expect(out.rho).toBe(1025);
-    expect(out.exports).toBeGreaterThan(5);
+    // The tarball's entry exports exactly the names of the source entry (nothing lost or added by the build).
+    expect(out.exports).toEqual(Object.keys(sourceEntry).sort());
     expect(out.three).toBe('object');
   });
 
@@ -55,16 +57,31 @@ describe('npm package', () => {
     copyFileSync(join(root, 'specs', 'psv.json'), join(scratch, 'specs', 'psv.json'));
     writeFileSync(join(scratch, 'first.mjs'), code!);
     const out = run('node', ['first.mjs'], scratch);
-    const draft = Number(/draft ([0-9.]+) m/.exec(out)?.[1]);
-    const gmt = Number(/GMt ([0-9.]+) m/.exec(out)?.[1]);
-    const heave = Number(/heave RAO at 9 s head seas ([0-9.]+) m\/m/.exec(out)?.[1]);
-    // Independent of the printed text: the same quantities from the source tree.
+    // The printed numbers, each against the same quantity computed here from the source tree, to the printed
+    // precision (toFixed rounding): draft, GMt, heave RAO, fairlead tension and length on the seabed.
+    const printed = /PSV draft (\S+) m, GMt (\S+) m, heave RAO at 9 s head seas (\S+) m\/m\nmooring line: fairlead tension (\S+) kN, (\S+) m on the seabed \((\S+)\)/.exec(out);
+    expect(printed, out).not.toBeNull();
     const fc = new Ship(parseShipSpec(JSON.parse(readFileSync(join(root, 'specs', 'psv.json'), 'utf8')))).floatingCondition();
-    expect(draft).toBeCloseTo(fc.draft, 2);
-    expect(gmt).toBeCloseTo(fc.gmt, 2);
-    expect(heave).toBeGreaterThan(0);
-    expect(heave).toBeLessThan(1.5);
-    expect(out).toMatch(/fairlead tension \d+ kN, \d+ m on the seabed \(touchdown\)/);
+    const rao = jensenMotions(jensenParamsFromFloatingCondition(fc), { omega: (2 * Math.PI) / 9, heading: Math.PI });
+    const line = solveCatenary({ horizontalSpan: 800, verticalSpan: 200, length: 900, ea: 5e8, weight: 1200 });
+    expect(printed!.slice(1)).toEqual([
+      fc.draft.toFixed(2),
+      fc.gmt.toFixed(2),
+      cabs(rao.heave).toFixed(3),
+      (line.fairleadTension / 1e3).toFixed(0),
+      line.lengthOnSeabed.toFixed(0),
+      'touchdown',
+    ]);
+    // specs/README gives the PSV's design condition: T = 5.84 m, GMt = 2.11 m.
+    expect(fc.draft).toBeCloseTo(5.84, 2);
+    expect(fc.gmt).toBeCloseTo(2.11, 2);
+    // The line (inextensible within 0.1 %) against the closed-form touchdown catenary: with a = H/w,
+    // suspended length s = √(h(h + 2a)) and horizontal span x = L − s + a·acosh(1 + h/a) = 800 m.
+    const a = line.fairleadHorizontal / 1200;
+    const s = Math.sqrt(200 * (200 + 2 * a));
+    expect(900 - s + a * Math.acosh(1 + 200 / a)).toBeCloseTo(800, -1);
+    expect(line.lengthOnSeabed).toBeCloseTo(900 - s, -1);
+    expect(line.fairleadTension).toBeCloseTo(line.fairleadHorizontal + 1200 * 200, -4); // T = H + w h on a catenary
   });
 
   it('type-checks a TypeScript consumer against the shipped declarations', () => {

@@ -8,7 +8,7 @@ import type { HydroWarning } from '../../src/warnings.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const specsDir = path.resolve(here, '../../specs');
-const bemDir = path.resolve(here, '../../../shared/bem');
+const bemDir = path.resolve(here, '../../data'); // the BEM results shipped with the repository (data/README)
 
 function load(name: string): unknown {
   return JSON.parse(fs.readFileSync(path.join(specsDir, name), 'utf8')) as unknown;
@@ -87,7 +87,7 @@ describe('fpso.json and suezmax.json reproduce Table 1', () => {
       expect(fc.gmt).toBeCloseTo(c.T / 2 + (c.B * c.B) / (12 * c.T) - c.KG, 9);
     });
 
-    it.skipIf(!fs.existsSync(bemDir))(`${c.file}: mass and radii of gyration agree with the BEM model`, () => {
+    it(`${c.file}: mass and radii of gyration agree with the BEM model`, () => {
       const bem = JSON.parse(fs.readFileSync(path.join(bemDir, c.bem, `${c.bem}.json`), 'utf8')) as {
         bodies: { mass: number; KG: number; radii_of_gyration: number[] }[];
       };

@@ -8,10 +8,9 @@ import { Ship } from '../../src/ship/Ship.js';
 import { ShipState } from '../../src/ship/ShipState.js';
 import { HydrostaticsError, hullHydrostatics } from '../../src/ship/hydrostatics.js';
 
-// Real Vessel.js specification files live outside the project (never copied in); skip cleanly without them.
+// Real Vessel.js specification files, copied into tests/fixtures/vesseljs (MIT, see its README); a missing file fails.
 const here = path.dirname(fileURLToPath(import.meta.url));
-const specDir = path.resolve(here, '../../../shared/vesseljs-specs');
-const haveSpecs = fs.existsSync(specDir);
+const specDir = path.resolve(here, '../fixtures/vesseljs');
 // Reference numbers from the real Vessel.js run in Node (tools/vesseljs-reference/reference.mjs).
 const reference = JSON.parse(fs.readFileSync(path.join(here, 'fixtures/vesseljs-reference.json'), 'utf8')) as {
   specs: Record<string, { structure: { mass: number }; states: Record<string, { state: ShipStateSpec; mass: number; cg: { x: number; y: number; z: number }; draft: number; hydrostatics: Record<string, number> }> }>;
@@ -21,9 +20,9 @@ function rel(a: number, b: number): number {
   return Math.abs(a - b) / Math.abs(b);
 }
 
-describe.skipIf(!haveSpecs)('real Vessel.js specifications', () => {
+describe('real Vessel.js specifications', () => {
   for (const file of Object.keys(reference.specs)) {
-    const text = haveSpecs ? fs.readFileSync(path.join(specDir, file), 'utf8') : '{}';
+    const text = fs.readFileSync(path.join(specDir, file), 'utf8');
     const raw = JSON.parse(text) as unknown;
     const ref = reference.specs[file]!;
 

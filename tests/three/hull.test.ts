@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { existsSync, readFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import type { BufferGeometry } from 'three';
 import { hullGeometry, waterlineLoop, type HullShape } from '../../src/three/hull.js';
 
@@ -123,8 +123,8 @@ describe('hullGeometry', () => {
     expect(() => hullGeometry(short)).toThrow('has 1 rows but there are 2 waterlines');
   });
 
-  const px121 = '/work/shared/vesseljs-specs/PX121.json';
-  it.skipIf(!existsSync(px121))('meshes the real PX121 table with nulls (closed, full extent)', () => {
+  const px121 = new URL('../fixtures/vesseljs/PX121.json', import.meta.url);
+  it('meshes the real PX121 table with nulls (closed, full extent)', () => {
     const spec = JSON.parse(readFileSync(px121, 'utf8')) as { structure: { hull: HullShape } };
     const hull = spec.structure.hull;
     const g = hullGeometry(hull, { draft: 6.5 });

@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { existsSync, readFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { Color, Matrix4, Mesh, Vector3, type BufferGeometry } from 'three';
 import { OceanSurface, seabedObject } from '../../src/three/ocean.js';
 import { CatenaryLineObject, HawserObject, tensionColor, markerObject } from '../../src/three/lines.js';
@@ -184,8 +184,8 @@ describe('ship and box objects', () => {
     for (let i = 0; i < p.count; i++) expect(p.getZ(i) + content.position.z).toBeCloseTo(0, 6);
   });
 
-  const px121 = '/work/shared/vesseljs-specs/PX121.json';
-  it.skipIf(!existsSync(px121))('resolves and colours the derived objects of a real spec', () => {
+  const px121 = new URL('../fixtures/vesseljs/PX121.json', import.meta.url);
+  it('resolves and colours the derived objects of a real spec', () => {
     const spec = JSON.parse(readFileSync(px121, 'utf8')) as DerivedObjectsSpec & { structure: { hull: HullShape } };
     const boxes = derivedBoxes(spec);
     const withDims = (spec.derivedObjects ?? []).filter((d) => typeof d.baseObject !== 'string' || spec.baseObjects?.find((b) => b.id === d.baseObject)?.boxDimensions);
