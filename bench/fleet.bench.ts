@@ -21,9 +21,9 @@ let t = 0;
 let w = 0;
 
 describe(`JensenFleet, ${N} vessels`, () => {
-  bench('update(t): one frame of poses', () => {
+  bench('advance(1/60): one frame of poses', () => {
     t += 1 / 60;
-    fleet.update(t);
+    fleet.advance(1 / 60);
   });
   bench('setWave: recompute all responses', () => {
     w = (w + 1) % waves.length;

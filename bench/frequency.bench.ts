@@ -2,7 +2,7 @@
 // and the poses of 12 DOF at one instant (target < 2 µs, i.e. > 500 000 ops/s).
 import { readFileSync } from 'node:fs';
 import { bench, describe } from 'vitest';
-import { blockDiagonal, parseWamit4, RaoTable, readWamit, solveRaos } from '../src/index.js';
+import { blockDiagonal, parseWamit4, RaoTable, readWamit, RegularWaveResponse, solveRaos } from '../src/index.js';
 
 const text = (ext: string): string => readFileSync(new URL(`../data/side-by-side/side-by-side.${ext}`, import.meta.url), 'utf8');
 const files = { '1': text('1'), '3': text('3'), hst: text('hst') };
@@ -23,14 +23,15 @@ describe('poses of 12 DOF at one instant', () => {
   const table = new RaoTable(parseWamit4(text('4')), { bodyOrigins: json.bodies.map((b) => b.origin) });
   const wave = { amplitude: 1.5, omega: (2 * Math.PI) / 11.3, heading: (165 * Math.PI) / 180 };
   const out = new Float64Array(12);
-  const response = table.regularWave(wave);
+  const response = new RegularWaveResponse(table, wave);
   let t = 0;
-  bench('RaoTable.posesAt (interpolate ω and heading, then evaluate)', () => {
+  bench('RegularWaveResponse.setWave + poseAt (interpolate ω and heading, then evaluate)', () => {
     t += 0.016;
-    table.posesAt(t, wave, out);
+    response.setWave(wave);
+    response.poseAt(t, out);
   });
-  bench('RegularWaveResponse.posesAt (table interpolated once per wave)', () => {
+  bench('RegularWaveResponse.poseAt (table interpolated once per wave)', () => {
     t += 0.016;
-    response.posesAt(t, out);
+    response.poseAt(t, out);
   });
 });

@@ -53,12 +53,12 @@ describe('irregular sea', () => {
 
   bench('12-DOF poses (side-by-side RAO table), 200 components, fixed-step clock (target < 20 µs)', () => {
     tPose += 0.05;
-    response12.evaluate(tPose, poses);
+    response12.poseAt(tPose, poses);
   });
 
   bench('12-DOF poses at irregular instants (exact trigonometry every call)', () => {
     tPose += 0.05 + 1e-3 * Math.random();
-    response12.evaluate(tPose, poses);
+    response12.poseAt(tPose, poses);
   });
 
   bench(

@@ -7,7 +7,7 @@ import { OceanSurface } from '../src/three/ocean.js';
 import { CatenaryLineObject } from '../src/three/lines.js';
 import { hullGeometry } from '../src/three/hull.js';
 import { Scenario } from '../src/simulation/scenario.js';
-import type { PoseAtTimeModel } from '../src/simulation/model.js';
+import { ClosedFormModel } from '../src/motion/model.js';
 
 const N = 100;
 const sync = new SceneSync();
@@ -16,12 +16,18 @@ const poses = new Float64Array(6 * N).map((_, i) => Math.sin(i));
 const ocean = new OceanSurface((x, y, t) => 1.5 * Math.cos(0.8 * t - 0.065 * (0.7 * x + 0.71 * y)), { size: 400, segments: 128 });
 const lines = Array.from({ length: 12 }, () => new CatenaryLineObject(48));
 const points = new Float64Array(3 * 48).map((_, i) => i * 0.5);
-const model: PoseAtTimeModel = {
-  kind: 'pose-at-time', bodyCount: N,
-  poseAt: (t, out) => {
+class Bobbing extends ClosedFormModel {
+  readonly bodyCount = N;
+  readonly pose = new Float64Array(6 * N);
+  constructor() {
+    super('Bobbing');
+  }
+  poseAt(t: number, out: Float64Array): Float64Array {
     for (let i = 0; i < N; i++) out[6 * i + 2] = Math.cos(0.8 * t + i);
-  },
-};
+    return out;
+  }
+}
+const model = new Bobbing();
 const scenario = new Scenario({ bodies: Array.from({ length: N }, (_, i) => ({ name: `v${i}` })), model, clock: { fixedStep: 1 / 120 } });
 let t = 0;
 const wigley = {

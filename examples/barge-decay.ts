@@ -2,7 +2,6 @@
 // equations of motion (Fossen 2011) are solved in real time and the motion decays through damping.
 import { FossenModel } from '../src/motion/fossen.js';
 import { Scenario } from '../src/simulation/scenario.js';
-import { advancingModel } from '../src/simulation/model.js';
 import { boxObject } from '../src/three/objects.js';
 import { OceanSurface } from '../src/three/ocean.js';
 import { createCasePage, commonParams } from './shared/casePage.js';
@@ -40,8 +39,11 @@ void createCasePage({
   build(changed, p, ctx) {
     const ratios = [0, 0, p.heaveDampingPercent / 100, p.rollDampingPercent / 100, p.pitchDampingPercent / 100, 0];
     const c = bargeModelCoefficients(p.coefficients as CoefficientSource, ratios);
-    const fossen = new FossenModel({ mass: c.mass, addedMass: c.addedMass, damping: c.damping, restoring: c.restoring, fixedStep: 0.05 });
-    const model = advancingModel(fossen, { pose: [0, 0, p.initialHeave, p.initialRollDeg * DEG, p.initialPitchDeg * DEG, 0] });
+    // The Fossen model is the motion model: it starts (and resets) at its initial state; the scenario's clock steps it.
+    const model = new FossenModel({
+      mass: c.mass, addedMass: c.addedMass, damping: c.damping, restoring: c.restoring, fixedStep: 0.05,
+      initialState: { pose: [0, 0, p.initialHeave, p.initialRollDeg * DEG, p.initialPitchDeg * DEG, 0] },
+    });
     if (!status) {
       ctx.viewer.sync.addBody(boxObject({ length: BARGE.length, breadth: BARGE.beam, height: BARGE_HEIGHT, draft: BARGE.draft }));
       ctx.viewer.sync.setOcean(new OceanSurface(() => 0, { size: 600, segments: 1 }));

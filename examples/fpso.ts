@@ -4,7 +4,7 @@
  * heading (25 values, every 15°); 6-DOF plots, and the verification of the paper: the plotted amplitude next
  * to RAO × A from the `.4` file. Users can upload their own WAMIT files or RAO table.
  */
-import { parseWamit4, raoTableFromWamit4, Scenario, SimulationClock, type RaoTable } from '../src/index.js';
+import { parseWamit4, raoTableFromWamit4, RegularWaveResponse, Scenario, SimulationClock, type RaoTable } from '../src/index.js';
 import { boxObject, OceanSurface } from '../src/three/index.js';
 import { createLayout, addSpacer } from './shared/page.js';
 import { createViewer } from './shared/viewer.js';
@@ -18,7 +18,7 @@ import { DOF_NAMES } from './bem/curves.js';
 import { loadCaseTexts } from './bem/data.js';
 import { FPSO_HULL, SUEZMAX_HULL } from './bem/design.js';
 import { assembleMassMatrix, parseMassProperties, type BemBody } from './bem/massProperties.js';
-import { RegularWaveRaoModel, regularWaveElevation } from './bem/motion.js';
+import { raoWave, regularWaveElevation } from './bem/motion.js';
 import { readUpload, type UploadReport } from './bem/upload.js';
 import { createMultiUpload } from './bem/uploadPanel.js';
 
@@ -70,12 +70,15 @@ async function main(): Promise<void> {
     label: 'fpso.4 (Capytaine, FPSO alone, no mooring)',
   };
 
-  let model = new RegularWaveRaoModel(source.table, params);
+  // The RAO response is the motion model; the bodies' origins are its placements.
+  const motionModel = (): RegularWaveResponse =>
+    new RegularWaveResponse(source.table, raoWave(params), { placements: source.bodies.map((b) => ({ x: b.origin[0] ?? 0, y: b.origin[1] ?? 0 })) });
+  let model = motionModel();
   // One clock for every scenario of the page; up to 8 simulated seconds per frame (the RAO model's steps are cheap).
   const clock = new SimulationClock({ timeScale: params.timeScale, paused: params.paused, maxSubSteps: 960 });
   const makeScenario = (): Scenario =>
     new Scenario({
-      bodies: source.bodies.map((b) => ({ name: b.name, placement: { x: b.origin[0] ?? 0, y: b.origin[1] ?? 0 } })),
+      bodies: source.bodies.map((b) => ({ name: b.name })),
       model,
       clock,
       record: { interval: 1 / 20, capacity: 2400 },
@@ -153,7 +156,7 @@ async function main(): Promise<void> {
     rotations.attach(scenario.process);
   };
   const rebuild = (newBodies: boolean): void => {
-    model = new RegularWaveRaoModel(source.table, params);
+    model = motionModel();
     ocean.elevation = regularWaveElevation(params);
     if (newBodies) {
       scenario = makeScenario();

@@ -291,18 +291,18 @@ async function main(): Promise<void> {
         heading: p.waveHeadingDeg * DEG,
         ...(p.spreadingS > 0 ? { spreading: cos2sSpreading(p.spreadingS) } : {}),
       });
-      const nextResponse = new IrregularResponse(nextSea, next.transfer, { dofCount: next.dofCount });
+      // The response is the motion model; the case's body positions are its placements.
+      const nextResponse = new IrregularResponse(nextSea, next.transfer, { dofCount: next.dofCount, placements: next.bodies.map((b) => ({ x: b.x, y: b.y })) });
       spectrum = nextSpectrum;
       sea = nextSea;
       response = nextResponse;
     }
     loaded = next;
     loadedName = caseName;
-    const r = response!;
-    const model = { kind: 'pose-at-time' as const, bodyCount: next.bodies.length, poseAt: (t: number, out: Float64Array) => void r.evaluate(t, out) };
+    const model = response!;
     if (caseChanged || !scenario) {
       scenario = new Scenario({
-        bodies: next.bodies.map((b) => ({ name: b.name, placement: { x: b.x, y: b.y } })),
+        bodies: next.bodies.map((b) => ({ name: b.name })),
         model,
         record: { interval: 1 / 20, capacity: 2400 },
       });

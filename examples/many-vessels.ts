@@ -11,7 +11,6 @@ import { RegularWave } from '../src/environment/waves.js';
 import { JensenFleet, type FleetVessel } from '../src/motion/fleet.js';
 import { jensenParamsFromFloatingCondition, type JensenHullParams } from '../src/motion/jensen.js';
 import { Scenario } from '../src/simulation/scenario.js';
-import type { PoseAtTimeModel } from '../src/simulation/model.js';
 import { shipObject, derivedBoxes } from '../src/three/objects.js';
 import { OceanSurface } from '../src/three/ocean.js';
 import { createCasePage, commonParams } from './shared/casePage.js';
@@ -121,16 +120,12 @@ const page = createCasePage({
     }
     void changed;
     const { vessels, types } = layout(p.vessels, p.layoutSeed);
+    // The fleet is the motion model (it implements MotionModel); each vessel's x, y, heading is its placement.
     const next = new JensenFleet(vessels, wave, { translate: false });
-    const model: PoseAtTimeModel = {
-      kind: 'pose-at-time',
-      bodyCount: next.count,
-      poseAt: (t, out) => out.set(next.update(t)),
-    };
     const names = types.map((type, i) => (i === 0 ? 'vessel 1' : `vessel ${i + 1} (${type.name})`));
     const sc = new Scenario({
       clock: { fixedStep: 1 / 60, maxSubSteps: 120 },
-      bodies: names.map((name) => ({ name })), model, record: { interval: 1 / 20, capacity: 1200 }, startTime: scenario?.time ?? 0,
+      bodies: names.map((name) => ({ name })), model: next, record: { interval: 1 / 20, capacity: 1200 }, startTime: scenario?.time ?? 0,
     });
     // Commit the new fleet only now that every part was built.
     fleet = next;

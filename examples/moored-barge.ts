@@ -6,7 +6,6 @@ import { earthFrameForces } from '../src/motion/timeDomain.js';
 import { spreadMooring } from '../src/mooring/layouts.js';
 import { MooringSystem } from '../src/mooring/system.js';
 import { Scenario } from '../src/simulation/scenario.js';
-import { advancingModel } from '../src/simulation/model.js';
 import { boxObject } from '../src/three/objects.js';
 import { OceanSurface, seabedObject } from '../src/three/ocean.js';
 import { CatenaryLineObject, markerObject } from '../src/three/lines.js';
@@ -70,15 +69,13 @@ void createCasePage({
     // Slow horizontal modes need damping too (the box formulas give none in surge, sway, yaw): 5 % of the
     // mass-based scale m·ω with ω = 0.05 rad/s, a small viscous drag.
     for (const i of [0, 1, 5]) c.damping[i]![i]! += 0.05 * (c.mass[i]![i]! + c.addedMass[i]![i]!) * 0.05;
-    const fossen = new FossenModel({
-      mass: c.mass, addedMass: c.addedMass, damping: c.damping, restoring: c.restoring,
-      forces: earthFrameForces(sys.addForces), fixedStep: 0.05, coriolis: 'rigid-body',
-    });
     const initial = [p.initialSurge, 0, p.initialHeave, 0, p.initialPitchDeg * DEG, 0];
     sys.loads(initial); // solve every line once: a line too short for the anchor spread throws MooringError here
-    const stepper = advancingModel(fossen, { pose: initial });
-    // Reset also repairs broken lines.
-    const model = { ...stepper, reset: () => { stepper.reset?.(); for (const line of sys.lines) line.repair(); } };
+    const model = new FossenModel({
+      mass: c.mass, addedMass: c.addedMass, damping: c.damping, restoring: c.restoring,
+      forces: earthFrameForces(sys.addForces), fixedStep: 0.05, coriolis: 'rigid-body',
+      initialState: { pose: initial },
+    });
 
     // Scene: replace lines, markers and seabed; the barge and the ocean are built once.
     system = sys;
@@ -117,6 +114,10 @@ void createCasePage({
       clock: { fixedStep: 1 / 60, maxSubSteps: 120 },
       bodies: [{ name: 'barge' }],
       model,
+      // Reset also repairs broken lines.
+      onReset: () => {
+        for (const line of sys.lines) line.repair();
+      },
       record: {
         interval: 1 / 10,
         capacity: 1200,

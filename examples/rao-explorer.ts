@@ -4,7 +4,7 @@
  * solved live by the library's coupled solver (Eq. 5) from the Capytaine `.1`/`.3`/`.hst` files, with the
  * external stiffness Cᴱ of the library's own mooring lines and hawsers. Every slider re-solves the curves.
  */
-import { Scenario, SimulationClock, type RaoTable } from '../src/index.js';
+import { RegularWaveResponse, Scenario, SimulationClock, type RaoTable } from '../src/index.js';
 import { boxObject, OceanSurface } from '../src/three/index.js';
 import { createLayout, addSpacer } from './shared/page.js';
 import { createViewer } from './shared/viewer.js';
@@ -15,7 +15,7 @@ import './bem/bem.css';
 import { amplitudeUnit, DOF_NAMES } from './bem/curves.js';
 import { loadCaseTexts } from './bem/data.js';
 import { DEFAULT_MOORING, FPSO_HULL, POLYESTER_DIAMETER, POLYESTER_EA, SUEZMAX_HULL, WATER_DEPTH, polyesterWeightInWater } from './bem/design.js';
-import { RegularWaveRaoModel, regularWaveElevation } from './bem/motion.js';
+import { raoWave, regularWaveElevation } from './bem/motion.js';
 import { DEFAULT_EXPLORER, EXPLORER_DOFS, explorerSeries, type ExplorerParams, type ExplorerResult } from './bem/explorer.js';
 import { loadBemCase, type OffloadingCases } from './bem/models.js';
 import { RaoChart, type ChartCurve } from './bem/raoChart.js';
@@ -134,13 +134,13 @@ async function main(): Promise<void> {
     const table: RaoTable = twoBodies ? result.tables.sideBySide : result.tables.isolated;
     const shownFpso = params.vessel === 'FPSO';
     const names = twoBodies ? (shownFpso ? ['shown', 'other'] : ['other', 'shown']) : ['shown'];
-    const model = new RegularWaveRaoModel(table, params);
+    const model = new RegularWaveResponse(table, raoWave(params), { placements: names.map((_, i) => ({ x: 0, y: twoBodies && i === 1 ? -56 : 0 })) });
     ocean.elevation = regularWaveElevation(params);
     const key = `${names.join()}|${params.vessel}`;
     if (!scenario || key !== previewKey) {
       previewKey = key;
       scenario = new Scenario({
-        bodies: names.map((name, i) => ({ name, placement: { x: 0, y: twoBodies && i === 1 ? -56 : 0 } })),
+        bodies: names.map((name) => ({ name })),
         model,
         clock,
         record: { interval: 1 / 20, capacity: 1200 },

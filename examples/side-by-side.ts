@@ -5,7 +5,7 @@
  * solved by the library from the BEM coefficients, never pre-baked. Live plots of both vessels' motions and of
  * the line and hawser tensions; the catenaries and hawsers follow the moving fairleads.
  */
-import { Scenario, SimulationClock, type ProcessChannel, type RaoTable } from '../src/index.js';
+import { RegularWaveResponse, Scenario, SimulationClock, type ProcessChannel, type RaoTable } from '../src/index.js';
 import { boxObject, CatenaryLineObject, HawserObject, markerObject, OceanSurface, seabedObject } from '../src/three/index.js';
 import { createLayout, addSpacer } from './shared/page.js';
 import { createViewer } from './shared/viewer.js';
@@ -18,7 +18,7 @@ import { amplitudeRows } from './bem/amplitudeTable.js';
 import { loadCaseTexts } from './bem/data.js';
 import { COUPLINGS, DEFAULT_MOORING, FPSO_HULL, SUEZMAX_HULL, WATER_DEPTH } from './bem/design.js';
 import { caseFromUpload, chooseOffloadingModel, loadBemCase, solveModel, type HydroModel, type OffloadingCases } from './bem/models.js';
-import { RegularWaveRaoModel, regularWaveElevation } from './bem/motion.js';
+import { raoWave, regularWaveElevation } from './bem/motion.js';
 import { OffloadingState, LINE_POINTS, type SpringDrawState } from './bem/offloadingState.js';
 import { buildSpreadMooring, type SpreadMooring } from './bem/spreadMooring.js';
 import { readUpload } from './bem/upload.js';
@@ -69,7 +69,10 @@ async function main(): Promise<void> {
   let hydro: HydroModel = chooseOffloadingModel(cases, params, mooring, params.rollDampingPercent);
   let table: RaoTable = solveModel(hydro);
   let uploaded: { table: RaoTable; label: string } | null = null;
-  let motion = new RegularWaveRaoModel(table, params);
+  // The RAO response is the motion model; each body's origin is its placement.
+  const motionModel = (): RegularWaveResponse =>
+    new RegularWaveResponse(table, raoWave(params), { placements: bodyList().map((b) => ({ x: b.origin[0], y: b.origin[1] })) });
+  let motion = motionModel();
   let state = new OffloadingState([], []);
   let scenario: Scenario | null = null;
   let changedAt = 0;
@@ -179,7 +182,7 @@ async function main(): Promise<void> {
       hydro = chooseOffloadingModel(cases, params, mooring, params.rollDampingPercent);
       table = uploaded?.table ?? solveModel(hydro);
     }
-    motion = new RegularWaveRaoModel(table, params);
+    motion = motionModel();
     ocean.elevation = regularWaveElevation(params);
     const bodies = bodyList();
     if (structure || !scenario) {
@@ -203,7 +206,7 @@ async function main(): Promise<void> {
       const perCluster = moored ? mooring.lines.length / 4 : 0;
       const pretension = params.pretensionKN * 1e3;
       scenario = new Scenario({
-        bodies: bodies.map((b) => ({ name: b.name, placement: { x: b.origin[0], y: b.origin[1] } })),
+        bodies: bodies.map((b) => ({ name: b.name })),
         model: motion,
         clock,
         record: {

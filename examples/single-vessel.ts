@@ -7,7 +7,6 @@ import { scaleShip } from '../src/ship/scale.js';
 import { RegularWave } from '../src/environment/waves.js';
 import { JensenVessel, jensenParamsFromFloatingCondition } from '../src/motion/jensen.js';
 import { Scenario } from '../src/simulation/scenario.js';
-import type { PoseAtTimeModel } from '../src/simulation/model.js';
 import { shipObject, derivedBoxes } from '../src/three/objects.js';
 import { OceanSurface } from '../src/three/ocean.js';
 import { createCasePage, commonParams } from './shared/casePage.js';
@@ -66,13 +65,12 @@ void createCasePage({
       status(`LWL ${fc.lwl.toFixed(1)} m, B ${fc.bwl.toFixed(1)} m, T ${fc.draft.toFixed(2)} m, GMt ${fc.gmt.toFixed(2)} m, Δ ${(fc.displacement / 1000).toFixed(0)} t`);
     }
     vessel!.setWave(wave);
-    const v = vessel!;
-    const model: PoseAtTimeModel = { kind: 'pose-at-time', bodyCount: 1, poseAt: (t, out) => void v.pose(t, out) };
+    // The vessel is the motion model (it implements MotionModel): the scenario advances it at every clock step.
     if (scenario) {
-      scenario.setModel(model);
+      scenario.setModel(vessel!);
       return scenario;
     }
-    scenario = new Scenario({ clock: { fixedStep: 1 / 60, maxSubSteps: 120 }, bodies: [{ name: 'psv' }], model, record: { interval: 1 / 20, capacity: 1200 } });
+    scenario = new Scenario({ clock: { fixedStep: 1 / 60, maxSubSteps: 120 }, bodies: [{ name: 'psv' }], model: vessel!, record: { interval: 1 / 20, capacity: 1200 } });
     return scenario;
   },
   frame(sc, _dt, ctx) {

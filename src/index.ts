@@ -37,6 +37,10 @@ export * from './ship/scale.js';
 // --- closed-form motions (Jensen) and fleets ---
 export * from './motion/jensen.js';
 export * from './motion/fleet.js';
+// --- the one motion contract, the still model, RAO responses in regular waves ---
+export { hasPoseAt, ClosedFormModel, type MotionModel, type PoseAtTime, type BodyPlacement } from './motion/model.js';
+export * from './motion/still.js';
+export * from './motion/raoResponse.js';
 
 // --- imported hydrodynamics: WAMIT/Nemoh/RAO readers, RAO tables, frequency solver ---
 export { WamitParseError } from './io/wamitError.js';
@@ -69,6 +73,5 @@ export * from './motion/operability.js';
 
 // --- simulation: scenario, clock, process ---
 export * from './simulation/clock.js';
-export * from './simulation/model.js';
 export * from './simulation/process.js';
 export * from './simulation/scenario.js';

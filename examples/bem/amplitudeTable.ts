@@ -3,9 +3,8 @@
  * table at the current wave, the expected amplitude RAO × A and the amplitude measured on the plotted curve
  * (half the peak-to-peak range over the last full wave period of recorded samples).
  */
-import type { ProcessRecorder } from '../../src/index.js';
+import type { ProcessRecorder, RegularWaveResponse } from '../../src/index.js';
 import { DOF_NAMES } from './curves.js';
-import type { RegularWaveRaoModel } from './motion.js';
 
 /** One row of the table, in plotted units (m or deg). */
 export interface AmplitudeRow {
@@ -37,8 +36,8 @@ export function measuredAmplitude(process: ProcessRecorder, channel: number, sin
  * Rows for body `body` named `bodyName` in the recorder: the RAO × A of the model and the amplitude measured
  * since max(`changedAt`, now − T) once a whole period T has passed since the last change.
  */
-export function amplitudeRows(model: RegularWaveRaoModel, process: ProcessRecorder, bodyName: string, body: number, changedAt: number): AmplitudeRow[] {
-  const period = model.wave.wavePeriod;
+export function amplitudeRows(model: RegularWaveResponse, process: ProcessRecorder, bodyName: string, body: number, changedAt: number): AmplitudeRow[] {
+  const period = (2 * Math.PI) / model.omega;
   const now = process.length > 0 ? process.time(process.length - 1) : 0;
   const full = now - changedAt >= period;
   return DOF_NAMES.map((name, local) => {

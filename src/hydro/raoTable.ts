@@ -1,7 +1,8 @@
 /**
  * Motion RAO tables: complex responses per metre of wave amplitude on a period × heading grid for 6N DOFs, their
- * interpolation and the regular-wave time histories built from them (seed paper Eq. 1 with the lead convention of
- * CONVENTIONS.md: x(t) = A·Re{ξ e^{iωt}} = A|ξ| cos(ωt + arg ξ), phase relative to the wave crest at the earth origin).
+ * interpolation (lead convention of CONVENTIONS.md: x(t) = A·Re{ξ e^{iωt}} = A|ξ| cos(ωt + arg ξ), phase relative to
+ * the wave crest at the earth origin). Time histories in a regular wave are the motion model
+ * `RegularWaveResponse` (src/motion/raoResponse.ts).
  */
 import type { Complex } from '../math/complex.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
@@ -15,7 +16,7 @@ export type RaoData = WamitTransferData;
 export interface RaoTableOptions {
   /**
    * Origin of each body in the earth frame at rest [m], `[x, y, z]` per body (default: all at the earth origin).
-   * Poses add them to the motions; with `phaseReference: 'body-origin'` they also convert the phases.
+   * The motion models place the bodies there by default; with `phaseReference: 'body-origin'` they also convert the phases.
    */
   bodyOrigins?: readonly (readonly number[])[];
   /**
@@ -33,18 +34,6 @@ export interface RaoTableOptions {
    * `rao.heading-looks-like-degrees` (once per table each).
    */
   onWarning?: WarningHandler;
-}
-
-/** A regular wave for {@link RaoTable.posesAt}: ζ(0, 0, t) = amplitude·cos(ωt + phase) at the earth origin. */
-export interface RaoWave {
-  /** Wave amplitude A [m]. */
-  amplitude: number;
-  /** Circular frequency ω [rad/s]. */
-  omega: number;
-  /** Propagation direction β [rad] (0 = following seas, π = head seas). */
-  heading: number;
-  /** Phase of the wave at the earth origin [rad]; default 0 (crest at the origin at t = 0). */
-  phase?: number;
 }
 
 const TWO_PI = 2 * Math.PI;
@@ -236,22 +225,6 @@ export class RaoTable {
     return out;
   }
 
-  /**
-   * Poses of every body at time t [s] in a regular wave, written into `out` (length 6N): for body b,
-   * out[6b..6b+2] = origin + translations [m], out[6b+3..6b+5] = roll, pitch, yaw [rad], each
-   * A·Re{ξ e^{i(ωt + phase)}}. Allocates nothing. For many instants of one wave, {@link regularWave} is faster.
-   * @returns out
-   */
-  posesAt(t: number, wave: Readonly<RaoWave>, out: Float64Array): Float64Array {
-    const xi = this.interpolateAllInto(wave.omega, wave.heading, this.scratch);
-    return writePoses(xi, this.bodyOrigins, wave.amplitude, wave.omega * t + (wave.phase ?? 0), out);
-  }
-
-  /** Interpolates the table once for `wave` and returns a response whose `posesAt(t, out)` only evaluates cosines. */
-  regularWave(wave: Readonly<RaoWave>): RegularWaveResponse {
-    return new RegularWaveResponse(this.interpolateAllInto(wave.omega, wave.heading, new Float64Array(2 * this.dofCount)), this.bodyOrigins, wave);
-  }
-
   /** Interleaved (re, im) values, index 2·((iPeriod·nHeadings + iHeading)·dofCount + dof) (no copy). */
   interleaved(): Float64Array {
     return this.values;
@@ -287,42 +260,6 @@ export class RaoTable {
         }
       }
     }
-  }
-}
-
-function writePoses(xi: Float64Array, origins: readonly (readonly [number, number, number])[], amplitude: number, phaseRad: number, out: Float64Array): Float64Array {
-  const c = amplitude * Math.cos(phaseRad);
-  const s = amplitude * Math.sin(phaseRad);
-  const n = xi.length >> 1;
-  // A·Re{(ξr + iξi)(cos φ + i sin φ)} = A(ξr cos φ − ξi sin φ)
-  for (let k = 0; k < n; k++) out[k] = xi[2 * k]! * c - xi[2 * k + 1]! * s;
-  for (let b = 0; b < origins.length; b++) {
-    const o = origins[b]!;
-    out[6 * b] = out[6 * b]! + o[0];
-    out[6 * b + 1] = out[6 * b + 1]! + o[1];
-    out[6 * b + 2] = out[6 * b + 2]! + o[2];
-  }
-  return out;
-}
-
-/** Motions of all bodies in one regular wave, with the table already interpolated (see {@link RaoTable.regularWave}). */
-export class RegularWaveResponse {
-  /** Interpolated ξ per DOF, interleaved (re, im) [m/m, rad/m]. */
-  readonly rao: Float64Array;
-  /** The wave this response was interpolated for (a copy). */
-  readonly wave: Readonly<RaoWave>;
-  private readonly origins: readonly (readonly [number, number, number])[];
-
-  /** Wraps interpolated ξ (interleaved re, im per DOF, kept, not copied), the body origins [m] and a copy of the wave; built by `RaoTable.regularWave`. */
-  constructor(rao: Float64Array, origins: readonly (readonly [number, number, number])[], wave: Readonly<RaoWave>) {
-    this.rao = rao;
-    this.origins = origins;
-    this.wave = { ...wave };
-  }
-
-  /** Poses of every body at t [s] into `out` (length 6N), as {@link RaoTable.posesAt}. Allocates nothing. */
-  posesAt(t: number, out: Float64Array): Float64Array {
-    return writePoses(this.rao, this.origins, this.wave.amplitude, this.wave.omega * t + (this.wave.phase ?? 0), out);
   }
 }
 

@@ -17,6 +17,7 @@ import type { Ship } from '../ship/Ship.js';
 import type { ShipState } from '../ship/ShipState.js';
 import { midshipBodyOrigin } from '../ship/frames.js';
 import { rigidBodyMassMatrix } from '../hydro/massMatrix.js';
+import { VesselHydroError } from '../errors.js';
 
 /** Main particulars of a box-shaped barge. */
 export interface BargeParticulars {
@@ -88,17 +89,16 @@ export interface BargeCoefficients {
   hydrostatics: BargeHydrostatics;
 }
 
-/** Invalid barge particulars: names the field and the fix. */
-export class BargeError extends Error {
+/** Invalid barge particulars (code `barge.invalid-input`): names the field and the fix. */
+export class BargeError extends VesselHydroError {
   /** Error name, `BargeError`. */
   override readonly name = 'BargeError';
   /** The field at fault, e.g. `draft` or `radiiOfGyration[1]`. */
-  readonly field: string;
+  declare readonly field: string;
 
   /** The message is prefixed with `bargeCoefficients: <field>:`. */
   constructor(field: string, message: string) {
-    super(`bargeCoefficients: ${field}: ${message}`);
-    this.field = field;
+    super('barge.invalid-input', `bargeCoefficients: ${field}: ${message}`, { field });
   }
 }
 

@@ -6,6 +6,8 @@
 import { defaultEnvironment } from '../environment/environment.js';
 import type { RegularWave } from '../environment/waves.js';
 import { ignoreWarnings } from '../warnings.js';
+import { VesselHydroError } from '../errors.js';
+import { ClosedFormModel } from './model.js';
 import {
   JensenInputError,
   jensenPoseInto,
@@ -41,15 +43,18 @@ export interface JensenFleetOptions extends JensenOptions {
 export const FLEET_POSE_STRIDE = 6;
 
 /**
- * A fleet of N vessels in one regular wave. `poses` holds 6 values per vessel (x, y, z, roll, pitch, yaw; m and
- * rad, earth frame; vessel i at 6i); {@link JensenFleet.update} rewrites it without allocating.
+ * A fleet of N vessels in one regular wave, a {@link MotionModel} of N bodies (closed form: `poseAt(t)`). `pose`
+ * holds 6 values per vessel (x, y, z, roll, pitch, yaw; m and rad, earth frame, placement included; vessel i at
+ * 6i); `advance` and `reset` rewrite it without allocating. Each vessel's placement is its `x`, `y`, `heading`.
  * N is fixed: build a new fleet to add or remove vessels.
  */
-export class JensenFleet {
+export class JensenFleet extends ClosedFormModel {
   /** Number of vessels N. */
   readonly count: number;
-  /** Poses, 6 per vessel: x, y, z (heave), roll, pitch, yaw. */
-  readonly poses: Float64Array;
+  /** Number of bodies N (= {@link count}). */
+  readonly bodyCount: number;
+  /** Earth-frame poses at {@link time}, 6 per vessel: x, y, z (heave), roll, pitch, yaw. Updated in place. */
+  readonly pose: Float64Array;
   /** Complex amplitudes per metre of wave amplitude, 6 per vessel: heave, pitch, roll as (re, im). */
   readonly amplitudes: Float64Array;
   /** Encounter frequency ω_e [rad/s] of each vessel. */
@@ -74,9 +79,11 @@ export class JensenFleet {
    * @throws JensenInputError naming the vessel index and the field that is wrong
    */
   constructor(vessels: readonly FleetVessel[], wave: RegularWave, options: JensenFleetOptions = {}) {
+    super('JensenFleet');
     const n = vessels.length;
     this.count = n;
-    this.poses = new Float64Array(FLEET_POSE_STRIDE * n);
+    this.bodyCount = n;
+    this.pose = new Float64Array(FLEET_POSE_STRIDE * n);
     this.amplitudes = new Float64Array(6 * n);
     this.encounterFrequencies = new Float64Array(n);
     this.spatialPhases = new Float64Array(n);
@@ -92,6 +99,7 @@ export class JensenFleet {
     this.currentWave = wave;
     for (let i = 0; i < n; i++) this.place(i, vessels[i] as FleetVessel);
     this.setWave(wave);
+    this.reset();
   }
 
   /** The current wave. */
@@ -140,8 +148,6 @@ export class JensenFleet {
     this.encounterFrequencies[index] = wave.omega - wave.k * hull.speed * Math.cos(beta);
     this.spatialPhases[index] =
       wave.phase - wave.k * ((this.x0[index] as number) * Math.cos(wave.heading) + (this.y0[index] as number) * Math.sin(wave.heading));
-    const o = FLEET_POSE_STRIDE * index;
-    this.poses[o + 5] = this.psi[index] as number;
   }
 
   /** Replaces the wave and recomputes every vessel's amplitudes and encounter frequency. */
@@ -149,24 +155,26 @@ export class JensenFleet {
     this.currentWave = wave;
     jensenDepthWarning(wave.omega, wave.environment, this.options.onWarning ?? ignoreWarnings);
     for (let i = 0; i < this.count; i++) this.respond(i);
+    this.refreshPose();
   }
 
   /** Replaces vessel `index` (position, heading, speed, hull) and recomputes its response. */
   setVessel(index: number, vessel: FleetVessel): void {
     if (!Number.isInteger(index) || index < 0 || index >= this.count) {
-      throw new RangeError(`JensenFleet.setVessel: index must be an integer in [0, ${this.count - 1}], got ${index}`);
+      throw new VesselHydroError('jensen.index-out-of-range', `JensenFleet.setVessel: index must be an integer in [0, ${this.count - 1}], got ${index}`, { field: 'index' });
     }
     this.place(index, vessel);
     this.respond(index);
+    this.refreshPose();
   }
 
   /**
-   * Writes every vessel's pose at time t [s] into `poses` and returns it: x, y advance along the heading at
-   * the vessel's speed (unless `translate: false`), z/roll/pitch = Re{ξ A e^{i(ω_e t + φ_s)}}, yaw = ψ.
-   * Allocates nothing.
+   * Writes every vessel's earth-frame pose at time t [s] into `out` (length 6N) and returns it: x, y advance along
+   * the heading at the vessel's speed (unless `translate: false`), z/roll/pitch = Re{ξ A e^{i(ω_e t + φ_s)}},
+   * yaw = ψ. Allocates nothing.
    */
-  update(t: number): Float64Array {
-    const poses = this.poses;
+  poseAt(t: number, out: Float64Array): Float64Array {
+    const poses = out;
     const amplitude = this.currentWave.amplitude;
     const translate = this.translate;
     for (let i = 0; i < this.count; i++) {
@@ -174,6 +182,7 @@ export class JensenFleet {
       const travelled = translate ? (this.speeds[i] as number) * t : 0;
       poses[o] = (this.x0[i] as number) + travelled * (this.cosPsi[i] as number);
       poses[o + 1] = (this.y0[i] as number) + travelled * (this.sinPsi[i] as number);
+      poses[o + 5] = this.psi[i] as number;
       jensenPoseInto(poses, o, this.amplitudes, 6 * i, amplitude, (this.encounterFrequencies[i] as number) * t + (this.spatialPhases[i] as number));
     }
     return poses;

@@ -7,14 +7,15 @@
  *
  * η = [x, y, z, φ, θ, ψ] is the pose of the body origin in the earth frame (zyx Euler angles, z up,
  * CONVENTIONS.md "Frames"); ν = [u, v, w, p, q, r] are body-fixed linear and angular velocities. All matrices
- * are 6×6 about the body origin. The clock advances in fixed steps, each integrated by Dormand–Prince
- * (`src/math/ode.ts`); the pose between steps comes from the integrator's dense output, so the state at a
- * clock time never depends on how the caller split the time into `advance` calls.
+ * are 6×6 about the body origin. The model has no clock of its own (the simulation clock owns time, pausing and
+ * sub-step limits): `advance(dt)` integrates exactly `dt` seconds over an internal grid of fixed integration
+ * steps, each by Dormand–Prince (`src/math/ode.ts`); the pose between grid points comes from the integrator's
+ * dense output, so the state at a model time never depends on how the caller split the time into `advance` calls.
  */
 import { DormandPrinceStepper } from '../math/ode.js';
 import { rotationMatrixZyx } from '../math/rotation.js';
-import type { WarningHandler } from '../warnings.js';
-import { ignoreWarnings } from '../warnings.js';
+import { VesselHydroError } from '../errors.js';
+import type { MotionModel } from './model.js';
 
 /** A 6×6 matrix as rows (`m[i][j]`); SI units of the DOFs (N/m, N·m/rad, kg, kg·m, kg·m² …). */
 export type Matrix6 = ReadonlyArray<ArrayLike<number>>;
@@ -42,14 +43,14 @@ export interface FossenModelOptions {
   restoring: Matrix6;
   /** External forces τ (mooring, waves, user); see {@link ForceFunction}. */
   forces?: ForceFunction;
-  /** Fixed step of the simulation clock [s]; default 0.2. Each step is one Dormand–Prince interval (about 19 right-hand-side evaluations; the integrator's own error control keeps the accuracy). */
+  /** Internal integration step [s] (numerics, not a clock); default 0.2. Each step is one Dormand–Prince interval (about 19 right-hand-side evaluations; the integrator's own error control keeps the accuracy). */
   fixedStep?: number;
   /**
-   * Most fixed steps one {@link FossenModel.advance} call may take; the rest of the requested time is dropped
-   * (the simulation slows down instead of falling behind) and `fossen.substeps-clamped` is reported.
-   * Default Infinity: `advance(dt)` always advances by `dt`.
+   * The state the model starts in and {@link FossenModel.reset} returns to (pose in the earth frame, so it is also
+   * the body's placement: e.g. `pose: [100, 0, 0, 0, 0, π/6]` for a body at x = 100 m, heading 30°); default rest at
+   * the earth origin. {@link FossenModel.setState} replaces it.
    */
-  maxSubSteps?: number;
+  initialState?: Omit<FossenState, 'time'>;
   /** Absolute error tolerance per Dormand–Prince step on the state (m, rad, m/s, rad/s); default 1e-7. */
   tolerance?: number;
   /**
@@ -64,24 +65,21 @@ export interface FossenModelOptions {
    * discontinuity such as a breaking mooring line belongs). Must not keep the arrays.
    */
   afterStep?: (t: number, pose: Float64Array, velocity: Float64Array) => void;
-  /** Receives `fossen.substeps-clamped`. */
-  onWarning?: WarningHandler;
 }
 
 /** Coriolis–centripetal terms of a {@link FossenModel}: see {@link FossenModelOptions.coriolis}. */
 export type CoriolisTerms = 'full' | 'rigid-body' | 'none';
 
-/** Invalid model input: says which option and which entry, and how to fix it. */
-export class FossenModelError extends Error {
+/** Invalid model input (code `fossen.invalid-option`): says which option and which entry, and how to fix it. */
+export class FossenModelError extends VesselHydroError {
   /** Error name, `FossenModelError`. */
   override readonly name = 'FossenModelError';
   /** The option at fault, e.g. `addedMass[2][3]` or `setState.pose`. */
-  readonly field: string;
+  declare readonly field: string;
 
   /** The message is prefixed with `FossenModel: <field>:`. */
   constructor(field: string, message: string) {
-    super(`FossenModel: ${field}: ${message}`);
-    this.field = field;
+    super('fossen.invalid-option', `FossenModel: ${field}: ${message}`, { field });
   }
 }
 
@@ -91,7 +89,7 @@ export interface FossenState {
   pose: ArrayLike<number>;
   /** ν = [u, v, w, p, q, r] in the body frame [m/s, rad/s]; default zero. */
   velocity?: ArrayLike<number>;
-  /** Clock time of this state [s]; default: keep the current time. */
+  /** Model time of this state [s]; default: keep the current time. */
   time?: number;
 }
 
@@ -117,13 +115,14 @@ export function eulerRateMatrixZyx(roll: number, pitch: number, out: Float64Arra
 
 /**
  * Time-domain 6-DOF model of one floating body (Fossen 2011), integrated with Dormand–Prince over fixed
- * clock steps. See the module comment for the equations.
+ * internal steps. See the module comment for the equations. A {@link MotionModel} of one body: `pose` is the
+ * earth-frame pose of the body origin (its placement is the initial pose).
  */
-export class FossenModel {
-  /** Fixed step of the clock [s]. */
+export class FossenModel implements MotionModel {
+  /** Number of bodies: 1. */
+  readonly bodyCount = 1;
+  /** Internal integration step [s]. */
   readonly fixedStep: number;
-  /** Most steps per `advance` call. */
-  readonly maxSubSteps: number;
   /** The integrator (exposes `evaluations` for benchmarks). */
   readonly integrator: DormandPrinceStepper;
   private readonly massInverse = new Float64Array(36);
@@ -134,7 +133,8 @@ export class FossenModel {
   private readonly forces: ForceFunction | undefined;
   private readonly afterStep: FossenModelOptions['afterStep'];
   private readonly coriolis: boolean;
-  private readonly onWarning: WarningHandler;
+  private readonly initialPose = new Float64Array(6);
+  private readonly initialVelocity = new Float64Array(6);
   // Scratch for the right-hand side: allocated once.
   private readonly rot = new Float64Array(9);
   private readonly eul = new Float64Array(9);
@@ -142,7 +142,7 @@ export class FossenModel {
   private readonly rhsVec = new Float64Array(6);
   private readonly scratchPose = new Float64Array(6);
   private readonly scratchVel = new Float64Array(6);
-  // Integrated state at the grid time, and the state at the clock time.
+  // Integrated state at the grid time, and the state at the model time.
   private readonly yGrid = new Float64Array(12);
   private readonly yClock = new Float64Array(12);
   private readonly poseView: Float64Array;
@@ -151,28 +151,22 @@ export class FossenModel {
   private readonly gridVelocity: Float64Array;
   private gridStart = 0;
   private gridSteps = 0;
-  private clockTime = 0;
+  private modelTime = 0;
   private hasInterval = false;
-  private isPaused = false;
 
-  /** Builds the model from its 6×6 matrices [SI] and forces (defaults: 0.2 s fixed step, tolerance 1e-7, full Coriolis terms); throws FossenModelError naming the option at fault. */
+  /** Builds the model from its 6×6 matrices [SI] and forces (defaults: 0.2 s integration step, tolerance 1e-7, full Coriolis terms, at rest at the origin at t = 0); throws FossenModelError naming the option at fault. */
   constructor(options: FossenModelOptions) {
-    const { fixedStep = 0.2, maxSubSteps = Infinity, tolerance = 1e-7, coriolis = 'full' } = options;
+    const { fixedStep = 0.2, tolerance = 1e-7, coriolis = 'full' } = options;
     if (!(fixedStep > 0) || !Number.isFinite(fixedStep)) {
       throw new FossenModelError('fixedStep', `must be a positive number of seconds, got ${fixedStep}`);
     }
-    if (!(maxSubSteps >= 1) || (Number.isFinite(maxSubSteps) && !Number.isInteger(maxSubSteps))) {
-      throw new FossenModelError('maxSubSteps', `must be a positive integer or Infinity, got ${maxSubSteps}`);
-    }
     this.fixedStep = fixedStep;
-    this.maxSubSteps = maxSubSteps;
     if (coriolis !== 'full' && coriolis !== 'rigid-body' && coriolis !== 'none') {
       throw new FossenModelError('coriolis', `must be 'full', 'rigid-body' or 'none', got ${String(coriolis)}`);
     }
     this.coriolis = coriolis !== 'none';
     this.forces = options.forces;
     this.afterStep = options.afterStep;
-    this.onWarning = options.onWarning ?? ignoreWarnings;
 
     const mass = readMatrix6(options.mass, 'mass');
     const added = readMatrix6(options.addedMass, 'addedMass');
@@ -204,41 +198,35 @@ export class FossenModel {
     this.gridPose = this.yGrid.subarray(0, 6);
     this.gridVelocity = this.yGrid.subarray(6, 12);
     this.integrator = new DormandPrinceStepper(12, (t, y, dydt) => this.rightHandSide(t, y, dydt), { tolerance });
+    if (options.initialState !== undefined) {
+      const initial = options.initialState;
+      checkVector6(initial.pose, 'initialState.pose');
+      if (initial.velocity !== undefined) checkVector6(initial.velocity, 'initialState.velocity');
+      this.initialPose.set(initial.pose);
+      if (initial.velocity !== undefined) this.initialVelocity.set(initial.velocity);
+    }
+    this.reset();
   }
 
-  /** Clock time [s]. */
+  /** Model time [s]. */
   get time(): number {
-    return this.clockTime;
+    return this.modelTime;
   }
 
-  /** Pose at the clock time: [x, y, z, φ, θ, ψ], earth frame [m, rad]. A live view: copy it to keep it. */
+  /** Pose at the model time: [x, y, z, φ, θ, ψ] of the body origin, earth frame [m, rad]. A live view: copy it to keep it. */
   get pose(): Float64Array {
     return this.poseView;
   }
 
-  /** Body-frame velocity ν at the clock time [m/s, rad/s]. A live view: copy it to keep it. */
+  /** Body-frame velocity ν at the model time [m/s, rad/s]. A live view: copy it to keep it. */
   get velocity(): Float64Array {
     return this.velocityView;
   }
 
-  /** True while paused: `advance` then leaves the clock and the state alone. */
-  get paused(): boolean {
-    return this.isPaused;
-  }
-
-  /** Stops the clock. */
-  pause(): void {
-    this.isPaused = true;
-  }
-
-  /** Restarts the clock after {@link pause}. */
-  resume(): void {
-    this.isPaused = false;
-  }
-
   /**
-   * Sets pose and velocity (and optionally the clock time); the fixed-step grid restarts there.
-   * Throws {@link FossenModelError} for wrong lengths or non-finite values.
+   * Sets pose and velocity (and optionally the model time); the integration grid restarts there, and this pose and
+   * velocity become the state {@link reset} returns to. Throws {@link FossenModelError} for wrong lengths or
+   * non-finite values.
    */
   setState(state: FossenState): void {
     const pose = state.pose;
@@ -249,52 +237,57 @@ export class FossenModel {
       throw new FossenModelError('setState.time', `must be a finite number of seconds, got ${state.time}`);
     }
     for (let i = 0; i < 6; i++) {
-      this.yGrid[i] = pose[i]!;
-      this.yGrid[6 + i] = velocity[i]!;
+      this.initialPose[i] = pose[i]!;
+      this.initialVelocity[i] = velocity[i]!;
+    }
+    this.restart(state.time ?? this.modelTime);
+  }
+
+  /** Back to the initial state (see {@link FossenModelOptions.initialState} and {@link setState}) at time `startTime` [s] (default 0). */
+  reset(startTime = 0): void {
+    if (!Number.isFinite(startTime)) {
+      throw new FossenModelError('reset(startTime)', `must be a finite number of seconds, got ${startTime}`);
+    }
+    this.restart(startTime);
+  }
+
+  private restart(time: number): void {
+    for (let i = 0; i < 6; i++) {
+      this.yGrid[i] = this.initialPose[i]!;
+      this.yGrid[6 + i] = this.initialVelocity[i]!;
     }
     this.yClock.set(this.yGrid);
-    if (state.time !== undefined) this.clockTime = state.time;
-    this.gridStart = this.clockTime;
+    this.modelTime = time;
+    this.gridStart = time;
     this.gridSteps = 0;
     this.hasInterval = false;
     this.integrator.clear();
   }
 
   /**
-   * Advances the clock by `dt` [s] (≥ 0): integrates as many fixed steps as needed (at most `maxSubSteps`)
-   * and interpolates the state at the new clock time inside the last step. Returns the simulated time
-   * actually advanced [s] (less than `dt` only when paused or clamped by `maxSubSteps`). When the forces or
-   * the integrator throw (e.g. `OdeError`, a `MooringError` for an unreachable fairlead), the clock stops at
-   * the last completed step and the error propagates.
+   * Advances the model time by exactly `dt` [s] (≥ 0): integrates as many internal steps as needed and
+   * interpolates the state at the new time inside the last step. When the forces or the integrator throw (e.g.
+   * `OdeError`, a `MooringError` for an unreachable fairlead), the model stops at the last completed step and the
+   * error propagates.
    */
-  advance(dt: number): number {
+  advance(dt: number): void {
     if (!(dt >= 0) || !Number.isFinite(dt)) {
       throw new FossenModelError('advance(dt)', `dt must be a finite number of seconds ≥ 0, got ${dt}`);
     }
-    if (this.isPaused || dt === 0) return 0;
+    if (dt === 0) return;
     const h = this.fixedStep;
     const eps = 1e-9 * h;
-    let target = this.clockTime + dt;
+    const target = this.modelTime + dt;
     let taken = 0;
     while (this.gridTime() < target - eps) {
-      if (taken >= this.maxSubSteps) {
-        this.onWarning({
-          code: 'fossen.substeps-clamped',
-          message:
-            `advance(${dt}) needed more than maxSubSteps = ${this.maxSubSteps} steps of ${h} s; ` +
-            `the clock advanced only to ${this.gridTime()} s. Raise maxSubSteps or call advance more often.`,
-        });
-        target = this.gridTime();
-        break;
-      }
       const t0 = this.gridTime();
       const t1 = this.gridStart + (this.gridSteps + 1) * h;
       try {
         this.integrator.integrate(t0, t1, this.yGrid);
       } catch (error) {
-        // Stop the clock at the last completed step (the state there is valid), then report.
+        // Stop at the last completed step (the state there is valid), then report.
         if (taken > 0) {
-          this.clockTime = t0;
+          this.modelTime = t0;
           this.yClock.set(this.yGrid);
         }
         throw error;
@@ -304,14 +297,12 @@ export class FossenModel {
       taken++;
       this.afterStep?.(t1, this.gridPose, this.gridVelocity);
     }
-    const advanced = target - this.clockTime;
-    this.clockTime = target;
+    this.modelTime = target;
     if (Math.abs(this.gridTime() - target) <= eps || !this.hasInterval) {
       this.yClock.set(this.yGrid);
     } else {
       this.integrator.interpolate(target, this.yClock);
     }
-    return advanced;
   }
 
   /**

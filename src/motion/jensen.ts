@@ -13,6 +13,8 @@ import type { Complex } from '../math/complex.js';
 import { defaultEnvironment, type Environment } from '../environment/environment.js';
 import type { RegularWave } from '../environment/waves.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
+import { VesselHydroError } from '../errors.js';
+import { ClosedFormModel } from './model.js';
 
 /**
  * Main particulars of the hull, as in the floating condition (see {@link jensenParamsFromFloatingCondition}).
@@ -77,14 +79,13 @@ export interface JensenMotions {
 }
 
 /** Thrown for hull parameters the model cannot use; `field` is the parameter's path, e.g. `hullParams.gmt`. */
-export class JensenInputError extends RangeError {
+export class JensenInputError extends VesselHydroError {
   /** Path of the offending parameter, e.g. `hullParams.gmt`, `wave.omega`, `vessels[3].hull.draft`. */
-  readonly field: string;
-  /** Creates the error for parameter path `field` with its message. */
+  declare readonly field: string;
+  /** Creates the error (code `jensen.invalid-input`) for parameter path `field` with its message. */
   constructor(field: string, message: string) {
-    super(message);
+    super('jensen.invalid-input', message, { field });
     this.name = 'JensenInputError';
-    this.field = field;
   }
 }
 
@@ -595,8 +596,14 @@ export function jensenPoseInto(
  * recomputed whenever the wave or the hull changes, and its pose, point motions and accelerations at any time.
  * The wave at the moving body origin is A cos(ω_e t + φ_s), φ_s = φ0 − k (x0 cos β_w + y0 sin β_w), so every
  * motion η_i(t) = Re{ξ_i A e^{i(ω_e t + φ_s)}} (seed paper Eq. 1 with the spatial phase).
+ * A {@link MotionModel} of one body (closed form: `poseAt(t)`); its placement (x, y, heading) is the constructor's
+ * `placement`, and `pose` is the earth-frame pose of the body origin, placement included.
  */
-export class JensenVessel {
+export class JensenVessel extends ClosedFormModel {
+  /** Number of bodies: 1. */
+  readonly bodyCount = 1;
+  /** Earth-frame pose at {@link time}: x, y, z (heave) [m], roll, pitch, yaw (= heading ψ) [rad]. Updated in place. */
+  readonly pose = new Float64Array(6);
   private hull: JensenHull;
   private currentWave: RegularWave;
   private x0: number;
@@ -611,6 +618,7 @@ export class JensenVessel {
 
   /** Prepares the hull and computes its amplitudes in `wave` for a body placed at earth (x, y) [m] with heading ψ [rad]; throws JensenInputError for invalid hull parameters. */
   constructor(hullParams: Readonly<JensenHullParams>, wave: RegularWave, placement: Readonly<JensenVesselPlacement> = {}, options: JensenVesselOptions = {}) {
+    super('JensenVessel');
     this.options = { onWarning: options.onWarning, environment: options.environment };
     this.translate = options.translate ?? true;
     this.hull = prepareJensenHull(hullParams, this.options);
@@ -619,6 +627,7 @@ export class JensenVessel {
     this.y0 = placement.y ?? 0;
     this.psi = placement.heading ?? 0;
     this.recompute();
+    this.reset();
   }
 
   /** The current wave. */
@@ -679,6 +688,7 @@ export class JensenVessel {
     // Encounter frequency of the actual surface at the moving origin (the wave's own k, finite depth included).
     this.omegaE = wave.omega - wave.k * this.hull.speed * Math.cos(beta);
     this.spatialPhase = wave.phase - wave.k * (this.x0 * Math.cos(wave.heading) + this.y0 * Math.sin(wave.heading));
+    this.refreshPose();
   }
 
   /** Total phase ω_e t + φ_s [rad] of the wave at the body origin at time t [s]. */
@@ -688,9 +698,9 @@ export class JensenVessel {
 
   /**
    * Pose at time t [s]: [x, y, z (heave), roll, pitch, yaw], earth frame, m and rad; the origin advances at the
-   * hull speed along the heading unless `translate: false`. Writes into `out` (allocates only when omitted).
+   * hull speed along the heading unless `translate: false`. Writes into `out` and returns it; allocates nothing.
    */
-  pose(t: number, out: Float64Array = new Float64Array(6)): Float64Array {
+  poseAt(t: number, out: Float64Array): Float64Array {
     const travelled = this.translate ? this.hull.speed * t : 0;
     out[0] = this.x0 + travelled * Math.cos(this.psi);
     out[1] = this.y0 + travelled * Math.sin(this.psi);

@@ -15,6 +15,8 @@ import type { IrregularSea } from '../environment/irregular.js';
 import { defaultEnvironment, type Environment } from '../environment/environment.js';
 import { waveNumber } from '../environment/waves.js';
 import { jensenResponseInto, prepareJensenHull, type JensenHullParams, type JensenOptions } from './jensen.js';
+import { VesselHydroError } from '../errors.js';
+import { ClosedFormModel, placeMotionInto, resolvePlacements, type BodyPlacement } from './model.js';
 
 /** Complex transfer function of DOF `dof` [m/m or rad/m] at ω [rad/s] and wave heading β [rad] relative to the body x axis. */
 export type TransferFunction = (omega: number, heading: number, dof: number) => Complex;
@@ -68,11 +70,11 @@ export function transferFromJensen(hullParams: Readonly<JensenHullParams>, optio
   };
 }
 
-/** Thrown for an invalid response query (bad channel, DOF count, duration); the message says what to fix. */
-export class ResponseError extends RangeError {
-  /** Creates the error with its message (name `ResponseError`). */
-  constructor(message: string) {
-    super(message);
+/** Thrown for an invalid response query (bad channel, DOF count, duration); the message says what to fix. Code `response.invalid`. */
+export class ResponseError extends VesselHydroError {
+  /** Creates the error with its message (name `ResponseError`) and, where there is one, the offending option. */
+  constructor(message: string, field?: string) {
+    super('response.invalid', message, field === undefined ? {} : { field });
     this.name = 'ResponseError';
   }
 }
@@ -671,6 +673,11 @@ export interface IrregularResponseOptions {
   /** Extra channels (point motions, tensions) evaluated by `evaluateChannels`. */
   channels?: readonly ResponseChannel[];
   /**
+   * Where each body sits at rest in the earth frame (one entry per body): `pose` and `poseAt` place the DOF motions
+   * there (rotated by the heading). Default: every body at `origin` with heading `bodyHeading`.
+   */
+  placements?: readonly Readonly<BodyPlacement>[];
+  /**
    * Forward speed U [m/s] along the body x axis (default 0): the phase reference point moves with the body,
    * origin + U t (cos ψ, sin ψ), so each component is felt at its encounter frequency ω − k U cos(β − ψ).
    */
@@ -684,12 +691,18 @@ export interface IrregularResponseOptions {
  * ζ = Σ Aᵢ cos(ωᵢt − kᵢ·x + φᵢ) seen from the phase reference point (x₀, y₀) + U t (cos ψ, sin ψ), so that
  * ω_e,ᵢ = ωᵢ − kᵢ U cos(βᵢ − ψ) (= ωᵢ at rest). The coefficients are computed once; an instant costs 2N trigonometric
  * calls and 2N multiply–adds per output, and allocates nothing.
+ * A {@link MotionModel} of dofCount / 6 bodies (closed form: `poseAt(t)`): `pose` is the earth-frame pose of each body
+ * origin, the DOF motions placed at the body's placement (see {@link IrregularResponseOptions.placements}).
  */
-export class IrregularResponse {
+export class IrregularResponse extends ClosedFormModel {
   /** The sea whose components drive the bodies (the same object the ocean is drawn from). */
   readonly sea: IrregularSea;
   /** Total DOFs, 6 per body. */
   readonly dofCount: number;
+  /** Number of bodies N = dofCount / 6. */
+  readonly bodyCount: number;
+  /** Earth-frame pose of every body origin at {@link time} (6N values, m and rad). Updated in place. */
+  readonly pose: Float64Array;
   /** Extra output channels, after the DOFs. */
   readonly channels: readonly ResponseChannel[];
   /** Coefficients, [output · N + i], outputs = DOFs then channels. */
@@ -705,11 +718,14 @@ export class IrregularResponse {
   private lastT = NaN;
   private lastDelta = NaN;
   private rotations = 0;
+  private readonly placements: Float64Array;
+  private readonly motions: Float64Array;
 
   /** Computes the coefficients Cᵢd of every component and output once; throws ResponseError for a bad DOF count, transfer function or channel. */
   constructor(sea: IrregularSea, transfer: TransferFunction, options: IrregularResponseOptions = {}) {
+    super('IrregularResponse');
     const dofCount = options.dofCount ?? 6;
-    if (!Number.isInteger(dofCount) || dofCount < 1) throw new ResponseError(`IrregularResponse: dofCount must be a positive integer (6 per body), got ${dofCount}.`);
+    if (!Number.isInteger(dofCount) || dofCount < 1 || dofCount % 6 !== 0) throw new ResponseError(`IrregularResponse: dofCount must be a positive integer (6 per body), got ${dofCount}.`, 'dofCount');
     if (typeof transfer !== 'function') throw new ResponseError('IrregularResponse: transfer must be a function (omega, heading, dof) => Complex, e.g. (w, b, d) => raoTable.interpolate(w, b, d).');
     const psi = options.bodyHeading ?? 0;
     const x0 = options.origin?.x ?? 0;
@@ -718,6 +734,14 @@ export class IrregularResponse {
     if (!Number.isFinite(speed)) throw new ResponseError(`IrregularResponse: speed must be finite in m/s, got ${speed}.`);
     this.sea = sea;
     this.dofCount = dofCount;
+    this.bodyCount = dofCount / 6;
+    this.pose = new Float64Array(dofCount);
+    this.motions = new Float64Array(dofCount);
+    this.placements = resolvePlacements(
+      this.bodyCount,
+      options.placements ?? Array.from({ length: this.bodyCount }, () => ({ x: x0, y: y0, heading: psi })),
+      'IrregularResponse',
+    );
     this.channels = options.channels ?? [];
     const n = sea.count;
     const outputs = dofCount + this.channels.length;
@@ -756,6 +780,7 @@ export class IrregularResponse {
         }
       }
     }
+    this.reset();
   }
 
   /**
@@ -818,11 +843,23 @@ export class IrregularResponse {
   }
 
   /**
-   * DOF values at time t [s] (m, rad; body axes, about each body origin) into out (length ≥ dofCount);
-   * `derivative` 1 gives velocities, 2 accelerations. Returns `out`.
+   * Earth-frame pose of every body origin at time t [s] into `out` (length ≥ dofCount): the DOF motions (m, rad;
+   * body axes, about each body origin) placed at each body's placement. Returns `out`; allocates nothing.
    */
-  evaluate(t: number, out: Float64Array, derivative: 0 | 1 | 2 = 0): Float64Array {
-    if (out.length < this.dofCount) throw new ResponseError(`IrregularResponse.evaluate: out has ${out.length} entries, needs ${this.dofCount}.`);
+  poseAt(t: number, out: Float64Array): Float64Array {
+    if (out.length < this.dofCount) throw new ResponseError(`IrregularResponse.poseAt: out has ${out.length} entries, needs ${this.dofCount}.`, 'out');
+    this.phases(t);
+    this.sum(0, this.dofCount, 0, this.motions);
+    for (let b = 0; b < this.bodyCount; b++) placeMotionInto(this.placements, b, this.motions, out);
+    return out;
+  }
+
+  /**
+   * Time derivatives of the DOF motions at time t [s] (body axes, about each body origin) into `out` (length ≥
+   * dofCount): `derivative` 1 gives velocities [m/s, rad/s], 2 accelerations [m/s², rad/s²]. Returns `out`.
+   */
+  dofRatesAt(t: number, out: Float64Array, derivative: 1 | 2): Float64Array {
+    if (out.length < this.dofCount) throw new ResponseError(`IrregularResponse.dofRatesAt: out has ${out.length} entries, needs ${this.dofCount}.`, 'out');
     this.phases(t);
     this.sum(0, this.dofCount, derivative, out);
     return out;

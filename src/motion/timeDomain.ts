@@ -10,6 +10,7 @@
  * (Fossen 2011, Sect. 5.2); they are added unrotated, like the linear restoring C η they balance.
  */
 import type { Complex } from '../math/complex.js';
+import { VesselHydroError } from '../errors.js';
 import type { HydroDatabase } from '../hydro/database.js';
 import type { WarningHandler } from '../warnings.js';
 import { ignoreWarnings } from '../warnings.js';
@@ -83,21 +84,21 @@ export interface RegularWaveForceOptions {
 export function regularWaveForces(options: RegularWaveForceOptions): ForceFunction {
   const { excitation, omega, amplitude, phase = 0, rampDuration = 0 } = options;
   if (excitation.length !== 6) {
-    throw new RangeError(`regularWaveForces: excitation needs 6 complex values (one body), got ${excitation.length}`);
+    throw new VesselHydroError('fossen.invalid-forces', `regularWaveForces: excitation needs 6 complex values (one body), got ${excitation.length}`, { field: 'excitation' });
   }
-  if (!(omega > 0) || !Number.isFinite(omega)) throw new RangeError(`regularWaveForces: omega must be > 0 rad/s, got ${omega}`);
+  if (!(omega > 0) || !Number.isFinite(omega)) throw new VesselHydroError('fossen.invalid-forces', `regularWaveForces: omega must be > 0 rad/s, got ${omega}`, { field: 'omega' });
   if (!(amplitude >= 0) || !Number.isFinite(amplitude)) {
-    throw new RangeError(`regularWaveForces: amplitude must be a finite wave amplitude ≥ 0 m, got ${amplitude}`);
+    throw new VesselHydroError('fossen.invalid-forces', `regularWaveForces: amplitude must be a finite wave amplitude ≥ 0 m, got ${amplitude}`, { field: 'amplitude' });
   }
   if (!(rampDuration >= 0) || !Number.isFinite(rampDuration)) {
-    throw new RangeError(`regularWaveForces: rampDuration must be ≥ 0 s, got ${rampDuration}`);
+    throw new VesselHydroError('fossen.invalid-forces', `regularWaveForces: rampDuration must be ≥ 0 s, got ${rampDuration}`, { field: 'rampDuration' });
   }
   const re = new Float64Array(6);
   const im = new Float64Array(6);
   for (let i = 0; i < 6; i++) {
     const x = excitation[i]!;
     if (!Number.isFinite(x.re) || !Number.isFinite(x.im)) {
-      throw new RangeError(`regularWaveForces: excitation[${i}] is not a finite complex number`);
+      throw new VesselHydroError('fossen.invalid-forces', `regularWaveForces: excitation[${i}] is not a finite complex number`, { field: `excitation[${i}]` });
     }
     re[i] = x.re * amplitude;
     im[i] = x.im * amplitude;
@@ -158,9 +159,9 @@ export function bemCoefficients(db: HydroDatabase, options: BemCoefficientOption
   const { mass, periodS, body = 0 } = options;
   const onWarning = options.onWarning ?? ignoreWarnings;
   if (!Number.isInteger(body) || body < 0 || 6 * body + 6 > db.dofCount) {
-    throw new RangeError(`bemCoefficients: body ${body} does not exist; the data has ${db.dofCount / 6} bodies`);
+    throw new VesselHydroError('fossen.invalid-option', `bemCoefficients: body ${body} does not exist; the data has ${db.dofCount / 6} bodies`, { field: 'body' });
   }
-  if (!(periodS > 0) || !Number.isFinite(periodS)) throw new RangeError(`bemCoefficients: periodS must be > 0 s, got ${periodS}`);
+  if (!(periodS > 0) || !Number.isFinite(periodS)) throw new VesselHydroError('fossen.invalid-option', `bemCoefficients: periodS must be > 0 s, got ${periodS}`, { field: 'periodS' });
   const iPeriod = nearestIndex(db.periods, periodS);
   const used = db.periods[iPeriod]!;
   if (Math.abs(used - periodS) > 1e-9 * periodS) {

@@ -1,5 +1,6 @@
 import type { WarningHandler } from '../warnings.js';
 import { ignoreWarnings } from '../warnings.js';
+import { VesselHydroError } from '../errors.js';
 
 /** Options of a {@link SimulationClock}. */
 export interface SimulationClockOptions {
@@ -37,16 +38,16 @@ export class SimulationClock {
   private _paused: boolean;
   private readonly onWarning: WarningHandler;
 
-  /** A clock at t = 0 (defaults: 1/120 s fixed step, 30 sub-steps, time scale 1, 0.25 s wall-step cap); throws RangeError for a non-positive step or cap or a non-integer sub-step limit. */
+  /** A clock at t = 0 (defaults: 1/120 s fixed step, 30 sub-steps, time scale 1, 0.25 s wall-step cap); throws VesselHydroError `clock.invalid-option` for a non-positive step or cap or a non-integer sub-step limit. */
   constructor(options: SimulationClockOptions = {}) {
     const { fixedStep = 1 / 120, maxSubSteps = 30, timeScale = 1, maxWallStep = 0.25, paused = false } = options;
     if (!(fixedStep > 0) || !Number.isFinite(fixedStep)) {
-      throw new RangeError(`SimulationClock: fixedStep must be a positive number of seconds, got ${fixedStep}`);
+      throw new VesselHydroError('clock.invalid-option', `SimulationClock: fixedStep must be a positive number of seconds, got ${fixedStep}`, { field: 'fixedStep' });
     }
     if (!Number.isInteger(maxSubSteps) || maxSubSteps < 1) {
-      throw new RangeError(`SimulationClock: maxSubSteps must be a positive integer, got ${maxSubSteps}`);
+      throw new VesselHydroError('clock.invalid-option', `SimulationClock: maxSubSteps must be a positive integer, got ${maxSubSteps}`, { field: 'maxSubSteps' });
     }
-    if (!(maxWallStep > 0)) throw new RangeError(`SimulationClock: maxWallStep must be positive [s], got ${maxWallStep}`);
+    if (!(maxWallStep > 0)) throw new VesselHydroError('clock.invalid-option', `SimulationClock: maxWallStep must be positive [s], got ${maxWallStep}`, { field: 'maxWallStep' });
     this.fixedStep = fixedStep;
     this.maxSubSteps = maxSubSteps;
     this.maxWallStep = maxWallStep;
@@ -99,7 +100,7 @@ export class SimulationClock {
 
   /** Back to `startTime` [s] (default 0) with an empty accumulator; keeps paused state and speed. */
   reset(startTime = 0): void {
-    if (!Number.isFinite(startTime)) throw new RangeError(`SimulationClock.reset: startTime must be finite [s], got ${startTime}`);
+    if (!Number.isFinite(startTime)) throw new VesselHydroError('clock.invalid-option', `SimulationClock.reset: startTime must be finite [s], got ${startTime}`, { field: 'startTime' });
     this._start = startTime;
     this._time = startTime;
     this._steps = 0;
@@ -157,7 +158,7 @@ export class SimulationClock {
 
 function checkScale(timeScale: number): number {
   if (!(timeScale >= 0) || !Number.isFinite(timeScale)) {
-    throw new RangeError(`SimulationClock: timeScale must be a finite number ≥ 0, got ${timeScale}`);
+    throw new VesselHydroError('clock.invalid-option', `SimulationClock: timeScale must be a finite number ≥ 0, got ${timeScale}`, { field: 'timeScale' });
   }
   return timeScale;
 }

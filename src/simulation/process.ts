@@ -1,3 +1,5 @@
+import { VesselHydroError } from '../errors.js';
+
 /** One recorded quantity of a process: a name and its unit, used as CSV header and plot axis label. */
 export interface ProcessChannel {
   /** Name, e.g. `barge.heave` or `line 1 tension`. */
@@ -29,13 +31,13 @@ export class ProcessRecorder {
   private head = 0; // index of the next write
   private count = 0;
 
-  /** An empty ring buffer for `channels` holding `capacity` samples (default 2000); throws RangeError for a capacity < 2 or no channel. */
+  /** An empty ring buffer for `channels` holding `capacity` samples (default 2000); throws VesselHydroError `process.invalid-option` for a capacity < 2 or no channel. */
   constructor(options: ProcessRecorderOptions) {
     const { channels, capacity = 2000 } = options;
     if (!Number.isInteger(capacity) || capacity < 2) {
-      throw new RangeError(`ProcessRecorder: capacity must be an integer ≥ 2, got ${capacity}`);
+      throw new VesselHydroError('process.invalid-option', `ProcessRecorder: capacity must be an integer ≥ 2, got ${capacity}`, { field: 'capacity' });
     }
-    if (channels.length === 0) throw new RangeError('ProcessRecorder: give at least one channel {name, unit}');
+    if (channels.length === 0) throw new VesselHydroError('process.invalid-option', 'ProcessRecorder: give at least one channel {name, unit}', { field: 'channels' });
     this.channels = channels.map((c) => ({ name: c.name, unit: c.unit }));
     this.capacity = capacity;
     this.times = new Float64Array(capacity);
@@ -69,7 +71,7 @@ export class ProcessRecorder {
   }
 
   private slot(i: number): number {
-    if (!(i >= 0 && i < this.count)) throw new RangeError(`ProcessRecorder: sample ${i} out of range 0..${this.count - 1}`);
+    if (!(i >= 0 && i < this.count)) throw new VesselHydroError('process.index-out-of-range', `ProcessRecorder: sample ${i} out of range 0..${this.count - 1}`, { field: 'i' });
     return (this.head - this.count + i + this.capacity) % this.capacity;
   }
 

@@ -1,32 +1,16 @@
 import type { WarningHandler } from '../warnings.js';
+import { VesselHydroError } from '../errors.js';
+import type { MotionModel } from '../motion/model.js';
 import { SimulationClock, type SimulationClockOptions } from './clock.js';
-import type { MotionModel } from './model.js';
 import { ProcessRecorder, type ProcessChannel } from './process.js';
 
-/** Where a body of a case sits at rest: earth-frame position [m] of its origin and heading [rad]. */
-export interface BodyPlacement {
-  /** x of the body origin in the earth frame [m]; default 0. */
-  x?: number;
-  /** y of the body origin in the earth frame [m]; default 0. */
-  y?: number;
-  /** Heading: angle from the earth x axis to the body x axis, counterclockwise [rad]; default 0. */
-  heading?: number;
-}
-
-/** A body (ship, barge) of a scenario. */
+/**
+ * A body (ship, barge) of a scenario: only its name. Where it sits is the model's business (its placement
+ * option; see `BodyPlacement` in motion/model.ts): the scenario reads earth-frame poses.
+ */
 export interface ScenarioBody {
   /** Name shown in plots, CSV headers and `window.vesselHydro.bodies()`. */
   name: string;
-  /** Rest placement; default the earth origin at heading 0. */
-  placement?: BodyPlacement;
-}
-
-/** A body with its placement resolved (defaults filled in). */
-export interface PlacedBody {
-  /** Name. */
-  name: string;
-  /** Rest placement, every field set. */
-  placement: Required<BodyPlacement>;
 }
 
 /** What a scenario records into its process. */
@@ -35,7 +19,11 @@ export interface ScenarioRecordOptions {
   interval?: number;
   /** Samples kept (ring buffer); default 2000. */
   capacity?: number;
-  /** Record the 6 motions of every body (channels `<name>.surge` … `<name>.yaw`); default true. */
+  /**
+   * Record the 6 pose values of every body (channels `<name>.surge` … `<name>.yaw`: the earth-frame x, y, z [m],
+   * roll, pitch, yaw [rad] of its origin, placement included — the surge … yaw motions of a body placed at the
+   * earth origin at heading 0); default true.
+   */
   motions?: boolean;
   /** Further channels, e.g. line tensions, filled by {@link sample}. */
   extraChannels?: readonly ProcessChannel[];
@@ -47,7 +35,7 @@ export interface ScenarioRecordOptions {
 export interface ScenarioOptions {
   /** The bodies of the case, in the model's body order. */
   bodies: readonly ScenarioBody[];
-  /** The motion model (closed-form "pose at t" or ODE "advance by dt"). */
+  /** The motion model (any {@link MotionModel}); it is reset to the scenario's start time. */
   model: MotionModel;
   /** A clock, or options for a new one. */
   clock?: SimulationClock | SimulationClockOptions;
@@ -60,6 +48,8 @@ export interface ScenarioOptions {
   startTime?: number;
   /** Receives clock warnings. */
   onWarning?: WarningHandler;
+  /** Called by {@link Scenario.reset} after the clock and the model were reset (e.g. to repair broken lines). */
+  onReset?: (scenario: Scenario) => void;
 }
 
 const DOF_NAMES = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'] as const;
@@ -68,8 +58,9 @@ const DOF_UNITS = ['m', 'm', 'm', 'rad', 'rad', 'rad'] as const;
 /**
  * A case under chosen parameters (seed paper Sect. 4): its bodies, one motion model, one clock and the
  * recorded process. Pages and tests drive it the same way — `update(wallSeconds)` once per frame, or
- * `advance(simSeconds)` in scripts — and read `poses` (earth frame) and `motions` (about each placement).
- * Runs in Node; allocates nothing per update once built.
+ * `advance(simSeconds)` in scripts — and read `poses` (earth frame). The clock is the one owner of time: at
+ * each fixed step it calls `model.advance(fixedStep)`, then the scenario copies `model.pose`. Runs in Node;
+ * allocates nothing per update once built.
  */
 export class Scenario {
   /** The simulation clock. */
@@ -77,15 +68,14 @@ export class Scenario {
   /** The recorded process (history of states). */
   readonly process: ProcessRecorder;
   /** The bodies, in model order. */
-  readonly bodyList: readonly PlacedBody[];
-  /** Motions about each body's placement, 6N: surge, sway, heave [m], roll, pitch, yaw [rad]. */
-  readonly motions: Float64Array;
+  readonly bodyList: readonly ScenarioBody[];
   /**
-   * Earth-frame poses, 6N: x, y, z [m] of each body origin and roll, pitch, yaw [rad] (yaw includes the
-   * placement heading; z-y-x Euler angles, yaw applied last).
+   * Earth-frame poses, 6N: x, y, z [m] of each body origin and roll, pitch, yaw [rad] (placement included; z-y-x
+   * Euler angles, yaw applied last): a copy of the model's `pose` at the clock time.
    */
   readonly poses: Float64Array;
   private _model: MotionModel;
+  private readonly onReset: ((scenario: Scenario) => void) | undefined;
   private readonly recordMotions: boolean;
   private readonly extra: Float64Array;
   private readonly sampleValues: Float64Array;
@@ -93,21 +83,22 @@ export class Scenario {
   private readonly recordSteps: number;
   private stepsSinceRecord = 0;
 
-  /** Builds the case at `startTime` (default 0 s) from its bodies, model and clock; throws RangeError for no body or a model whose body count differs. */
+  /**
+   * Builds the case at `startTime` (default: the clock's time, 0 for a new clock) from its bodies, model and clock,
+   * and resets the model to that time; throws VesselHydroError `scenario.invalid` for no body or
+   * `scenario.invalid-model` for a model whose body count differs.
+   */
   constructor(options: ScenarioOptions) {
     const { bodies, model } = options;
-    if (bodies.length === 0) throw new RangeError('Scenario: give at least one body');
+    if (bodies.length === 0) throw new VesselHydroError('scenario.invalid', 'Scenario: give at least one body', { field: 'bodies' });
     checkModel(model, bodies.length);
     this._model = model;
-    this.bodyList = bodies.map((b) => ({
-      name: b.name,
-      placement: { x: b.placement?.x ?? 0, y: b.placement?.y ?? 0, heading: b.placement?.heading ?? 0 },
-    }));
+    this.onReset = options.onReset;
+    this.bodyList = bodies.map((b) => ({ name: b.name }));
     this.clock = options.clock instanceof SimulationClock
       ? options.clock
       : new SimulationClock({ ...options.clock, ...(options.onWarning ? { onWarning: options.onWarning } : {}) });
     const n = bodies.length;
-    this.motions = new Float64Array(6 * n);
     this.poses = new Float64Array(6 * n);
     const rec = options.record ?? {};
     this.recordMotions = rec.motions ?? true;
@@ -117,16 +108,17 @@ export class Scenario {
     }
     const extraChannels = rec.extraChannels ?? [];
     channels.push(...extraChannels);
-    if (channels.length === 0) throw new RangeError('Scenario: recording needs motions or extraChannels');
-    if (extraChannels.length > 0 && !rec.sample) throw new RangeError('Scenario: record.extraChannels needs record.sample to fill them');
+    if (channels.length === 0) throw new VesselHydroError('scenario.invalid', 'Scenario: recording needs motions or extraChannels', { field: 'record' });
+    if (extraChannels.length > 0 && !rec.sample) throw new VesselHydroError('scenario.invalid', 'Scenario: record.extraChannels needs record.sample to fill them', { field: 'record.sample' });
     this.process = new ProcessRecorder({ channels, capacity: rec.capacity ?? 2000 });
     this.extra = new Float64Array(extraChannels.length);
     this.sampleValues = new Float64Array(channels.length);
     this.sampleExtra = rec.sample;
     const interval = rec.interval ?? 1 / 20;
-    if (!(interval > 0)) throw new RangeError(`Scenario: record.interval must be positive [s], got ${interval}`);
+    if (!(interval > 0)) throw new VesselHydroError('scenario.invalid', `Scenario: record.interval must be positive [s], got ${interval}`, { field: 'record.interval' });
     this.recordSteps = Math.max(1, Math.round(interval / this.clock.fixedStep));
     if (options.startTime !== undefined) this.clock.reset(options.startTime);
+    model.reset(this.clock.time);
     this.refresh();
     this.recordSample();
   }
@@ -147,11 +139,12 @@ export class Scenario {
   }
 
   /**
-   * Switches the motion model (same number of bodies) without touching the scene; time goes on. A
-   * "pose at t" model takes over at the current time; an ODE model continues from its own state.
+   * Switches the motion model (same number of bodies) without touching the scene; time goes on: the new model is
+   * `reset(clock.time)`, so it takes over at the current time from its initial state.
    */
   setModel(model: MotionModel): void {
     checkModel(model, this.bodyList.length);
+    model.reset(this.clock.time);
     this._model = model;
     this.refresh();
   }
@@ -170,13 +163,14 @@ export class Scenario {
     return n;
   }
 
-  /** Back to time 0: resets the clock, the model (if it can) and the process; records the initial state. */
+  /** Back to time 0: resets the clock, the model (`model.reset(0)`), calls `onReset` and clears the process; records the initial state. */
   reset(): void {
     this.clock.reset(0);
-    if (this._model.kind === 'advance') this._model.reset?.();
+    this._model.reset(0);
+    this.refresh();
+    this.onReset?.(this);
     this.process.clear();
     this.stepsSinceRecord = 0;
-    this.refresh();
     this.recordSample();
   }
 
@@ -197,7 +191,7 @@ export class Scenario {
   }
 
   private readonly onStep = (dt: number): void => {
-    if (this._model.kind === 'advance') this._model.advance(dt);
+    this._model.advance(dt);
     this.stepsSinceRecord++;
     if (this.stepsSinceRecord >= this.recordSteps) {
       this.stepsSinceRecord = 0;
@@ -206,18 +200,15 @@ export class Scenario {
     }
   };
 
-  /** Recomputes motions (from the model at the clock time) and earth poses. */
+  /** Copies the model's earth-frame pose. */
   private refresh(): void {
-    const model = this._model;
-    if (model.kind === 'pose-at-time') model.poseAt(this.clock.time, this.motions);
-    else model.readPose(this.motions);
-    composePlacements(this.bodyList, this.motions, this.poses);
+    this.poses.set(this._model.pose);
   }
 
   private recordSample(): void {
     let k = 0;
     if (this.recordMotions) {
-      for (let i = 0; i < this.motions.length; i++) this.sampleValues[k++] = this.motions[i]!;
+      for (let i = 0; i < this.poses.length; i++) this.sampleValues[k++] = this.poses[i]!;
     }
     if (this.sampleExtra) {
       this.sampleExtra(this, this.extra);
@@ -227,33 +218,14 @@ export class Scenario {
   }
 }
 
-/**
- * Earth-frame poses from motions about placements: position = placement + Rz(heading)·(surge, sway, heave),
- * roll and pitch unchanged, yaw = heading + yaw. Writes `out` (6N).
- */
-export function composePlacements(bodies: readonly PlacedBody[], motions: ArrayLike<number>, out: Float64Array): Float64Array {
-  for (let i = 0; i < bodies.length; i++) {
-    const { x, y, heading } = bodies[i]!.placement;
-    const c = Math.cos(heading);
-    const s = Math.sin(heading);
-    const o = 6 * i;
-    const surge = motions[o]!;
-    const sway = motions[o + 1]!;
-    out[o] = x + c * surge - s * sway;
-    out[o + 1] = y + s * surge + c * sway;
-    out[o + 2] = motions[o + 2]!;
-    out[o + 3] = motions[o + 3]!;
-    out[o + 4] = motions[o + 4]!;
-    out[o + 5] = heading + motions[o + 5]!;
-  }
-  return out;
-}
-
 function checkModel(model: MotionModel, bodyCount: number): void {
-  if (model.bodyCount !== bodyCount) {
-    throw new RangeError(`Scenario: the model moves ${model.bodyCount} bodies but the case has ${bodyCount}; give one body per model body`);
+  if (model === null || typeof model !== 'object' || typeof model.advance !== 'function' || typeof model.reset !== 'function' || !(model.pose instanceof Float64Array)) {
+    throw new VesselHydroError('scenario.invalid-model', 'Scenario: model must implement MotionModel { bodyCount, time, pose: Float64Array, advance(dt), reset(startTime?) }', { field: 'model' });
   }
-  if (model.kind !== 'pose-at-time' && model.kind !== 'advance') {
-    throw new TypeError(`Scenario: model.kind must be 'pose-at-time' or 'advance', got ${String((model as { kind: unknown }).kind)}`);
+  if (model.bodyCount !== bodyCount) {
+    throw new VesselHydroError('scenario.invalid-model', `Scenario: the model moves ${model.bodyCount} bodies but the case has ${bodyCount}; give one body per model body`, { field: 'model.bodyCount' });
+  }
+  if (model.pose.length !== 6 * bodyCount) {
+    throw new VesselHydroError('scenario.invalid-model', `Scenario: model.pose has ${model.pose.length} entries for ${bodyCount} bodies; it needs 6 per body`, { field: 'model.pose' });
   }
 }

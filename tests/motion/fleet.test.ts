@@ -42,11 +42,11 @@ describe('JensenFleet', () => {
     const fleet = new JensenFleet(vessels, wave);
     const singles = vessels.map((v) => new JensenVessel({ ...v.hull, speed: v.speed }, wave, { x: v.x, y: v.y, heading: v.heading }));
     for (const t of [0, 2.5, 33.3]) {
-      const poses = fleet.update(t);
-      expect(poses).toBe(fleet.poses);
+      const poses = fleet.poseAt(t, fleet.pose);
+      expect(poses).toBe(fleet.pose);
       expect(poses.length).toBe(FLEET_POSE_STRIDE * vessels.length);
       singles.forEach((single, i) => {
-        const p = single.pose(t);
+        const p = single.poseAt(t, new Float64Array(6));
         for (let j = 0; j < 6; j++) expect(poses[6 * i + j]).toBeCloseTo(p[j] as number, 12);
       });
     }
@@ -74,7 +74,7 @@ describe('JensenFleet', () => {
   it('heave follows the surface at each vessel in long waves; yaw is the heading', () => {
     const long = new RegularWave({ amplitude: 1, omega: Math.sqrt((9.81 * 2 * Math.PI) / 30000), heading: 1 });
     const fleet = new JensenFleet(vessels, long);
-    const poses = fleet.update(100);
+    const poses = fleet.poseAt(100, fleet.pose);
     vessels.forEach((v, i) => {
       expect(poses[6 * i + 2]).toBeCloseTo(long.elevation(poses[6 * i] as number, poses[6 * i + 1] as number, 100), 2);
       expect(poses[6 * i + 5]).toBe(v.heading);
@@ -85,7 +85,7 @@ describe('JensenFleet', () => {
   it('setVessel replaces one vessel; translate: false keeps positions', () => {
     const fleet = new JensenFleet(vessels, wave, { translate: false });
     fleet.setVessel(3, { x: 5, y: 6, heading: wave.heading, speed: 0, hull: base });
-    const poses = fleet.update(50);
+    const poses = fleet.poseAt(50, fleet.pose);
     expect([poses[18], poses[19], poses[23]]).toEqual([5, 6, wave.heading]);
     expect(Math.abs(poses[21] as number)).toBeLessThan(1e-12); // following seas: no roll
     expect(poses[6]).toBe(vessels[1]!.x);

@@ -2,7 +2,6 @@ import { describe, expect, it } from 'vitest';
 import { FossenModel, FossenModelError, eulerRateMatrixZyx } from '../../src/motion/fossen.js';
 import { rotationMatrixZyx } from '../../src/math/rotation.js';
 import { bargeCoefficients } from '../../src/motion/bargeCoefficients.js';
-import type { HydroWarning } from '../../src/warnings.js';
 import { add6, effectiveInertia, peakMagnitudes, upCrossings } from './fossenHelpers.js';
 
 const zeros = (): number[][] => Array.from({ length: 6 }, () => [0, 0, 0, 0, 0, 0]);
@@ -203,28 +202,18 @@ describe('FossenModel clock: fixed steps, accumulator, pause, max sub-steps', ()
     for (let i = 0; i < 6; i++) expect(b.velocity[i]).toBeCloseTo(a.velocity[i]!, 9);
   });
 
-  it('pause stops the clock and the state; resume continues', () => {
-    const model = new FossenModel(coefficients);
+  it('advance(dt) always integrates exactly dt (no clock, pause or sub-step limit of its own); reset returns to the last setState', () => {
+    const model = new FossenModel({ ...coefficients, fixedStep: 0.1 });
     model.setState({ pose: [0, 0, 0.3, 0, 0, 0] });
-    model.advance(1);
-    const z = model.pose[2];
-    model.pause();
-    expect(model.advance(5)).toBe(0);
-    expect(model.time).toBe(1);
-    expect(model.pose[2]).toBe(z);
-    model.resume();
-    expect(model.advance(0.5)).toBeCloseTo(0.5, 12);
-    expect(model.time).toBeCloseTo(1.5, 12);
-  });
-
-  it('maxSubSteps clamps a long advance and warns', () => {
-    const warnings: HydroWarning[] = [];
-    const model = new FossenModel({ ...coefficients, fixedStep: 0.1, maxSubSteps: 5, onWarning: (w) => warnings.push(w) });
-    model.setState({ pose: [0, 0, 0.3, 0, 0, 0] });
-    const advanced = model.advance(2);
-    expect(advanced).toBeCloseTo(0.5, 12);
-    expect(model.time).toBeCloseTo(0.5, 12);
-    expect(warnings.map((w) => w.code)).toEqual(['fossen.substeps-clamped']);
+    model.advance(20);
+    expect(model.time).toBeCloseTo(20, 12);
+    const z20 = model.pose[2]!;
+    model.reset(5);
+    expect(model.time).toBe(5);
+    expect(Array.from(model.pose)).toEqual([0, 0, 0.3, 0, 0, 0]);
+    // Time-invariant equations: the same 20 s from t = 5 end in the same state.
+    model.advance(20);
+    expect(model.pose[2]).toBeCloseTo(z20, 12);
   });
 
   it('afterStep sees every fixed step end, on the grid, outside the integrator', () => {

@@ -50,7 +50,7 @@ describe('jensenMotions on Vessel.js specifications', () => {
       const atResonance = jensenMotions(params, { omega: (2 * Math.PI) / tn, heading: Math.PI / 2 }).roll;
       expect(Math.abs(Math.abs(Math.atan2(atResonance.im, atResonance.re)) - Math.PI)).toBeLessThan(1e-9);
       const fleet = new JensenFleet([{ x: 0, y: 0, heading: 0, hull: params }, { x: 200, y: 0, heading: 1, hull: params }], new RegularWave({ amplitude: 1, period: 9, heading: 2 }));
-      for (const v of fleet.update(3.5)) expect(Number.isFinite(v)).toBe(true);
+      for (const v of fleet.poseAt(3.5, fleet.pose)) expect(Number.isFinite(v)).toBe(true);
     });
   }
 });

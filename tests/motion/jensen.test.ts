@@ -379,7 +379,7 @@ describe('JensenVessel: state over time (seed paper Eq. 1 with the spatial phase
     for (const [x0, y0, psi, speed] of [[0, 0, 0, 0], [350, -120, 2.2, 0], [-80, 40, -0.7, 6]] as const) {
       const vessel = new JensenVessel({ ...ship, speed }, wave, { x: x0, y: y0, heading: psi });
       for (const t of [0, 3.1, 17.4, 40]) {
-        const pose = vessel.pose(t);
+        const pose = vessel.poseAt(t, new Float64Array(6));
         for (const [xb, yb] of [[L / 2, 0], [-L / 2, 0], [0, 0]] as const) {
           const xe = (pose[0] as number) + xb * Math.cos(psi) - yb * Math.sin(psi);
           const ye = (pose[1] as number) + xb * Math.sin(psi) + yb * Math.cos(psi);
@@ -399,8 +399,8 @@ describe('JensenVessel: state over time (seed paper Eq. 1 with the spatial phase
     expect(vessel.encounterFrequency).toBeCloseTo(we, 12);
     const period = (2 * Math.PI) / we;
     for (const t of [0.3, 5]) {
-      const a = vessel.pose(t);
-      const b = vessel.pose(t + period);
+      const a = vessel.poseAt(t, new Float64Array(6));
+      const b = vessel.poseAt(t + period, new Float64Array(6));
       for (const i of [2, 3, 4]) expect(b[i]).toBeCloseTo(a[i] as number, 10);
       const dt = 1e-3;
       const numeric = (vessel.verticalDisplacementAt(30, 5, t + dt) - 2 * vessel.verticalDisplacementAt(30, 5, t) + vessel.verticalDisplacementAt(30, 5, t - dt)) / (dt * dt);
@@ -431,8 +431,8 @@ describe('JensenVessel: state over time (seed paper Eq. 1 with the spatial phase
     const wave = new RegularWave({ amplitude: 1, period: 8, heading: 2.5 });
     const moving = new JensenVessel({ ...ship, speed: 5 }, wave, { x: 10, y: 20, heading: 0.3 });
     const fixed = new JensenVessel({ ...ship, speed: 5 }, wave, { x: 10, y: 20, heading: 0.3 }, { translate: false });
-    const a = moving.pose(12);
-    const b = fixed.pose(12);
+    const a = moving.poseAt(12, new Float64Array(6));
+    const b = fixed.poseAt(12, new Float64Array(6));
     expect([b[0], b[1]]).toEqual([10, 20]);
     for (const i of [2, 3, 4, 5]) expect(b[i]).toBe(a[i]);
   });

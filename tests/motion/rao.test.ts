@@ -1,6 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { carg, parseWamit4, RaoTable, raoTableFromWamit4, type HydroWarning } from '../../src/index.js';
+import { carg, parseWamit4, RaoTable, raoTableFromWamit4, RegularWaveResponse, type HydroWarning } from '../../src/index.js';
 
 const data = (name: string, ext: string): string => readFileSync(new URL(`../../data/${name}/${name}.${ext}`, import.meta.url), 'utf8');
 const DEG = Math.PI / 180;
@@ -71,19 +71,18 @@ describe('poses from a RAO table', () => {
     const wave = { amplitude: 2, omega: (2 * Math.PI) / 11.5, heading: 170 * DEG, phase: 0.3 };
     const out = new Float64Array(12);
     const t = 4.2;
-    expect(table.posesAt(t, wave, out)).toBe(out);
+    const response = new RegularWaveResponse(table, wave);
+    expect(response.poseAt(t, out)).toBe(out);
     for (let dof = 0; dof < 12; dof++) {
       const xi = table.interpolate(wave.omega, wave.heading, dof);
       const expected = 2 * (xi.re * Math.cos(wave.omega * t + 0.3) - xi.im * Math.sin(wave.omega * t + 0.3)) + (dof % 6 < 3 ? origins[Math.floor(dof / 6)]![dof % 6]! : 0);
       expect(out[dof]).toBeCloseTo(expected, 12);
     }
     expect(out[7]).toBeCloseTo(-56 + (out[7]! + 56), 12); // the Suezmax sits at y = −56 m
-    const response = table.regularWave(wave);
-    const again = new Float64Array(12);
     for (const time of [0, 1.3, 7.7]) {
-      table.posesAt(time, wave, out);
-      response.posesAt(time, again);
-      for (let dof = 0; dof < 12; dof++) expect(again[dof]).toBeCloseTo(out[dof]!, 13);
+      response.poseAt(time, out);
+      response.reset(time);
+      for (let dof = 0; dof < 12; dof++) expect(response.pose[dof]).toBeCloseTo(out[dof]!, 13);
     }
   });
   it('the side-by-side files refer phases to the earth origin: long-wave heave of the Suezmax (y = −56 m) follows the wave there', () => {
@@ -103,8 +102,9 @@ describe('poses from a RAO table', () => {
     const k = (omega * omega) / 9.81;
     const wave = { amplitude: 2, omega, heading: 150 * DEG, phase: 0.4 };
     const out = new Float64Array(12);
+    const response = new RegularWaveResponse(table, wave);
     for (const t of [0, 5, 12.5, 21]) {
-      table.posesAt(t, wave, out);
+      response.poseAt(t, out);
       origins.forEach(([x, y], b) => {
         const zeta = 2 * Math.cos(omega * t - k * (x * Math.cos(wave.heading) + y * Math.sin(wave.heading)) + 0.4);
         const gain = Math.hypot(table.value(ip, 0, 6 * b + 2).re, table.value(ip, 0, 6 * b + 2).im);
@@ -121,8 +121,9 @@ describe('poses from a RAO table', () => {
     const head = 4; // 180°
     const wave = { amplitude: 1.5, omega, heading: Math.PI };
     const out = new Float64Array(6);
+    const response = new RegularWaveResponse(moved, wave);
     for (const t of [0, 3, 11]) {
-      moved.posesAt(t, wave, out);
+      response.poseAt(t, out);
       // Long waves: heave ≈ ζ(x = 100, t) = A cos(ωt − k·100·cos β) (CONVENTIONS.md "Waves"), |ξ₃| = 0.985 at 25 s.
       const local = 1.5 * Math.cos(omega * t - k * 100 * Math.cos(Math.PI));
       expect(Math.abs(out[2]! - 0.9851 * local)).toBeLessThan(0.002);

@@ -232,8 +232,8 @@ describe('IrregularResponse time histories', () => {
     const shifted = new IrregularResponse(sea, unit, { origin: { x: 80, y: -30 } });
     const out = new Float64Array(6);
     for (const t of [0, 17.3, 1234.5]) {
-      expect(atOrigin.evaluate(t, out)[2]).toBeCloseTo(sea.elevation(0, 0, t), 10);
-      expect(shifted.evaluate(t, out)[2]).toBeCloseTo(sea.elevation(80, -30, t), 10);
+      expect(atOrigin.poseAt(t, out)[2]).toBeCloseTo(sea.elevation(0, 0, t), 10);
+      expect(shifted.poseAt(t, out)[2]).toBeCloseTo(sea.elevation(80, -30, t), 10);
     }
   });
 
@@ -246,7 +246,7 @@ describe('IrregularResponse time histories', () => {
     times.push(1017.3, 1017.3, 1020, 1020.1, 1020.2, 1020.3, 5, 5.01, 5.02);
     let worst = 0;
     for (const t of times) {
-      stepped.evaluate(t, a);
+      stepped.poseAt(t, a);
       // Independent sum of the component responses at t.
       let z = 0;
       for (let i = 0; i < sea.count; i++) {
@@ -268,13 +268,13 @@ describe('IrregularResponse time histories', () => {
     const acc = new Float64Array(6);
     const dt = 1e-4;
     const t = 321;
-    response.evaluate(t + dt, a);
-    response.evaluate(t - dt, b);
-    response.evaluate(t, v, 1);
+    response.poseAt(t + dt, a);
+    response.poseAt(t - dt, b);
+    response.dofRatesAt(t, v, 1);
     expect((a[2]! - b[2]!) / (2 * dt)).toBeCloseTo(v[2]!, 6);
-    response.evaluate(t + dt, a, 1);
-    response.evaluate(t - dt, b, 1);
-    response.evaluate(t, acc, 2);
+    response.dofRatesAt(t + dt, a, 1);
+    response.dofRatesAt(t - dt, b, 1);
+    response.dofRatesAt(t, acc, 2);
     expect((a[2]! - b[2]!) / (2 * dt)).toBeCloseTo(acc[2]!, 5);
   });
 
@@ -322,7 +322,7 @@ describe('IrregularResponse time histories', () => {
     const records = channels.map(() => new Float64Array(n));
     const out = new Float64Array(6);
     for (let j = 0; j < n; j++) {
-      response.evaluate(j * dt, out);
+      response.poseAt(j * dt, out);
       for (let d = 0; d < 6; d++) records[d]![j] = out[d]!;
     }
     const spectral = responseStatistics(transfer, { spectrum: sea7, heading }, channels, { omega: logFrequencies(sea7.omegaMin, sea7.omegaMax, 3000) });
@@ -349,7 +349,7 @@ describe('IrregularResponse time histories', () => {
     const n = 4 * 3600 * 4;
     const heave = new Float64Array(n);
     const out = new Float64Array(6);
-    for (let j = 0; j < n; j++) heave[j] = response.evaluate(j * dt, out)[2]!;
+    for (let j = 0; j < n; j++) heave[j] = response.poseAt(j * dt, out)[2]!;
     expect(Math.abs((4 * Math.sqrt(measure(heave, dt).variance)) / stats[0]!.significant - 1)).toBeLessThan(0.03);
     expect(stats[1]!.significant).toBeGreaterThan(0);
   });
@@ -382,7 +382,7 @@ describe('IrregularResponse time histories', () => {
     for (const t of [0, 9.5, 333]) {
       const x = 20 + speed * t * Math.cos(psi);
       const y = -10 + speed * t * Math.sin(psi);
-      expect(moving.evaluate(t, out)[2]).toBeCloseTo(sea.elevation(x, y, t), 9);
+      expect(moving.poseAt(t, out)[2]).toBeCloseTo(sea.elevation(x, y, t), 9);
     }
     for (let i = 0; i < sea.count; i++) {
       expect(moving.timeOmega[i]).toBeCloseTo(encounterFrequency(sea.omega[i]!, sea.direction[i]! - psi, speed), 12);
@@ -444,7 +444,7 @@ describe('IrregularResponse time histories', () => {
     const nan: TransferFunction = () => ({ re: Number.NaN, im: 0 });
     expect(() => new IrregularResponse(sea, nan)).toThrow(/returned a non-finite value/);
     const ok = new IrregularResponse(sea, () => ZERO, { dofCount: 12 });
-    expect(() => ok.evaluate(0, new Float64Array(6))).toThrow(/out has 6 entries, needs 12/);
+    expect(() => ok.poseAt(0, new Float64Array(6))).toThrow(/out has 6 entries, needs 12/);
     expect(() => ok.record(12, 0, 1, new Float64Array(2))).toThrow(/output must be an integer in 0 … 11, got 12/);
   });
 });

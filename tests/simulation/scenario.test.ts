@@ -1,37 +1,50 @@
 import { describe, it, expect } from 'vitest';
-import { Scenario, composePlacements } from '../../src/simulation/scenario.js';
-import { advancingModel, stillModel, type PoseAtTimeModel, type SingleBodyStepper } from '../../src/simulation/model.js';
+import { Scenario } from '../../src/simulation/scenario.js';
+import { ClosedFormModel, placeMotionInto, resolvePlacements, type MotionModel } from '../../src/motion/model.js';
+import { stillModel } from '../../src/motion/still.js';
 
 /** Regular heave and roll: heave = A cos(ωt), roll = B sin(ωt). */
-function harmonic(bodyCount: number, omega: number, amp: number, rollAmp: number): PoseAtTimeModel {
-  return {
-    kind: 'pose-at-time',
-    bodyCount,
-    poseAt(t, out) {
-      for (let i = 0; i < bodyCount; i++) {
-        out.fill(0, 6 * i, 6 * i + 6);
-        out[6 * i + 2] = amp * Math.cos(omega * t);
-        out[6 * i + 3] = rollAmp * Math.sin(omega * t);
-      }
-    },
-  };
+class Harmonic extends ClosedFormModel {
+  readonly pose: Float64Array;
+  constructor(readonly bodyCount: number, private readonly omega: number, private readonly amp: number, private readonly rollAmp: number) {
+    super('Harmonic');
+    this.pose = new Float64Array(6 * bodyCount);
+    this.reset();
+  }
+  poseAt(t: number, out: Float64Array): Float64Array {
+    for (let i = 0; i < this.bodyCount; i++) {
+      out.fill(0, 6 * i, 6 * i + 6);
+      out[6 * i + 2] = this.amp * Math.cos(this.omega * t);
+      out[6 * i + 3] = this.rollAmp * Math.sin(this.omega * t);
+    }
+    return out;
+  }
 }
+const harmonic = (bodyCount: number, omega: number, amp: number, rollAmp: number): Harmonic => new Harmonic(bodyCount, omega, amp, rollAmp);
 
 /** Undamped heave oscillator advanced by its exact solution (a rotation in phase space), so any dt is exact. */
-function exactOscillator(omega: number): SingleBodyStepper {
-  const pose = [0, 0, 0, 0, 0, 0];
-  const velocity = [0, 0, 0, 0, 0, 0];
+function exactOscillator(omega: number, z0: number): MotionModel {
+  const pose = new Float64Array(6);
+  let w = 0;
+  let time = 0;
   return {
+    bodyCount: 1,
     pose,
-    velocity,
-    setState(s) {
-      for (let i = 0; i < 6; i++) { pose[i] = s.pose[i]!; velocity[i] = s.velocity[i]!; }
+    get time() {
+      return time;
+    },
+    reset(startTime = 0) {
+      pose.fill(0);
+      pose[2] = z0;
+      w = 0;
+      time = startTime;
     },
     advance(dt) {
-      const z = pose[2]!, w = velocity[2]!;
+      const z = pose[2]!;
       const c = Math.cos(omega * dt), s = Math.sin(omega * dt);
       pose[2] = z * c + (w / omega) * s;
-      velocity[2] = -z * omega * s + w * c;
+      w = -z * omega * s + w * c;
+      time += dt;
     },
   };
 }
@@ -51,7 +64,7 @@ describe('Scenario', () => {
 
   it('advances an ODE model by the clock steps and resets it', () => {
     const omega = 1.1;
-    const model = advancingModel(exactOscillator(omega), { pose: [0, 0, 0.8, 0, 0, 0] });
+    const model = exactOscillator(omega, 0.8);
     const sc = new Scenario({ bodies: [{ name: 'barge' }], model, clock: { fixedStep: 0.01 } });
     sc.advance(3);
     expect(sc.time).toBeCloseTo(3, 12);
@@ -65,7 +78,7 @@ describe('Scenario', () => {
   it('records the process at the requested interval and exports it as CSV', () => {
     const omega = 0.9;
     const sc = new Scenario({
-      bodies: [{ name: 'a' }, { name: 'b', placement: { x: 50 } }],
+      bodies: [{ name: 'a' }, { name: 'b' }],
       model: harmonic(2, omega, 2, 0.05),
       clock: { fixedStep: 0.01 },
       record: { interval: 0.1, extraChannels: [{ name: 'tension', unit: 'N' }], sample: (s, out) => { out[0] = 1000 * s.time; } },
@@ -94,22 +107,23 @@ describe('Scenario', () => {
     expect(sc.time).toBeCloseTo(13, 10);
   });
 
-  it('places bodies in the earth frame: rotation by the heading, yaw offset', () => {
-    const bodies = [{ name: 'x', placement: { x: 10, y: -5, heading: Math.PI / 2 } }];
-    const out = composePlacements(bodies, [1, 2, 0.3, 0.01, 0.02, 0.03], new Float64Array(6));
+  it('placeMotionInto places motions in the earth frame: rotation by the heading, yaw offset', () => {
+    const placements = resolvePlacements(1, [{ x: 10, y: -5, heading: Math.PI / 2 }], 'test');
+    const out = new Float64Array(6);
+    placeMotionInto(placements, 0, [1, 2, 0.3, 0.01, 0.02, 0.03], out);
     expect(out[0]).toBeCloseTo(10 - 2, 12); // surge along +y, sway along −x
     expect(out[1]).toBeCloseTo(-5 + 1, 12);
     expect(out[2]).toBe(0.3);
     expect(out[5]).toBeCloseTo(Math.PI / 2 + 0.03, 12);
     // The distance from the placement is invariant under the heading.
     for (const h of [0, 0.7, 2, -3]) {
-      const o = composePlacements([{ name: 'x', placement: { x: 1, y: 2, heading: h } }], [3, 4, 0, 0, 0, 0], new Float64Array(6));
-      expect(Math.hypot(o[0]! - 1, o[1]! - 2)).toBeCloseTo(5, 12);
+      placeMotionInto(resolvePlacements(1, [{ x: 1, y: 2, heading: h }], 'test'), 0, [3, 4, 0, 0, 0, 0], out);
+      expect(Math.hypot(out[0]! - 1, out[1]! - 2)).toBeCloseTo(5, 12);
     }
   });
 
   it('pauses with the clock and keeps a still model at its placement', () => {
-    const sc = new Scenario({ bodies: [{ name: 'a', placement: { x: 3, y: 4 } }], model: stillModel(1) });
+    const sc = new Scenario({ bodies: [{ name: 'a' }], model: stillModel(1, [{ x: 3, y: 4 }]) });
     sc.clock.pause();
     sc.update(1);
     expect(sc.time).toBe(0);
@@ -120,7 +134,23 @@ describe('Scenario', () => {
     const sc = new Scenario({ bodies: [{ name: 'a' }], model: stillModel(1), clock: { fixedStep: 0.01 } });
     sc.advance(1);
     sc.setModel(harmonic(1, 1, 1, 0));
+    expect(sc.model.time).toBe(sc.time); // the new model takes over at the current time
     expect(sc.poses[2]).toBeCloseTo(Math.cos(sc.time), 12);
+    // An ODE model swapped in starts from its initial state at the current time.
+    const ode = exactOscillator(1.1, 0.5);
+    ode.advance(0.7);
+    sc.setModel(ode);
+    expect(ode.time).toBe(sc.time);
+    expect(sc.poses[2]).toBe(0.5);
     expect(() => sc.setModel(stillModel(2))).toThrow('Scenario: the model moves 2 bodies but the case has 1; give one body per model body');
+  });
+
+  it('reset resets the model to time 0 and then calls onReset', () => {
+    const seen: number[] = [];
+    const model = exactOscillator(1.1, 0.8);
+    const sc = new Scenario({ bodies: [{ name: 'barge' }], model, clock: { fixedStep: 0.01 }, onReset: (s) => seen.push(s.model.time, s.poses[2]!) });
+    sc.advance(1);
+    sc.reset();
+    expect(seen).toEqual([0, 0.8]);
   });
 });
