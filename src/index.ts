@@ -7,6 +7,7 @@
 // --- math ---
 export * from './math/complex.js';
 export * from './math/rotation.js';
+export * from './math/matrix.js';
 
 // --- errors and warnings ---
 export * from './errors.js';
@@ -43,7 +44,9 @@ export * from './motion/still.js';
 export * from './motion/raoResponse.js';
 
 // --- imported hydrodynamics: WAMIT/Nemoh/RAO readers, RAO tables, frequency solver ---
-export { WamitParseError } from './io/wamitError.js';
+export { WamitParseError, type ParseErrorDetail } from './io/text.js';
+export * from './hydro/dofs.js';
+export type { AxisLookupOptions } from './hydro/axes.js';
 export * from './hydro/database.js';
 export * from './io/wamit.js';
 export * from './io/nemoh.js';

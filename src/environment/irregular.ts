@@ -12,6 +12,7 @@ import { SeededRandom } from './random.js';
 import { waveNumber } from './waves.js';
 import { SpectrumError, type DirectionalSpreading, type WaveSpectrum } from './spectra.js';
 import type { WarningHandler } from '../warnings.js';
+import { interpolateLinear, inverseMonotone } from '../math/interpolate.js';
 
 /** How the frequency band is divided into components. */
 export type FrequencyBinning = 'equal-energy' | 'uniform';
@@ -376,33 +377,6 @@ function cumulativeEnergy(spectrum: WaveSpectrum, a: number, b: number): Cumulat
   return { omega, energy };
 }
 
-/** Inverse of a monotone tabulated function (x, F): the x where F = target, linear in each cell. */
-function inverseMonotone(x: Float64Array, f: Float64Array, target: number): number {
-  const last = f.length - 1;
-  if (target <= f[0]!) return x[0]!;
-  if (target >= f[last]!) return x[last]!;
-  let lo = 0;
-  let hi = last;
-  while (hi - lo > 1) {
-    const mid = (lo + hi) >> 1;
-    if (f[mid]! <= target) lo = mid;
-    else hi = mid;
-  }
-  const df = f[hi]! - f[lo]!;
-  return df > 0 ? x[lo]! + ((target - f[lo]!) / df) * (x[hi]! - x[lo]!) : 0.5 * (x[lo]! + x[hi]!);
-}
-
-/** Tabulated function value at x (linear), x inside the table. */
-function interpolateMonotone(x: Float64Array, f: Float64Array, at: number): number {
-  const last = x.length - 1;
-  if (at <= x[0]!) return f[0]!;
-  if (at >= x[last]!) return f[last]!;
-  const h = x[1]! - x[0]!;
-  const j = Math.min(last - 1, Math.floor((at - x[0]!) / h));
-  const r = (at - x[j]!) / h;
-  return f[j]! + r * (f[j + 1]! - f[j]!);
-}
-
 /**
  * Synthesises an irregular sea from a spectrum: N components over [omegaMin, omegaMax] (equal-energy or
  * uniform bins, each component at a seeded random frequency inside its bin unless `jitter: false`), seeded
@@ -461,8 +435,8 @@ export function irregularSea(spectrum: WaveSpectrum, options: IrregularSeaOption
     } else {
       const lo = a + ((b - a) * i) / count;
       const hi = a + ((b - a) * (i + 1)) / count;
-      const eLo = interpolateMonotone(cdf.omega, cdf.energy, lo);
-      const eHi = interpolateMonotone(cdf.omega, cdf.energy, hi);
+      const eLo = interpolateLinear(cdf.omega, cdf.energy, lo);
+      const eHi = interpolateLinear(cdf.omega, cdf.energy, hi);
       const binEnergy = Math.max(0, eHi - eLo);
       // The energy midpoint of the bin when not jittered: a component sits where its energy is.
       omega[i] = jitter ? lo + u * (hi - lo) : binEnergy > 0 ? inverseMonotone(cdf.omega, cdf.energy, 0.5 * (eLo + eHi)) : 0.5 * (lo + hi);

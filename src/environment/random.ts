@@ -7,11 +7,13 @@
  * (0, 1, 2 …) give unrelated streams. Each instance owns its state: there is no global generator.
  */
 
+import { VesselHydroError } from '../errors.js';
+
 /** Thrown when a seed is not a finite number. */
-export class RandomSeedError extends RangeError {
-  /** Creates the error with its message (name `RandomSeedError`). */
+export class RandomSeedError extends VesselHydroError {
+  /** Creates the error with its message (name `RandomSeedError`, code `random.invalid-seed`, field `seed`). */
   constructor(message: string) {
-    super(message);
+    super('random.invalid-seed', message, { field: 'seed' });
     this.name = 'RandomSeedError';
   }
 }

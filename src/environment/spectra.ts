@@ -3,13 +3,21 @@
  * spreading. Spectral densities are one-sided, per rad/s: S(ω) [m²·s/rad], with m_n = ∫ ωⁿ S(ω) dω and
  * Hs = 4√m0.
  */
+import { VesselHydroError } from '../errors.js';
 import type { WarningHandler } from '../warnings.js';
+import { bracketIndex } from '../math/interpolate.js';
+import { defaultEnvironment, type Environment } from './environment.js';
 
 /** Thrown for an invalid spectrum or spreading parameter or table; the message names the value and the fix. */
-export class SpectrumError extends RangeError {
-  /** Creates the error with its message (name `SpectrumError`). */
-  constructor(message: string) {
-    super(message);
+export class SpectrumError extends VesselHydroError {
+  /**
+   * Creates the error with its message (name `SpectrumError`, code `spectrum.invalid`) and the offending option:
+   * `field` when given, else the parameter the message names first (`jonswap: gamma must …` gives `gamma`,
+   * `IrregularSea: omega[3] = …` gives `omega[3]`).
+   */
+  constructor(message: string, field?: string) {
+    const named = field ?? /^[^:]+: ([A-Za-z]\w*(?:\[\d+\])?) (?:=|must|has|is) /.exec(message)?.[1];
+    super('spectrum.invalid', message, named === undefined ? {} : { field: named });
     this.name = 'SpectrumError';
   }
 }
@@ -51,6 +59,8 @@ export interface JonswapParams {
 export interface SpectrumOptions {
   /** Receives `spectrum.gamma-out-of-range` and `spectrum.steep-sea` warnings. */
   onWarning?: WarningHandler;
+  /** g [m/s²] of the steepness check 2πHs/(g Tp²); default `defaultEnvironment` (9.81 m/s²). */
+  environment?: Environment;
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -209,9 +219,10 @@ export interface JonswapSpectrum extends WaveSpectrum {
   readonly normalisation: number;
 }
 
-function warnSteepness(where: string, hs: number, tp: number, onWarning: WarningHandler | undefined): void {
+function warnSteepness(where: string, hs: number, tp: number, options: SpectrumOptions): void {
+  const { onWarning, environment = defaultEnvironment } = options;
   // DNV-RP-C205 (2021) 3.5.5.4: the average steepness 2πHs/(g Tp²) of a sea state is limited to 1/15.
-  const steepness = (2 * Math.PI * hs) / (9.81 * tp * tp);
+  const steepness = (2 * Math.PI * hs) / (environment.g * tp * tp);
   if (onWarning && steepness > 1 / 15) {
     onWarning({
       code: 'spectrum.steep-sea',
@@ -231,7 +242,7 @@ export function jonswapSpectrum(params: JonswapParams, options: SpectrumOptions 
       message: `jonswapSpectrum: gamma = ${gamma} is outside 1 … 7, where DNV-RP-C205 3.5.5.5 considers JONSWAP valid; the spectrum is still normalised to Hs.`,
     });
   }
-  warnSteepness('jonswapSpectrum', hs, tp, options.onWarning);
+  warnSteepness('jonswapSpectrum', hs, tp, options);
   const omegaP = (2 * Math.PI) / tp;
   return Object.freeze({
     kind: 'jonswap' as const,
@@ -294,7 +305,7 @@ export function bretschneiderSpectrum(params: BretschneiderParams, options: Spec
   checkHsTp('bretschneiderSpectrum', params.hs, 1);
   const tp = bretschneiderTp('bretschneiderSpectrum', params);
   const hs = params.hs;
-  warnSteepness('bretschneiderSpectrum', hs, tp, options.onWarning);
+  warnSteepness('bretschneiderSpectrum', hs, tp, options);
   const omegaP = (2 * Math.PI) / tp;
   return Object.freeze({
     kind: 'bretschneider',
@@ -355,15 +366,9 @@ export function tabulatedSpectrum(table: SpectrumTable, options: TabulatedSpectr
   const last = n - 1;
   const densityAt = (w: number): number => {
     if (!(w >= omega[0]!) || w > omega[last]!) return 0;
-    let lo = 0;
-    let hi = last;
-    while (hi - lo > 1) {
-      const mid = (lo + hi) >> 1;
-      if (omega[mid]! <= w) lo = mid;
-      else hi = mid;
-    }
-    const f = (w - omega[lo]!) / (omega[hi]! - omega[lo]!);
-    return density[lo]! + f * (density[hi]! - density[lo]!);
+    const lo = bracketIndex(omega, w);
+    const f = (w - omega[lo]!) / (omega[lo + 1]! - omega[lo]!);
+    return density[lo]! + f * (density[lo + 1]! - density[lo]!);
   };
   return Object.freeze({
     kind: 'table',

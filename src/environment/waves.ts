@@ -2,18 +2,18 @@
  * Linear (Airy) regular waves: the dispersion relation, its derived lengths and speeds, and the regular
  * wave entity whose `elevation(x, y, t)` every model and the drawn ocean surface share (CONVENTIONS.md, "Waves").
  */
+import { VesselHydroError } from '../errors.js';
 import type { Complex } from '../math/complex.js';
 import { defaultEnvironment, type Environment } from './environment.js';
 
 /** Thrown for a wave parameter that cannot describe a physical linear wave; `field` names the parameter. */
-export class WaveParameterError extends RangeError {
+export class WaveParameterError extends VesselHydroError {
   /** The offending parameter, e.g. `omega` or `depth`. */
-  readonly field: string;
-  /** Creates the error for parameter `field` with its message. */
+  declare readonly field: string;
+  /** Creates the error (code `waves.invalid-parameter`) for parameter `field` with its message. */
   constructor(field: string, message: string) {
-    super(message);
+    super('waves.invalid-parameter', message, { field });
     this.name = 'WaveParameterError';
-    this.field = field;
   }
 }
 
@@ -233,4 +233,25 @@ export class RegularWave {
     else next.omega = this.omega;
     return new RegularWave(next);
   }
+}
+
+/**
+ * Encounter frequency ω_e = ω − k U cos β [rad/s] of a wave of frequency ω [rad/s] and heading β [rad]
+ * relative to a body moving at U [m/s] along its x axis, k from ω² = g k tanh(k h) (e.g. Faltinsen 1990,
+ * eq. 3.2 with β measured from the direction of travel). Negative for waves overtaking the body faster than
+ * their phase speed allows it to catch them. The one place the library computes ω_e (g and depth from the
+ * `Environment`; Jensen's deep-water model passes `{ g, depth: Infinity }`).
+ */
+export function encounterFrequency(omega: number, heading: number, speed: number, environment: Pick<Environment, 'g' | 'depth'> = defaultEnvironment): number {
+  if (speed === 0) return omega;
+  return encounterFrequencyFromWaveNumber(omega, waveNumber(omega, environment.depth, environment.g), heading, speed);
+}
+
+/**
+ * ω_e = ω − k U cos β [rad/s] for a wave whose wave number k [rad/m] is already known (a `RegularWave`'s `k`, an
+ * irregular sea's `waveNumber[i]`): the formula of {@link encounterFrequency} without solving the dispersion
+ * relation again, for loops over many components. Allocates nothing.
+ */
+export function encounterFrequencyFromWaveNumber(omega: number, k: number, heading: number, speed: number): number {
+  return omega - k * speed * Math.cos(heading);
 }

@@ -3,7 +3,11 @@
  * bodies on a period × heading grid (what WAMIT, Nemoh, Capytaine or the panel-method solver produce), with the
  * grid types the readers fill. Readers live in `io/`; this layer knows no file format.
  */
+import type { Matrix } from '../math/matrix.js';
 import type { Complex } from '../math/complex.js';
+import { VesselHydroError } from '../errors.js';
+import { axisIndex, type AxisLookupOptions } from './axes.js';
+import { dofIndex, resolveDof, type DofKey, type DofName } from './dofs.js';
 
 /**
  * Complex transfer functions on a period × heading grid, per metre of wave amplitude: exciting forces
@@ -23,29 +27,32 @@ export interface WamitTransferData {
 /** Mass and external force matrices of one body from a WAMIT `.frc` or `.mmx` file (dimensional, 6×6, SI). */
 export interface WamitForceMatrices {
   /** Rigid-body (or external) mass matrix [kg, kg·m, kg·m²], or null when the file does not give one. */
-  mass: number[][] | null;
+  mass: Matrix | null;
   /** External damping matrix Bᴱ [N·s/m …], or null. */
-  externalDamping: number[][] | null;
+  externalDamping: Matrix | null;
   /** External stiffness matrix Cᴱ [N/m …], or null. */
-  externalStiffness: number[][] | null;
+  externalStiffness: Matrix | null;
   /** `.frc` alternative 1 only: vertical centre of gravity VCG [m] relative to the body origin. */
   vcg?: number;
   /** `.frc` alternative 1 only: the radii of gyration matrix XPRDCT [m] (3×3). */
-  radiiOfGyration?: number[][];
+  radiiOfGyration?: Matrix;
   /**
    * `.frc` alternative 1 only: VCG and XPRDCT of every body when the file lists several (VCG(1), XPRDCT(1),
    * VCG(2), XPRDCT(2) …, as WEC-Sim's multibody examples do); the first entry equals `vcg` / `radiiOfGyration`.
    */
-  bodies?: { vcg: number; radiiOfGyration: number[][] }[];
+  bodies?: { vcg: number; radiiOfGyration: Matrix }[];
   /** `.frc` alternative 2 only: centre of gravity (XCG, YCG, ZCG) [m] as given. */
   centreOfGravity?: [number, number, number];
   /** `.frc` alternative 2 only: the water density RHO [kg/m³] as given. */
   rho?: number;
 }
 
-/** Converts a row-major Float64Array(n·n) into a fresh number[n][n]. */
-export function flatToMatrix(flat: ArrayLike<number>, n: number): number[][] {
-  const out: number[][] = [];
+/**
+ * Converts a row-major Float64Array(n·n) into a fresh n×n {@link Matrix}.
+ * @internal
+ */
+export function flatToMatrix(flat: ArrayLike<number>, n: number): Matrix {
+  const out: Matrix = [];
   for (let i = 0; i < n; i++) {
     const row = new Array<number>(n);
     for (let j = 0; j < n; j++) row[j] = flat[i * n + j]!;
@@ -57,6 +64,12 @@ export function flatToMatrix(flat: ArrayLike<number>, n: number): number[][] {
 /**
  * Hydrodynamic coefficients of one or several bodies on a period × heading grid, dimensional (SI), e^{+iωt},
  * phases relative to the incident wave at the earth origin. Matrices are 6N×6N in the DOF order of CONVENTIONS.md.
+ *
+ * Axes (STYLE.md rule 9): the first index of every coefficient is the period (`periods` [s], or `omegas` [rad/s]
+ * in the same order), excitation has a second index, the heading (`headings`, propagation direction β [rad]), and
+ * matrices and vectors run over the DOFs (`dofIndex('heave', body)`; names in `DOF_NAMES`). Look up by index
+ * (`addedMass(i)`, `excitation(i, h)`) or by value and name (`periodIndex(T)`, `headingIndex(β)`,
+ * `addedMassAt(T, 'heave', 'heave')`, `excitationAt(T, β, 'pitch')`).
  */
 export class HydroDatabase {
   /** Wave periods [s], ascending. */
@@ -68,10 +81,16 @@ export class HydroDatabase {
   /** 6N. */
   readonly dofCount: number;
   /** Restoring C (6N×6N) [N/m, N, N·m/rad], from `.hst`: hydrostatics plus weight. */
-  readonly restoring: number[][];
-  /** Added mass at ω = 0 (WAMIT PER = −1), row-major n×n, or null when the source has none. */
+  readonly restoring: Matrix;
+  /**
+   * Added mass at ω = 0 (WAMIT PER = −1), row-major n×n, or null when the source has none.
+   * @internal
+   */
   readonly addedMassZeroFrequencyFlat: Float64Array | null;
-  /** Added mass at ω = ∞ (WAMIT PER = 0), row-major n×n, or null when the source has none. */
+  /**
+   * Added mass at ω = ∞ (WAMIT PER = 0), row-major n×n, or null when the source has none.
+   * @internal
+   */
   readonly addedMassInfiniteFrequencyFlat: Float64Array | null;
   /** Mass and external matrices found in `.frc` / `.mmx`, if any were given. */
   readonly forceMatrices: WamitForceMatrices | null;
@@ -82,7 +101,7 @@ export class HydroDatabase {
   private readonly excitationFlat: Float64Array;
   private readonly restoringFlat: Float64Array;
 
-  /** Wraps dimensional SI data (kept, not copied): per-period 6N×6N added mass [kg, kg·m, kg·m²] and damping, interleaved excitation per (period, heading, DOF), row-major restoring; throws RangeError for mismatched sizes or unsorted periods. */
+  /** Wraps dimensional SI data (kept, not copied): per-period 6N×6N added mass [kg, kg·m, kg·m²] and damping, interleaved excitation per (period, heading, DOF), row-major restoring; throws VesselHydroError `hydro.invalid-data` for mismatched sizes or unsorted periods. */
   constructor(data: {
     periods: Float64Array;
     headings: Float64Array;
@@ -99,10 +118,10 @@ export class HydroDatabase {
     const n = data.dofCount;
     const nP = data.periods.length;
     const nH = data.headings.length;
-    if (data.addedMass.length !== nP || data.damping.length !== nP) throw new RangeError('HydroDatabase: one added-mass and one damping matrix per period are required.');
-    if (data.excitation.length !== nP * nH * n * 2) throw new RangeError(`HydroDatabase: excitation must hold ${nP}×${nH}×${n} complex values.`);
-    if (data.restoring.length !== n * n) throw new RangeError(`HydroDatabase: restoring must be ${n}×${n}.`);
-    for (let i = 1; i < nP; i++) if (!(data.periods[i]! > data.periods[i - 1]!)) throw new RangeError('HydroDatabase: periods must be strictly ascending.');
+    if (data.addedMass.length !== nP || data.damping.length !== nP) throw new VesselHydroError('hydro.invalid-data', 'HydroDatabase: one added-mass and one damping matrix per period are required.', { field: 'addedMass' });
+    if (data.excitation.length !== nP * nH * n * 2) throw new VesselHydroError('hydro.invalid-data', `HydroDatabase: excitation must hold ${nP}×${nH}×${n} complex values.`, { field: 'excitation' });
+    if (data.restoring.length !== n * n) throw new VesselHydroError('hydro.invalid-data', `HydroDatabase: restoring must be ${n}×${n}.`, { field: 'restoring' });
+    for (let i = 1; i < nP; i++) if (!(data.periods[i]! > data.periods[i - 1]!)) throw new VesselHydroError('hydro.invalid-data', 'HydroDatabase: periods must be strictly ascending.', { field: 'periods' });
     this.periods = data.periods;
     this.omegas = Float64Array.from(data.periods, (period) => (2 * Math.PI) / period);
     this.headings = data.headings;
@@ -123,13 +142,81 @@ export class HydroDatabase {
     return this.dofCount / 6;
   }
 
+  /** The axes of the coefficient arrays, in index order: excitation is period × heading × DOF, matrices period × DOF × DOF. */
+  get axes(): { readonly excitation: readonly ['period', 'heading', 'dof']; readonly matrices: readonly ['period', 'dof', 'dof'] } {
+    return { excitation: ['period', 'heading', 'dof'], matrices: ['period', 'dof', 'dof'] };
+  }
+
+  /**
+   * Index of wave period `period` [s] in {@link periods} (relative tolerance, default 1e-6).
+   * @throws VesselHydroError `hydro.value-not-found` naming the nearest periods
+   */
+  periodIndex(period: number, options?: AxisLookupOptions): number {
+    return axisIndex(this.periods, period, 'relative', { owner: 'HydroDatabase.periodIndex', field: 'period', unit: 's' }, options);
+  }
+
+  /**
+   * Index of circular frequency `omega` [rad/s] in {@link omegas} (relative tolerance, default 1e-6).
+   * @throws VesselHydroError `hydro.value-not-found` naming the nearest frequencies
+   */
+  omegaIndex(omega: number, options?: AxisLookupOptions): number {
+    return axisIndex(this.omegas, omega, 'relative', { owner: 'HydroDatabase.omegaIndex', field: 'omega', unit: 'rad/s' }, options);
+  }
+
+  /**
+   * Index of heading `heading` [rad] (propagation direction β, compared modulo 2π) in {@link headings}
+   * (absolute tolerance, default 1e-6 rad).
+   * @throws VesselHydroError `hydro.value-not-found` naming the nearest headings (in degrees)
+   */
+  headingIndex(heading: number, options?: AxisLookupOptions): number {
+    return axisIndex(this.headings, heading, 'heading', { owner: 'HydroDatabase.headingIndex', field: 'heading', unit: '°', scale: 180 / Math.PI }, options);
+  }
+
+  /** 0-based index of DOF `name` of body `body` (0-based) in this database's 6N DOFs; throws for a body ≥ N. */
+  dofIndex(name: DofName, body = 0): number {
+    return dofIndex(name, body, this.bodyCount);
+  }
+
+  /**
+   * Added mass A_ij [kg, kg·m, kg·m²] at the grid period `period` [s]: force in DOF `i` from acceleration of DOF `j`
+   * (each an index, a name of body 0, or `{ name, body }`).
+   * @throws VesselHydroError when the period is not on the grid or a DOF is unknown
+   */
+  addedMassAt(period: number, i: DofKey, j: DofKey, options?: AxisLookupOptions): number {
+    return this.matrixEntry(this.addedMassFlat, period, i, j, options);
+  }
+
+  /**
+   * Radiation damping B_ij [kg/s, kg·m/s, kg·m²/s] at the grid period `period` [s] (DOFs as in {@link addedMassAt}).
+   * @throws VesselHydroError when the period is not on the grid or a DOF is unknown
+   */
+  dampingAt(period: number, i: DofKey, j: DofKey, options?: AxisLookupOptions): number {
+    return this.matrixEntry(this.dampingFlat, period, i, j, options);
+  }
+
+  /** Restoring C_ij [N/m, N, N·m/rad] for DOFs `i`, `j` (index, name of body 0, or `{ name, body }`). */
+  restoringAt(i: DofKey, j: DofKey): number {
+    const n = this.dofCount;
+    return this.restoringFlat[resolveDof(i, n, 'HydroDatabase.restoringAt') * n + resolveDof(j, n, 'HydroDatabase.restoringAt')]!;
+  }
+
+  /**
+   * Exciting force per metre of wave amplitude X [N/m, N·m/m] at grid period `period` [s] and heading `heading` [rad]
+   * for DOF `dof`, as a new Complex.
+   * @throws VesselHydroError when the period or heading is not on the grid or the DOF is unknown
+   */
+  excitationAt(period: number, heading: number, dof: DofKey, options?: { period?: AxisLookupOptions; heading?: AxisLookupOptions }): Complex {
+    const at = this.excitationOffset(this.periodIndex(period, options?.period), this.headingIndex(heading, options?.heading)) + 2 * resolveDof(dof, this.dofCount, 'HydroDatabase.excitationAt');
+    return { re: this.excitationFlat[at]!, im: this.excitationFlat[at + 1]! };
+  }
+
   /** Added mass A(ω) at period index `iPeriod` as a new 6N×6N array [kg, kg·m, kg·m²]. */
-  addedMass(iPeriod: number): number[][] {
+  addedMass(iPeriod: number): Matrix {
     return flatToMatrix(this.addedMassRowMajor(iPeriod), this.dofCount);
   }
 
   /** Radiation damping B(ω) at period index `iPeriod` as a new 6N×6N array [kg/s, kg·m/s, kg·m²/s]. */
-  damping(iPeriod: number): number[][] {
+  damping(iPeriod: number): Matrix {
     return flatToMatrix(this.dampingRowMajor(iPeriod), this.dofCount);
   }
 
@@ -143,45 +230,61 @@ export class HydroDatabase {
   }
 
   /** Added mass at ω = ∞ (6N×6N), e.g. for a time-domain model, or null when the source had none. */
-  get addedMassInfiniteFrequency(): number[][] | null {
+  get addedMassInfiniteFrequency(): Matrix | null {
     return this.addedMassInfiniteFrequencyFlat && flatToMatrix(this.addedMassInfiniteFrequencyFlat, this.dofCount);
   }
 
   /** Added mass at ω = 0 (6N×6N), or null when the source had none. */
-  get addedMassZeroFrequency(): number[][] | null {
+  get addedMassZeroFrequency(): Matrix | null {
     return this.addedMassZeroFrequencyFlat && flatToMatrix(this.addedMassZeroFrequencyFlat, this.dofCount);
   }
 
-  /** Row-major read-only view of A at `iPeriod` (no copy; for solvers). */
+  /** Row-major read-only view of A at `iPeriod` (no copy; for solvers).
+   * @internal
+   */
   addedMassRowMajor(iPeriod: number): Float64Array {
     return this.checkedPeriod(this.addedMassFlat, iPeriod);
   }
 
-  /** Row-major read-only view of B at `iPeriod` (no copy; for solvers). */
+  /** Row-major read-only view of B at `iPeriod` (no copy; for solvers).
+   * @internal
+   */
   dampingRowMajor(iPeriod: number): Float64Array {
     return this.checkedPeriod(this.dampingFlat, iPeriod);
   }
 
-  /** Row-major view of C (no copy). */
+  /** Row-major view of C (no copy).
+   * @internal
+   */
   restoringRowMajor(): Float64Array {
     return this.restoringFlat;
   }
 
-  /** Interleaved (re, im) excitation of all periods × headings × DOFs (no copy); see {@link excitationOffset}. */
+  /** Interleaved (re, im) excitation of all periods × headings × DOFs (no copy); see {@link excitationOffset}.
+   * @internal
+   */
   excitationInterleaved(): Float64Array {
     return this.excitationFlat;
   }
 
-  /** Index in {@link excitationInterleaved} of the real part of DOF 0 at (iPeriod, iHeading). */
+  /** Index in {@link excitationInterleaved} of the real part of DOF 0 at (iPeriod, iHeading).
+   * @internal
+   */
   excitationOffset(iPeriod: number, iHeading: number): number {
-    if (!(iPeriod >= 0 && iPeriod < this.periods.length && Number.isInteger(iPeriod))) throw new RangeError(`HydroDatabase: period index ${iPeriod} outside 0..${this.periods.length - 1}.`);
-    if (!(iHeading >= 0 && iHeading < this.headings.length && Number.isInteger(iHeading))) throw new RangeError(`HydroDatabase: heading index ${iHeading} outside 0..${this.headings.length - 1}.`);
+    if (!(iPeriod >= 0 && iPeriod < this.periods.length && Number.isInteger(iPeriod))) throw new VesselHydroError('hydro.index-out-of-range', `HydroDatabase: period index ${iPeriod} outside 0..${this.periods.length - 1}.`, { field: 'iPeriod' });
+    if (!(iHeading >= 0 && iHeading < this.headings.length && Number.isInteger(iHeading))) throw new VesselHydroError('hydro.index-out-of-range', `HydroDatabase: heading index ${iHeading} outside 0..${this.headings.length - 1}.`, { field: 'iHeading' });
     return 2 * (iPeriod * this.headings.length + iHeading) * this.dofCount;
+  }
+
+  private matrixEntry(list: Float64Array[], period: number, i: DofKey, j: DofKey, options: AxisLookupOptions | undefined): number {
+    const n = this.dofCount;
+    const matrix = list[this.periodIndex(period, options)]!;
+    return matrix[resolveDof(i, n, 'HydroDatabase') * n + resolveDof(j, n, 'HydroDatabase')]!;
   }
 
   private checkedPeriod(list: Float64Array[], iPeriod: number): Float64Array {
     const matrix = list[iPeriod];
-    if (matrix === undefined) throw new RangeError(`HydroDatabase: period index ${iPeriod} outside 0..${this.periods.length - 1}.`);
+    if (matrix === undefined) throw new VesselHydroError('hydro.index-out-of-range', `HydroDatabase: period index ${iPeriod} outside 0..${this.periods.length - 1}.`, { field: 'iPeriod' });
     return matrix;
   }
 }

@@ -4,6 +4,8 @@
  * for every period and heading of a {@link HydroDatabase}, with a preallocated complex LU of size 6N. Bᴱ and Cᴱ are
  * the user's (viscous roll damping, moorings, hawsers), so changing a mooring gives new RAOs without a BEM rerun.
  */
+import type { Matrix, ReadonlyMatrix } from '../math/matrix.js';
+import { VesselHydroError } from '../errors.js';
 import { complexLuFactor, complexLuSolve } from '../math/linear.js';
 import type { HydroDatabase } from './database.js';
 import type { WarningHandler } from '../warnings.js';
@@ -12,28 +14,28 @@ import { RaoTable } from './raoTable.js';
 /** Matrices the user adds to the BEM coefficients, 6N×6N in the DOF order of CONVENTIONS.md. */
 export interface SolveRaosOptions {
   /** Rigid-body mass matrix M [kg, kg·m, kg·m²] about each body origin (see `rigidBodyMassMatrix`, `blockDiagonal`). */
-  mass: readonly (readonly number[])[];
+  mass: ReadonlyMatrix;
   /** External linear damping Bᴱ [N·s/m, N·m·s/rad …] (e.g. {@link criticalDampingMatrix}); default zero. */
-  externalDamping?: readonly (readonly number[])[];
+  externalDamping?: ReadonlyMatrix;
   /** External stiffness Cᴱ [N/m, N·m/rad …] (moorings, hawsers, fenders); default zero. */
-  externalStiffness?: readonly (readonly number[])[];
+  externalStiffness?: ReadonlyMatrix;
   /** Body origins in the earth frame, passed to the resulting {@link RaoTable} for its poses. */
   bodyOrigins?: readonly (readonly number[])[];
   /** Warning handler for the resulting table (period extrapolation, heading gaps). */
   onWarning?: WarningHandler;
 }
 
-function checkedFlat(matrix: readonly (readonly number[])[] | undefined, n: number, name: string): Float64Array {
+function checkedFlat(matrix: ReadonlyMatrix | undefined, n: number, name: string): Float64Array {
   const flat = new Float64Array(n * n);
   if (matrix === undefined) return flat;
   if (matrix.length !== n || matrix.some((row) => row.length !== n)) {
     const shape = `${matrix.length}×${matrix[0]?.length ?? 0}`;
-    throw new RangeError(`solveRaos: ${name} is ${shape} but the hydrodynamic data has ${n} DOFs; give a ${n}×${n} matrix (blockDiagonal() assembles one from 6×6 blocks).`);
+    throw new VesselHydroError('hydro.invalid-matrix', `solveRaos: ${name} is ${shape} but the hydrodynamic data has ${n} DOFs; give a ${n}×${n} matrix (blockDiagonal() assembles one from 6×6 blocks).`, { field: name });
   }
   for (let i = 0; i < n; i++) {
     for (let j = 0; j < n; j++) {
       const value = matrix[i]![j]!;
-      if (!Number.isFinite(value)) throw new RangeError(`solveRaos: ${name}[${i}][${j}] is ${value}; every entry must be a finite number.`);
+      if (!Number.isFinite(value)) throw new VesselHydroError('hydro.invalid-matrix', `solveRaos: ${name}[${i}][${j}] is ${value}; every entry must be a finite number.`, { field: `${name}[${i}][${j}]` });
       flat[i * n + j] = value;
     }
   }
@@ -44,7 +46,7 @@ function checkedFlat(matrix: readonly (readonly number[])[] | undefined, n: numb
  * Solves the coupled equation of motion (seed paper Eq. 5) for every period × heading of `db` and returns the
  * motion RAOs per metre of wave amplitude [m/m, rad/m], e^{+iωt}, phases relative to the wave at the earth origin.
  * One complex LU factorisation per period serves all headings; the loop allocates nothing.
- * @throws RangeError when a matrix has the wrong shape or a non-finite entry; SingularMatrixError when the
+ * @throws VesselHydroError (`hydro.invalid-matrix`) when a matrix has the wrong shape or a non-finite entry; SingularMatrixError when the
  *   impedance matrix is singular (a DOF without mass, stiffness and damping)
  */
 export function solveRaos(db: HydroDatabase, options: SolveRaosOptions): RaoTable {
@@ -122,14 +124,14 @@ function addedMassDiagonalAt(db: HydroDatabase, dof: number, omega: number): num
  * with A interpolated linearly in ω between the tabulated periods and constant outside them. The root is
  * bracketed on the table and refined by bisection, so it is found also where A(ω) is steep or locally
  * negative (gap resonances between bodies). Returns `Infinity` for a DOF without restoring.
- * @throws RangeError when no positive root exists (M + A never positive)
+ * @throws VesselHydroError (`hydro.no-natural-period`) when no positive root exists (M + A never positive)
  */
-export function naturalPeriod(db: HydroDatabase, mass: readonly (readonly number[])[], dof: number, externalStiffness?: readonly (readonly number[])[]): number {
+export function naturalPeriod(db: HydroDatabase, mass: ReadonlyMatrix, dof: number, externalStiffness?: ReadonlyMatrix): number {
   const n = db.dofCount;
-  if (!(Number.isInteger(dof) && dof >= 0 && dof < n)) throw new RangeError(`naturalPeriod: dof ${dof} outside 0..${n - 1}.`);
+  if (!(Number.isInteger(dof) && dof >= 0 && dof < n)) throw new VesselHydroError('hydro.index-out-of-range', `naturalPeriod: dof ${dof} outside 0..${n - 1}.`, { field: 'dof' });
   const stiffness = db.restoring[dof]![dof]! + (externalStiffness?.[dof]?.[dof] ?? 0);
   const inertia = mass[dof]?.[dof];
-  if (inertia === undefined || !(inertia > 0)) throw new RangeError(`naturalPeriod: mass[${dof}][${dof}] must be positive.`);
+  if (inertia === undefined || !(inertia > 0)) throw new VesselHydroError('hydro.invalid-matrix', `naturalPeriod: mass[${dof}][${dof}] must be positive.`, { field: `mass[${dof}][${dof}]` });
   if (!(stiffness > 0)) return Infinity;
   const omegas = db.omegas; // descending
   const last = omegas.length - 1;
@@ -151,7 +153,7 @@ export function naturalPeriod(db: HydroDatabase, mass: readonly (readonly number
   }
   const inertiaHigh = inertia + db.addedMassRowMajor(0)[dof * n + dof]!;
   if (inertiaHigh > 0 && Math.sqrt(stiffness / inertiaHigh) >= omegas[0]!) return (2 * Math.PI) / Math.sqrt(stiffness / inertiaHigh);
-  throw new RangeError(`naturalPeriod: DOF ${dof} has no natural frequency: ω²(M + A(ω)) never reaches C; check the mass and restoring of that DOF.`);
+  throw new VesselHydroError('hydro.no-natural-period', `naturalPeriod: DOF ${dof} has no natural frequency: ω²(M + A(ω)) never reaches C; check the mass and restoring of that DOF.`, { field: 'dof' });
 }
 
 /**
@@ -161,13 +163,13 @@ export function naturalPeriod(db: HydroDatabase, mass: readonly (readonly number
  * the usual linearised viscous roll damping (Journée & Massie 2001, Offshore Hydromechanics, ch. 6).
  * DOFs without restoring get no damping.
  */
-export function criticalDampingMatrix(db: HydroDatabase, mass: readonly (readonly number[])[], percentOfCritical: readonly number[], externalStiffness?: readonly (readonly number[])[]): number[][] {
+export function criticalDampingMatrix(db: HydroDatabase, mass: ReadonlyMatrix, percentOfCritical: readonly number[], externalStiffness?: ReadonlyMatrix): Matrix {
   const n = db.dofCount;
-  if (percentOfCritical.length !== n) throw new RangeError(`criticalDampingMatrix: percentOfCritical has ${percentOfCritical.length} entries; give one per DOF (${n}).`);
-  const out: number[][] = Array.from({ length: n }, () => new Array<number>(n).fill(0));
+  if (percentOfCritical.length !== n) throw new VesselHydroError('hydro.invalid-option', `criticalDampingMatrix: percentOfCritical has ${percentOfCritical.length} entries; give one per DOF (${n}).`, { field: 'percentOfCritical' });
+  const out: Matrix = Array.from({ length: n }, () => new Array<number>(n).fill(0));
   for (let dof = 0; dof < n; dof++) {
     const percent = percentOfCritical[dof]!;
-    if (!(percent >= 0) || !Number.isFinite(percent)) throw new RangeError(`criticalDampingMatrix: percentOfCritical[${dof}] is ${percent}; give a non-negative percentage.`);
+    if (!(percent >= 0) || !Number.isFinite(percent)) throw new VesselHydroError('hydro.invalid-option', `criticalDampingMatrix: percentOfCritical[${dof}] is ${percent}; give a non-negative percentage.`, { field: `percentOfCritical[${dof}]` });
     if (percent === 0) continue;
     const period = naturalPeriod(db, mass, dof, externalStiffness);
     if (!Number.isFinite(period)) continue;

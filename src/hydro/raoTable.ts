@@ -8,6 +8,11 @@ import type { Complex } from '../math/complex.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
 import type { WamitTransferData } from './database.js';
 import { waveNumber } from '../environment/waves.js';
+import { defaultEnvironment } from '../environment/environment.js';
+import { VesselHydroError } from '../errors.js';
+import { bracketIndex } from '../math/interpolate.js';
+import { axisIndex, type AxisLookupOptions } from './axes.js';
+import { dofIndex, resolveDof, type DofKey, type DofName } from './dofs.js';
 
 /** Grid data a table is built from; the shape of `parseWamit4`'s result and of the plain RAO table reader. */
 export type RaoData = WamitTransferData;
@@ -25,7 +30,7 @@ export interface RaoTableOptions {
    * separate runs). `body-origin` phases are converted once on construction: ξ_earth = ξ_body·e^{−ik(x_b cos β + y_b sin β)}.
    */
   phaseReference?: 'earth-origin' | 'body-origin';
-  /** Gravity [m/s²] for the wave number of the `body-origin` conversion; default 9.81. */
+  /** Gravity [m/s²] for the wave number of the `body-origin` conversion; default `defaultEnvironment.g` (9.81). */
   g?: number;
   /** Water depth [m] for the wave number of the `body-origin` conversion; default Infinity (deep water). */
   depth?: number;
@@ -42,6 +47,10 @@ const TWO_PI = 2 * Math.PI;
  * Complex motion RAOs ξ [m/m for translations, rad/m for rotations] over periods × headings × 6N DOFs, e^{+iωt},
  * phases relative to the incident wave at the earth origin. Interpolation is linear in ω and in heading
  * (with wrap-around at 0/2π) on (Re, Im), constant outside the period range.
+ *
+ * Axes (STYLE.md rule 9): values are period (`periods` [s], `omegas` [rad/s]) × heading (`headings` [rad]) × DOF
+ * (`dofIndex('heave', body)`); look up by index (`value(i, h, dof)`) or by value and name
+ * (`valueAt(T, β, 'heave')`, `periodIndex(T)`, `headingIndex(β)`).
  */
 export class RaoTable {
   /** Wave periods [s], ascending. */
@@ -67,17 +76,17 @@ export class RaoTable {
   private readonly largestHeadingGapOk: number;
   private readonly scratch: Float64Array;
 
-  /** Copies the table (periods [s] and headings [rad] strictly ascending, 6N DOFs); throws RangeError for a DOF count that is not a multiple of 6, wrong sizes or unsorted axes. */
+  /** Copies the table (periods [s] and headings [rad] strictly ascending, 6N DOFs); throws VesselHydroError (`rao.invalid-data`) for a DOF count that is not a multiple of 6, wrong sizes or unsorted axes. */
   constructor(data: RaoData, options: RaoTableOptions = {}) {
     const { periods, headings, dofCount: n } = data;
-    if (!(n > 0 && n % 6 === 0)) throw new RangeError(`RaoTable: dofCount must be a positive multiple of 6, got ${n}.`);
-    if (periods.length === 0 || headings.length === 0) throw new RangeError('RaoTable: needs at least one period and one heading.');
-    if (data.values.length !== periods.length * headings.length * n * 2) throw new RangeError(`RaoTable: values must hold ${periods.length}×${headings.length}×${n} complex numbers.`);
-    for (let i = 1; i < periods.length; i++) if (!(periods[i]! > periods[i - 1]!)) throw new RangeError('RaoTable: periods must be strictly ascending.');
-    for (let i = 1; i < headings.length; i++) if (!(headings[i]! > headings[i - 1]!)) throw new RangeError('RaoTable: headings must be strictly ascending.');
+    if (!(n > 0 && n % 6 === 0)) throw new VesselHydroError('rao.invalid-data', `RaoTable: dofCount must be a positive multiple of 6, got ${n}.`, { field: 'dofCount' });
+    if (periods.length === 0 || headings.length === 0) throw new VesselHydroError('rao.invalid-data', 'RaoTable: needs at least one period and one heading.', { field: 'periods' });
+    if (data.values.length !== periods.length * headings.length * n * 2) throw new VesselHydroError('rao.invalid-data', `RaoTable: values must hold ${periods.length}×${headings.length}×${n} complex numbers.`, { field: 'values' });
+    for (let i = 1; i < periods.length; i++) if (!(periods[i]! > periods[i - 1]!)) throw new VesselHydroError('rao.invalid-data', 'RaoTable: periods must be strictly ascending.', { field: 'periods' });
+    for (let i = 1; i < headings.length; i++) if (!(headings[i]! > headings[i - 1]!)) throw new VesselHydroError('rao.invalid-data', 'RaoTable: headings must be strictly ascending.', { field: 'headings' });
     const bodies = n / 6;
     const origins = options.bodyOrigins ?? [];
-    if (origins.length !== 0 && origins.length !== bodies) throw new RangeError(`RaoTable: bodyOrigins has ${origins.length} entries for ${bodies} bodies.`);
+    if (origins.length !== 0 && origins.length !== bodies) throw new VesselHydroError('rao.invalid-option', `RaoTable: bodyOrigins has ${origins.length} entries for ${bodies} bodies.`, { field: 'bodyOrigins' });
     this.bodyOrigins = Array.from({ length: bodies }, (_, b) => {
       const o = origins[b] ?? [0, 0, 0];
       return [o[0] ?? 0, o[1] ?? 0, o[2] ?? 0] as [number, number, number];
@@ -87,7 +96,7 @@ export class RaoTable {
     this.dofCount = n;
     this.values = Float64Array.from(data.values);
     this.onWarning = options.onWarning ?? ignoreWarnings;
-    if (options.phaseReference === 'body-origin') this.referToEarthOrigin(options.g ?? 9.81, options.depth ?? Infinity);
+    if (options.phaseReference === 'body-origin') this.referToEarthOrigin(options.g ?? defaultEnvironment.g, options.depth ?? defaultEnvironment.depth);
 
     const nP = periods.length;
     this.omegaAscending = new Float64Array(nP);
@@ -111,6 +120,59 @@ export class RaoTable {
     this.scratch = new Float64Array(2 * n);
   }
 
+  /** Circular frequencies ω = 2π/T [rad/s], in the order of {@link periods} (so descending). */
+  get omegas(): Float64Array {
+    return Float64Array.from(this.periods, (period) => TWO_PI / period);
+  }
+
+  /** Number of bodies N (dofCount / 6). */
+  get bodyCount(): number {
+    return this.dofCount / 6;
+  }
+
+  /** The axes of the values, in index order: period × heading × DOF. */
+  get axes(): readonly ['period', 'heading', 'dof'] {
+    return ['period', 'heading', 'dof'];
+  }
+
+  /**
+   * Index of wave period `period` [s] in {@link periods} (relative tolerance, default 1e-6).
+   * @throws VesselHydroError `hydro.value-not-found` naming the nearest periods
+   */
+  periodIndex(period: number, options?: AxisLookupOptions): number {
+    return axisIndex(this.periods, period, 'relative', { owner: 'RaoTable.periodIndex', field: 'period', unit: 's' }, options);
+  }
+
+  /**
+   * Index of circular frequency `omega` [rad/s] on the period axis (relative tolerance, default 1e-6).
+   * @throws VesselHydroError `hydro.value-not-found` naming the nearest frequencies
+   */
+  omegaIndex(omega: number, options?: AxisLookupOptions): number {
+    return axisIndex(this.omegas, omega, 'relative', { owner: 'RaoTable.omegaIndex', field: 'omega', unit: 'rad/s' }, options);
+  }
+
+  /**
+   * Index of heading `heading` [rad] (compared modulo 2π) in {@link headings} (absolute tolerance, default 1e-6 rad).
+   * @throws VesselHydroError `hydro.value-not-found` naming the nearest headings (in degrees)
+   */
+  headingIndex(heading: number, options?: AxisLookupOptions): number {
+    return axisIndex(this.headings, heading, 'heading', { owner: 'RaoTable.headingIndex', field: 'heading', unit: '°', scale: 180 / Math.PI }, options);
+  }
+
+  /** 0-based index of DOF `name` of body `body` (0-based) in this table's 6N DOFs; throws for a body ≥ N. */
+  dofIndex(name: DofName, body = 0): number {
+    return dofIndex(name, body, this.bodyCount);
+  }
+
+  /**
+   * ξ at the grid period `period` [s] and heading `heading` [rad] for `dof` (index, name of body 0, or
+   * `{ name, body }`), as a new Complex [m/m or rad/m]; no interpolation (see {@link interpolate}).
+   * @throws VesselHydroError when the period or heading is not on the grid or the DOF is unknown
+   */
+  valueAt(period: number, heading: number, dof: DofKey, options?: { period?: AxisLookupOptions; heading?: AxisLookupOptions }): Complex {
+    return this.value(this.periodIndex(period, options?.period), this.headingIndex(heading, options?.heading), resolveDof(dof, this.dofCount, 'RaoTable.valueAt'));
+  }
+
   /** ξ at grid point (iPeriod, iHeading) for `dof` (0-based), as a new Complex [m/m or rad/m]. */
   value(iPeriod: number, iHeading: number, dof: number): Complex {
     const at = this.offset(iPeriod, iHeading, dof);
@@ -122,7 +184,7 @@ export class RaoTable {
    * period range (flagged once through `onWarning`). Returns a new Complex.
    */
   interpolate(omega: number, heading: number, dof: number): Complex {
-    if (!(Number.isInteger(dof) && dof >= 0 && dof < this.dofCount)) throw new RangeError(`RaoTable.interpolate: dof ${dof} outside 0..${this.dofCount - 1}.`);
+    if (!(Number.isInteger(dof) && dof >= 0 && dof < this.dofCount)) throw new VesselHydroError('hydro.index-out-of-range', `RaoTable.interpolate: dof ${dof} outside 0..${this.dofCount - 1}.`, { field: 'dof' });
     this.interpolateAllInto(omega, heading, this.scratch);
     return { re: this.scratch[2 * dof]!, im: this.scratch[2 * dof + 1]! };
   }
@@ -133,7 +195,7 @@ export class RaoTable {
    */
   interpolateAllInto(omega: number, heading: number, out: Float64Array): Float64Array {
     const n = this.dofCount;
-    if (!(omega > 0) || !Number.isFinite(heading)) throw new RangeError(`RaoTable: omega must be positive [rad/s] and heading finite [rad], got ${omega}, ${heading}.`);
+    if (!(omega > 0) || !Number.isFinite(heading)) throw new VesselHydroError('rao.invalid-argument', `RaoTable: omega must be positive [rad/s] and heading finite [rad], got ${omega}, ${heading}.`, { field: omega > 0 ? 'heading' : 'omega' });
     // Frequency bracket.
     const ws = this.omegaAscending;
     const nW = ws.length;
@@ -152,16 +214,9 @@ export class RaoTable {
         this.onWarning({ code: 'rao.period-extrapolated', message: `RaoTable: wave period ${(TWO_PI / omega).toFixed(3)} s is shorter than the table's shortest period ${this.periods[0]} s; the RAO at that period is used (constant extrapolation). Extend the BEM run to shorter periods.` });
       }
     } else {
-      let lo = 0;
-      let hi = nW - 1;
-      while (hi - lo > 1) {
-        const mid = (lo + hi) >> 1;
-        if (ws[mid]! <= omega) lo = mid;
-        else hi = mid;
-      }
-      w0 = lo;
-      w1 = hi;
-      tw = (omega - ws[lo]!) / (ws[hi]! - ws[lo]!);
+      w0 = bracketIndex(ws, omega);
+      w1 = w0 + 1;
+      tw = (omega - ws[w0]!) / (ws[w1]! - ws[w0]!);
     }
     if (Math.abs(heading) > 2 * TWO_PI && !this.warnedDegrees) {
       this.warnedDegrees = true;
@@ -183,17 +238,10 @@ export class RaoTable {
         const from = h >= hs[nHw - 1]! ? h - hs[nHw - 1]! : h + TWO_PI - hs[nHw - 1]!;
         th = from / gap;
       } else {
-        let lo = 0;
-        let hi = nHw - 1;
-        while (hi - lo > 1) {
-          const mid = (lo + hi) >> 1;
-          if (hs[mid]! <= h) lo = mid;
-          else hi = mid;
-        }
-        h0 = lo;
-        h1 = hi;
-        gap = hs[hi]! - hs[lo]!;
-        th = (h - hs[lo]!) / gap;
+        h0 = bracketIndex(hs, h);
+        h1 = h0 + 1;
+        gap = hs[h1]! - hs[h0]!;
+        th = (h - hs[h0]!) / gap;
       }
       if (gap > this.largestHeadingGapOk && th > 1e-12 && th < 1 - 1e-12 && !this.warnedGap) {
         this.warnedGap = true;
@@ -225,15 +273,18 @@ export class RaoTable {
     return out;
   }
 
-  /** Interleaved (re, im) values, index 2·((iPeriod·nHeadings + iHeading)·dofCount + dof) (no copy). */
+  /**
+   * Interleaved (re, im) values, index 2·((iPeriod·nHeadings + iHeading)·dofCount + dof) (no copy).
+   * @internal
+   */
   interleaved(): Float64Array {
     return this.values;
   }
 
   private offset(iPeriod: number, iHeading: number, dof: number): number {
-    if (!(Number.isInteger(iPeriod) && iPeriod >= 0 && iPeriod < this.periods.length)) throw new RangeError(`RaoTable: period index ${iPeriod} outside 0..${this.periods.length - 1}.`);
-    if (!(Number.isInteger(iHeading) && iHeading >= 0 && iHeading < this.headings.length)) throw new RangeError(`RaoTable: heading index ${iHeading} outside 0..${this.headings.length - 1}.`);
-    if (!(Number.isInteger(dof) && dof >= 0 && dof < this.dofCount)) throw new RangeError(`RaoTable: dof ${dof} outside 0..${this.dofCount - 1}.`);
+    if (!(Number.isInteger(iPeriod) && iPeriod >= 0 && iPeriod < this.periods.length)) throw new VesselHydroError('hydro.index-out-of-range', `RaoTable: period index ${iPeriod} outside 0..${this.periods.length - 1}.`, { field: 'iPeriod' });
+    if (!(Number.isInteger(iHeading) && iHeading >= 0 && iHeading < this.headings.length)) throw new VesselHydroError('hydro.index-out-of-range', `RaoTable: heading index ${iHeading} outside 0..${this.headings.length - 1}.`, { field: 'iHeading' });
+    if (!(Number.isInteger(dof) && dof >= 0 && dof < this.dofCount)) throw new VesselHydroError('hydro.index-out-of-range', `RaoTable: dof ${dof} outside 0..${this.dofCount - 1}.`, { field: 'dof' });
     return 2 * ((iPeriod * this.headings.length + iHeading) * this.dofCount + dof);
   }
 

@@ -6,7 +6,7 @@
  * to WAMIT's e^{+iωt} (CONVENTIONS.md, "Complex amplitudes and phase"; Capytaine docs, "Conventions").
  */
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
-import { parseFortranNumber, SortedKeys, WamitParseError } from './wamitError.js';
+import { isDataLine, parseFortranNumber, SortedKeys, textLines, WamitParseError } from './text.js';
 import { HydroDatabase, type WamitTransferData } from '../hydro/database.js';
 import type { Wamit1Data } from './wamit.js';
 
@@ -25,38 +25,40 @@ interface Zone {
   rows: { line: number; values: number[] }[];
 }
 
-/** Splits a Tecplot text into zones: a block of numeric rows after one or more title lines. */
+const CODE = { code: 'nemoh.parse' } as const;
+
+/**
+ * Splits a Tecplot text into zones: a block of numeric rows after one or more title lines. A line is a title
+ * when it is not meant as a row of numbers (`isDataLine`); a row whose values do not all parse is an error naming
+ * its line and the column of the bad token, not a title.
+ */
 function zonesOf(text: string, fileName: string): Zone[] {
-  const lines = text.split(/\r\n|\n|\r/);
+  const lines = textLines(text);
   const zones: Zone[] = [];
   let title = '';
   let titleLine = 0;
   let current: Zone | null = null;
-  let lastFilled = lines.length - 1;
-  while (lastFilled >= 0 && lines[lastFilled]!.trim() === '') lastFilled--;
   for (let index = 0; index < lines.length; index++) {
-    const trimmed = lines[index]!.trim();
-    if (trimmed === '') continue;
-    const tokens = trimmed.split(/\s+/);
-    const first = parseFortranNumber(tokens[0]!);
-    if (Number.isNaN(first) && !/^[+-]?(nan|inf)/i.test(tokens[0]!)) {
-      title = trimmed;
-      titleLine = index + 1;
+    const line = lines[index]!;
+    if (!isDataLine(line)) {
+      title = line.text;
+      titleLine = line.line;
       current = null;
       continue;
     }
+    const { tokens } = line;
     const values = tokens.map(parseFortranNumber);
     const bad = values.findIndex((value) => !Number.isFinite(value));
-    if (bad >= 0) throw new WamitParseError(fileName, index + 1, `column ${bad + 1} is '${tokens[bad]}', not a finite number.`);
+    if (bad >= 0) throw new WamitParseError(fileName, line.line, `column ${bad + 1} is '${tokens[bad]}', not a finite number.`, { ...CODE, column: line.columns[bad]! });
     if (current === null) {
       current = { title, titleLine, rows: [] };
       zones.push(current);
     }
     if (current.rows.length > 0 && values.length !== current.rows[0]!.values.length) {
-      const reason = index === lastFilled && values.length < current.rows[0]!.values.length ? ' (the file looks truncated)' : '';
-      throw new WamitParseError(fileName, index + 1, `found ${values.length} columns, expected ${current.rows[0]!.values.length} like the zone's first row on line ${current.rows[0]!.line}${reason}.`);
+      const reason = index === lines.length - 1 && values.length < current.rows[0]!.values.length ? ' (the file looks truncated)' : '';
+      throw new WamitParseError(fileName, line.line, `found ${values.length} columns, expected ${current.rows[0]!.values.length} like the zone's first row on line ${current.rows[0]!.line}${reason}.`, CODE);
     }
-    current.rows.push({ line: index + 1, values });
+    current.rows.push({ line: line.line, values });
   }
   return zones;
 }
@@ -67,10 +69,10 @@ function periodGrid(zones: Zone[], fileName: string): { periods: Float64Array; r
   const maps = zones.map((zone) => {
     const map = new Map<number, { line: number; values: number[] }>();
     for (const row of zone.rows) {
-      if (!(row.values[0]! > 0)) throw new WamitParseError(fileName, row.line, `column 1 (ω) is ${row.values[0]}; frequencies must be positive rad/s.`);
+      if (!(row.values[0]! > 0)) throw new WamitParseError(fileName, row.line, `column 1 (ω) is ${row.values[0]}; frequencies must be positive rad/s.`, CODE);
       const ip = keys.indexOf((2 * Math.PI) / row.values[0]!);
       const previous = map.get(ip);
-      if (previous !== undefined) throw new WamitParseError(fileName, row.line, `duplicate row for ω = ${row.values[0]} rad/s in this zone (first given on line ${previous.line}); remove one of them.`);
+      if (previous !== undefined) throw new WamitParseError(fileName, row.line, `duplicate row for ω = ${row.values[0]} rad/s in this zone (first given on line ${previous.line}, CODE); remove one of them.`);
       map.set(ip, row);
     }
     return map;
@@ -79,7 +81,7 @@ function periodGrid(zones: Zone[], fileName: string): { periods: Float64Array; r
     periods: keys.values,
     rowOfPeriod: (zone, ip) => {
       const row = maps[zones.indexOf(zone)]!.get(ip);
-      if (row === undefined) throw new WamitParseError(fileName, zone.titleLine, `zone '${zone.title}' has no row for ω = ${((2 * Math.PI) / keys.values[ip]!).toPrecision(6)} rad/s, which other zones have; every zone needs the same frequencies.`);
+      if (row === undefined) throw new WamitParseError(fileName, zone.titleLine, `zone '${zone.title}' has no row for ω = ${((2 * Math.PI) / keys.values[ip]!).toPrecision(6)} rad/s, which other zones have; every zone needs the same frequencies.`, CODE);
       return row;
     },
   };
@@ -94,11 +96,11 @@ export function parseNemohRadiation(text: string, opts?: NemohOptions): Wamit1Da
   const fileName = opts?.fileName ?? 'RadiationCoefficients.tec';
   const zones = zonesOf(text, fileName);
   const n = zones.length;
-  if (n === 0) throw new WamitParseError(fileName, 0, 'no numeric rows found; is this a Nemoh RadiationCoefficients.tec file?');
-  if (n % 6 !== 0) throw new WamitParseError(fileName, 0, `found ${n} radiation zones; the solver needs 6 DOFs per body (run Nemoh/Capytaine with all six rigid-body DOFs of every body).`);
+  if (n === 0) throw new WamitParseError(fileName, 0, 'no numeric rows found; is this a Nemoh RadiationCoefficients.tec file?', CODE);
+  if (n % 6 !== 0) throw new WamitParseError(fileName, 0, `found ${n} radiation zones; the solver needs 6 DOFs per body (run Nemoh/Capytaine with all six rigid-body DOFs of every body).`, CODE);
   for (const zone of zones) {
     const columns = zone.rows[0]!.values.length;
-    if (columns !== 1 + 2 * n) throw new WamitParseError(fileName, zone.rows[0]!.line, `found ${columns} columns, expected ${1 + 2 * n} (ω and A, B for each of the ${n} DOFs).`);
+    if (columns !== 1 + 2 * n) throw new WamitParseError(fileName, zone.rows[0]!.line, `found ${columns} columns, expected ${1 + 2 * n} (ω and A, B for each of the ${n} DOFs).`, CODE);
   }
   const { periods, rowOfPeriod } = periodGrid(zones, fileName);
   const addedMass = Array.from(periods, () => new Float64Array(n * n));
@@ -125,7 +127,7 @@ function headingOfZone(zone: Zone, fileName: string): number {
   if (deg) return (parseFortranNumber(deg[1]!) * Math.PI) / 180;
   const rad = /angle\s*=\s*([-+0-9.eEdD]+)/i.exec(zone.title);
   if (rad) return parseFortranNumber(rad[1]!);
-  throw new WamitParseError(fileName, zone.titleLine, `cannot read the wave direction from the zone title '${zone.title}'; expected 'beta = <deg> deg' (Nemoh) or 'angle=<rad>' (Capytaine).`);
+  throw new WamitParseError(fileName, zone.titleLine, `cannot read the wave direction from the zone title '${zone.title}'; expected 'beta = <deg> deg' (Nemoh) or 'angle=<rad>' (Capytaine).`, CODE);
 }
 
 /**
@@ -136,14 +138,14 @@ function headingOfZone(zone: Zone, fileName: string): number {
 export function parseNemohExcitation(text: string, opts?: NemohOptions): WamitTransferData {
   const fileName = opts?.fileName ?? 'ExcitationForce.tec';
   const zones = zonesOf(text, fileName);
-  if (zones.length === 0) throw new WamitParseError(fileName, 0, 'no numeric rows found; is this a Nemoh ExcitationForce.tec file?');
+  if (zones.length === 0) throw new WamitParseError(fileName, 0, 'no numeric rows found; is this a Nemoh ExcitationForce.tec file?', CODE);
   const columns = zones[0]!.rows[0]!.values.length;
   const n = (columns - 1) / 2;
-  if (!Number.isInteger(n) || n % 6 !== 0 || n === 0) throw new WamitParseError(fileName, zones[0]!.rows[0]!.line, `found ${columns} columns; expected 1 + 2·6N (ω, then |F| and arg F for 6 DOFs per body).`);
+  if (!Number.isInteger(n) || n % 6 !== 0 || n === 0) throw new WamitParseError(fileName, zones[0]!.rows[0]!.line, `found ${columns} columns; expected 1 + 2·6N (ω, then |F| and arg F for 6 DOFs per body).`, CODE);
   const headingsRaw = zones.map((zone) => headingOfZone(zone, fileName));
   const headingKeys = new SortedKeys(headingsRaw);
-  if (headingKeys.values.length !== zones.length) throw new WamitParseError(fileName, 0, 'two zones have the same wave direction; remove the duplicate zone.');
-  for (const zone of zones) if (zone.rows[0]!.values.length !== columns) throw new WamitParseError(fileName, zone.rows[0]!.line, `found ${zone.rows[0]!.values.length} columns, expected ${columns} like the first zone.`);
+  if (headingKeys.values.length !== zones.length) throw new WamitParseError(fileName, 0, 'two zones have the same wave direction; remove the duplicate zone.', CODE);
+  for (const zone of zones) if (zone.rows[0]!.values.length !== columns) throw new WamitParseError(fileName, zone.rows[0]!.line, `found ${zone.rows[0]!.values.length} columns, expected ${columns} like the first zone.`, CODE);
   const { periods, rowOfPeriod } = periodGrid(zones, fileName);
   const nH = zones.length;
   const values = new Float64Array(periods.length * nH * n * 2);
@@ -167,17 +169,14 @@ export function parseNemohExcitation(text: string, opts?: NemohOptions): WamitTr
 export function parseNemohHydrostatics(text: string, opts?: NemohOptions): Float64Array {
   const fileName = opts?.fileName ?? 'KH.dat';
   const rows: number[][] = [];
-  text.split(/\r\n|\n|\r/).forEach((line, index) => {
-    const trimmed = line.trim();
-    if (trimmed === '') return;
-    const tokens = trimmed.split(/\s+/);
+  for (const { line, tokens, columns } of textLines(text)) {
     const values = tokens.map(parseFortranNumber);
     const bad = values.findIndex((value) => !Number.isFinite(value));
-    if (bad >= 0) throw new WamitParseError(fileName, index + 1, `column ${bad + 1} is '${tokens[bad]}', not a finite number; KH.dat holds only numbers.`);
+    if (bad >= 0) throw new WamitParseError(fileName, line, `column ${bad + 1} is '${tokens[bad]}', not a finite number; KH.dat holds only numbers.`, { ...CODE, column: columns[bad]! });
     rows.push(values);
-  });
+  }
   const n = rows.length;
-  if (n === 0 || n % 6 !== 0 || rows.some((row) => row.length !== n)) throw new WamitParseError(fileName, 0, `expected a square 6N×6N matrix, found ${n} rows of ${rows.map((row) => row.length).join('/')} numbers.`);
+  if (n === 0 || n % 6 !== 0 || rows.some((row) => row.length !== n)) throw new WamitParseError(fileName, 0, `expected a square 6N×6N matrix, found ${n} rows of ${rows.map((row) => row.length).join('/')} numbers.`, CODE);
   return Float64Array.from(rows.flat());
 }
 
@@ -201,14 +200,14 @@ export function readNemoh(files: NemohFiles, opts?: Omit<NemohOptions, 'fileName
   const radiation = parseNemohRadiation(files.radiation, { onWarning });
   const excitation = parseNemohExcitation(files.excitation, { onWarning });
   const n = radiation.dofCount;
-  if (excitation.dofCount !== n) throw new WamitParseError('ExcitationForce.tec', 0, `has ${excitation.dofCount} DOFs but RadiationCoefficients.tec has ${n}; both must come from the same run.`);
+  if (excitation.dofCount !== n) throw new WamitParseError('ExcitationForce.tec', 0, `has ${excitation.dofCount} DOFs but RadiationCoefficients.tec has ${n}; both must come from the same run.`, CODE);
   const restoring = files.hydrostatics !== undefined ? parseNemohHydrostatics(files.hydrostatics) : new Float64Array(n * n);
-  if (restoring.length !== n * n) throw new WamitParseError('KH.dat', 0, `is ${Math.sqrt(restoring.length)}×${Math.sqrt(restoring.length)} but the radiation file has ${n} DOFs.`);
+  if (restoring.length !== n * n) throw new WamitParseError('KH.dat', 0, `is ${Math.sqrt(restoring.length)}×${Math.sqrt(restoring.length)} but the radiation file has ${n} DOFs.`, CODE);
   const keys = new SortedKeys(excitation.periods);
   const kept: number[] = [];
   for (let ip = 0; ip < radiation.periods.length; ip++) if (keys.indexOf(radiation.periods[ip]!, 1e-5) >= 0) kept.push(ip);
   if (kept.length < radiation.periods.length) onWarning({ code: 'nemoh.period-missing', message: `ExcitationForce.tec lacks ${radiation.periods.length - kept.length} of the radiation file's frequencies; those were dropped.` });
-  if (kept.length === 0) throw new WamitParseError('ExcitationForce.tec', 0, 'shares no frequency with RadiationCoefficients.tec; both must come from the same run.');
+  if (kept.length === 0) throw new WamitParseError('ExcitationForce.tec', 0, 'shares no frequency with RadiationCoefficients.tec; both must come from the same run.', CODE);
   const nH = excitation.headings.length;
   const values = new Float64Array(kept.length * nH * n * 2);
   kept.forEach((ip, k) => {

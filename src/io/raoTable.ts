@@ -13,8 +13,9 @@
  * DOFs are 1-based indices 1..6N (body n owns 6n−5..6n) or the names surge, sway, heave, roll, pitch, yaw
  * (optionally with a body number: `heave2`). Translations are in m per m of wave amplitude.
  */
-import { parseFortranNumber, SortedKeys, WamitParseError } from './wamitError.js';
+import { isDataLine, parseFortranNumber, SortedKeys, textLines, WamitParseError, type ParseErrorDetail } from './text.js';
 import type { WamitTransferData } from '../hydro/database.js';
+import { dofFromName, isRotationalDof } from '../hydro/dofs.js';
 
 /** Units declared in a plain RAO table header. */
 export interface RaoTableUnits {
@@ -36,7 +37,6 @@ export interface PlainRaoTableData extends WamitTransferData {
   units: RaoTableUnits;
 }
 
-const DOF_NAMES = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'];
 
 const UNIT_CHOICES: Record<string, { key: keyof RaoTableUnits; values: readonly string[] }[]> = {
   period: [{ key: 'period', values: ['s', 'rad/s', 'Hz'] }],
@@ -61,15 +61,19 @@ export interface RaoTableParseOptions {
  */
 export function parseRaoTable(text: string, opts?: RaoTableParseOptions): PlainRaoTableData {
   const fileName = opts?.fileName ?? 'RAO table';
-  const lines = text.split(/\r\n|\n|\r/);
+  const lines = textLines(text);
   const units: Partial<RaoTableUnits> = {};
   const rows: { line: number; period: number; heading: number; dof: number; amplitude: number; phase: number }[] = [];
-  let lastFilled = lines.length - 1;
-  while (lastFilled >= 0 && lines[lastFilled]!.trim() === '') lastFilled--;
+  const fail = (lineNumber: number, reason: string, column?: number): never => {
+    const detail: ParseErrorDetail = { code: 'rao-table.parse' };
+    if (column !== undefined) detail.column = column;
+    throw new WamitParseError(fileName, lineNumber, reason, detail);
+  };
+  let started = false;
   for (let index = 0; index < lines.length; index++) {
-    const lineNumber = index + 1;
-    const trimmed = lines[index]!.trim();
-    if (trimmed === '') continue;
+    const line = lines[index]!;
+    const lineNumber = line.line;
+    const trimmed = line.text;
     if (trimmed.startsWith('#')) {
       const match = /^#\s*([A-Za-z]+)\s*:\s*(.*)$/.exec(trimmed);
       const choices = match ? UNIT_CHOICES[match[1]!.toLowerCase()] : undefined;
@@ -77,16 +81,18 @@ export function parseRaoTable(text: string, opts?: RaoTableParseOptions): PlainR
       const words = match[2]!.replace(/\(.*$/, '').trim().split(/[\s,]+/).filter((w) => w !== '');
       for (const choice of choices) {
         const word = words.find((w) => choice.values.some((v) => v.toLowerCase() === w.toLowerCase()));
-        if (word === undefined) throw new WamitParseError(fileName, lineNumber, `header '${match[1]}' must name one of ${choice.values.join(', ')}; found '${match[2]!.trim()}'.`);
-        (units as Record<string, string>)[choice.key] = choice.values.find((v) => v.toLowerCase() === word.toLowerCase())!;
+        if (word === undefined) fail(lineNumber, `header '${match[1]}' must name one of ${choice.values.join(', ')}; found '${match[2]!.trim()}'.`);
+        (units as Record<string, string>)[choice.key] = choice.values.find((v) => v.toLowerCase() === word!.toLowerCase())!;
       }
       continue;
     }
-    const tokens = trimmed.split(/\s+/);
-    if (Number.isNaN(parseFortranNumber(tokens[0]!)) && !/^[+-]?(nan|inf)/i.test(tokens[0]!)) continue; // column titles
+    // Column titles may precede the table; inside it every line that is not a `#` comment is a data row.
+    if (!started && !isDataLine(line)) continue;
+    started = true;
+    const { tokens } = line;
     if (tokens.length !== 5) {
-      const truncated = index === lastFilled && tokens.length < 5;
-      throw new WamitParseError(fileName, lineNumber, truncated
+      const truncated = index === lines.length - 1 && tokens.length < 5;
+      fail(lineNumber, truncated
         ? `the last row has ${tokens.length} columns, expected 5 (period heading dof amplitude phase): the file looks truncated; export it again or delete the incomplete row.`
         : `found ${tokens.length} columns, expected 5 (period heading dof amplitude phase).`);
     }
@@ -96,25 +102,25 @@ export function parseRaoTable(text: string, opts?: RaoTableParseOptions): PlainR
       const token = tokens[column]!;
       let value = parseFortranNumber(token);
       if (column === 2) {
-        const named = /^([a-z]+)(\d*)$/i.exec(token);
-        if (named && DOF_NAMES.includes(named[1]!.toLowerCase())) value = 6 * (Number(named[2] || '1') - 1) + DOF_NAMES.indexOf(named[1]!.toLowerCase()) + 1;
-        if (!(Number.isInteger(value) && value >= 1)) throw new WamitParseError(fileName, lineNumber, `column 3 (dof) is '${token}'; give a DOF index 1..6N or a name surge, sway, heave, roll, pitch, yaw (with a body number, e.g. heave2).`);
+        const named = dofFromName(token);
+        if (named !== undefined) value = named + 1;
+        if (!(Number.isInteger(value) && value >= 1)) fail(lineNumber, `column 3 (dof) is '${token}'; give a DOF index 1..6N or a name surge, sway, heave, roll, pitch, yaw (with a body number, e.g. heave2).`, line.columns[column]);
       }
-      if (!Number.isFinite(value)) throw new WamitParseError(fileName, lineNumber, `column ${column + 1} (${names[column]}) is '${token}', not a finite number.`);
+      if (!Number.isFinite(value)) fail(lineNumber, `column ${column + 1} (${names[column]}) is '${token}', not a finite number.`, line.columns[column]);
       numbers.push(value);
     }
     const [period, heading, dof, amplitude, phase] = numbers as [number, number, number, number, number];
-    if (!(period > 0)) throw new WamitParseError(fileName, lineNumber, `column 1 (period) is ${period}; it must be positive.`);
-    if (amplitude < 0) throw new WamitParseError(fileName, lineNumber, `column 4 (amplitude) is ${amplitude}; amplitudes are non-negative (put the sign into the phase).`);
+    if (!(period > 0)) fail(lineNumber, `column 1 (period) is ${period}; it must be positive.`, line.columns[0]);
+    if (amplitude < 0) fail(lineNumber, `column 4 (amplitude) is ${amplitude}; amplitudes are non-negative (put the sign into the phase).`, line.columns[3]);
     rows.push({ line: lineNumber, period, heading, dof, amplitude, phase });
   }
   for (const key of ['heading', 'phase', 'rotation'] as const) {
     if (units[key] === undefined) {
       const example = { heading: '# heading: deg', phase: '# phase: deg lead', rotation: '# rotation: deg/m' }[key];
-      throw new WamitParseError(fileName, 0, `the header does not state the ${key} unit; add a line such as '${example}' before the data.`);
+      fail(0, `the header does not state the ${key} unit; add a line such as '${example}' before the data.`);
     }
   }
-  if (rows.length === 0) throw new WamitParseError(fileName, 0, 'no data rows (period heading dof amplitude phase) found.');
+  if (rows.length === 0) fail(0, 'no data rows (period heading dof amplitude phase) found.');
   const resolved: RaoTableUnits = { period: units.period ?? 's', heading: units.heading!, phase: units.phase!, phaseSense: units.phaseSense!, rotation: units.rotation! };
   const toPeriod = (value: number): number => (resolved.period === 's' ? value : resolved.period === 'rad/s' ? (2 * Math.PI) / value : 1 / value);
   const angle = (value: number, unit: 'deg' | 'rad'): number => (unit === 'deg' ? (value * Math.PI) / 180 : value);
@@ -130,9 +136,9 @@ export function parseRaoTable(text: string, opts?: RaoTableParseOptions): PlainR
     const ih = headingKeys.indexOf(angle(row.heading, resolved.heading));
     const dof = row.dof - 1;
     const slot = (ip * nH + ih) * n + dof;
-    if (seen[slot] !== 0) throw new WamitParseError(fileName, row.line, `duplicate row for period ${row.period}, heading ${row.heading}, dof ${row.dof} (first given on line ${seen[slot]}); remove one of them.`);
+    if (seen[slot] !== 0) fail(row.line, `duplicate row for period ${row.period}, heading ${row.heading}, dof ${row.dof} (first given on line ${seen[slot]}); remove one of them.`);
     seen[slot] = row.line;
-    const modulus = row.amplitude * (dof % 6 >= 3 ? rotationScale : 1);
+    const modulus = row.amplitude * (isRotationalDof(dof) ? rotationScale : 1);
     const lead = angle(row.phase, resolved.phase) * (resolved.phaseSense === 'lag' ? -1 : 1);
     values[2 * slot] = modulus * Math.cos(lead);
     values[2 * slot + 1] = modulus * Math.sin(lead);

@@ -8,9 +8,11 @@
  */
 import type { Complex } from '../math/complex.js';
 import { dispersionOmega } from '../environment/waves.js';
+import { defaultEnvironment } from '../environment/environment.js';
 import { HydroDatabase, flatToMatrix, type WamitForceMatrices, type WamitTransferData } from '../hydro/database.js';
+import { isRotationalDof } from '../hydro/dofs.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
-import { parseFortranNumber, scanRows, SortedKeys, WamitParseError, type TextRow } from './wamitError.js';
+import { parseFortranNumber, scanRows, SortedKeys, textLines, WamitParseError, type TextRow } from './text.js';
 
 /**
  * What the first column of a WAMIT file holds (WAMIT's IPEROUT): period [s], ω [rad/s], f [Hz], wave number k [rad/m]
@@ -102,33 +104,30 @@ interface Resolved {
 }
 
 function resolve(opts: WamitOptions | undefined, defaultName: string): Resolved {
-  const rho = opts?.rho ?? 1025;
-  const g = opts?.g ?? 9.81;
+  const rho = opts?.rho ?? defaultEnvironment.rho;
+  const g = opts?.g ?? defaultEnvironment.g;
   const ulen = opts?.ulen ?? 1;
   const fileName = opts?.fileName ?? defaultName;
   for (const [name, value] of [['rho', rho], ['g', g], ['ulen', ulen]] as const) {
-    if (!(value > 0) || !Number.isFinite(value)) throw new WamitParseError(fileName, 0, `option ${name} must be a positive finite number, got ${value}.`);
+    if (!(value > 0) || !Number.isFinite(value)) throw new WamitParseError(fileName, 0, `option ${name} must be a positive finite number, got ${value}.`, { code: 'wamit.invalid-option', field: name });
   }
   const dofCount = opts?.dofCount;
   if (dofCount !== undefined && !(Number.isInteger(dofCount) && dofCount > 0 && dofCount % 6 === 0)) {
-    throw new WamitParseError(fileName, 0, `option dofCount must be a positive multiple of 6 (6 per body), got ${dofCount}.`);
+    throw new WamitParseError(fileName, 0, `option dofCount must be a positive multiple of 6 (6 per body), got ${dofCount}.`, { code: 'wamit.invalid-option', field: 'dofCount' });
   }
   const depth = opts?.depth ?? Infinity;
-  if (!(depth > 0)) throw new WamitParseError(fileName, 0, `option depth must be a positive number of metres (Infinity for deep water), got ${depth}.`);
+  if (!(depth > 0)) throw new WamitParseError(fileName, 0, `option depth must be a positive number of metres (Infinity for deep water), got ${depth}.`, { code: 'wamit.invalid-option', field: 'depth' });
   const firstColumn = opts?.firstColumn ?? 'period';
-  if (!['period', 'omega', 'hz', 'wavenumber', 'auto'].includes(firstColumn)) throw new WamitParseError(fileName, 0, `option firstColumn must be 'period', 'omega', 'hz', 'wavenumber' or 'auto', got '${String(firstColumn)}'.`);
+  if (!['period', 'omega', 'hz', 'wavenumber', 'auto'].includes(firstColumn)) throw new WamitParseError(fileName, 0, `option firstColumn must be 'period', 'omega', 'hz', 'wavenumber' or 'auto', got '${String(firstColumn)}'.`, { code: 'wamit.invalid-option', field: 'firstColumn' });
   return { rho, g, ulen, fileName, firstColumn, depth, limitRows: opts?.limitRows, dofCount, onWarning: opts?.onWarning ?? ignoreWarnings };
 }
 
-/** True for the rotational DOFs (roll, pitch, yaw of any body; 0-based index). */
-function isRotation(dof: number): boolean {
-  return dof % 6 >= 3;
-}
+const isRotation = isRotationalDof;
 
 function dofCountOf(maxIndex: number, forced: number | undefined, fileName: string): number {
   const fromFile = Math.ceil(maxIndex / 6) * 6;
   if (forced === undefined) return Math.max(fromFile, 6);
-  if (fromFile > forced) throw new WamitParseError(fileName, 0, `the file has DOF index ${maxIndex} but option dofCount is ${forced}; raise dofCount to at least ${fromFile}.`);
+  if (fromFile > forced) throw new WamitParseError(fileName, 0, `the file has DOF index ${maxIndex} but option dofCount is ${forced}; raise dofCount to at least ${fromFile}.`, { code: 'wamit.invalid-option', field: 'dofCount' });
   return forced;
 }
 
@@ -352,21 +351,16 @@ export function parseWamitHst(text: string, opts?: WamitOptions): WamitHstData {
 
 
 function numericLines(text: string): { line: number; values: number[] }[] {
-  const out: { line: number; values: number[] }[] = [];
-  const lines = text.split(/\r\n|\n|\r/);
-  for (let index = 0; index < lines.length; index++) {
-    const trimmed = lines[index]!.trim();
-    if (trimmed === '') continue;
+  return textLines(text).map(({ line, tokens }) => {
     // WAMIT input lines may carry a comment after the numbers (`0   VCG(1)`, `... XPRDCT`): keep the leading numbers.
     const values: number[] = [];
-    for (const token of trimmed.split(/\s+/)) {
+    for (const token of tokens) {
       const value = parseFortranNumber(token);
       if (!Number.isFinite(value)) break;
       values.push(value);
     }
-    out.push({ line: index + 1, values });
-  }
-  return out;
+    return { line, values };
+  });
 }
 
 /**
@@ -425,31 +419,29 @@ export function parseWamitFrc(text: string, opts?: Pick<WamitOptions, 'fileName'
  */
 export function parseWamitMmx(text: string, opts?: Pick<WamitOptions, 'fileName' | 'dofCount' | 'onWarning' | 'rho' | 'ulen'>): WamitForceMatrices {
   const fileName = opts?.fileName ?? 'WAMIT .mmx file';
-  const rho = opts?.rho ?? 1025;
-  if (!(rho > 0) || !Number.isFinite(rho)) throw new WamitParseError(fileName, 0, `option rho must be a positive finite number, got ${rho}.`);
+  const rho = opts?.rho ?? defaultEnvironment.rho;
+  if (!(rho > 0) || !Number.isFinite(rho)) throw new WamitParseError(fileName, 0, `option rho must be a positive finite number, got ${rho}.`, { code: 'wamit.invalid-option', field: 'rho' });
   let ulen = opts?.ulen ?? 1;
-  const lines = text.split(/\r\n|\n|\r/);
   type Column = 'mass' | 'damping' | 'stiffness';
   const rows: { line: number; i: number; j: number; entries: number[]; order: Column[] | null; normalized: boolean }[] = [];
   let order: Column[] | null = null;
   let normalized = false;
   let body = 1;
-  for (let index = 0; index < lines.length; index++) {
-    const trimmed = lines[index]!.trim();
-    const tokens = trimmed.split(/\s+/);
+  for (const { line: lineNumber, text: trimmed, tokens, columns } of textLines(text)) {
     // Table rows start with two integers; every other line (gravity, CG, volumes, titles) is header.
     if (tokens.length >= 3 && /^\d+$/.test(tokens[0]!) && /^\d+$/.test(tokens[1]!)) {
       const entries = tokens.slice(2).map(parseFortranNumber);
       const bad = entries.findIndex((value) => !Number.isFinite(value));
-      if (bad >= 0 || entries.length > 3) throw new WamitParseError(fileName, index + 1, bad >= 0 ? `column ${bad + 3} is '${tokens[bad + 2]}', not a finite number.` : `found ${tokens.length} columns, expected at most 5 (I J and three matrix entries).`);
+      if (bad >= 0) throw new WamitParseError(fileName, lineNumber, `column ${bad + 3} is '${tokens[bad + 2]}', not a finite number.`, { column: columns[bad + 2]! });
+      if (entries.length > 3) throw new WamitParseError(fileName, lineNumber, `found ${tokens.length} columns, expected at most 5 (I J and three matrix entries).`);
       let i = Number(tokens[0]);
       let j = Number(tokens[1]);
       if (body > 1 && i <= 6 && j <= 6) {
         i += 6 * (body - 1);
         j += 6 * (body - 1);
       }
-      if (i < 1 || j < 1) throw new WamitParseError(fileName, index + 1, 'DOF indices I and J must be positive integers (1..6N).');
-      rows.push({ line: index + 1, i, j, entries, order, normalized });
+      if (i < 1 || j < 1) throw new WamitParseError(fileName, lineNumber, 'DOF indices I and J must be positive integers (1..6N).');
+      rows.push({ line: lineNumber, i, j, entries, order, normalized });
       continue;
     }
     const lower = trimmed.toLowerCase();

@@ -6,13 +6,16 @@
  * at 2(i·n + j) + 1; complex vectors are interleaved (re, im) pairs.
  */
 
+import type { ReadonlyMatrix } from './matrix.js';
+import { VesselHydroError } from '../errors.js';
+
 /** Thrown when a pivot is exactly zero (or not finite): the matrix is singular and the system has no unique solution. */
-export class SingularMatrixError extends Error {
-  /** Zero-based column at which elimination found no usable pivot. */
-  readonly column: number;
-  /** `what` names the matrix in the message (e.g. the RAO system); `column` is the 0-based pivot column. */
+export class SingularMatrixError extends VesselHydroError {
+  /** Zero-based matrix column at which elimination found no usable pivot (not a text column: no file is read here). */
+  declare readonly column: number;
+  /** `what` names the matrix in the message (e.g. the RAO system) and goes into `field`; `column` is the 0-based pivot column. Code `linear.singular`. */
   constructor(column: number, what: string) {
-    super(`${what} is singular: no non-zero pivot in column ${column} (0-based). Check that every DOF has mass/inertia and that the matrix is not all zeros in that row.`);
+    super('linear.singular', `${what} is singular: no non-zero pivot in column ${column} (0-based). Check that every DOF has mass/inertia and that the matrix is not all zeros in that row.`, { field: what });
     this.name = 'SingularMatrixError';
     this.column = column;
   }
@@ -188,9 +191,9 @@ export function complexLuSolve(lu: Float64Array, n: number, pivots: Int32Array, 
 }
 
 /** Convenience: solves the real system A·x = b (A as number[][]) and returns a new x. Allocates; not for hot loops. */
-export function solveRealSystem(a: readonly (readonly number[])[], b: readonly number[]): number[] {
+export function solveRealSystem(a: ReadonlyMatrix, b: readonly number[]): number[] {
   const n = b.length;
-  if (a.length !== n || a.some((row) => row.length !== n)) throw new RangeError(`solveRealSystem: A must be ${n}×${n} to match b.`);
+  if (a.length !== n || a.some((row) => row.length !== n)) throw new VesselHydroError('linear.size-mismatch', `solveRealSystem: A must be ${n}×${n} to match b.`, { field: 'a' });
   const lu = new Float64Array(n * n);
   for (let i = 0; i < n; i++) for (let j = 0; j < n; j++) lu[i * n + j] = a[i]![j]!;
   const pivots = new Int32Array(n);

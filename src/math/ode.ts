@@ -8,7 +8,9 @@
  * (x1 − x0)/10. Callers therefore integrate over fixed intervals (the model's fixed step) and get the
  * state at the interval end plus a continuous interpolant inside it.
  */
+import { VesselHydroError } from '../errors.js';
 import numeric from 'numeric';
+import { bracketIndex } from './interpolate.js';
 
 /**
  * numeric builds some of its operators at run time with generated code that looks `numeric` up as a global.
@@ -40,9 +42,7 @@ export interface DormandPrinceOptions {
 }
 
 /** The integrator could not reach the end of an interval (step size collapsed, iteration limit, NaN). */
-export class OdeError extends Error {
-  /** Error name, `OdeError`. */
-  override readonly name = 'OdeError';
+export class OdeError extends VesselHydroError {
   /** Start of the interval [s]. */
   readonly t0: number;
   /** Requested end of the interval [s]. */
@@ -52,7 +52,8 @@ export class OdeError extends Error {
 
   /** Records the interval asked for, t0 … t1 [s], and the last time reached [s]. */
   constructor(message: string, t0: number, t1: number, reached: number) {
-    super(message);
+    super('ode.not-converged', message);
+    this.name = 'OdeError';
     this.t0 = t0;
     this.t1 = t1;
     this.reached = reached;
@@ -111,18 +112,18 @@ export class DormandPrinceStepper {
   private lastT0 = 0;
   private lastT1 = 0;
 
-  /** A stepper for `dimension` states with derivative `rhs`; throws RangeError for a non-integer dimension or a non-positive tolerance or iteration limit. */
+  /** A stepper for `dimension` states with derivative `rhs`; throws VesselHydroError (`ode.invalid-option`) for a non-integer dimension or a non-positive tolerance or iteration limit. */
   constructor(dimension: number, rhs: OdeRightHandSide, options: DormandPrinceOptions = {}) {
     ensureNumericGlobal();
     const { tolerance = 1e-7, maxIterations = 10_000 } = options;
     if (!Number.isInteger(dimension) || dimension < 1) {
-      throw new RangeError(`DormandPrinceStepper: dimension must be a positive integer, got ${dimension}`);
+      throw new VesselHydroError('ode.invalid-option', `DormandPrinceStepper: dimension must be a positive integer, got ${dimension}`, { field: 'dimension' });
     }
     if (!(tolerance > 0) || !Number.isFinite(tolerance)) {
-      throw new RangeError(`DormandPrinceStepper: tolerance must be a positive number, got ${tolerance}`);
+      throw new VesselHydroError('ode.invalid-option', `DormandPrinceStepper: tolerance must be a positive number, got ${tolerance}`, { field: 'tolerance' });
     }
     if (!Number.isInteger(maxIterations) || maxIterations < 1) {
-      throw new RangeError(`DormandPrinceStepper: maxIterations must be a positive integer, got ${maxIterations}`);
+      throw new VesselHydroError('ode.invalid-option', `DormandPrinceStepper: maxIterations must be a positive integer, got ${maxIterations}`, { field: 'maxIterations' });
     }
     this.dimension = dimension;
     this.tolerance = tolerance;
@@ -145,9 +146,9 @@ export class DormandPrinceStepper {
    */
   integrate(t0: number, t1: number, y: Float64Array): void {
     if (y.length !== this.dimension) {
-      throw new RangeError(`DormandPrinceStepper.integrate: state has ${y.length} entries, expected ${this.dimension}`);
+      throw new VesselHydroError('ode.invalid-argument', `DormandPrinceStepper.integrate: state has ${y.length} entries, expected ${this.dimension}`, { field: 'y' });
     }
-    if (!(t1 > t0)) throw new RangeError(`DormandPrinceStepper.integrate: need t1 > t0, got [${t0}, ${t1}]`);
+    if (!(t1 > t0)) throw new VesselHydroError('ode.invalid-argument', `DormandPrinceStepper.integrate: need t1 > t0, got [${t0}, ${t1}]`, { field: 't1' });
     const y0 = Array.from(y);
     const solution = dopri(t0, t1, y0, this.f, this.tolerance, this.maxIterations);
     const xs = solution.x;
@@ -187,25 +188,21 @@ export class DormandPrinceStepper {
    */
   interpolate(t: number, out: Float64Array): void {
     const last = this.last;
-    if (last === null) throw new RangeError('DormandPrinceStepper.interpolate: nothing has been integrated yet');
+    if (last === null) throw new VesselHydroError('ode.no-interval', 'DormandPrinceStepper.interpolate: nothing has been integrated yet');
     const span = this.lastT1 - this.lastT0;
     const slack = 1e-9 * Math.max(1, span);
     if (t < this.lastT0 - slack || t > this.lastT1 + slack) {
-      throw new RangeError(
+      throw new VesselHydroError(
+        'ode.out-of-interval',
         `DormandPrinceStepper.interpolate: t = ${t} s is outside the last interval [${this.lastT0}, ${this.lastT1}] s`,
+        { field: 't' },
       );
     }
     const tc = Math.min(this.lastT1, Math.max(this.lastT0, t));
     // numeric's Dopri.prototype._at, evaluated in place: quartic through y0, y_mid, y1 with the end slopes
     // (the interpolant numeric documents for dopri), without its temporary arrays.
     const xs = last.x;
-    let lo = 0;
-    let hi = xs.length - 1;
-    while (hi - lo > 1) {
-      const mid = (lo + hi) >> 1;
-      if (xs[mid]! <= tc) lo = mid;
-      else hi = mid;
-    }
+    const lo = bracketIndex(xs, tc);
     const x0 = xs[lo]!, x1 = xs[lo + 1]!;
     const xh = x0 + 0.5 * (x1 - x0);
     const y0 = last.y[lo]!, y1 = last.y[lo + 1]!, yh = last.ymid[lo]!;

@@ -4,7 +4,7 @@
  * into one preallocated Float64Array; changing the wave recomputes every vessel's amplitudes.
  */
 import { defaultEnvironment } from '../environment/environment.js';
-import type { RegularWave } from '../environment/waves.js';
+import { encounterFrequencyFromWaveNumber, type RegularWave } from '../environment/waves.js';
 import { ignoreWarnings } from '../warnings.js';
 import { VesselHydroError } from '../errors.js';
 import { ClosedFormModel } from './model.js';
@@ -145,7 +145,7 @@ export class JensenFleet extends ClosedFormModel {
     const beta = wave.heading - (this.psi[index] as number);
     const hull = this.hulls[index] as JensenHull;
     jensenResponseInto(hull, wave.omega, beta, this.amplitudes, 6 * index);
-    this.encounterFrequencies[index] = wave.omega - wave.k * hull.speed * Math.cos(beta);
+    this.encounterFrequencies[index] = encounterFrequencyFromWaveNumber(wave.omega, wave.k, beta, hull.speed);
     this.spatialPhases[index] =
       wave.phase - wave.k * ((this.x0[index] as number) * Math.cos(wave.heading) + (this.y0[index] as number) * Math.sin(wave.heading));
   }

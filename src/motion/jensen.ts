@@ -11,7 +11,7 @@
  */
 import type { Complex } from '../math/complex.js';
 import { defaultEnvironment, type Environment } from '../environment/environment.js';
-import type { RegularWave } from '../environment/waves.js';
+import { encounterFrequency, encounterFrequencyFromWaveNumber, type RegularWave } from '../environment/waves.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
 import { VesselHydroError } from '../errors.js';
 import { ClosedFormModel } from './model.js';
@@ -316,7 +316,7 @@ function pitchShape(u: number): number {
 
 /** Encounter frequency ω_e = ω − k U cos β = ω (1 − Fn √(kL) cos β) [rad/s] (deep water; negative when overtaking). */
 export function jensenEncounterFrequency(omega: number, heading: number, speed: number, g = 9.81): number {
-  return omega - ((omega * omega) / g) * speed * Math.cos(heading);
+  return encounterFrequency(omega, heading, speed, { g, depth: Infinity });
 }
 
 /**
@@ -686,7 +686,7 @@ export class JensenVessel extends ClosedFormModel {
     const beta = wave.heading - this.psi;
     jensenResponseInto(this.hull, wave.omega, beta, this.amplitudes, 0);
     // Encounter frequency of the actual surface at the moving origin (the wave's own k, finite depth included).
-    this.omegaE = wave.omega - wave.k * this.hull.speed * Math.cos(beta);
+    this.omegaE = encounterFrequencyFromWaveNumber(wave.omega, wave.k, beta, this.hull.speed);
     this.spatialPhase = wave.phase - wave.k * (this.x0 * Math.cos(wave.heading) + this.y0 * Math.sin(wave.heading));
     this.refreshPose();
   }

@@ -13,10 +13,11 @@ import type { Complex } from '../math/complex.js';
 import { discretiseSpreading, type DirectionalSpreading, type SpectralMoments, type WaveSpectrum } from '../environment/spectra.js';
 import type { IrregularSea } from '../environment/irregular.js';
 import { defaultEnvironment, type Environment } from '../environment/environment.js';
-import { waveNumber } from '../environment/waves.js';
+import { encounterFrequency, encounterFrequencyFromWaveNumber, waveNumber } from '../environment/waves.js';
 import { jensenResponseInto, prepareJensenHull, type JensenHullParams, type JensenOptions } from './jensen.js';
 import { VesselHydroError } from '../errors.js';
 import { ClosedFormModel, placeMotionInto, resolvePlacements, type BodyPlacement } from './model.js';
+import { dofLabel } from '../hydro/dofs.js';
 
 /** Complex transfer function of DOF `dof` [m/m or rad/m] at ω [rad/s] and wave heading β [rad] relative to the body x axis. */
 export type TransferFunction = (omega: number, heading: number, dof: number) => Complex;
@@ -109,8 +110,7 @@ export function dofChannel(dof: number, dofCount: number, name?: string): Linear
   if (!Number.isInteger(dof) || dof < 0 || dof >= dofCount) throw new ResponseError(`dofChannel: dof must be an integer in 0 … ${dofCount - 1}, got ${dof}.`);
   const weights = new Float64Array(dofCount);
   weights[dof] = 1;
-  const names = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'];
-  return { name: name ?? (dofCount > 6 ? `body ${Math.floor(dof / 6)} ${names[dof % 6]}` : names[dof % 6]!), weights };
+  return { name: name ?? dofLabel(dof, dofCount), weights };
 }
 
 /** One channel per DOF, 0 … dofCount − 1 (`dofChannel` names: surge … yaw, `body n …` for several bodies). */
@@ -431,17 +431,6 @@ export interface TransferSquaredOptions {
   environment?: Environment;
 }
 
-/**
- * Encounter frequency ω_e = ω − k U cos β [rad/s] of a wave of frequency ω [rad/s] and heading β [rad]
- * relative to a body moving at U [m/s] along its x axis, k from ω² = g k tanh(k h) (e.g. Faltinsen 1990,
- * eq. 3.2 with β measured from the direction of travel). Negative for waves overtaking the body faster than
- * their phase speed allows it to catch them.
- */
-export function encounterFrequency(omega: number, heading: number, speed: number, environment: Environment = defaultEnvironment): number {
-  if (speed === 0) return omega;
-  return omega - waveNumber(omega, environment.depth, environment.g) * speed * Math.cos(heading);
-}
-
 /** Directional weights of one channel on a frequency grid (see `transferMoments`). */
 export interface TransferMoments {
   /** G₀(ω_k) = Σⱼ wⱼ |H(ω_k, β + θⱼ)|². */
@@ -639,7 +628,7 @@ export function seaResponseStatistics(
   for (let i = 0; i < sea.count; i++) {
     const w = sea.omega[i]!;
     const beta = sea.direction[i]! - psi;
-    const we = w - sea.waveNumber[i]! * speed * Math.cos(beta);
+    const we = encounterFrequencyFromWaveNumber(w, sea.waveNumber[i]!, beta, speed);
     const a = Math.abs(we);
     const e = 0.5 * sea.amplitude[i]! * sea.amplitude[i]!;
     evaluator.load(w, beta);
@@ -758,7 +747,7 @@ export class IrregularResponse extends ClosedFormModel {
       const w = sea.omega[i]!;
       const beta = sea.direction[i]! - psi;
       const phase = sea.phase[i]! - (sea.kx[i]! * x0 + sea.ky[i]! * y0);
-      const we = w - sea.waveNumber[i]! * speed * Math.cos(beta);
+      const we = encounterFrequencyFromWaveNumber(w, sea.waveNumber[i]!, beta, speed);
       this.timeOmega[i] = we;
       const ar = sea.amplitude[i]! * Math.cos(phase);
       const ai = sea.amplitude[i]! * Math.sin(phase);

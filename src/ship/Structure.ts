@@ -1,3 +1,4 @@
+import { defaultEnvironment, type Environment } from '../environment/environment.js';
 import { cloneSpecJson, SpecError, type BulkheadSpec, type DeckSpec, type StructureSpec } from './spec.js';
 import type { WarningHandler } from '../warnings.js';
 import { Hull } from './Hull.js';
@@ -83,8 +84,11 @@ export class Structure {
     return cloneSpecJson(this.spec);
   }
 
-  /** Hull steel weight component, or undefined when the design state gives no K (see class notes). */
-  hullSteel(designState: ShipState, onWarning?: WarningHandler): WeightComponent | undefined {
+  /**
+   * Hull steel weight component, or undefined when the design state gives no K (see class notes); the Froude
+   * number U/√(g L) takes g [m/s²] from `environment` (default `defaultEnvironment`).
+   */
+  hullSteel(designState: ShipState, onWarning?: WarningHandler, environment: Environment = defaultEnvironment): WeightComponent | undefined {
     const k = designState.parameter('K');
     if (!(k > 0)) {
       onWarning?.({
@@ -113,7 +117,7 @@ export class Structure {
       draft,
       depth: this.hull.depth,
       blockCoefficient,
-      froudeNumber: speed / Math.sqrt(9.81 * length),
+      froudeNumber: speed / Math.sqrt(environment.g * length),
     });
     return { name: 'hull', kind: 'hull', ...w, inertia: shellInertia(w.mass, length, this.hull.boa, this.hull.depth) };
   }
@@ -156,18 +160,18 @@ export class Structure {
     };
   }
 
-  /** All structural weight components (hull steel when known, decks, bulkheads), in spec order. */
-  components(designState: ShipState, onWarning?: WarningHandler): WeightComponent[] {
+  /** All structural weight components (hull steel when known, decks, bulkheads), in spec order; g from `environment`. */
+  components(designState: ShipState, onWarning?: WarningHandler, environment: Environment = defaultEnvironment): WeightComponent[] {
     const out: WeightComponent[] = [];
-    const steel = this.hullSteel(designState, onWarning);
+    const steel = this.hullSteel(designState, onWarning, environment);
     if (steel) out.push(steel);
     for (const [name, deck] of Object.entries(this.decks)) out.push(this.deckWeight(name, deck));
     for (const [name, bh] of Object.entries(this.bulkheads)) out.push(this.bulkheadWeight(name, bh));
     return out;
   }
 
-  /** Structural weight [kg] and its centre [m, spec frame]. */
-  weight(designState: ShipState, onWarning?: WarningHandler): ShipWeight {
-    return combineWeights(this.components(designState, onWarning));
+  /** Structural weight [kg] and its centre [m, spec frame]; g (for the hull steel's Froude number) from `environment`. */
+  weight(designState: ShipState, onWarning?: WarningHandler, environment: Environment = defaultEnvironment): ShipWeight {
+    return combineWeights(this.components(designState, onWarning, environment));
   }
 }

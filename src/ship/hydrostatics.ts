@@ -1,3 +1,4 @@
+import { VesselHydroError } from '../errors.js';
 import { defaultEnvironment, type Environment } from '../environment/environment.js';
 import type { Hull } from './Hull.js';
 
@@ -43,16 +44,18 @@ export interface Hydrostatics {
 /** Why a hydrostatic question has no answer. */
 export type HydrostaticsErrorCode = 'bad-draft' | 'bad-mass' | 'sinks' | 'above-table';
 
-/** A draft or mass outside what the hull can answer; `code` says which case. */
-export class HydrostaticsError extends Error {
+/** A draft or mass outside what the hull can answer; `kind` says which case, `code` is `hydrostatics.<kind>`. */
+export class HydrostaticsError extends VesselHydroError {
   /** Which case: `bad-draft`, `bad-mass`, `sinks` or `above-table`. */
-  readonly code: HydrostaticsErrorCode;
+  readonly kind: HydrostaticsErrorCode;
+  /** Stable code `hydrostatics.bad-draft`, `hydrostatics.bad-mass`, `hydrostatics.sinks` or `hydrostatics.above-table`. */
+  declare readonly code: `hydrostatics.${HydrostaticsErrorCode}`;
 
-  /** Creates the error for case `code` with its message. */
-  constructor(code: HydrostaticsErrorCode, message: string) {
-    super(message);
+  /** Creates the error for case `kind` with its message; `field` is `draft` or `mass`. */
+  constructor(kind: HydrostaticsErrorCode, message: string) {
+    super(`hydrostatics.${kind}`, message, { field: kind === 'bad-draft' || kind === 'above-table' ? 'draft' : 'mass' });
     this.name = 'HydrostaticsError';
-    this.code = code;
+    this.kind = kind;
   }
 }
 

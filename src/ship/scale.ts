@@ -1,3 +1,4 @@
+import { VesselHydroError } from '../errors.js';
 import { validateShipSpec, type ShipSpec } from './spec.js';
 
 /** Linear scale factors of the main dimensions (default 1). */
@@ -34,7 +35,7 @@ export function scaleShip(spec: ShipSpec, factors: ScaleFactors, options: ScaleS
   const fb = factors.beam ?? 1;
   const fd = factors.depth ?? 1;
   for (const [name, f] of [['length', fl], ['beam', fb], ['depth', fd]] as const) {
-    if (!(f > 0) || !Number.isFinite(f)) throw new RangeError(`scaleShip: the ${name} factor must be a positive number, got ${f}.`);
+    if (!(f > 0) || !Number.isFinite(f)) throw new VesselHydroError('ship.invalid-scale', `scaleShip: the ${name} factor must be a positive number, got ${f}.`, { field: name });
   }
   const out = validateShipSpec(spec); // a validated private copy
   const ha = out.structure.hull.attributes;

@@ -1,7 +1,7 @@
 /**
  * Ship specification in the Vessel.js format (shiplab/vesseljs): types, the typed `SpecError`, and
  * `validateShipSpec`, which validates a parsed JSON value once and returns it unchanged (a deep copy) as a
- * `ShipSpec`. The reader of files (`validateShipSpec`, JSON text with file names) is in `io/shipSpec.ts`.
+ * `ShipSpec`. The reader of files (`parseShipSpec`, JSON text with file names) is in `io/shipSpec.ts`.
  *
  * Units (CONVENTIONS.md): lengths in m, densities in kg/m³, masses (`lightweight`) in kg. Coordinates in the spec
  * frame: x from the aft end of the hull, y from the centreline (positive to port), z from the baseline.
@@ -10,6 +10,7 @@
  * are, so that `new Ship(validateShipSpec(x)).toSpec()` equals `x`.
  */
 
+import { VesselHydroError } from '../errors.js';
 import type { WarningHandler } from '../warnings.js';
 
 /** A JSON value (what `JSON.parse` returns). */
@@ -244,24 +245,31 @@ export interface ShipSpec {
  * A specification that breaks a rule. `path` is the JSON path of the first bad field
  * (e.g. `structure.hull.halfBreadths.table[3][2]`), `rule` says what it must be, `fix` how to repair it.
  */
-export class SpecError extends Error {
-  /** JSON path of the offending field (`''` for the root). */
+export class SpecError extends VesselHydroError {
+  /** JSON path of the offending field (`''` for the root); `field` holds the same path. */
   readonly path: string;
   /** The rule broken, e.g. `must be a number ≥ 0 or null`. */
   readonly rule: string;
   /** Name of the file the spec came from, when the caller said so. */
-  readonly fileName: string | undefined;
+  declare readonly fileName: string | undefined;
 
-  /** Builds the message `<file>: <path>: <rule> (found …). <fix>` from the JSON path, the rule and the options. */
-  constructor(path: string, rule: string, options: { found?: unknown; fix?: string; fileName?: string } = {}) {
+  /**
+   * Builds the message `<file>: <path>: <rule> (found …). <fix>` from the JSON path, the rule and the options;
+   * `code` defaults to `spec.invalid` (`spec.json-syntax` for JSON text that does not parse, with `line` and `column`).
+   */
+  constructor(path: string, rule: string, options: { found?: unknown; fix?: string; fileName?: string; code?: string; line?: number; column?: number } = {}) {
     const where = (options.fileName ? `${options.fileName}: ` : '') + (path || '(root)');
     const found = 'found' in options ? ` (found ${describe(options.found)})` : '';
     const fix = options.fix ? ` ${options.fix}` : '';
-    super(`${where}: ${rule}${found}.${fix}`);
+    super(options.code ?? 'spec.invalid', `${where}: ${rule}${found}.${fix}`, {
+      field: path,
+      ...(options.fileName !== undefined && { fileName: options.fileName }),
+      ...(options.line !== undefined && { line: options.line }),
+      ...(options.column !== undefined && { column: options.column }),
+    });
     this.name = 'SpecError';
     this.path = path;
     this.rule = rule;
-    this.fileName = options.fileName;
   }
 }
 
@@ -568,22 +576,14 @@ export interface ParseShipSpecOptions {
 }
 
 /**
- * Validates a Vessel.js ship specification and returns a deep copy typed as `ShipSpec`.
- * Accepts the parsed object or the JSON text. Throws `SpecError` naming the JSON path of the first bad field
+ * Validates a Vessel.js ship specification (a parsed JSON value; `parseShipSpec` in `io/` reads JSON text) and
+ * returns a deep copy typed as `ShipSpec`. Throws `SpecError` naming the JSON path of the first bad field
  * and the rule it breaks (missing required field, non-numeric or negative value, empty table, unknown base object…).
  * Optional fields (`prismaticLengthRatio`, `bulb`, `decks`, `bulkheads`, `designState`, …) may be absent.
  */
 export function validateShipSpec(json: unknown, options: ParseShipSpecOptions = {}): ShipSpec {
   const ctx: Ctx = { fileName: options.fileName, onWarning: options.onWarning };
-  let value = json;
-  if (typeof value === 'string') {
-    try {
-      // A UTF-8 byte-order mark (files saved by some Windows editors) is not JSON; drop it.
-      value = JSON.parse(value.charCodeAt(0) === 0xfeff ? value.slice(1) : value);
-    } catch (error) {
-      fail(ctx, '', `must be valid JSON text: ${(error as Error).message}`);
-    }
-  }
+  const value = json;
   if (!isObj(value)) fail(ctx, '', 'must be a JSON object with structure, baseObjects and derivedObjects', value);
   const root = value;
   if (root.attributes !== undefined && !isObj(root.attributes)) fail(ctx, 'attributes', 'must be an object', root.attributes);

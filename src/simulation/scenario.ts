@@ -3,6 +3,7 @@ import { VesselHydroError } from '../errors.js';
 import type { MotionModel } from '../motion/model.js';
 import { SimulationClock, type SimulationClockOptions } from './clock.js';
 import { ProcessRecorder, type ProcessChannel } from './process.js';
+import { DOF_NAMES, DOF_UNITS } from '../hydro/dofs.js';
 
 /**
  * A body (ship, barge) of a scenario: only its name. Where it sits is the model's business (its placement
@@ -52,8 +53,6 @@ export interface ScenarioOptions {
   onReset?: (scenario: Scenario) => void;
 }
 
-const DOF_NAMES = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'] as const;
-const DOF_UNITS = ['m', 'm', 'm', 'rad', 'rad', 'rad'] as const;
 
 /**
  * A case under chosen parameters (seed paper Sect. 4): its bodies, one motion model, one clock and the

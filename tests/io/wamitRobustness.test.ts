@@ -1,6 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { parseFortranNumber } from '../../src/io/wamitError.js';
+import { parseFortranNumber } from '../../src/io/text.js';
 import { parseWamit1, parseWamit3, parseWamit4, parseWamitHst, raoTableFromWamit4, readWamit, WamitParseError, type HydroWarning } from '../../src/index.js';
 
 const fixture = (name: string): string => readFileSync(new URL(`../fixtures/wamit/${name}`, import.meta.url), 'utf8');

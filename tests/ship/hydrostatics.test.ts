@@ -3,6 +3,7 @@ import { Hull } from '../../src/ship/Hull.js';
 import { draftAtMass, hullHydrostatics, HydrostaticsError } from '../../src/ship/hydrostatics.js';
 import { Environment } from '../../src/environment/environment.js';
 import type { HullSpec } from '../../src/ship/spec.js';
+import { VesselHydroError } from '../../src/errors.js';
 
 /** Relative error helper: |a − b| / |b|. */
 function rel(a: number, b: number): number {
@@ -212,11 +213,14 @@ describe('draftAtMass', () => {
   it('throws saying the ship sinks, or that the mass is not positive', () => {
     const hull = new Hull(boxHull(42, 8, 4));
     expect(() => draftAtMass(hull, 1025 * 42 * 8 * 4.01)).toThrow(/sinks/);
+    let caught: unknown;
     try {
       draftAtMass(hull, 2e6);
     } catch (error) {
-      expect((error as HydrostaticsError).code).toBe('sinks');
+      caught = error;
     }
+    expect(caught).toBeInstanceOf(VesselHydroError);
+    expect([(caught as HydrostaticsError).kind, (caught as HydrostaticsError).code, (caught as HydrostaticsError).field]).toEqual(['sinks', 'hydrostatics.sinks', 'mass']);
     expect(() => draftAtMass(hull, 0)).toThrow(/positive/);
     expect(() => draftAtMass(hull, -5)).toThrow(HydrostaticsError);
   });
