@@ -1,5 +1,29 @@
 // Lint rules that protect users: no HTML injection, no eval, no console output from library or page code.
 import tseslint from 'typescript-eslint';
+import importX from 'eslint-plugin-import-x';
+import { createTypeScriptImportResolver } from 'eslint-import-resolver-typescript';
+
+// Layer order of src/ (docs/ARCHITECTURE.md): each folder imports only from itself and the layers below it.
+// src/errors.ts and src/warnings.ts are a base every layer may import (and they import no layer); the entries
+// src/index.ts and src/three/index.ts may import anything in their package (three may import the core).
+const LAYERS = ['math', 'environment', 'ship', 'hydro', 'mooring', 'io', 'motion', 'simulation', 'twin', 'three'];
+const layerZones = [
+  ...LAYERS.slice(0, -1).map((layer, i) => ({
+    target: `./src/${layer}`,
+    from: LAYERS.slice(i + 1).map((above) => `./src/${above}`),
+    message: `Layer rule: src/${layer}/ may import only from ${LAYERS.slice(0, i + 1).join(', ')} (and src/errors.ts, src/warnings.ts); see docs/ARCHITECTURE.md.`,
+  })),
+  {
+    target: ['./src/errors.ts', './src/warnings.ts'],
+    from: LAYERS.map((layer) => `./src/${layer}`),
+    message: 'Layer rule: src/errors.ts and src/warnings.ts are the base of every layer and import none of them.',
+  },
+  {
+    target: './src/index.ts',
+    from: './src/three',
+    message: 'Layer rule: the core entry src/index.ts does not import three/ (that is the vessel-hydro/three entry).',
+  },
+];
 
 const forbidden = [
   { selector: "MemberExpression[property.name='innerHTML']", message: 'innerHTML is forbidden: build nodes and use textContent.' },
@@ -44,6 +68,19 @@ export default tseslint.config(
     rules: {
       'no-restricted-imports': ['error', { patterns: ['three', 'three/*', 'lil-gui', 'uplot'] }],
       'no-restricted-globals': ['error', 'window', 'document', 'navigator', 'localStorage'],
+    },
+  },
+  {
+    // Layer rules (issue 13). import-x's no-restricted-paths resolves each import to its file (through the
+    // TypeScript resolver, so `../ship/Ship.js` is src/ship/Ship.ts) and compares folders: one zone per layer is
+    // the whole rule and it sees `import type`, `export … from` and dynamic imports too. A per-folder
+    // `no-restricted-imports` would match import strings instead (`../ship/*`, `../../ship/*`, …) and would
+    // replace the block above's three/lil-gui restriction in the same files, so it is not used here.
+    files: ['src/**/*.ts'],
+    plugins: { 'import-x': importX },
+    settings: { 'import-x/resolver-next': [createTypeScriptImportResolver({ project: `${import.meta.dirname}/tsconfig.json` })] },
+    rules: {
+      'import-x/no-restricted-paths': ['error', { basePath: import.meta.dirname, zones: layerZones }],
     },
   },
 );

@@ -123,6 +123,9 @@ export class CatenarySolution {
   /** Seabed friction coefficient of the last solve [-]. */
   seabedFriction = 0;
 
+  /** An unsolved line (all tensions 0, `slack`) for {@link CatenarySolution.solve}; keep one per line to solve in place. */
+  constructor() {}
+
   // Residuals and Jacobian of the last evaluation (kept as fields so that a solve allocates nothing).
   private ex = 0;
   private ez = 0;
@@ -190,10 +193,11 @@ export class CatenarySolution {
     }
     if (ea === Infinity && distance >= length) {
       throw new MooringError(
+        'mooring.impossible',
         `anchor–fairlead distance ${fmt(distance)} m ${distance > length ? 'exceeds' : 'equals'} the stretched line ` +
           `length ${fmt(length)} m under any tension (inextensible line, ea = Infinity); ` +
           'lengthen the line, move the anchor closer or give a finite ea.',
-        'length',
+        { field: 'length' },
       );
     }
     if (zf === 0) {
@@ -232,6 +236,7 @@ export class CatenarySolution {
     }
     if (!converged) {
       throw new MooringError(
+        'mooring.not-converged',
         `catenary did not converge for horizontalSpan ${fmt(xf)} m, verticalSpan ${fmt(zf)} m, length ` +
           `${fmt(length)} m, ea ${fmt(ea)} N, weight ${fmt(w)} N/m (residual ${fmt(Math.hypot(this.ex, this.ez))} m); ` +
           'please report this configuration.',
@@ -267,7 +272,7 @@ export class CatenarySolution {
   pointsInto(n: number, out: Float64Array | number[]): Float64Array | number[] {
     const count = checkPointCount(n);
     if (out.length < 2 * count) {
-      throw new MooringError(`pointsInto needs a buffer of ${2 * count} numbers for ${count} points, got ${out.length}.`, 'out');
+      throw new MooringError('mooring.buffer-too-small', `pointsInto needs a buffer of ${2 * count} numbers for ${count} points, got ${out.length}.`, { field: 'out' });
     }
     for (let i = 0; i < count; i++) {
       const s = count === 1 ? this.length : (this.length * i) / (count - 1);
@@ -375,8 +380,9 @@ export class CatenarySolution {
     this.lengthOnSeabed = 0;
     if (ea === Infinity) {
       throw new MooringError(
+        'mooring.impossible',
         'a weightless inextensible line (weight 0, ea = Infinity) has no defined tension; give a finite ea or a weight.',
-        'ea',
+        { field: 'ea' },
       );
     }
     if (distance <= length || distance === 0) {
@@ -642,7 +648,7 @@ function coldGuess(
 }
 
 function check(value: number, field: string, unit: string, rule: string, ok: boolean): void {
-  if (!ok) throw new MooringError(`catenary ${field} must be ${rule}, got ${fmt(value)}${unit}.`, field);
+  if (!ok) throw new MooringError('mooring.invalid-input', `catenary ${field} must be ${rule}, got ${fmt(value)}${unit}.`, { field });
 }
 
 /** Input validation without allocation (it runs on every per-frame solve). */
@@ -655,16 +661,17 @@ function validate(xf: number, zf: number, length: number, ea: number, w: number,
   check(zf, 'verticalSpan', ' m', 'a finite number ≥ 0', Number.isFinite(zf));
   if (zf < -1e-9 * length) {
     throw new MooringError(
+      'mooring.impossible',
       `catenary verticalSpan is ${fmt(zf)} m: the fairlead is below the anchor, but the anchor is on the seabed; ` +
         'give the fairlead height above the anchor (≥ 0).',
-      'verticalSpan',
+      { field: 'verticalSpan' },
     );
   }
 }
 
 function checkPointCount(n: number): number {
   if (!Number.isInteger(n) || n < 1) {
-    throw new MooringError(`points(n) needs a whole number of points ≥ 1, got ${fmt(n)}.`, 'n');
+    throw new MooringError('mooring.invalid-input', `points(n) needs a whole number of points ≥ 1, got ${fmt(n)}.`, { field: 'n' });
   }
   return n;
 }

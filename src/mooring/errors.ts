@@ -1,16 +1,35 @@
 /**
  * Typed error of the mooring module: a catenary, line, hawser or fender configuration that cannot exist or
- * cannot be solved. The message says what was wrong and how to fix it; `field` names the offending input.
+ * cannot be solved. The message says what was wrong and how to fix it; `code` says which kind of problem it is
+ * and `field` names the offending input.
  */
-export class MooringError extends Error {
+import { VesselHydroError, type ErrorLocation } from '../errors.js';
+
+/**
+ * The stable codes of {@link MooringError}: `mooring.invalid-input` (an option out of its range or of the wrong
+ * shape), `mooring.impossible` (valid numbers describing a configuration that cannot exist, e.g. an inextensible
+ * line shorter than the anchor–fairlead distance), `mooring.not-converged` (the catenary solver failed on a
+ * configuration that should have a solution) and `mooring.buffer-too-small` (an output buffer or pose array
+ * shorter than needed).
+ */
+export type MooringErrorCode = 'mooring.invalid-input' | 'mooring.impossible' | 'mooring.not-converged' | 'mooring.buffer-too-small';
+
+/** A {@link VesselHydroError} of the mooring module (catch by kind with `instanceof MooringError`). */
+export class MooringError extends VesselHydroError {
   /** Error name, `MooringError`. */
   override readonly name = 'MooringError';
-  /** Name of the input that is wrong (`length`, `horizontalSpan`, `lines[2].anchor` …), when one is. */
-  readonly field: string | undefined;
+  /** Which kind of mooring problem this is (see {@link MooringErrorCode}). */
+  declare readonly code: MooringErrorCode;
 
-  /** Creates the error; `field` names the offending input when there is one. */
-  constructor(message: string, field?: string) {
-    super(message);
-    this.field = field;
+  /** An error with a stable `code`, the message (what is wrong, how to fix it) and the offending input as `field`. */
+  constructor(code: MooringErrorCode, message: string, location?: ErrorLocation);
+  /**
+   * Message only, code `mooring.invalid-input`: the form used before the codes existed (examples/bem still uses
+   * it).
+   * @deprecated Give the code and the field: `new MooringError(code, message, { field })`.
+   */
+  constructor(message: string);
+  constructor(codeOrMessage: string, message?: string, location: ErrorLocation = {}) {
+    super(message === undefined ? 'mooring.invalid-input' : codeOrMessage, message ?? codeOrMessage, location);
   }
 }

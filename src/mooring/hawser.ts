@@ -48,21 +48,21 @@ export function hawserStiffness(options: Readonly<HawserStiffnessOptions>): numb
   const pretension = options.pretension ?? 0;
   const k = options.stiffness;
   if (!Number.isInteger(bodyCount) || bodyCount < 1) {
-    throw new MooringError(`hawserStiffness bodyCount must be a whole number ≥ 1, got ${fmt(bodyCount)}.`, 'bodyCount');
+    throw new MooringError('mooring.invalid-input', `hawserStiffness bodyCount must be a whole number ≥ 1, got ${fmt(bodyCount)}.`, { field: 'bodyCount' });
   }
   for (const [name, body] of [['bodyA', bodyA], ['bodyB', bodyB]] as const) {
     if (!Number.isInteger(body) || body < -1 || body >= bodyCount) {
-      throw new MooringError(`hawserStiffness ${name} must be a body index 0 … ${bodyCount - 1} (or −1 for an earth-fixed point), got ${fmt(body)}.`, name);
+      throw new MooringError('mooring.invalid-input', `hawserStiffness ${name} must be a body index 0 … ${bodyCount - 1} (or −1 for an earth-fixed point), got ${fmt(body)}.`, { field: name });
     }
   }
   if (bodyA === bodyB) {
-    throw new MooringError(`hawserStiffness bodyA and bodyB are both ${bodyA}: a hawser connects two different bodies.`, 'bodyB');
+    throw new MooringError('mooring.invalid-input', `hawserStiffness bodyA and bodyB are both ${bodyA}: a hawser connects two different bodies.`, { field: 'bodyB' });
   }
   if (!(k >= 0) || !Number.isFinite(k)) {
-    throw new MooringError(`hawserStiffness stiffness must be a finite axial stiffness ≥ 0 N/m, got ${fmt(k)}.`, 'stiffness');
+    throw new MooringError('mooring.invalid-input', `hawserStiffness stiffness must be a finite axial stiffness ≥ 0 N/m, got ${fmt(k)}.`, { field: 'stiffness' });
   }
   if (!(pretension >= 0) || !Number.isFinite(pretension)) {
-    throw new MooringError(`hawserStiffness pretension must be a finite tension ≥ 0 N, got ${fmt(pretension)}.`, 'pretension');
+    throw new MooringError('mooring.invalid-input', `hawserStiffness pretension must be a finite tension ≥ 0 N, got ${fmt(pretension)}.`, { field: 'pretension' });
   }
   const pA = vector3(options.pointA, 'pointA');
   const pB = vector3(options.pointB, 'pointB');
@@ -135,19 +135,20 @@ abstract class Link {
     this.bodyB = options.bodyB ?? 1;
     if (this.bodyA === this.bodyB || !Number.isInteger(this.bodyA) || !Number.isInteger(this.bodyB) || this.bodyA < -1 || this.bodyB < -1) {
       throw new MooringError(
+        'mooring.invalid-input',
         `${kind} bodyA (${fmt(this.bodyA)}) and bodyB (${fmt(this.bodyB)}) must be two different body indices ≥ 0, or −1 for the earth.`,
-        'bodyB',
+        { field: 'bodyB' },
       );
     }
     this.pointA = vector3(options.pointA, 'pointA');
     this.pointB = vector3(options.pointB, 'pointB');
     this.axialStiffness = options.stiffness;
     if (!(this.axialStiffness >= 0) || !Number.isFinite(this.axialStiffness)) {
-      throw new MooringError(`${kind} stiffness must be a finite axial stiffness ≥ 0 N/m, got ${fmt(this.axialStiffness)}.`, 'stiffness');
+      throw new MooringError('mooring.invalid-input', `${kind} stiffness must be a finite axial stiffness ≥ 0 N/m, got ${fmt(this.axialStiffness)}.`, { field: 'stiffness' });
     }
     if (options.freeLength !== undefined) {
       if (!(options.freeLength >= 0)) {
-        throw new MooringError(`${kind} freeLength must be ≥ 0 m, got ${fmt(options.freeLength)}.`, 'freeLength');
+        throw new MooringError('mooring.invalid-input', `${kind} freeLength must be ≥ 0 m, got ${fmt(options.freeLength)}.`, { field: 'freeLength' });
       }
       this.freeLength = options.freeLength;
     } else {
@@ -156,8 +157,9 @@ abstract class Link {
       const slack = pretension > 0 ? pretension / this.axialStiffness : 0;
       if (slack >= this.distance) {
         throw new MooringError(
+          'mooring.impossible',
           `${kind} pretension ${fmt(pretension)} N needs a stretch of ${fmt(slack)} m, more than its length ${fmt(this.distance)} m; lower the pretension or raise the stiffness.`,
-          'pretension',
+          { field: 'pretension' },
         );
       }
       this.freeLength = this.distance - slack;
@@ -189,7 +191,7 @@ abstract class Link {
       return;
     }
     if (poses.length < 6 * body + 6) {
-      throw new MooringError(`link needs the poses of body ${body} (${6 * body + 6} numbers), got ${poses.length}.`, 'poses');
+      throw new MooringError('mooring.buffer-too-small', `link needs the poses of body ${body} (${6 * body + 6} numbers), got ${poses.length}.`, { field: 'poses' });
     }
     for (let i = 0; i < 6; i++) this.pose[i] = poses[6 * body + i]!;
     rotatePoint(rotationZyx(this.pose, this.rotation), point, lever);
@@ -320,7 +322,7 @@ function addLinkStiffness(
   const d = [pB[0]! - pA[0]!, pB[1]! - pA[1]!, pB[2]! - pA[2]!];
   const length = Math.hypot(d[0]!, d[1]!, d[2]!);
   if (!(length > 0)) {
-    throw new MooringError('hawser/fender points coincide, so the link has no direction; give two distinct attachment points.', field);
+    throw new MooringError('mooring.impossible', 'hawser/fender points coincide, so the link has no direction; give two distinct attachment points.', { field });
   }
   const n = d.map((v) => v / length);
   const s = new Float64Array(9);
@@ -347,7 +349,7 @@ function crossJacobian(a: ArrayLike<number>): Float64Array {
 
 function vector3(value: ArrayLike<number> | undefined, field: string): Float64Array {
   if (!value || value.length !== 3 || !Array.from(value).every((v) => Number.isFinite(v))) {
-    throw new MooringError(`${field} must be three finite coordinates [x, y, z] in m, got ${JSON.stringify(value)}.`, field);
+    throw new MooringError('mooring.invalid-input', `${field} must be three finite coordinates [x, y, z] in m, got ${JSON.stringify(value)}.`, { field });
   }
   return Float64Array.from(value);
 }

@@ -40,10 +40,10 @@ export interface SpreadMooringOptions {
 export function spreadMooring(options: Readonly<SpreadMooringOptions>): MooringLineSpec[] {
   const { lineCount, anchorRadius, depth, length, ea, weight } = options;
   if (!Number.isInteger(lineCount) || lineCount < 1) {
-    throw new MooringError(`spreadMooring lineCount must be a whole number ≥ 1, got ${fmt(lineCount)}.`, 'lineCount');
+    throw new MooringError('mooring.invalid-input', `spreadMooring lineCount must be a whole number ≥ 1, got ${fmt(lineCount)}.`, { field: 'lineCount' });
   }
   if (!(depth > 0) || !Number.isFinite(depth)) {
-    throw new MooringError(`spreadMooring depth must be a finite water depth > 0 m, got ${fmt(depth)}.`, 'depth');
+    throw new MooringError('mooring.invalid-input', `spreadMooring depth must be a finite water depth > 0 m, got ${fmt(depth)}.`, { field: 'depth' });
   }
   const fairleadZ = options.fairleadZ ?? 0;
   const offset = options.azimuthOffset ?? 0;
@@ -54,22 +54,23 @@ export function spreadMooring(options: Readonly<SpreadMooringOptions>): MooringL
     if (options.fairleads) {
       const f = options.fairleads[i];
       if (!f || f.length !== 3) {
-        throw new MooringError(`spreadMooring fairleads[${i}] must be a body-frame point [x, y, z]; give one per line.`, `fairleads[${i}]`);
+        throw new MooringError('mooring.invalid-input', `spreadMooring fairleads[${i}] must be a body-frame point [x, y, z]; give one per line.`, { field: `fairleads[${i}]` });
       }
       fairlead = [f[0]!, f[1]!, f[2]!];
       azimuth = Math.atan2(f[1]!, f[0]!);
     } else {
       const radius = options.fairleadRadius;
       if (radius === undefined || !(radius >= 0)) {
-        throw new MooringError('spreadMooring needs fairleadRadius ≥ 0 m or a list of fairleads.', 'fairleadRadius');
+        throw new MooringError('mooring.invalid-input', 'spreadMooring needs fairleadRadius ≥ 0 m or a list of fairleads.', { field: 'fairleadRadius' });
       }
       azimuth = offset + (2 * Math.PI * i) / lineCount;
       fairlead = [radius * Math.cos(azimuth), radius * Math.sin(azimuth), fairleadZ];
     }
     if (!(anchorRadius > Math.hypot(fairlead[0]!, fairlead[1]!))) {
       throw new MooringError(
+        'mooring.impossible',
         `spreadMooring anchorRadius ${fmt(anchorRadius)} m must exceed the fairlead radius ${fmt(Math.hypot(fairlead[0]!, fairlead[1]!))} m of line ${i}.`,
-        'anchorRadius',
+        { field: 'anchorRadius' },
       );
     }
     lines.push({

@@ -77,7 +77,7 @@ export class MooringLine {
     this.fairlead = point3(spec.fairlead, `${this.name}.fairlead`);
     this.breakingLoad = options.breakingLoad ?? Infinity;
     if (!(this.breakingLoad > 0)) {
-      throw new MooringError(`${this.name}: breakingLoad must be > 0 N, got ${fmt(this.breakingLoad)}.`, `${this.name}.breakingLoad`);
+      throw new MooringError('mooring.invalid-input', `${this.name}: breakingLoad must be > 0 N, got ${fmt(this.breakingLoad)}.`, { field: `${this.name}.breakingLoad` });
     }
     this.onWarning = options.onWarning;
     this.input = {
@@ -151,7 +151,7 @@ export class MooringLine {
     try {
       this.catenary.solve(this.input, this.solved);
     } catch (error) {
-      if (error instanceof MooringError) throw new MooringError(`${this.name}: ${error.message}`, error.field);
+      if (error instanceof MooringError) throw new MooringError(error.code, `${this.name}: ${error.message}`, { field: error.field, cause: error });
       throw error;
     }
     this.solved = true;
@@ -231,7 +231,7 @@ export class MooringLine {
    */
   pointsInto(n: number, out: Float64Array | number[]): Float64Array | number[] {
     if (out.length < 3 * n) {
-      throw new MooringError(`${this.name}: pointsInto needs ${3 * n} numbers for ${n} points, got ${out.length}.`, 'out');
+      throw new MooringError('mooring.buffer-too-small', `${this.name}: pointsInto needs ${3 * n} numbers for ${n} points, got ${out.length}.`, { field: 'out' });
     }
     const sol = this.catenary;
     const a = this.anchor;
@@ -251,7 +251,7 @@ const ZERO_POSE: readonly number[] = [0, 0, 0, 0, 0, 0];
 
 function point3(value: ArrayLike<number> | undefined, field: string): Float64Array {
   if (!value || value.length !== 3 || !Array.from(value).every((v) => Number.isFinite(v))) {
-    throw new MooringError(`${field} must be three finite coordinates [x, y, z] in m, got ${JSON.stringify(value)}.`, field);
+    throw new MooringError('mooring.invalid-input', `${field} must be three finite coordinates [x, y, z] in m, got ${JSON.stringify(value)}.`, { field });
   }
   return Float64Array.from(value);
 }

@@ -81,7 +81,7 @@ export class MooringSystem {
  */
 export function mooringStiffness(lines: readonly MooringLineSpec[], pose?: readonly number[]): number[][] {
   if (pose !== undefined && pose.length !== 6) {
-    throw new MooringError(`mooringStiffness pose must have 6 components (x, y, z, roll, pitch, yaw), got ${pose.length}.`, 'pose');
+    throw new MooringError('mooring.invalid-input', `mooringStiffness pose must have 6 components (x, y, z, roll, pitch, yaw), got ${pose.length}.`, { field: 'pose' });
   }
   return new MooringSystem(lines).stiffness(pose);
 }

@@ -1,12 +1,16 @@
-// Build-time HTML generators of the docs: the Markdown subset, SVG plots and HTML helpers escape their input
+// Build-time HTML generators of the docs: Markdown (markdown-it with the site's rules), SVG plots and HTML helpers escape their input
 // and place data where the axes say.
 import { describe, expect, it } from 'vitest';
-import { markdownToHtml } from '../../tools/docs/markdown.js';
+import { resolve } from 'node:path';
+import { builtPageLink, markdownToHtml } from '../../tools/docs/markdown.js';
 import { niceTicks, svgPlot } from '../../tools/docs/svgPlot.js';
 import { escapeHtml, table, tag } from '../../tools/docs/html.js';
+import { createGenerators } from '../../tools/docs/plugin.js';
 
-describe('markdownToHtml', () => {
-  it('renders headings, lists, tables, code and inline marks, escaping raw HTML', () => {
+const root = resolve(import.meta.dirname, '../..');
+
+describe('markdownToHtml (markdown-it with the site rules)', () => {
+  it('renders headings with ids, lists, tables, code and inline marks, escaping raw HTML', () => {
     const html = markdownToHtml([
       '# Title <b>x</b>',
       '',
@@ -26,14 +30,33 @@ describe('markdownToHtml', () => {
     ].join('\n'));
     expect(html).toContain('<h1 id="title-b-x-b">Title &lt;b&gt;x&lt;/b&gt;</h1>');
     expect(html).toContain('<p>A <code>code</code> and <strong>bold</strong> <a href="./conventions.html#units">link</a> &lt;script&gt;alert(1)&lt;/script&gt;</p>');
-    expect(html).toContain('<ul><li>one continued</li><li>two</li></ul>');
-    expect(html).toContain('<table><thead><tr><th>a</th><th>b</th></tr></thead><tbody><tr><td>1</td><td><code>x&lt;y</code></td></tr></tbody></table>');
+    expect(html).toContain('<ul>\n<li>one\ncontinued</li>\n<li>two</li>\n</ul>');
+    expect(html.replace(/\n/g, '')).toContain('<table><thead><tr><th>a</th><th>b</th></tr></thead><tbody><tr><td>1</td><td><code>x&lt;y</code></td></tr></tbody></table>');
     expect(html).toContain('<pre class="code"><code>if (a &lt; b) {}</code></pre>');
     expect(html).not.toMatch(/<script/);
   });
-  it('drops links with a scheme it does not allow', () => {
-    expect(markdownToHtml('[x](javascript:alert)')).toBe('<p>x</p>');
-    expect(markdownToHtml('[x](data:text/html,hi)')).toBe('<p>x</p>');
+  it('does not make links of schemes that run or embed code', () => {
+    for (const href of ['javascript:alert(1)', 'vbscript:x', 'data:text/html,hi']) {
+      const html = markdownToHtml(`[x](${href})`);
+      expect(html, href).not.toMatch(/<a\s/);
+    }
+    expect(markdownToHtml('[y](https://example.org/a)')).toBe('<p><a href="https://example.org/a">y</a></p>\n');
+  });
+  it('points links to the Markdown sources at the built pages, and shifts heading levels on request', () => {
+    expect(builtPageLink('CONVENTIONS.md')).toBe('./conventions.html');
+    expect(builtPageLink('./ARCHITECTURE.md#layers')).toBe('./ARCHITECTURE.html#layers');
+    expect(builtPageLink('https://x.org/a.md')).toBe('https://x.org/a.md');
+    expect(markdownToHtml('## Units and frames', { headingOffset: 1 })).toBe('<h3 id="units-and-frames">Units and frames</h3>\n');
+  });
+  it('builds the conventions page from docs/CONVENTIONS.md, and the API page has no home-made marker left', () => {
+    const generate = createGenerators(root);
+    const html = generate('markdown', ['docs/CONVENTIONS.md'], 'conventions.html');
+    expect(html).toContain('<h1 id="conventions">Conventions</h1>');
+    expect(html).toContain('<h2 id="converting-from-other-programs">Converting from other programs</h2>');
+    expect(html.match(/<table>/g)?.length).toBeGreaterThanOrEqual(1);
+    expect(html).toMatch(/<blockquote>\s*<p>Source: /);
+    expect(html).not.toMatch(/<script|\sstyle="/);
+    expect(() => generate('api', [], 'api.html')).toThrow(/unknown marker/);
   });
 });
 

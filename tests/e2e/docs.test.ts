@@ -1,6 +1,7 @@
 // Browser tests of the documentation pages (dist-site/docs/): every page loads cleanly under the site's CSP,
 // every internal link and anchor resolves, the validation page shows its tables and plots with no failure,
-// the API page lists the exports, and the first scene-builder page draws a moving barge.
+// the API reference (TypeDoc, docs/api/) lists the exports and searches under the CSP, and the first
+// scene-builder page draws a moving barge.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { cpSync, existsSync, mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -113,13 +114,35 @@ describe('documentation pages in Chromium', () => {
     await page.close();
   });
 
-  it('API page lists the public exports with anchors that the index links to', async () => {
-    const { page, problems } = await open('api.html');
-    const entries = await page.$$eval('section.api-entry', (s) => s.map((e) => e.id));
-    expect(entries.length).toBeGreaterThan(250);
-    for (const id of ['api-solveRaos', 'api-readWamit', 'api-solveCatenary', 'api-FossenModel', 'api-three-SceneSync', 'api-parseShipSpec']) expect(entries).toContain(id);
-    const links = await page.$$eval('nav.api-index a', (as) => as.map((a) => a.getAttribute('href')));
-    expect(new Set(links)).toEqual(new Set(entries.map((id) => `#${id}`)));
+  it('API page links the TypeDoc reference, which lists the exports of both entries under the CSP', async () => {
+    const api = readFileSync(join(site, 'docs/api.html'), 'utf8');
+    expect(api).toMatch(/href="\.\/api\/index\.html"/);
+    expect(readFileSync(join(site, 'docs/index.html'), 'utf8')).toMatch(/href="\.\/api\/index\.html"/);
+    const { page, problems } = await open('api/modules/vessel-hydro.html');
+    const links = await page.$$eval('.col-content a', (as) => as.map((a) => a.getAttribute('href') ?? ''));
+    for (const target of ['../functions/vessel-hydro.solveRaos.html', '../functions/vessel-hydro.readWamit.html', '../functions/vessel-hydro.solveCatenary.html', '../classes/vessel-hydro.FossenModel.html', '../functions/vessel-hydro.parseShipSpec.html']) {
+      expect(links).toContain(target);
+    }
+    expect(links.filter((h) => /^\.\.\/(functions|classes|interfaces|types|variables)\//.test(h)).length).toBeGreaterThan(250);
+    // The theme script moved out of the page (CSP): the page is shown, not left hidden.
+    await page.waitForFunction(() => document.body.style.display !== 'none', undefined, { timeout: 10_000 });
+    expect(problems).toEqual([]);
+    await page.close();
+    const three = await open('api/modules/vessel-hydro_three.html');
+    expect(await three.page.$$eval('.col-content a', (as) => as.map((a) => a.getAttribute('href')))).toContain('../classes/vessel-hydro_three.SceneSync.html');
+    expect(three.problems).toEqual([]);
+    await three.page.close();
+  });
+
+  it('API reference: a class page shows its TSDoc, and the search finds a name', async () => {
+    const { page, problems } = await open('api/classes/vessel-hydro.FossenModel.html');
+    expect(await page.locator('h1').textContent()).toMatch(/FossenModel/);
+    expect(await page.locator('#advance').count()).toBe(1);
+    await page.locator('#tsd-search-trigger').click();
+    await page.locator('#tsd-search-input').fill('solveCaten');
+    await page.waitForFunction(() => document.querySelectorAll('#tsd-search-results li').length > 0, undefined, { timeout: 20_000 });
+    const results = await page.$$eval('#tsd-search-results li a', (as) => as.map((a) => a.getAttribute('href') ?? ''));
+    expect(results.some((h) => h.endsWith('functions/vessel-hydro.solveCatenary.html'))).toBe(true);
     expect(problems).toEqual([]);
     await page.close();
   });

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { CatenarySolution, solveCatenary, type CatenaryInput } from '../../src/mooring/catenary.js';
 import { MooringError } from '../../src/mooring/errors.js';
+import { VesselHydroError } from '../../src/errors.js';
 
 /** Deterministic pseudo-random numbers in [0, 1). */
 function random(seed: number): () => number {
@@ -352,7 +353,7 @@ describe('solveCatenary: invariants over random configurations', () => {
 describe('solveCatenary: errors', () => {
   it('an inextensible line that cannot reach says so with the numbers', () => {
     const input = { horizontalSpan: Math.sqrt(812 * 812 - 100 * 100), verticalSpan: 100, length: 805, ea: Infinity, weight: 1000 };
-    expect(() => solveCatenary(input)).toThrow(MooringError);
+    expect(() => solveCatenary(input)).toThrow(expect.objectContaining({ name: 'MooringError', code: 'mooring.impossible', field: 'length' }));
     expect(() => solveCatenary(input)).toThrow(
       'anchor–fairlead distance 812 m exceeds the stretched line length 805 m under any tension (inextensible line, ea = Infinity); lengthen the line, move the anchor closer or give a finite ea.',
     );
@@ -360,15 +361,15 @@ describe('solveCatenary: errors', () => {
 
   it('rejects invalid inputs with the field and the fix', () => {
     const ok = { horizontalSpan: 500, verticalSpan: 100, length: 600, ea: 1e9, weight: 1000 };
-    const cases: [Partial<CatenaryInput>, string, string][] = [
+    const cases: [Partial<CatenaryInput>, string, string, string?][] = [
       [{ length: -3 }, 'length', 'catenary length must be a finite number > 0 (unstretched line length in m), got -3 m.'],
       [{ horizontalSpan: Number.NaN }, 'horizontalSpan', 'catenary horizontalSpan must be a finite number ≥ 0 (horizontal anchor–fairlead distance in m), got NaN m.'],
       [{ ea: 0 }, 'ea', 'catenary ea must be a number > 0 (axial stiffness in N; Infinity for an inextensible line), got 0 N.'],
       [{ weight: -10 }, 'weight', 'catenary weight must be a finite number ≥ 0 (weight in water per metre in N/m; buoyant lines are not supported), got -10 N/m.'],
       [{ seabedFriction: -1 }, 'seabedFriction', 'catenary seabedFriction must be a finite number ≥ 0 (Coulomb friction coefficient), got -1.'],
-      [{ verticalSpan: -3 }, 'verticalSpan', 'catenary verticalSpan is -3 m: the fairlead is below the anchor, but the anchor is on the seabed; give the fairlead height above the anchor (≥ 0).'],
+      [{ verticalSpan: -3 }, 'verticalSpan', 'catenary verticalSpan is -3 m: the fairlead is below the anchor, but the anchor is on the seabed; give the fairlead height above the anchor (≥ 0).', 'mooring.impossible'],
     ];
-    for (const [change, field, message] of cases) {
+    for (const [change, field, message, code = 'mooring.invalid-input'] of cases) {
       let caught: unknown;
       try {
         solveCatenary({ ...ok, ...change });
@@ -376,6 +377,8 @@ describe('solveCatenary: errors', () => {
         caught = error;
       }
       expect(caught).toBeInstanceOf(MooringError);
+      expect(caught).toBeInstanceOf(VesselHydroError);
+      expect((caught as MooringError).code).toBe(code);
       expect((caught as MooringError).field).toBe(field);
       expect((caught as MooringError).message).toBe(message);
     }

@@ -100,6 +100,7 @@ describe('hawserStiffness', () => {
       'hawser/fender points coincide, so the link has no direction; give two distinct attachment points.',
     );
     expect(() => hawserStiffness({ pointA, pointB, originA, originB, stiffness: 1, bodyB: 0 })).toThrow(MooringError);
+    expect(() => hawserStiffness({ pointA, pointB, originA, originB, stiffness: 1, bodyB: 0 })).toThrow(expect.objectContaining({ code: 'mooring.invalid-input', field: 'bodyB' }));
     expect(() => hawserStiffness({ pointA, pointB, originA, originB, stiffness: 1, bodyB: 2 })).toThrow(
       'hawserStiffness bodyB must be a body index 0 … 1 (or −1 for an earth-fixed point), got 2.',
     );

@@ -156,6 +156,8 @@ describe('MooringLine and MooringSystem', () => {
   it('errors name the line', () => {
     const line = new MooringLine({ anchor: [500, 0, -100], fairlead: [0, 0, 0], length: 400, ea: Infinity, weight: 500 }, { name: 'bow line' });
     expect(() => line.update([0, 0, 0, 0, 0, 0])).toThrow(/^bow line: anchor–fairlead distance 509\.902 m exceeds the stretched line length 400 m/);
+    expect(() => line.update([0, 0, 0, 0, 0, 0])).toThrow(expect.objectContaining({ code: 'mooring.impossible', field: 'length' }));
     expect(() => new MooringLine({ anchor: [1, 2], fairlead: [0, 0, 0], length: 1, ea: 1, weight: 1 })).toThrow(MooringError);
+    expect(() => new MooringLine({ anchor: [1, 2], fairlead: [0, 0, 0], length: 1, ea: 1, weight: 1 })).toThrow(expect.objectContaining({ code: 'mooring.invalid-input', field: expect.stringMatching(/\.anchor$/) }));
   });
 });

@@ -1,17 +1,17 @@
 /**
- * Vite plugin that fills the documentation pages (examples/docs/*.html) at build time: every
- * `<!--vh:NAME ARGS-->` marker is replaced by HTML generated from the project itself — the validation results
- * (computed with src/ on the test data), the API reference (TSDoc of the public exports), source listings and
- * file-format examples. The output is static HTML, so the pages need no script and run under the site's CSP.
+ * Vite plugin of the documentation pages (examples/docs/*.html). At build time every `<!--vh:NAME ARGS-->`
+ * marker is replaced by HTML generated from the project itself — the validation results (computed with src/ on
+ * the test data), source listings, file-format examples and Markdown documents (markdown-it). After the bundle
+ * is written it runs TypeDoc (typedoc.json) into `<outDir>/docs/api/`: the API reference with search. The output
+ * is static HTML and runs under the site's CSP.
  */
-import { readFileSync } from 'node:fs';
-import { resolve } from 'node:path';
+import { existsSync, readFileSync, statSync } from 'node:fs';
+import { extname, resolve, sep } from 'node:path';
 import type { Plugin } from 'vite';
 import { codeBlock, escapeHtml, tag, text } from './html.js';
 import { computeValidation, type ValidationReport } from './validation.js';
 import { renderValidationSections, renderValidationSummary } from './renderValidation.js';
-import { buildApiReference } from './apiReference.js';
-import { renderApiReference } from './renderApi.js';
+import { generateApiReference } from './apiReference.js';
 import { excerpt, nemohExample } from './formats.js';
 import { markdownToHtml } from './markdown.js';
 
@@ -36,7 +36,6 @@ export function asUserCode(source: string): string {
 /** Generates the HTML for one marker; unknown markers are an error (a typo must not ship an empty page). */
 export function createGenerators(root: string): (name: string, args: string[], page: string) => string {
   let validation: ValidationReport | undefined;
-  let api: string | undefined;
   let nemoh: { radiation: string; excitation: string } | undefined;
   const report = (): ValidationReport => (validation ??= computeValidation(root));
   return (name, args, page) => {
@@ -49,8 +48,6 @@ export function createGenerators(root: string): (name: string, args: string[], p
         return renderValidationSummary(report());
       case 'validation':
         return renderValidationSections(report());
-      case 'api':
-        return (api ??= renderApiReference(buildApiReference(root)));
       case 'source': {
         const path = args[0]!;
         return codeBlock(asUserCode(readFileSync(resolve(root, path), 'utf8')), path.split('.').pop());
@@ -69,16 +66,60 @@ export function createGenerators(root: string): (name: string, args: string[], p
         return codeBlock(body);
       }
       default:
-        throw new Error(`docs plugin: unknown marker <!--vh:${escapeHtml(name)}--> in ${page}; known: nav, markdown, validation-summary, validation, api, source, excerpt, nemoh-radiation, nemoh-excitation`);
+        throw new Error(`docs plugin: unknown marker <!--vh:${escapeHtml(name)}--> in ${page}; known: nav, markdown, validation-summary, validation, source, excerpt, nemoh-radiation, nemoh-excitation`);
     }
   };
 }
 
-/** The plugin: fills markers in pages under `examples/docs/`. */
+/** Where the site build writes the TypeDoc reference, relative to the site's output folder. */
+export const API_REFERENCE_DIR = 'docs/api';
+
+const CONTENT_TYPES: Record<string, string> = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.svg': 'image/svg+xml',
+  '.png': 'image/png',
+};
+
+/**
+ * The plugin: fills markers in pages under `examples/docs/`, and writes the TypeDoc reference after a build.
+ * The dev server generates the reference on the first request under `/docs/api/` (into
+ * `node_modules/.cache/vessel-hydro-api/`, once per server start) and serves it from there.
+ */
 export function docsPlugin(root: string): Plugin {
   const generate = createGenerators(root);
+  let outDir = '';
+  let building = false;
   return {
     name: 'vessel-hydro-docs',
+    configResolved(config) {
+      outDir = resolve(config.root, config.build.outDir);
+      building = config.command === 'build';
+    },
+    configureServer(server) {
+      let ready: Promise<string> | undefined;
+      server.middlewares.use(`/${API_REFERENCE_DIR}`, (req, res, next) => {
+        ready ??= (async () => {
+          const dir = resolve(root, 'node_modules/.cache/vessel-hydro-api');
+          await generateApiReference(root, dir);
+          return dir;
+        })();
+        ready.then((dir) => {
+          const path = decodeURIComponent((req.url ?? '/').split(/[?#]/)[0]!);
+          const file = resolve(dir, `.${path.endsWith('/') ? `${path}index.html` : path}`);
+          if (!file.startsWith(dir + sep) || !existsSync(file) || !statSync(file).isFile()) {
+            next();
+            return;
+          }
+          res.setHeader('Content-Type', CONTENT_TYPES[extname(file)] ?? 'application/octet-stream');
+          res.end(readFileSync(file));
+        }, next);
+      });
+    },
+    async closeBundle() {
+      if (building) await generateApiReference(root, resolve(outDir, API_REFERENCE_DIR));
+    },
     transformIndexHtml: {
       order: 'pre',
       handler(html, ctx) {
