@@ -83,4 +83,16 @@ export default tseslint.config(
       'import-x/no-restricted-paths': ['error', { basePath: import.meta.dirname, zones: layerZones }],
     },
   },
+  {
+    // Pages are recipes a user can copy: they import the package's public entries only (ARCHITECTURE.md).
+    files: ['examples/**/*.ts', 'examples/**/*.js'],
+    rules: {
+      'no-restricted-imports': ['error', {
+        patterns: [{
+          group: ['**/src', '**/src/**', 'src/**'],
+          message: "Pages import only the public entries 'vessel-hydro' and 'vessel-hydro/three'; if a page needs a name they do not export, make it a deliberate public export.",
+        }],
+      }],
+    },
+  },
 );

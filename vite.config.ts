@@ -6,6 +6,15 @@ import { docsPlugin } from './tools/docs/plugin.js';
 
 const root = dirname(fileURLToPath(import.meta.url));
 
+/**
+ * The package's two public entries, resolved to their sources: pages (and the unit tests that load page modules)
+ * import `vessel-hydro` and `vessel-hydro/three` exactly as a user of the published package does.
+ */
+export const packageEntries = [
+  { find: /^vessel-hydro\/three$/, replacement: resolve(root, 'src/three/index.ts') },
+  { find: /^vessel-hydro$/, replacement: resolve(root, 'src/index.ts') },
+];
+
 /** Every HTML page of the example site (examples/*.html and examples/docs/*.html). */
 function sitePages(): Record<string, string> {
   const pages: Record<string, string> = {};
@@ -47,6 +56,7 @@ export default defineConfig(({ mode }) => {
     // Fills the <!--vh:…--> markers of examples/docs/*.html (validation, API reference, listings) at build time.
     plugins: [docsPlugin(root)],
     publicDir: false,
+    resolve: { alias: packageEntries },
     server: { fs: { allow: [root] } },
     build: {
       outDir: resolve(root, 'dist-site'),

@@ -1,9 +1,12 @@
 import { defineConfig } from 'vitest/config';
+import { packageEntries } from './vite.config.js';
 
 // Two groups: the unit/package tests run in parallel first; then the browser tests (tests/e2e) run one file at a
 // time, because each drives a software-rendered Chromium and two of them at once on a 2-core machine starve each
 // other's animation clocks.
 export default defineConfig({
+  // Page modules loaded by unit tests (tests/examples) import the package by name, as on the site.
+  resolve: { alias: packageEntries },
   test: {
     testTimeout: 60_000,
     hookTimeout: 300_000,

@@ -5,7 +5,7 @@ import { Group } from 'three';
 import { SceneSync } from '../src/three/sync.js';
 import { OceanSurface } from '../src/three/ocean.js';
 import { CatenaryLineObject } from '../src/three/lines.js';
-import { hullGeometry } from '../src/three/hull.js';
+import { HullGeometry } from '../src/three/hull.js';
 import { Scenario } from '../src/simulation/scenario.js';
 import { ClosedFormModel } from '../src/motion/model.js';
 
@@ -55,7 +55,7 @@ describe('scene layer, per frame', () => {
 });
 
 describe('scene layer, on rebuild', () => {
-  bench('hullGeometry, 21 stations × 11 waterlines', () => {
-    hullGeometry(wigley, { draft: 5 }).dispose();
+  bench('HullGeometry, 21 stations × 11 waterlines', () => {
+    new HullGeometry(wigley, { draft: 5 }).dispose();
   });
 });

@@ -1,9 +1,7 @@
 // Seed paper Sect. 5.4: a box barge on calm water released from an initial heave, roll and pitch; the 6-DOF
 // equations of motion (Fossen 2011) are solved in real time and the motion decays through damping.
-import { FossenModel } from '../src/motion/fossen.js';
-import { Scenario } from '../src/simulation/scenario.js';
-import { boxObject } from '../src/three/objects.js';
-import { OceanSurface } from '../src/three/ocean.js';
+import { advancingModel, FossenModel, Scenario } from 'vessel-hydro';
+import { boxObject, BoxObject, OceanSurface } from 'vessel-hydro/three';
 import { createCasePage, commonParams } from './shared/casePage.js';
 import { BARGE, BARGE_HEIGHT, bargeModelCoefficients, type CoefficientSource } from './shared/barge.js';
 
@@ -45,7 +43,7 @@ void createCasePage({
       initialState: { pose: [0, 0, p.initialHeave, p.initialRollDeg * DEG, p.initialPitchDeg * DEG, 0] },
     });
     if (!status) {
-      ctx.viewer.sync.addBody(boxObject({ length: BARGE.length, breadth: BARGE.beam, height: BARGE_HEIGHT, draft: BARGE.draft }));
+      ctx.viewer.sync.addBody(new BoxObject({ length: BARGE.length, breadth: BARGE.beam, height: BARGE_HEIGHT, draft: BARGE.draft }));
       ctx.viewer.sync.setOcean(new OceanSurface(() => 0, { size: 600, segments: 1 }));
       status = ctx.hud.addStatus('');
     }

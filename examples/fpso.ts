@@ -4,8 +4,8 @@
  * heading (25 values, every 15°); 6-DOF plots, and the verification of the paper: the plotted amplitude next
  * to RAO × A from the `.4` file. Users can upload their own WAMIT files or RAO table.
  */
-import { parseWamit4, raoTableFromWamit4, RegularWaveResponse, Scenario, SimulationClock, type RaoTable } from '../src/index.js';
-import { boxObject, OceanSurface } from '../src/three/index.js';
+import { parseWamit4, type RaoTable, raoTableFromWamit4, RegularWaveResponse, Scenario, SimulationClock } from 'vessel-hydro';
+import { boxObject, BoxObject, OceanSurface } from 'vessel-hydro/three';
 import { createLayout, addSpacer } from './shared/page.js';
 import { createViewer } from './shared/viewer.js';
 import { createControls, type ParamSpec } from './shared/params.js';
@@ -18,7 +18,7 @@ import { DOF_NAMES } from './bem/curves.js';
 import { loadCaseTexts } from './bem/data.js';
 import { FPSO_HULL, SUEZMAX_HULL } from './bem/design.js';
 import { assembleMassMatrix, parseMassProperties, type BemBody } from './bem/massProperties.js';
-import { raoWave, regularWaveElevation } from './bem/motion.js';
+import { raoWave, regularWaveElevation, regularWaveFromParams, RegularWaveRaoModel } from './bem/motion.js';
 import { readUpload, type UploadReport } from './bem/upload.js';
 import { createMultiUpload } from './bem/uploadPanel.js';
 
@@ -86,11 +86,12 @@ async function main(): Promise<void> {
   let scenario = makeScenario();
   let changedAt = 0;
 
-  const ocean = new OceanSurface(regularWaveElevation(params), { size: 1400, segments: 140 });
+  const initialWave = regularWaveFromParams(params);
+  const ocean = new OceanSurface((x, y, t) => initialWave.elevation(x, y, t), { size: 1400, segments: 140 });
   viewer.sync.setOcean(ocean);
   const addBodies = (): void => {
-    viewer.sync.clearBodies();
-    source.bodies.forEach((b, i) => viewer.sync.addBody(boxObject({ length: b.length, breadth: b.beam, height: b.depth, draft: b.draft, upperColor: i === 0 ? '#c9c9c9' : '#d9c9a0' })));
+    for (const old of viewer.sync.clearBodies()) old.dispose();
+    source.bodies.forEach((b, i) => viewer.sync.addBody(new BoxObject({ length: b.length, breadth: b.beam, height: b.depth, draft: b.draft, upperColor: i === 0 ? '#c9c9c9' : '#d9c9a0' })));
   };
   addBodies();
 
@@ -157,7 +158,8 @@ async function main(): Promise<void> {
   };
   const rebuild = (newBodies: boolean): void => {
     model = motionModel();
-    ocean.elevation = regularWaveElevation(params);
+    const wave = regularWaveFromParams(params);
+    ocean.elevation = (x, y, t) => wave.elevation(x, y, t);
     if (newBodies) {
       scenario = makeScenario();
       addBodies();

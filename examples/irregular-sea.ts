@@ -30,8 +30,8 @@ import {
   type ResponseStatistics,
   type TransferFunction,
   type WaveSpectrum,
-} from '../src/index.js';
-import { boxObject, OceanSurface } from '../src/three/index.js';
+} from 'vessel-hydro';
+import { BoxObject, OceanSurface } from 'vessel-hydro/three';
 import { createCasePage, commonParams, type CasePageContext } from './shared/casePage.js';
 import type { ParamValues } from './shared/params.js';
 import { criteriaOf, type HawserCriterion, type OperabilityMessage, type OperabilityRequest, type OperabilitySource } from './operability.worker.js';
@@ -306,8 +306,8 @@ async function main(): Promise<void> {
         model,
         record: { interval: 1 / 20, capacity: 2400 },
       });
-      for (const old of ctx.viewer.sync.clearBodies()) old.removeFromParent();
-      next.bodies.forEach((b, i) => ctx.viewer.sync.addBody(boxObject({ length: b.length, breadth: b.beam, height: b.depth, draft: b.draft, upperColor: i === 0 ? '#c9c9c9' : '#d9c9a0' })));
+      for (const old of ctx.viewer.sync.clearBodies()) old.dispose();
+      next.bodies.forEach((b, i) => ctx.viewer.sync.addBody(new BoxObject({ length: b.length, breadth: b.beam, height: b.depth, draft: b.draft, upperColor: i === 0 ? '#c9c9c9' : '#d9c9a0' })));
       if (ocean) ocean.dispose();
       const grid = gridElevation(sea!, next.oceanSize, 128);
       ocean = new OceanSurface(grid.elevation, { size: next.oceanSize, segments: 128 });

@@ -4,15 +4,8 @@
 import psvText from '../specs/psv.json?raw';
 import bargeText from '../specs/barge.json?raw';
 import type { Group } from 'three';
-import { parseShipSpec } from '../src/io/shipSpec.js';
-import type { ShipSpec } from '../src/ship/spec.js';
-import { Ship } from '../src/ship/Ship.js';
-import { RegularWave } from '../src/environment/waves.js';
-import { JensenFleet, type FleetVessel } from '../src/motion/fleet.js';
-import { jensenParamsFromFloatingCondition, type JensenHullParams } from '../src/motion/jensen.js';
-import { Scenario } from '../src/simulation/scenario.js';
-import { shipObject, derivedBoxes } from '../src/three/objects.js';
-import { OceanSurface } from '../src/three/ocean.js';
+import { type FleetVessel, JensenFleet, type JensenHullParams, jensenParamsFromFloatingCondition, parseShipSpec, type PoseAtTimeModel, RegularWave, Scenario, Ship, type ShipSpec, VesselHydroError } from 'vessel-hydro';
+import { derivedBoxes, OceanSurface, shipObject, ShipObject } from 'vessel-hydro/three';
 import { createCasePage, commonParams } from './shared/casePage.js';
 import { createUpload } from './shared/upload.js';
 
@@ -32,7 +25,7 @@ function vesselType(spec: ShipSpec, fallbackName: string): VesselType {
   const ship = new Ship(spec);
   const fc = ship.floatingCondition();
   const hull = jensenParamsFromFloatingCondition(fc);
-  const template = shipObject({ hull: spec.structure.hull, draft: fc.draft, boxes: derivedBoxes(spec) });
+  const template = new ShipObject({ hull: spec.structure.hull, draft: fc.draft, boxes: derivedBoxes(spec) });
   const named = (spec.attributes as { name?: unknown } | undefined)?.name;
   return { name: typeof named === 'string' ? named : fallbackName, hull, template, length: spec.structure.hull.attributes.LOA };
 }
@@ -159,7 +152,7 @@ void page.then((ctx) => {
       try {
         json = JSON.parse(text);
       } catch (e) {
-        throw new Error(`${fileName}: not valid JSON (${e instanceof Error ? e.message : String(e)}); the fleet is unchanged.`);
+        throw new VesselHydroError('upload.invalid-json', `${fileName}: not valid JSON (${e instanceof Error ? e.message : String(e)}); the fleet is unchanged.`, { fileName, cause: e });
       }
       let type: VesselType;
       try {
@@ -167,7 +160,8 @@ void page.then((ctx) => {
         type = vesselType(spec, fileName.replace(/\.json$/i, ''));
       } catch (e) {
         const message = e instanceof Error ? e.message : String(e);
-        throw new Error(`${message.includes(fileName) ? '' : `${fileName}: `}${message} The fleet is unchanged.`);
+        const code = e instanceof VesselHydroError ? e.code : 'upload.invalid-spec';
+        throw new VesselHydroError(code, `${message.includes(fileName) ? '' : `${fileName}: `}${message} The fleet is unchanged.`, { fileName, cause: e });
       }
       uploaded.push(type);
       layoutKey = '';

@@ -1,15 +1,8 @@
 // Seed paper Sect. 5.5: the barge of Sect. 5.4 held by a spread of catenary mooring lines. The lines' quasi-static
 // loads enter the 6-DOF equations of motion; each line is drawn as its catenary (resting on the seabed where it
 // touches down), coloured by tension / breaking load, and disappears when it breaks.
-import { FossenModel } from '../src/motion/fossen.js';
-import { earthFrameForces } from '../src/motion/timeDomain.js';
-import { spreadMooring } from '../src/mooring/layouts.js';
-import { MooringSystem } from '../src/mooring/system.js';
-import { Scenario } from '../src/simulation/scenario.js';
-import { boxObject } from '../src/three/objects.js';
-import { OceanSurface, seabedObject } from '../src/three/ocean.js';
-import { CatenaryLineObject, markerObject } from '../src/three/lines.js';
-import type { LineState } from '../src/three/sync.js';
+import { advancingModel, earthFrameForces, FossenModel, MooringSystem, Scenario, spreadMooring } from 'vessel-hydro';
+import { boxObject, BoxObject, CatenaryLineObject, type LineState, markerObject, MarkerObject, OceanSurface, seabedObject, SeabedObject } from 'vessel-hydro/three';
 import type { Object3D } from 'three';
 import { createCasePage, commonParams } from './shared/casePage.js';
 import type { PlotSeries } from './shared/plot.js';
@@ -84,7 +77,7 @@ void createCasePage({
     for (const o of statics) o.removeFromParent();
     statics = [];
     if (!ocean) {
-      const barge = boxObject({ length: BARGE.length, breadth: BARGE.beam, height: BARGE_HEIGHT, draft: BARGE.draft });
+      const barge = new BoxObject({ length: BARGE.length, breadth: BARGE.beam, height: BARGE_HEIGHT, draft: BARGE.draft });
       sync.addBody(barge);
       ocean = new OceanSurface(() => 0, { size: 1200, segments: 1, opacity: 0.55 });
       sync.setOcean(ocean);
@@ -92,7 +85,7 @@ void createCasePage({
     }
     const barge = sync.body(0);
     for (const old of barge.children.filter((o) => o.name === 'marker')) old.removeFromParent();
-    const bed = seabedObject(p.depth, { size: 1400 });
+    const bed = new SeabedObject(p.depth, { size: 1400 });
     sync.addStatic(bed);
     statics.push(bed);
     lineObjects = [];
@@ -102,10 +95,10 @@ void createCasePage({
       sync.addLine(obj);
       lineObjects.push(obj);
       lineStates.push({ anchor: line.anchor, fairlead: line.fairleadPosition, points: new Float64Array(3 * LINE_POINTS), tensionRatio: 0 });
-      const anchorMarker = markerObject(line.anchor, 2.5, '#444444');
+      const anchorMarker = new MarkerObject(line.anchor, 2.5, '#444444');
       sync.addStatic(anchorMarker);
       statics.push(anchorMarker);
-      barge.add(markerObject(line.fairlead, 1.2));
+      barge.add(new MarkerObject(line.fairlead, 1.2));
     }
 
     const series: PlotSeries[] = names.map((name, i) => ({ channel: name, label: name, unit: 'kN', color: COLORS[i % COLORS.length]! }));

@@ -18,7 +18,7 @@ import {
   type OperabilityTable,
   type ResponseChannel,
   type TransferFunction,
-} from '../src/index.js';
+} from 'vessel-hydro';
 
 /** The case's motions: a WAMIT `.4` text or closed-form hull particulars. */
 export type OperabilitySource = { kind: 'bem'; text4: string; fileName: string } | { kind: 'jensen'; hull: JensenHullParams };

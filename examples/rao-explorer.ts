@@ -4,8 +4,8 @@
  * solved live by the library's coupled solver (Eq. 5) from the Capytaine `.1`/`.3`/`.hst` files, with the
  * external stiffness Cᴱ of the library's own mooring lines and hawsers. Every slider re-solves the curves.
  */
-import { RegularWaveResponse, Scenario, SimulationClock, type RaoTable } from '../src/index.js';
-import { boxObject, OceanSurface } from '../src/three/index.js';
+import { type RaoTable, RegularWaveResponse, Scenario, SimulationClock } from 'vessel-hydro';
+import { boxObject, BoxObject, OceanSurface } from 'vessel-hydro/three';
 import { createLayout, addSpacer } from './shared/page.js';
 import { createViewer } from './shared/viewer.js';
 import { LivePlot } from './shared/plot.js';
@@ -15,7 +15,7 @@ import './bem/bem.css';
 import { amplitudeUnit, DOF_NAMES } from './bem/curves.js';
 import { loadCaseTexts } from './bem/data.js';
 import { DEFAULT_MOORING, FPSO_HULL, POLYESTER_DIAMETER, POLYESTER_EA, SUEZMAX_HULL, WATER_DEPTH, polyesterWeightInWater } from './bem/design.js';
-import { raoWave, regularWaveElevation } from './bem/motion.js';
+import { raoWave, regularWaveElevation, regularWaveFromParams, RegularWaveRaoModel } from './bem/motion.js';
 import { DEFAULT_EXPLORER, EXPLORER_DOFS, explorerSeries, type ExplorerParams, type ExplorerResult } from './bem/explorer.js';
 import { loadBemCase, type OffloadingCases } from './bem/models.js';
 import { RaoChart, type ChartCurve } from './bem/raoChart.js';
@@ -122,7 +122,8 @@ async function main(): Promise<void> {
 
   // Preview in a regular wave: the configuration shown, moving with the RAOs just solved.
   const clock = new SimulationClock({ timeScale: 1, paused: false, maxSubSteps: 960 });
-  const ocean = new OceanSurface(regularWaveElevation({ waveAmplitude: 1, wavePeriod: 10, waveHeadingDeg: 150 }), { size: 1400, segments: 140 });
+  const initialWave = regularWaveFromParams({ waveAmplitude: 1, wavePeriod: 10, waveHeadingDeg: 150 });
+  const ocean = new OceanSurface((x, y, t) => initialWave.elevation(x, y, t), { size: 1400, segments: 140 });
   viewer.sync.setOcean(ocean);
   let scenario: Scenario | null = null;
   let previewKey = '';
@@ -135,7 +136,8 @@ async function main(): Promise<void> {
     const shownFpso = params.vessel === 'FPSO';
     const names = twoBodies ? (shownFpso ? ['shown', 'other'] : ['other', 'shown']) : ['shown'];
     const model = new RegularWaveResponse(table, raoWave(params), { placements: names.map((_, i) => ({ x: 0, y: twoBodies && i === 1 ? -56 : 0 })) });
-    ocean.elevation = regularWaveElevation(params);
+    const wave = regularWaveFromParams(params);
+    ocean.elevation = (x, y, t) => wave.elevation(x, y, t);
     const key = `${names.join()}|${params.vessel}`;
     if (!scenario || key !== previewKey) {
       previewKey = key;
@@ -145,9 +147,9 @@ async function main(): Promise<void> {
         clock,
         record: { interval: 1 / 20, capacity: 1200 },
       });
-      for (const old of viewer.sync.clearBodies()) old.removeFromParent();
+      for (const old of viewer.sync.clearBodies()) old.dispose();
       const hulls = twoBodies ? [FPSO_HULL, SUEZMAX_HULL] : [shownFpso ? FPSO_HULL : SUEZMAX_HULL];
-      for (const h of hulls) viewer.sync.addBody(boxObject({ length: h.length, breadth: h.beam, height: h.depth, draft: h.draft, upperColor: h === FPSO_HULL ? '#c9c9c9' : '#d8c49a' }));
+      for (const h of hulls) viewer.sync.addBody(new BoxObject({ length: h.length, breadth: h.beam, height: h.depth, draft: h.draft, upperColor: h === FPSO_HULL ? '#c9c9c9' : '#d8c49a' }));
       livePlot.attach(scenario.process);
     } else {
       scenario.setModel(model);

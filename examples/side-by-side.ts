@@ -5,8 +5,8 @@
  * solved by the library from the BEM coefficients, never pre-baked. Live plots of both vessels' motions and of
  * the line and hawser tensions; the catenaries and hawsers follow the moving fairleads.
  */
-import { RegularWaveResponse, Scenario, SimulationClock, type ProcessChannel, type RaoTable } from '../src/index.js';
-import { boxObject, CatenaryLineObject, HawserObject, markerObject, OceanSurface, seabedObject } from '../src/three/index.js';
+import { type ProcessChannel, type RaoTable, RegularWaveResponse, Scenario, SimulationClock, VesselHydroError } from 'vessel-hydro';
+import { boxObject, BoxObject, CatenaryLineObject, HawserObject, markerObject, MarkerObject, OceanSurface, seabedObject, SeabedObject } from 'vessel-hydro/three';
 import { createLayout, addSpacer } from './shared/page.js';
 import { createViewer } from './shared/viewer.js';
 import { createControls, type ParamSpec } from './shared/params.js';
@@ -18,12 +18,11 @@ import { amplitudeRows } from './bem/amplitudeTable.js';
 import { loadCaseTexts } from './bem/data.js';
 import { COUPLINGS, DEFAULT_MOORING, FPSO_HULL, SUEZMAX_HULL, WATER_DEPTH } from './bem/design.js';
 import { caseFromUpload, chooseOffloadingModel, loadBemCase, solveModel, type HydroModel, type OffloadingCases } from './bem/models.js';
-import { raoWave, regularWaveElevation } from './bem/motion.js';
+import { raoWave, regularWaveElevation, regularWaveFromParams, RegularWaveRaoModel } from './bem/motion.js';
 import { OffloadingState, LINE_POINTS, type SpringDrawState } from './bem/offloadingState.js';
 import { buildSpreadMooring, type SpreadMooring } from './bem/spreadMooring.js';
 import { readUpload } from './bem/upload.js';
 import { createMultiUpload } from './bem/uploadPanel.js';
-import { copyHawserEnds, copyLineVertices } from './bem/lineBuffers.js';
 
 const spec = {
   suezmaxPresent: { value: true as boolean, label: 'Suezmax present', folder: 'Case' },
@@ -78,17 +77,17 @@ async function main(): Promise<void> {
   let changedAt = 0;
 
   // Scene: ocean, seabed, hulls, lines, hawsers, fenders.
-  const ocean = new OceanSurface(regularWaveElevation(params), { size: 4000, segments: 200, opacity: 0.6 });
+  const initialWave = regularWaveFromParams(params);
+  const ocean = new OceanSurface((x, y, t) => initialWave.elevation(x, y, t), { size: 4000, segments: 200, opacity: 0.6 });
   viewer.sync.setOcean(ocean);
-  viewer.sync.addStatic(seabedObject(WATER_DEPTH, { size: 5200, gridSpacing: 200 }));
+  viewer.sync.addStatic(new SeabedObject(WATER_DEPTH, { size: 5200, gridSpacing: 200 }));
   // Hawser objects are created once; a hawser not in the model is drawn as broken (hidden).
   const hawserObjects = COUPLINGS.filter((c) => c.kind === 'hawser').map(() => {
     const h = new HawserObject();
     viewer.sync.addHawser(h);
     return h;
   });
-  let lineObjects: CatenaryLineObject[] = [];
-  const anchorMarkers: ReturnType<typeof markerObject>[] = [];
+  const anchorMarkers: MarkerObject[] = [];
 
   const hud = createHud({
     title: 'Side-by-side offloading (Sect. 5.8)',
@@ -130,7 +129,7 @@ async function main(): Promise<void> {
       if (result.db && result.mass) {
         // Coefficients: they replace the BEM case of their body count; the toggles keep choosing Cᴱ.
         const twoBodies = result.db.dofCount === 12;
-        if (result.db.dofCount !== 6 && !twoBodies) throw new Error(`${name}: ${result.db.dofCount} DOFs; this page takes one body (the FPSO) or two (FPSO, Suezmax).`);
+        if (result.db.dofCount !== 6 && !twoBodies) throw new VesselHydroError('upload.dof-count', `${name}: ${result.db.dofCount} DOFs; this page takes one body (the FPSO) or two (FPSO, Suezmax).`, { fileName: result.report.files[0]! });
         const next = caseFromUpload(name, result.db, result.mass, result.bodies, twoBodies ? cases.sideBySide : cases.fpso);
         if (twoBodies) cases.sideBySide = next;
         else cases.fpso = next;
@@ -138,7 +137,7 @@ async function main(): Promise<void> {
         rebuild(true);
         return `${result.report.summary}. Used as the ${twoBodies ? 'side-by-side' : 'FPSO-alone'} case; the toggles still choose Cᴱ.`;
       }
-      if (result.table.dofCount !== 6 && result.table.dofCount !== 12) throw new Error(`${name}: ${result.table.dofCount} DOFs; this page takes one body or two.`);
+      if (result.table.dofCount !== 6 && result.table.dofCount !== 12) throw new VesselHydroError('upload.dof-count', `${name}: ${result.table.dofCount} DOFs; this page takes one body or two.`, { fileName: result.report.files[0]! });
       uploaded = { table: result.table, label: result.report.files.join(', ') };
       rebuild(true);
       return `${result.report.summary}. Animated as uploaded (the toggles do not change uploaded RAOs; "Use library model" returns to them).`;
@@ -183,7 +182,8 @@ async function main(): Promise<void> {
       table = uploaded?.table ?? solveModel(hydro);
     }
     motion = motionModel();
-    ocean.elevation = regularWaveElevation(params);
+    const wave = regularWaveFromParams(params);
+    ocean.elevation = (x, y, t) => wave.elevation(x, y, t);
     const bodies = bodyList();
     if (structure || !scenario) {
       const moored = !uploaded && params.fpsoMoored;
@@ -232,22 +232,23 @@ async function main(): Promise<void> {
       });
       changedAt = clock.time;
       // Scene objects for this configuration.
-      for (const old of viewer.sync.clearBodies()) old.removeFromParent();
+      for (const old of viewer.sync.clearBodies()) old.dispose();
       bodies.forEach((b, i) => {
-        const object = boxObject({ length: b.length, breadth: b.beam, height: b.depth, draft: b.draft, upperColor: i === 0 ? '#c9c9c9' : '#d8c49a' });
+        const object = new BoxObject({ length: b.length, breadth: b.beam, height: b.depth, draft: b.draft, upperColor: i === 0 ? '#c9c9c9' : '#d8c49a' });
         if (i === 0 && coupled) {
-          for (const f of COUPLINGS.filter((c) => c.kind === 'fender')) object.add(markerObject([f.pointFpso[0], f.pointFpso[1] - 2, 0], 2.2, '#222222'));
+          for (const f of COUPLINGS.filter((c) => c.kind === 'fender')) object.add(new MarkerObject([f.pointFpso[0], f.pointFpso[1] - 2, 0], 2.2, '#222222'));
         }
         viewer.sync.addBody(object);
       });
       for (const line of viewer.sync.clearLines()) line.dispose();
-      for (const m of anchorMarkers.splice(0)) m.removeFromParent();
-      lineObjects = [];
+      for (const m of anchorMarkers.splice(0)) {
+        m.removeFromParent();
+        m.dispose();
+      }
       for (const spec of state.lines) {
         const object = new CatenaryLineObject(LINE_POINTS);
-        lineObjects.push(object);
         viewer.sync.addLine(object);
-        const marker = markerObject(spec.anchor, 12, '#ffcc00');
+        const marker = new MarkerObject(spec.anchor, 12, '#ffcc00');
         anchorMarkers.push(marker);
         viewer.sync.addStatic(marker);
       }
@@ -301,8 +302,6 @@ async function main(): Promise<void> {
     state.update(sc.poses, 0, sc.bodyCount > 1 ? 1 : -1);
     const hawsers = hawserStates();
     viewer.sync.update({ time: sc.time, poses: sc.poses, lines: state.lineStates, hawsers });
-    copyLineVertices(lineObjects);
-    for (let i = 0; i < hawserObjects.length; i++) if (!hawsers[i]!.broken) copyHawserEnds(hawserObjects[i]!, hawsers[i]!.a, hawsers[i]!.b);
     fpsoPlot.tick(dt);
     if (sc.bodyCount > 1) suezPlot.tick(dt);
     tensionPlot?.tick(dt);

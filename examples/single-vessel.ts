@@ -1,14 +1,8 @@
 // Seed paper Sect. 5.2: one PSV in a regular wave, motions from the closed-form expressions of Jensen et al.
 // (2004). Sliders for the wave and for scaling the ship in x, y, z (rebuilds hull, weights and response).
 import psvText from '../specs/psv.json?raw';
-import { parseShipSpec } from '../src/io/shipSpec.js';
-import { Ship } from '../src/ship/Ship.js';
-import { scaleShip } from '../src/ship/scale.js';
-import { RegularWave } from '../src/environment/waves.js';
-import { JensenVessel, jensenParamsFromFloatingCondition } from '../src/motion/jensen.js';
-import { Scenario } from '../src/simulation/scenario.js';
-import { shipObject, derivedBoxes } from '../src/three/objects.js';
-import { OceanSurface } from '../src/three/ocean.js';
+import { jensenParamsFromFloatingCondition, JensenVessel, parseShipSpec, type PoseAtTimeModel, RegularWave, scaleShip, Scenario, Ship } from 'vessel-hydro';
+import { derivedBoxes, OceanSurface, shipObject, ShipObject } from 'vessel-hydro/three';
 import { createCasePage, commonParams } from './shared/casePage.js';
 
 const DEG = Math.PI / 180;
@@ -55,8 +49,8 @@ void createCasePage({
       const hullParams = jensenParamsFromFloatingCondition(fc);
       if (vessel) vessel.setHull(hullParams);
       else vessel = new JensenVessel(hullParams, wave, {}, { translate: false });
-      const object = shipObject({ hull: spec.structure.hull, draft: fc.draft, boxes: derivedBoxes(spec) });
-      for (const old of ctx.viewer.sync.clearBodies()) old.removeFromParent();
+      const object = new ShipObject({ hull: spec.structure.hull, draft: fc.draft, boxes: derivedBoxes(spec) });
+      for (const old of ctx.viewer.sync.clearBodies()) old.dispose();
       ctx.viewer.sync.addBody(object);
       if (!status) {
         ctx.viewer.sync.setOcean(ocean);

@@ -3,7 +3,7 @@
  * table at the current wave, the expected amplitude RAO × A and the amplitude measured on the plotted curve
  * (half the peak-to-peak range over the last full wave period of recorded samples).
  */
-import type { ProcessRecorder, RegularWaveResponse } from '../../src/index.js';
+import type { ProcessRecorder, RegularWaveResponse } from 'vessel-hydro';
 import { DOF_NAMES } from './curves.js';
 
 /** One row of the table, in plotted units (m or deg). */

@@ -4,25 +4,8 @@
  * spring from the library's `hawserStiffness` (the displacement of the attachment point on one vessel against
  * that of the other).
  */
-import { hawserStiffness } from '../../src/index.js';
+import { addMatrix, hawserStiffness, zeroMatrix } from 'vessel-hydro';
 import { COUPLINGS, SUEZMAX_ALONGSIDE_ORIGIN, type CouplingSpring } from './design.js';
-
-/** A `size`×`size` zero matrix. */
-export function zeroMatrix(size: number): number[][] {
-  return Array.from({ length: size }, () => new Array<number>(size).fill(0));
-}
-
-/** Adds `block` (6×6) into `target` at DOFs 6·body .. 6·body+5; returns `target`. */
-export function addBodyBlock(target: number[][], block: readonly (readonly number[])[], body: number): number[][] {
-  for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) target[6 * body + i]![6 * body + j]! += block[i]![j]!;
-  return target;
-}
-
-/** Adds `source` (same size) into `target`; returns `target`. */
-export function addMatrix(target: number[][], source: readonly (readonly number[])[]): number[][] {
-  for (let i = 0; i < target.length; i++) for (let j = 0; j < target.length; j++) target[i]![j]! += source[i]![j]!;
-  return target;
-}
 
 /** Body origins of the side-by-side case in the earth frame [m]: FPSO at the origin, Suezmax alongside. */
 export const SIDE_BY_SIDE_ORIGINS: readonly (readonly [number, number, number])[] = [[0, 0, 0], SUEZMAX_ALONGSIDE_ORIGIN];

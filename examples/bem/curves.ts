@@ -2,7 +2,7 @@
  * RAO curves for the plots of the RAO explorer (seed paper Figs. 11 and 12): amplitude and phase against period
  * for one DOF of one body at one heading of a {@link RaoTable}.
  */
-import { cabs, carg, type RaoTable } from '../../src/index.js';
+import { cabs, carg, VesselHydroError, type RaoTable } from 'vessel-hydro';
 
 /** DOF names in CONVENTIONS.md order. */
 export const DOF_NAMES = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'] as const;
@@ -34,7 +34,7 @@ export function headingIndex(table: Pick<RaoTable, 'headings'>, headingDeg: numb
     if (d < 1e-6) return i;
   }
   const onFile = Array.from(table.headings, (h) => ((h * 180) / Math.PI).toFixed(0)).join(', ');
-  throw new RangeError(`heading ${headingDeg}° is not in the RAO table (headings on file: ${onFile}°).`);
+  throw new VesselHydroError('rao.heading-not-found', `heading ${headingDeg}° is not in the RAO table (headings on file: ${onFile}°).`, { field: 'headingDeg' });
 }
 
 /** Curve of global DOF `dof` (6·body + local DOF) at `headingDeg` over all periods of `table`. */

@@ -7,6 +7,7 @@
  * Frames and units follow CONVENTIONS.md: earth frame x forward (both bows point to +x), y to port, z up from
  * the calm surface; SI units; body origins on the waterplane amidships (the BEM reference points).
  */
+import { defaultEnvironment } from 'vessel-hydro';
 
 /** Main dimensions of a box hull [m] (seed paper Table 1; the BEM meshes are boxes of these sizes). */
 export interface HullDimensions {
@@ -52,7 +53,7 @@ export const POLYESTER_MATERIAL_DENSITY = 1380;
  * Weight in water per metre [N/m] of the polyester line: mass minus displaced water,
  * w = m·g·(1 − ρ_water/ρ_polyester) (Archimedes). About 80.8 N/m for D = 0.20 m.
  */
-export function polyesterWeightInWater(rho = 1025, g = 9.81): number {
+export function polyesterWeightInWater(rho = defaultEnvironment.rho, g = defaultEnvironment.g): number {
   return POLYESTER_MASS_PER_METRE * g * (1 - rho / POLYESTER_MATERIAL_DENSITY);
 }
 

@@ -4,7 +4,7 @@
  * stiffness (FPSO spread mooring; side by side also the hawsers and fenders) — all solved by the library from
  * the `.1`/`.3`/`.hst` coefficients.
  */
-import type { RaoTable } from '../../src/index.js';
+import type { RaoTable } from 'vessel-hydro';
 import { raoCurve, type RaoCurve } from './curves.js';
 import { DEFAULT_MOORING } from './design.js';
 import { bodyIndex, buildModel, solveModel, type OffloadingCases } from './models.js';

@@ -1,9 +1,10 @@
 /**
  * Reader of the mass-properties JSON that accompanies each BEM case in `data/` (`NAME.json`, written by the
  * generator of `../shared/bem`): per body its name, main dimensions, body origin in the earth frame and the
- * 6×6 rigid-body mass matrix about that origin. Validated once; a bad field raises {@link MassPropertiesError}
+ * 6×6 rigid-body mass matrix about that origin. Validated once; a bad field raises a `VesselHydroError` (`mass-properties.invalid`)
  * with its JSON path.
  */
+import { blockDiagonal, defaultEnvironment, VesselHydroError } from 'vessel-hydro';
 
 /** One body of a BEM case. */
 export interface BemBody {
@@ -30,21 +31,17 @@ export interface BemMassProperties {
   g: number;
 }
 
-/** A mass-properties file that cannot be used; `path` is the JSON path of the first bad field. */
-export class MassPropertiesError extends Error {
-  readonly fileName: string;
-  readonly path: string;
-  constructor(fileName: string, path: string, reason: string) {
-    super(`${fileName}: ${path}: ${reason}`);
-    this.name = 'MassPropertiesError';
-    this.fileName = fileName;
-    this.path = path;
-  }
+/**
+ * The error for a mass-properties file that cannot be used: a `VesselHydroError` with code
+ * `mass-properties.invalid`, `field` the JSON path of the first bad field and `fileName` the file.
+ */
+function invalid(fileName: string, path: string, reason: string): VesselHydroError {
+  return new VesselHydroError('mass-properties.invalid', `${fileName}: ${path}: ${reason}`, { field: path, fileName });
 }
 
 function finite(value: unknown, fileName: string, path: string): number {
   if (typeof value !== 'number' || !Number.isFinite(value)) {
-    throw new MassPropertiesError(fileName, path, `expected a finite number, found ${JSON.stringify(value)}.`);
+    throw invalid(fileName, path, `expected a finite number, found ${JSON.stringify(value)}.`);
   }
   return value;
 }
@@ -53,30 +50,30 @@ function finite(value: unknown, fileName: string, path: string): number {
  * Validates a parsed mass-properties JSON value.
  * @param json the result of `JSON.parse` of the file
  * @param fileName shown in error messages
- * @throws MassPropertiesError naming the JSON path (e.g. `bodies[1].mass_matrix[3][3]`) and the fix
+ * @throws VesselHydroError (`mass-properties.invalid`) naming the JSON path (e.g. `bodies[1].mass_matrix[3][3]`) and the fix
  */
 export function parseMassProperties(json: unknown, fileName = 'mass properties JSON'): BemMassProperties {
-  if (typeof json !== 'object' || json === null) throw new MassPropertiesError(fileName, '$', 'expected a JSON object with a "bodies" array.');
+  if (typeof json !== 'object' || json === null) throw invalid(fileName, '$', 'expected a JSON object with a "bodies" array.');
   const root = json as Record<string, unknown>;
-  const rho = root.rho === undefined ? 1025 : finite(root.rho, fileName, 'rho');
-  const g = root.g === undefined ? 9.81 : finite(root.g, fileName, 'g');
+  const rho = root.rho === undefined ? defaultEnvironment.rho : finite(root.rho, fileName, 'rho');
+  const g = root.g === undefined ? defaultEnvironment.g : finite(root.g, fileName, 'g');
   if (!Array.isArray(root.bodies) || root.bodies.length === 0) {
-    throw new MassPropertiesError(fileName, 'bodies', 'expected a non-empty array of bodies, each with name, origin and mass_matrix (6×6).');
+    throw invalid(fileName, 'bodies', 'expected a non-empty array of bodies, each with name, origin and mass_matrix (6×6).');
   }
   const bodies = root.bodies.map((raw: unknown, b: number): BemBody => {
     const at = `bodies[${b}]`;
-    if (typeof raw !== 'object' || raw === null) throw new MassPropertiesError(fileName, at, 'expected an object.');
+    if (typeof raw !== 'object' || raw === null) throw invalid(fileName, at, 'expected an object.');
     const body = raw as Record<string, unknown>;
     const origin = body.origin === undefined ? [0, 0, 0] : body.origin;
-    if (!Array.isArray(origin) || origin.length !== 3) throw new MassPropertiesError(fileName, `${at}.origin`, 'expected [x, y, z] in m.');
+    if (!Array.isArray(origin) || origin.length !== 3) throw invalid(fileName, `${at}.origin`, 'expected [x, y, z] in m.');
     const matrix = body.mass_matrix;
-    if (!Array.isArray(matrix) || matrix.length !== 6) throw new MassPropertiesError(fileName, `${at}.mass_matrix`, 'expected a 6×6 array (kg, kg·m, kg·m²) about the body origin.');
+    if (!Array.isArray(matrix) || matrix.length !== 6) throw invalid(fileName, `${at}.mass_matrix`, 'expected a 6×6 array (kg, kg·m, kg·m²) about the body origin.');
     const massMatrix = matrix.map((row: unknown, i: number) => {
-      if (!Array.isArray(row) || row.length !== 6) throw new MassPropertiesError(fileName, `${at}.mass_matrix[${i}]`, 'expected a row of 6 numbers.');
+      if (!Array.isArray(row) || row.length !== 6) throw invalid(fileName, `${at}.mass_matrix[${i}]`, 'expected a row of 6 numbers.');
       return row.map((v: unknown, j: number) => finite(v, fileName, `${at}.mass_matrix[${i}][${j}]`));
     });
     for (let i = 0; i < 6; i++) {
-      if (!(massMatrix[i]![i]! > 0)) throw new MassPropertiesError(fileName, `${at}.mass_matrix[${i}][${i}]`, 'a diagonal mass or inertia term must be positive.');
+      if (!(massMatrix[i]![i]! > 0)) throw invalid(fileName, `${at}.mass_matrix[${i}][${i}]`, 'a diagonal mass or inertia term must be positive.');
     }
     const num = (key: string): number => (body[key] === undefined ? Number.NaN : finite(body[key], fileName, `${at}.${key}`));
     return {
@@ -94,10 +91,5 @@ export function parseMassProperties(json: unknown, fileName = 'mass properties J
 
 /** Block-diagonal 6N×6N mass matrix of `bodies` in DOF order (body n owns DOFs 6n..6n+5). */
 export function assembleMassMatrix(bodies: readonly BemBody[]): number[][] {
-  const n = 6 * bodies.length;
-  const out = Array.from({ length: n }, () => new Array<number>(n).fill(0));
-  bodies.forEach((body, b) => {
-    for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) out[6 * b + i]![6 * b + j] = body.massMatrix[i]![j]!;
-  });
-  return out;
+  return blockDiagonal(bodies.map((body) => body.massMatrix));
 }

@@ -4,8 +4,8 @@
  * `.1`/`.3`/`.hst` coefficients. Nothing here is pre-baked: every toggle and slider rebuilds Cᴱ and Bᴱ from the
  * mooring and hawser models and solves again.
  */
-import { criticalDampingMatrix, readWamit, solveRaos, type HydroDatabase, type RaoTable } from '../../src/index.js';
-import { addBodyBlock, addMatrix, couplingStiffness, zeroMatrix } from './couplings.js';
+import { addBlock, addMatrix, criticalDampingMatrix, readWamit, solveRaos, VesselHydroError, zeroMatrix, type HydroDatabase, type RaoTable } from 'vessel-hydro';
+import { couplingStiffness } from './couplings.js';
 import { COUPLINGS } from './design.js';
 import { assembleMassMatrix, parseMassProperties, type BemBody, type BemMassProperties } from './massProperties.js';
 import { buildSpreadMooring, spreadMooringStiffness, type SpreadMooring, type SpreadMooringParams } from './spreadMooring.js';
@@ -34,7 +34,11 @@ export function loadBemCase(name: string, texts: BemCaseTexts): BemCase {
   const properties = parseMassProperties(JSON.parse(texts.json) as unknown, `${name}.json`);
   const db = readWamit({ '1': texts['1'], '3': texts['3'], hst: texts.hst }, { baseName: name, rho: properties.rho, g: properties.g });
   if (db.dofCount !== 6 * properties.bodies.length) {
-    throw new RangeError(`${name}: the WAMIT files have ${db.dofCount} DOFs but ${name}.json describes ${properties.bodies.length} bodies (${6 * properties.bodies.length} DOFs).`);
+    throw new VesselHydroError(
+      'bem.dof-mismatch',
+      `${name}: the WAMIT files have ${db.dofCount} DOFs but ${name}.json describes ${properties.bodies.length} bodies (${6 * properties.bodies.length} DOFs).`,
+      { fileName: `${name}.json`, field: 'bodies' },
+    );
   }
   return { name, db, properties, mass: assembleMassMatrix(properties.bodies) };
 }
@@ -87,7 +91,7 @@ export function buildModel(bemCase: BemCase, options: ExternalOptions = {}): Hyd
   let mooring: SpreadMooring | null = null;
   if (options.mooring && fpso >= 0) {
     mooring = isSolvedMooring(options.mooring) ? options.mooring : buildSpreadMooring(options.mooring);
-    addBodyBlock(stiffness, spreadMooringStiffness(mooring), fpso);
+    addBlock(stiffness, spreadMooringStiffness(mooring), 6 * fpso);
     parts.push(`FPSO moored (${mooring.lines.length} lines)`);
   }
   const hawsers = options.hawsers === true && fpso >= 0 && suezmax >= 0;
@@ -166,7 +170,7 @@ export function caseFromUpload(name: string, db: HydroDatabase, mass: number[][]
   const count = db.dofCount / 6;
   const list = bodies ?? (template.properties.bodies.length === count ? template.properties.bodies : null);
   if (list === null || list.length !== count) {
-    throw new RangeError(`${name}: ${db.dofCount} DOFs (${count} bodies) but no mass .json naming the bodies; add one (bodies[].name, origin, mass_matrix).`);
+    throw new VesselHydroError('bem.no-bodies', `${name}: ${db.dofCount} DOFs (${count} bodies) but no mass .json naming the bodies; add one (bodies[].name, origin, mass_matrix).`, { field: 'bodies' });
   }
   return { name, db, properties: { bodies: list, rho: template.properties.rho, g: template.properties.g }, mass };
 }

@@ -4,8 +4,7 @@
  * and fender as a linear spring between its attachment points on the two moving hulls. Preallocated: `update`
  * allocates nothing, so it can run every frame.
  */
-import { MooringLine, type MooringLineSpec } from '../../src/index.js';
-import { rotationZyx } from '../../src/mooring/pose.js';
+import { MooringLine, rotationMatrixZyx, type MooringLineSpec } from 'vessel-hydro';
 import { COUPLINGS, type CouplingSpring } from './design.js';
 
 /** Minimum breaking load of the polyester line [N] (for the tension colours): ≈ 308 MN/m² · D², D = 0.2 m. */
@@ -119,8 +118,9 @@ export class OffloadingState {
       state.tensionRatio = tension / LINE_BREAKING_LOAD;
     }
     if (suezmax < 0) return;
-    const ra = rotationZyx(poseView(poses, o, this.poseA), this.rotationA);
-    const rb = rotationZyx(poseView(poses, 6 * suezmax, this.poseB), this.rotationB);
+    const ra = rotationMatrixZyx(poses[o + 3] ?? 0, poses[o + 4] ?? 0, poses[o + 5] ?? 0, this.rotationA);
+    const sb = 6 * suezmax;
+    const rb = rotationMatrixZyx(poses[sb + 3] ?? 0, poses[sb + 4] ?? 0, poses[sb + 5] ?? 0, this.rotationB);
     for (let i = 0; i < this.springs.length; i++) {
       const s = this.springStates[i]!;
       placePoint(poses, o, ra, this.leversA[i]!, s.a);
@@ -136,7 +136,6 @@ export class OffloadingState {
   }
 
   private readonly poseA = new Float64Array(6);
-  private readonly poseB = new Float64Array(6);
 }
 
 function poseView(poses: ArrayLike<number>, offset: number, out: Float64Array): Float64Array {

@@ -3,7 +3,13 @@
  * functions: four clusters of polyester lines from fairleads on the side shell to anchors on the seabed. The
  * user picks pretension, line length and line count; the anchor radius that gives that pretension is solved here.
  */
-import { MooringError, mooringStiffness, solveCatenary, type CatenarySolution, type MooringLineSpec } from '../../src/index.js';
+import {
+  VesselHydroError,
+  mooringStiffness,
+  solveCatenary,
+  type CatenarySolution,
+  type MooringLineSpec,
+} from 'vessel-hydro';
 import {
   CLUSTER_SPREAD_DEG,
   POLYESTER_EA,
@@ -55,7 +61,7 @@ export function fairleadTension(solution: CatenarySolution): number {
  */
 export function spreadAzimuths(lineCount: number): { azimuth: number; fairlead: [number, number, number] }[] {
   if (!Number.isInteger(lineCount) || lineCount < 4 || lineCount % 4 !== 0) {
-    throw new RangeError(`spread mooring: lineCount must be a positive multiple of 4 (4 clusters), got ${lineCount}.`);
+    throw new VesselHydroError('mooring.invalid-input', `spread mooring: lineCount must be a positive multiple of 4 (4 clusters), got ${lineCount}.`, { field: 'lineCount' });
   }
   const perCluster = lineCount / 4;
   const { fairleadX, fairleadY, fairleadZ, clusterAngleDeg } = SPREAD_LAYOUT;
@@ -80,7 +86,7 @@ export function spreadAzimuths(lineCount: number): { azimuth: number; fairlead: 
  * fairlead height h above the seabed) has fairlead tension equal to the pretension, then places every anchor at
  * X from its fairlead along the line's azimuth. Tension grows monotonically with X (the line lifts off the
  * seabed, then stretches), so the root is unique.
- * @throws MooringError when no span gives the pretension (line shorter than the depth, pretension below the
+ * @throws VesselHydroError (`mooring.invalid-input`, `mooring.impossible`, the offending parameter as `field`) when no span gives the pretension (line shorter than the depth, pretension below the
  *   weight of the hanging line or above what the line can carry)
  */
 export function buildSpreadMooring(params: SpreadMooringParams): SpreadMooring {
@@ -91,10 +97,14 @@ export function buildSpreadMooring(params: SpreadMooringParams): SpreadMooring {
   const layout = spreadAzimuths(params.lineCount);
   const verticalSpan = depth + SPREAD_LAYOUT.fairleadZ;
   if (!(pretension > 0) || !(length > 0)) {
-    throw new MooringError(`spread mooring: pretension (${params.pretensionKN} kN) and line length (${length} m) must be positive.`);
+    throw new VesselHydroError('mooring.invalid-input', `spread mooring: pretension (${params.pretensionKN} kN) and line length (${length} m) must be positive.`, {
+      field: pretension > 0 ? 'lineLength' : 'pretensionKN',
+    });
   }
   if (length <= verticalSpan) {
-    throw new MooringError(`spread mooring: a ${length} m line cannot reach the seabed ${verticalSpan.toFixed(0)} m below the fairlead; use a line longer than the depth.`);
+    throw new VesselHydroError('mooring.impossible', `spread mooring: a ${length} m line cannot reach the seabed ${verticalSpan.toFixed(0)} m below the fairlead; use a line longer than the depth.`, {
+      field: 'lineLength',
+    });
   }
   const solve = (horizontalSpan: number): CatenarySolution =>
     solveCatenary({ horizontalSpan, verticalSpan, length, ea: POLYESTER_EA, weight });
@@ -104,15 +114,17 @@ export function buildSpreadMooring(params: SpreadMooringParams): SpreadMooring {
   let low = Math.max(1e-3 * verticalSpan, length - verticalSpan - 1e-6 * length) * 0.5;
   let lowTension = fairleadTension(solve(low));
   if (lowTension > pretension) {
-    throw new MooringError(
+    throw new VesselHydroError(
+      'mooring.impossible',
       `spread mooring: pretension ${params.pretensionKN} kN is below the weight of the hanging line (${(lowTension / 1e3).toFixed(0)} kN at the slackest layout); raise the pretension or shorten the line.`,
+      { field: 'pretensionKN' },
     );
   }
   const highTension = fairleadTension(solve(high));
   if (highTension < pretension) {
     high *= 1.5;
     if (fairleadTension(solve(high)) < pretension) {
-      throw new MooringError(`spread mooring: pretension ${params.pretensionKN} kN cannot be reached with a ${length} m line; lower it.`);
+      throw new VesselHydroError('mooring.impossible', `spread mooring: pretension ${params.pretensionKN} kN cannot be reached with a ${length} m line; lower it.`, { field: 'pretensionKN' });
     }
   }
   for (let iteration = 0; iteration < 200 && high - low > 1e-9 * high; iteration++) {

@@ -10,12 +10,12 @@ import {
   raoTableFromWamit4,
   readWamit,
   solveRaos,
-  WamitParseError,
+  VesselHydroError,
   type HydroDatabase,
   type RaoTable,
-} from '../../src/index.js';
+} from 'vessel-hydro';
 import { checkUpload, MAX_UPLOAD_BYTES } from '../shared/upload.js';
-import { assembleMassMatrix, parseMassProperties, MassPropertiesError, type BemBody } from './massProperties.js';
+import { assembleMassMatrix, parseMassProperties, type BemBody } from './massProperties.js';
 
 export { MAX_UPLOAD_BYTES };
 
@@ -25,18 +25,12 @@ export type UploadKind = '1' | '3' | 'hst' | '4' | 'json' | 'frc' | 'mmx' | 'rao
 /** Extensions of plain RAO tables (period, heading, DOF columns; see `src/io/raoTable.ts`). */
 export const RAO_TABLE_EXTENSIONS = ['txt', 'csv', 'rao', 'dat', 'tsv'] as const;
 
-/** An upload that cannot be used: the message names the file (and line) and says what to do. */
-export class UploadError extends Error {
-  /** File concerned, or '' for the whole set. */
-  readonly fileName: string;
-  /** 1-based line of the problem, 0 when not about a line. */
-  readonly line: number;
-  constructor(message: string, fileName = '', line = 0) {
-    super(message);
-    this.name = 'UploadError';
-    this.fileName = fileName;
-    this.line = line;
-  }
+/**
+ * An upload that cannot be used, as the library's one error type: `code` says what is wrong (`upload.no-file`,
+ * `upload.unknown-type`, `upload.incomplete-run`, …), `fileName` and `line` where, the message what to do.
+ */
+function uploadError(code: string, message: string, fileName?: string, line?: number): VesselHydroError {
+  return new VesselHydroError(`upload.${code}`, message, { ...(fileName ? { fileName } : {}), ...(line !== undefined && line > 0 ? { line } : {}) });
 }
 
 /** A file as the page hands it over (a DOM `File` has this shape; tests pass plain objects). */
@@ -107,24 +101,25 @@ export interface ReadUploadOptions {
 
 /**
  * Checks and reads an upload.
- * @throws UploadError for a missing, too large or unknown file, or an incomplete set; the readers'
- *   `WamitParseError` (file, line, reason) is passed on as an UploadError with the same file and line
+ * @throws VesselHydroError (`upload.*`) for a missing, too large or unknown file, or an incomplete set; the
+ *   readers' errors (file, line, reason) are passed on as VesselHydroErrors with the same file and line
  */
 export async function readUpload(files: readonly UploadFile[], options: ReadUploadOptions = {}): Promise<UploadResult> {
-  if (files.length === 0) throw new UploadError('No file chosen: pick WAMIT .1 + .3 (+ .hst), a .4 alone, or a plain RAO table.');
+  if (files.length === 0) throw uploadError('no-file', 'No file chosen: pick WAMIT .1 + .3 (+ .hst), a .4 alone, or a plain RAO table.');
   const byKind = new Map<UploadKind, UploadFile>();
   for (const file of files) {
     const kind = classifyUpload(file.name);
     if (kind === null) {
-      throw new UploadError(
+      throw uploadError(
+        'unknown-type',
         `${file.name}: unknown file type. Accepted: WAMIT .1, .3, .hst (with a mass .json, .frc or .mmx), a WAMIT .4 alone, or a plain RAO table (.${RAO_TABLE_EXTENSIONS.join(', .')}).`,
         file.name,
       );
     }
     // Size and emptiness: the site's shared check (50 MB limit), with its wording.
     const problem = checkUpload(file, UPLOAD_EXTENSIONS, MAX_UPLOAD_BYTES);
-    if (problem !== undefined) throw new UploadError(problem, file.name);
-    if (byKind.has(kind)) throw new UploadError(`Two files of type .${kind} (${byKind.get(kind)!.name}, ${file.name}): upload one run at a time.`, file.name);
+    if (problem !== undefined) throw uploadError('rejected-file', problem, file.name);
+    if (byKind.has(kind)) throw uploadError('duplicate-type', `Two files of type .${kind} (${byKind.get(kind)!.name}, ${file.name}): upload one run at a time.`, file.name);
     byKind.set(kind, file);
   }
   try {
@@ -132,9 +127,9 @@ export async function readUpload(files: readonly UploadFile[], options: ReadUplo
     const raoFile = byKind.get('4') ?? byKind.get('rao-table');
     if (raoFile === undefined) {
       const names = files.map((f) => f.name).join(', ');
-      throw new UploadError(`${names}: no motion data. Add the WAMIT .1 and .3 files, or upload a .4 or a plain RAO table.`);
+      throw uploadError('no-motion-data', `${names}: no motion data. Add the WAMIT .1 and .3 files, or upload a .4 or a plain RAO table.`);
     }
-    if (byKind.has('4') && byKind.has('rao-table')) throw new UploadError('Upload either a .4 file or a plain RAO table, not both.');
+    if (byKind.has('4') && byKind.has('rao-table')) throw uploadError('conflicting-files', 'Upload either a .4 file or a plain RAO table, not both.');
     const text = await raoFile.text();
     let table: RaoTable;
     if (byKind.has('4')) {
@@ -154,7 +149,7 @@ async function readCoefficients(byKind: Map<UploadKind, UploadFile>, options: Re
   const forces = byKind.get('3');
   if (!radiation || !forces) {
     const have = (radiation ?? forces)!.name;
-    throw new UploadError(`${have}: the solver needs both the .1 (added mass, damping) and the .3 (exciting forces) of one run; add the ${radiation ? '.3' : '.1'} file, or upload a .4 alone.`, have);
+    throw uploadError('incomplete-run', `${have}: the solver needs both the .1 (added mass, damping) and the .3 (exciting forces) of one run; add the ${radiation ? '.3' : '.1'} file, or upload a .4 alone.`, have);
   }
   const base = radiation.name.replace(/\.1$/i, '');
   const texts: { '1': string; '3': string; hst?: string; frc?: string; mmx?: string } = { '1': await radiation.text(), '3': await forces.text() };
@@ -175,7 +170,7 @@ async function readCoefficients(byKind: Map<UploadKind, UploadFile>, options: Re
     try {
       parsed = JSON.parse(text) as unknown;
     } catch (error) {
-      throw new UploadError(`${json.name}: not valid JSON (${(error as Error).message}).`, json.name);
+      throw uploadError('invalid-json', `${json.name}: not valid JSON (${(error as Error).message}).`, json.name);
     }
     const properties = parseMassProperties(parsed, json.name);
     bodies = properties.bodies;
@@ -189,14 +184,14 @@ async function readCoefficients(byKind: Map<UploadKind, UploadFile>, options: Re
     massSource = `${options.fallbackMass.caseName} (current case; no mass file uploaded)`;
   }
   if (mass === null) {
-    throw new UploadError(`${radiation.name}: ${db.dofCount} DOFs but no mass matrix. Add a mass .json (bodies[].mass_matrix, as in data/), a WAMIT .frc or .mmx, or upload the .4 instead.`, radiation.name);
+    throw uploadError('no-mass-matrix', `${radiation.name}: ${db.dofCount} DOFs but no mass matrix. Add a mass .json (bodies[].mass_matrix, as in data/), a WAMIT .frc or .mmx, or upload the .4 instead.`, radiation.name);
   }
   if (mass.length !== db.dofCount) {
-    throw new UploadError(`${massSource}: mass matrix is ${mass.length}×${mass.length} but the WAMIT files have ${db.dofCount} DOFs.`, massSource);
+    throw uploadError('mass-size', `${massSource}: mass matrix is ${mass.length}×${mass.length} but the WAMIT files have ${db.dofCount} DOFs.`, massSource);
   }
   if (!hst) {
     // Without .hst there is no restoring: heave, roll and pitch would drift. Say so rather than animate nonsense.
-    throw new UploadError(`${base}: no .hst file; without hydrostatic restoring heave, roll and pitch have no natural period. Add the .hst file of the same run.`, base);
+    throw uploadError('no-hst', `${base}: no .hst file; without hydrostatic restoring heave, roll and pitch have no natural period. Add the .hst file of the same run.`, base);
   }
   const table = solveRaos(db, { mass });
   const names = [radiation.name, forces.name, hst.name, ...(json ? [json.name] : []), ...(frc ? [frc.name] : []), ...(mmx ? [mmx.name] : [])];
@@ -218,14 +213,16 @@ function describe(files: string[], source: UploadReport['source'], table: RaoTab
   return { files, source, bodies, dofs: table.dofCount, periodCount: periods.length, periodRange, headingsDeg, summary };
 }
 
-/** Wraps reader errors so that the page shows file, line and reason. */
-export function asUploadError(error: unknown): UploadError {
-  if (error instanceof UploadError) return error;
-  if (error instanceof WamitParseError) return new UploadError(error.message, error.fileName, error.line);
-  if (error instanceof MassPropertiesError) return new UploadError(error.message, error.fileName);
+/** Passes on the library's errors (reader errors keep file, line and reason) and wraps anything else. */
+export function asUploadError(error: unknown): VesselHydroError {
+  if (error instanceof VesselHydroError) return error;
   const withLine = error as { fileName?: unknown; line?: unknown; message?: unknown };
   if (typeof withLine.message === 'string' && typeof withLine.fileName === 'string') {
-    return new UploadError(withLine.message, withLine.fileName, typeof withLine.line === 'number' ? withLine.line : 0);
+    return new VesselHydroError('upload.unreadable', withLine.message, {
+      fileName: withLine.fileName,
+      ...(typeof withLine.line === 'number' && withLine.line > 0 ? { line: withLine.line } : {}),
+      cause: error,
+    });
   }
-  return new UploadError(error instanceof Error ? error.message : String(error));
+  return new VesselHydroError('upload.unreadable', error instanceof Error ? error.message : String(error), { cause: error });
 }

@@ -1,8 +1,8 @@
 // A first page with the scene builders: a box barge heaving, rolling and pitching in a regular wave.
 // Motions come from the closed-form expressions of Jensen et al. (2004); the scene from vessel-hydro/three.
 import { AmbientLight, Color, DirectionalLight, PerspectiveCamera, Scene, WebGLRenderer } from 'three';
-import { RegularWave, jensenMotions } from '../../src/index.js';
-import { OceanSurface, SceneSync, boxObject } from '../../src/three/index.js';
+import { RegularWave, jensenMotions } from 'vessel-hydro';
+import { OceanSurface, SceneSync, BoxObject } from 'vessel-hydro/three';
 
 const period = 7; // s
 const wave = new RegularWave({ amplitude: 0.5, period, heading: (150 * Math.PI) / 180 });
@@ -29,7 +29,7 @@ scene.add(sun);
 
 const sync = new SceneSync();
 scene.add(sync.root);
-sync.addBody(boxObject({ length: 42, breadth: 8, height: 4, draft: 2.5 }));
+sync.addBody(new BoxObject({ length: 42, breadth: 8, height: 4, draft: 2.5 }));
 // The ocean is drawn from the same elevation function as the physics.
 sync.setOcean(new OceanSurface((x, y, t) => wave.elevation(x, y, t), { size: 240, segments: 96 }));
 

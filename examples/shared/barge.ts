@@ -7,10 +7,7 @@ import bargeJson from '../../data/barge/barge.json?raw';
 import barge1 from '../../data/barge/barge.1?raw';
 import barge3 from '../../data/barge/barge.3?raw';
 import bargeHst from '../../data/barge/barge.hst?raw';
-import { bargeCoefficients } from '../../src/motion/bargeCoefficients.js';
-import { bemCoefficients } from '../../src/motion/timeDomain.js';
-import { readWamit } from '../../src/io/wamit.js';
-import type { HydroDatabase } from '../../src/hydro/database.js';
+import { bargeCoefficients, bemCoefficients, readWamit, type HydroDatabase } from 'vessel-hydro';
 
 interface BargeBody {
   name: string;

@@ -4,7 +4,7 @@
  * declaration, a `build` that (re)creates its scenario and scene objects, and optional per-frame work.
  * `paused` and `timeScale` are handled here for every page.
  */
-import type { Scenario } from '../../src/simulation/scenario.js';
+import type { Scenario } from 'vessel-hydro';
 import { createLayout, addSpacer, type PageLayout } from './page.js';
 import { createViewer, type Viewer, type ViewerOptions } from './viewer.js';
 import { createControls, type Controls, type ParamSpec, type ParamValues, type NumberParam, type BooleanParam } from './params.js';

@@ -4,6 +4,7 @@
  * control. Values are in GUI units (the names say so: `waveHeadingDeg`).
  */
 import GUI, { type Controller } from 'lil-gui';
+import { VesselHydroError } from 'vessel-hydro';
 // lil-gui's stylesheet: its own injected <style> and its data: icon font would both break the site's CSP
 // (default-src 'self'), so the rules are adopted as a constructed stylesheet without the @font-face.
 import lilGuiCss from '../../node_modules/lil-gui/dist/lil-gui.css?raw';
@@ -187,7 +188,7 @@ export function createControls<S extends ParamSpec>(spec: S, options: ControlsOp
     const changed: (keyof S)[] = [];
     for (const [key, raw] of Object.entries(partial)) {
       const p = spec[key];
-      if (!p) throw new Error(`setParams: unknown parameter "${key}"; known: ${Object.keys(spec).join(', ')}`);
+      if (!p) throw new VesselHydroError('page.unknown-parameter', `setParams: unknown parameter "${key}"; known: ${Object.keys(spec).join(', ')}`, { field: key });
       const v = coerce(p, raw);
       if (v !== params[key]) {
         (params as Record<string, number | boolean | string>)[key] = v;

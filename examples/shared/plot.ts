@@ -5,7 +5,7 @@
  */
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
-import type { ProcessRecorder } from '../../src/simulation/process.js';
+import { VesselHydroError, type ProcessRecorder } from 'vessel-hydro';
 
 /** One plotted curve. */
 export interface PlotSeries {
@@ -104,7 +104,9 @@ export class LivePlot {
     this.recorder = recorder;
     this.channelIndex = this.series.map((s) => {
       const i = recorder.channelIndex(s.channel);
-      if (i < 0) throw new Error(`LivePlot: the recorder has no channel "${s.channel}"; it has ${recorder.channels.map((c) => c.name).join(', ')}`);
+      if (i < 0) {
+        throw new VesselHydroError('page.unknown-channel', `LivePlot: the recorder has no channel "${s.channel}"; it has ${recorder.channels.map((c) => c.name).join(', ')}`, { field: s.channel });
+      }
       return i;
     });
     if (this.time.length !== recorder.capacity || this.values.length !== this.series.length) {

@@ -5,7 +5,7 @@
  */
 import { AmbientLight, Color, DirectionalLight, HemisphereLight, PerspectiveCamera, Scene, Vector3, WebGLRenderer } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import { SceneSync } from '../../src/three/sync.js';
+import { SceneSync } from 'vessel-hydro/three';
 
 /** Options of {@link createViewer}. */
 export interface ViewerOptions {

@@ -1,4 +1,5 @@
 import { BufferAttribute, BufferGeometry, Line, LineBasicMaterial, Mesh, MeshStandardMaterial, SphereGeometry } from 'three';
+import { VesselHydroError } from '../errors.js';
 
 /** A point [m] of a catenary profile in the line's vertical plane: horizontal distance from the anchor, height above it. */
 export interface ProfilePoint {
@@ -21,29 +22,31 @@ export function tensionColor(ratio: number, out: { r: number; g: number; b: numb
 }
 
 /**
- * A catenary mooring line drawn as a polyline with a fixed number of vertices, rewritten in place by
- * {@link setShape} (the seed paper's "vectors containing empty positions", Sect. 4.2). Coloured by tension
- * relative to the breaking load; hidden when broken.
+ * A catenary mooring line: a three.js `Line` with a fixed number of vertices, rewritten in place by
+ * {@link setShape} or {@link setPoints} (the seed paper's "vectors containing empty positions", Sect. 4.2).
+ * Coloured by tension relative to the breaking load; hidden when broken. Its vertices are in the physics earth
+ * frame: add it with `SceneSync.addLine`.
  */
-export class CatenaryLineObject {
-  /** The three.js line (physics frame). */
-  readonly line: Line<BufferGeometry, LineBasicMaterial>;
+export class CatenaryLineObject extends Line<BufferGeometry, LineBasicMaterial> {
   /** Vertex capacity. */
   readonly maxPoints: number;
   private readonly positions: Float32Array;
 
-  /** A line with room for `maxPoints` vertices (integer ≥ 2, default 64); throws RangeError otherwise. */
+  /** A line with room for `maxPoints` vertices (integer ≥ 2, default 64); throws a `VesselHydroError` (`three.invalid-option`) otherwise. */
   constructor(maxPoints = 64) {
-    if (!Number.isInteger(maxPoints) || maxPoints < 2) throw new RangeError(`CatenaryLineObject: maxPoints must be an integer ≥ 2, got ${maxPoints}`);
-    this.maxPoints = maxPoints;
-    this.positions = new Float32Array(3 * maxPoints);
+    if (!Number.isInteger(maxPoints) || maxPoints < 2) {
+      throw new VesselHydroError('three.invalid-option', `CatenaryLineObject: maxPoints must be an integer ≥ 2, got ${maxPoints}`, { field: 'maxPoints' });
+    }
+    const positions = new Float32Array(3 * maxPoints);
     const g = new BufferGeometry();
     // BufferAttribute keeps this very array (Float32BufferAttribute would copy it), so writes reach the GPU.
-    g.setAttribute('position', new BufferAttribute(this.positions, 3));
+    g.setAttribute('position', new BufferAttribute(positions, 3));
     g.setDrawRange(0, 0);
-    this.line = new Line(g, new LineBasicMaterial({ color: '#33cc44' }));
-    this.line.name = 'mooringLine';
-    this.line.frustumCulled = false;
+    super(g, new LineBasicMaterial({ color: '#33cc44' }));
+    this.maxPoints = maxPoints;
+    this.positions = positions;
+    this.name = 'mooringLine';
+    this.frustumCulled = false;
   }
 
   /**
@@ -65,9 +68,8 @@ export class CatenaryLineObject {
       p[3 * i + 1] = anchor[1]! + q.x * uy;
       p[3 * i + 2] = anchor[2]! + q.z;
     }
-    const g = this.line.geometry;
-    g.setDrawRange(0, n);
-    g.getAttribute('position').needsUpdate = true;
+    this.geometry.setDrawRange(0, n);
+    this.geometry.getAttribute('position').needsUpdate = true;
   }
 
   /**
@@ -78,19 +80,18 @@ export class CatenaryLineObject {
     const n = Math.min(count, this.maxPoints, Math.floor(points.length / 3));
     const p = this.positions;
     for (let i = 0; i < 3 * n; i++) p[i] = points[i]!;
-    const g = this.line.geometry;
-    g.setDrawRange(0, n);
-    g.getAttribute('position').needsUpdate = true;
+    this.geometry.setDrawRange(0, n);
+    this.geometry.getAttribute('position').needsUpdate = true;
   }
 
-  /** Colours the line by tension / breaking load. */
+  /** Colours the line by tension / breaking load (dimensionless). */
   setTensionRatio(ratio: number): void {
-    tensionColor(ratio, this.line.material.color);
+    tensionColor(ratio, this.material.color);
   }
 
   /** Hides a broken line (and shows it again when repaired). */
   setBroken(broken: boolean): void {
-    this.line.visible = !broken;
+    this.visible = !broken;
   }
 
   /** Vertex `i` as last written (earth frame [m]), into `out`. */
@@ -103,30 +104,31 @@ export class CatenaryLineObject {
 
   /** Number of vertices drawn. */
   get pointCount(): number {
-    return this.line.geometry.drawRange.count;
+    return this.geometry.drawRange.count;
   }
 
-  /** Frees GPU resources. */
-  dispose(): void {
-    this.line.geometry.dispose();
-    this.line.material.dispose();
+  /** Frees the GPU resources of its geometry and material. */
+  override dispose(): void {
+    this.geometry.dispose();
+    this.material.dispose();
+    super.dispose();
   }
 }
 
-/** A hawser: a straight line between two attachment points, coloured by tension ratio, hidden when broken. */
-export class HawserObject {
-  /** The three.js line (physics frame). */
-  readonly line: Line<BufferGeometry, LineBasicMaterial>;
-  private readonly positions = new Float32Array(6);
+/** A hawser: a three.js `Line` between two attachment points (earth frame), coloured by tension ratio, hidden when broken. */
+export class HawserObject extends Line<BufferGeometry, LineBasicMaterial> {
+  private readonly positions: Float32Array;
 
-  /** A two-vertex line with its own position buffer. */
+  /** A two-vertex line with its own position buffer; add it with `SceneSync.addHawser`. */
   constructor() {
+    const positions = new Float32Array(6);
     const g = new BufferGeometry();
     // BufferAttribute keeps this very array (Float32BufferAttribute would copy it), so writes reach the GPU.
-    g.setAttribute('position', new BufferAttribute(this.positions, 3));
-    this.line = new Line(g, new LineBasicMaterial({ color: '#33cc44' }));
-    this.line.name = 'hawser';
-    this.line.frustumCulled = false;
+    g.setAttribute('position', new BufferAttribute(positions, 3));
+    super(g, new LineBasicMaterial({ color: '#33cc44' }));
+    this.positions = positions;
+    this.name = 'hawser';
+    this.frustumCulled = false;
   }
 
   /** Sets both ends (earth frame [m]). Allocates nothing. */
@@ -135,34 +137,44 @@ export class HawserObject {
       this.positions[i] = a[i]!;
       this.positions[3 + i] = b[i]!;
     }
-    this.line.geometry.getAttribute('position').needsUpdate = true;
+    this.geometry.getAttribute('position').needsUpdate = true;
   }
 
-  /** Colours by tension / breaking load. */
+  /** Colours by tension / breaking load (dimensionless). */
   setTensionRatio(ratio: number): void {
-    tensionColor(ratio, this.line.material.color);
+    tensionColor(ratio, this.material.color);
   }
 
   /** Hides a broken hawser. */
   setBroken(broken: boolean): void {
-    this.line.visible = !broken;
+    this.visible = !broken;
   }
 
-  /** Frees GPU resources. */
-  dispose(): void {
-    this.line.geometry.dispose();
-    this.line.material.dispose();
+  /** Frees the GPU resources of its geometry and material. */
+  override dispose(): void {
+    this.geometry.dispose();
+    this.material.dispose();
+    super.dispose();
   }
 }
 
 /**
  * A small sphere marking a fairlead (on a body: add it to the body's object, in body coordinates) or an
- * anchor (on the seabed, earth coordinates). `radius` in m.
+ * anchor (on the seabed, earth coordinates: `SceneSync.addStatic`).
  */
-export function markerObject(position: ArrayLike<number>, radius = 0.6, color = '#ffcc00'): Mesh {
-  const m = new Mesh(new SphereGeometry(1, 12, 8), new MeshStandardMaterial({ color }));
-  m.scale.setScalar(radius);
-  m.position.set(position[0]!, position[1]!, position[2]!);
-  m.name = 'marker';
-  return m;
+export class MarkerObject extends Mesh<SphereGeometry, MeshStandardMaterial> {
+  /** A sphere of `radius` [m] (default 0.6) at `position` (x, y, z) [m], in CSS `color` (default amber). */
+  constructor(position: ArrayLike<number> = [0, 0, 0], radius = 0.6, color = '#ffcc00') {
+    super(new SphereGeometry(1, 12, 8), new MeshStandardMaterial({ color }));
+    this.scale.setScalar(radius);
+    this.position.set(position[0]!, position[1]!, position[2]!);
+    this.name = 'marker';
+  }
+
+  /** Frees the GPU resources of its geometry and material. */
+  override dispose(): void {
+    this.geometry.dispose();
+    this.material.dispose();
+    super.dispose();
+  }
 }

@@ -2,7 +2,9 @@ import {
   BoxGeometry, BufferGeometry, Color, DoubleSide, Float32BufferAttribute, Group, LineBasicMaterial, LineLoop,
   Mesh, MeshStandardMaterial,
 } from 'three';
-import { hullGeometry, waterlineLoop, type HullShape } from './hull.js';
+import { VesselHydroError } from '../errors.js';
+import { disposeTree } from './dispose.js';
+import { HullGeometry, waterlineLoop, type HullShape } from './hull.js';
 
 /** Spec-frame coordinates [m] of the body origin (x from the aft end, y from the centreline, z from the baseline). */
 export interface SpecOrigin {
@@ -98,7 +100,7 @@ export function derivedBoxesGeometry(boxes: readonly DerivedBox[], defaultColor 
   return g;
 }
 
-/** Options of {@link shipObject}. */
+/** Options of {@link ShipObject}. */
 export interface ShipObjectOptions {
   /** The hull (`spec.structure.hull`). */
   hull: HullShape;
@@ -115,41 +117,53 @@ export interface ShipObjectOptions {
 /**
  * A ship as a three.js group in its body frame (x to the bow, y to port, z up; origin on the calm waterplane):
  * the hull mesh (underwater part in `style.lowerColor`, the rest in `style.upperColor`), its waterline loop and
- * its derived objects. Add it to a `SceneSync` as a body; the group itself is moved there.
+ * its derived objects, in a child group shifted by the spec origin. Add it to a `SceneSync` as a body; the
+ * group itself is moved there. `clone()` shares geometries and materials, as three.js clones do.
  */
-export function shipObject(options: ShipObjectOptions): Group {
-  const { hull, draft } = options;
-  const origin = options.origin ?? { x: hull.attributes.LOA / 2, y: 0, z: draft };
-  const style = hull.style ?? {};
-  const opacity = style.opacity ?? 1;
-  const material = (color: string): MeshStandardMaterial => new MeshStandardMaterial({
-    color, roughness: 0.7, metalness: 0.1, side: DoubleSide, transparent: opacity < 1, opacity, depthWrite: opacity >= 1,
-  });
-  const group = new Group();
-  group.name = 'ship';
-  const content = new Group();
-  content.position.set(-origin.x, -(origin.y ?? 0), -origin.z);
-  group.add(content);
-  const hullMesh = new Mesh(hullGeometry(hull, { draft }), [material(style.lowerColor ?? '#7a1f1f'), material(style.upperColor ?? '#d8d8d8')]);
-  hullMesh.name = 'hull';
-  content.add(hullMesh);
-  const loop = waterlineLoop(hull, draft);
-  if (loop.length >= 9) {
-    const lg = new BufferGeometry();
-    lg.setAttribute('position', new Float32BufferAttribute(loop, 3));
-    const line = new LineLoop(lg, new LineBasicMaterial({ color: options.waterlineColor ?? '#0a2a66' }));
-    line.name = 'waterline';
-    content.add(line);
+export class ShipObject extends Group {
+  /**
+   * The ship of `options`. Without options an empty group named `ship` (what three.js's `clone()` and `copy()`
+   * start from).
+   */
+  constructor(options?: ShipObjectOptions) {
+    super();
+    this.name = 'ship';
+    if (options === undefined) return;
+    const { hull, draft } = options;
+    const origin = options.origin ?? { x: hull.attributes.LOA / 2, y: 0, z: draft };
+    const style = hull.style ?? {};
+    const opacity = style.opacity ?? 1;
+    const material = (color: string): MeshStandardMaterial => new MeshStandardMaterial({
+      color, roughness: 0.7, metalness: 0.1, side: DoubleSide, transparent: opacity < 1, opacity, depthWrite: opacity >= 1,
+    });
+    const content = new Group();
+    content.position.set(-origin.x, -(origin.y ?? 0), -origin.z);
+    this.add(content);
+    const hullMesh = new Mesh(new HullGeometry(hull, { draft }), [material(style.lowerColor ?? '#7a1f1f'), material(style.upperColor ?? '#d8d8d8')]);
+    hullMesh.name = 'hull';
+    content.add(hullMesh);
+    const loop = waterlineLoop(hull, draft);
+    if (loop.length >= 9) {
+      const lg = new BufferGeometry();
+      lg.setAttribute('position', new Float32BufferAttribute(loop, 3));
+      const line = new LineLoop(lg, new LineBasicMaterial({ color: options.waterlineColor ?? '#0a2a66' }));
+      line.name = 'waterline';
+      content.add(line);
+    }
+    if (options.boxes && options.boxes.length > 0) {
+      const boxes = new Mesh(derivedBoxesGeometry(options.boxes), new MeshStandardMaterial({ vertexColors: true, roughness: 0.8 }));
+      boxes.name = 'derivedObjects';
+      content.add(boxes);
+    }
   }
-  if (options.boxes && options.boxes.length > 0) {
-    const boxes = new Mesh(derivedBoxesGeometry(options.boxes), new MeshStandardMaterial({ vertexColors: true, roughness: 0.8 }));
-    boxes.name = 'derivedObjects';
-    content.add(boxes);
+
+  /** Frees the GPU resources of the hull, waterline and derived-object geometries and materials (shared with clones). */
+  override dispose(): void {
+    disposeTree(this);
   }
-  return group;
 }
 
-/** Options of {@link boxObject}. */
+/** Options of {@link BoxObject}. */
 export interface BoxObjectOptions {
   /** Length along body x [m]. */
   length: number;
@@ -159,7 +173,7 @@ export interface BoxObjectOptions {
   height: number;
   /** Draft [m]: the box bottom is at z = −draft in the body frame. */
   draft: number;
-  /** Colours above and below the waterline; defaults grey and dark red. */
+  /** CSS colour above the waterline; default grey. */
   upperColor?: string;
   /** CSS colour below the waterline; default dark red. */
   lowerColor?: string;
@@ -167,19 +181,28 @@ export interface BoxObjectOptions {
 
 /**
  * A box body (barge, BEM body placeholder) in its body frame: bottom at z = −draft, a darker underwater
- * part, and the waterline drawn at z = 0.
+ * part, and the waterline drawn at z = 0. A {@link ShipObject} with a box hull.
  */
-export function boxObject(options: BoxObjectOptions): Group {
-  const { length, breadth, height, draft } = options;
-  for (const [name, v] of [['length', length], ['breadth', breadth], ['height', height]] as const) {
-    if (!(v > 0)) throw new RangeError(`boxObject: ${name} must be positive [m], got ${v}`);
+export class BoxObject extends ShipObject {
+  /**
+   * A box of `length` × `breadth` × `height` [m] (each > 0, otherwise a `VesselHydroError` `three.invalid-option`)
+   * floating at `draft` [m]. Without options an empty group named `box` (for `clone()`).
+   */
+  constructor(options?: BoxObjectOptions) {
+    if (options === undefined) {
+      super();
+    } else {
+      const { length, breadth, height, draft } = options;
+      for (const [name, v] of [['length', length], ['breadth', breadth], ['height', height]] as const) {
+        if (!(v > 0)) throw new VesselHydroError('three.invalid-option', `BoxObject: ${name} must be positive [m], got ${v}`, { field: name });
+      }
+      const hull: HullShape = {
+        attributes: { LOA: length, BOA: breadth, Depth: height },
+        halfBreadths: { waterlines: [0, 1], stations: [0, 1], table: [[1, 1], [1, 1]] },
+        style: { upperColor: options.upperColor ?? '#c9c9c9', lowerColor: options.lowerColor ?? '#7a1f1f' },
+      };
+      super({ hull, draft, origin: { x: length / 2, y: 0, z: draft } });
+    }
+    this.name = 'box';
   }
-  const hull: HullShape = {
-    attributes: { LOA: length, BOA: breadth, Depth: height },
-    halfBreadths: { waterlines: [0, 1], stations: [0, 1], table: [[1, 1], [1, 1]] },
-    style: { upperColor: options.upperColor ?? '#c9c9c9', lowerColor: options.lowerColor ?? '#7a1f1f' },
-  };
-  const g = shipObject({ hull, draft, origin: { x: length / 2, y: 0, z: draft } });
-  g.name = 'box';
-  return g;
 }

@@ -1,4 +1,6 @@
 import { Group, Vector3, type Object3D } from 'three';
+import { VesselHydroError } from '../errors.js';
+import { disposeTree } from './dispose.js';
 import type { OceanSurface } from './ocean.js';
 import type { CatenaryLineObject, HawserObject, ProfilePoint } from './lines.js';
 
@@ -68,7 +70,7 @@ export class SceneSync {
     this.root.updateMatrixWorld(true);
   }
 
-  /** Adds a body (built in its body frame, e.g. `shipObject`); returns its index in `SceneState.poses`. */
+  /** Adds a body (built in its body frame, e.g. a `ShipObject` or `BoxObject`); returns its index in `SceneState.poses`. */
   addBody(object: Object3D): number {
     object.rotation.order = 'ZYX'; // R = Rz(yaw)·Ry(pitch)·Rx(roll), as CONVENTIONS.md's motions
     this.root.add(object);
@@ -90,35 +92,35 @@ export class SceneSync {
   /** Body object `i`. */
   body(i: number): Object3D {
     const b = this.bodies[i];
-    if (!b) throw new RangeError(`SceneSync: no body ${i}; ${this.bodies.length} bodies were added`);
+    if (!b) throw new VesselHydroError('three.index-out-of-range', `SceneSync: no body ${i}; ${this.bodies.length} bodies were added`, { field: 'i' });
     return b;
   }
 
   /** Adds a mooring line; returns its index in `SceneState.lines`. */
   addLine(line: CatenaryLineObject): number {
-    this.root.add(line.line);
+    this.root.add(line);
     this.lines.push(line);
     return this.lines.length - 1;
   }
 
   /** Removes every mooring line; returns them for disposal. */
   clearLines(): CatenaryLineObject[] {
-    for (const l of this.lines) this.root.remove(l.line);
+    for (const l of this.lines) this.root.remove(l);
     return this.lines.splice(0, this.lines.length);
   }
 
   /** Adds a hawser; returns its index in `SceneState.hawsers`. */
   addHawser(hawser: HawserObject): number {
-    this.root.add(hawser.line);
+    this.root.add(hawser);
     this.hawsers.push(hawser);
     return this.hawsers.length - 1;
   }
 
   /** Sets (or with undefined removes) the ocean surface. */
   setOcean(ocean: OceanSurface | undefined): void {
-    if (this.ocean) this.root.remove(this.ocean.mesh);
+    if (this.ocean) this.root.remove(this.ocean);
     this.ocean = ocean;
-    if (ocean) this.root.add(ocean.mesh);
+    if (ocean) this.root.add(ocean);
   }
 
   /** Adds a static object given in earth coordinates (seabed, anchor markers). */
@@ -160,6 +162,19 @@ export class SceneSync {
         h.setTensionRatio(s.tensionRatio);
       }
     }
+  }
+
+  /**
+   * Frees the GPU resources of everything below {@link root} (bodies, ocean, lines, hawsers, static objects: their
+   * geometries and materials) and empties the scene; the `SceneSync` can then be filled again.
+   */
+  dispose(): void {
+    for (const child of this.root.children) disposeTree(child);
+    this.root.clear();
+    this.bodies.length = 0;
+    this.lines.length = 0;
+    this.hawsers.length = 0;
+    this.ocean = undefined;
   }
 
   /** Earth-frame point (x, y, z up) [m] → three.js world coordinates (y up), into `out` (for cameras and labels). */

@@ -16,7 +16,8 @@ import {
   SPREAD_LAYOUT,
   WATER_DEPTH,
 } from '../../examples/bem/design.js';
-import { MassPropertiesError, parseMassProperties } from '../../examples/bem/massProperties.js';
+import { parseMassProperties } from '../../examples/bem/massProperties.js';
+import { VesselHydroError } from '../../src/errors.js';
 import { buildModel, chooseOffloadingModel, loadBemCase, solveModel, type OffloadingCases } from '../../examples/bem/models.js';
 import { buildSpreadMooring, fairleadTension, spreadMooringStiffness } from '../../examples/bem/spreadMooring.js';
 import { caseTexts, complexSolve, dataText, maxAbs } from './helpers.js';
@@ -65,7 +66,9 @@ describe('mass properties', () => {
   it('names the JSON path of a bad entry', () => {
     const json = JSON.parse(dataText('fpso/fpso.json')) as { bodies: { mass_matrix: unknown[][] }[] };
     json.bodies[0]!.mass_matrix[3]![3] = 'heavy';
-    expect(() => parseMassProperties(json, 'fpso.json')).toThrow(MassPropertiesError);
+    expect(() => parseMassProperties(json, 'fpso.json')).toThrow(VesselHydroError);
+    const error = (() => { try { parseMassProperties(json, 'fpso.json'); } catch (e) { return e as VesselHydroError; } return undefined; })();
+    expect([error?.code, error?.field, error?.fileName]).toEqual(['mass-properties.invalid', 'bodies[0].mass_matrix[3][3]', 'fpso.json']);
     expect(() => parseMassProperties(json, 'fpso.json')).toThrow('fpso.json: bodies[0].mass_matrix[3][3]: expected a finite number, found "heavy".');
   });
 });

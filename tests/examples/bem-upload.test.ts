@@ -5,7 +5,8 @@
  */
 import { describe, expect, it } from 'vitest';
 import { formatRaoTable, parseWamit4, raoTableFromWamit4 } from '../../src/index.js';
-import { classifyUpload, readUpload, UploadError, type UploadFile } from '../../examples/bem/upload.js';
+import { VesselHydroError } from '../../src/errors.js';
+import { classifyUpload, readUpload, type UploadFile } from '../../examples/bem/upload.js';
 import { dataText } from './helpers.js';
 
 function file(name: string, text: string, size = text.length): UploadFile {
@@ -66,10 +67,12 @@ describe('readUpload', () => {
     const lines = text4.split('\n');
     lines[99] = lines[99]!.replace(/(\S+)$/, 'x.5E-03');
     const error = await readUpload([file('bad.4', lines.join('\n'))]).catch((e: unknown) => e);
-    expect(error).toBeInstanceOf(UploadError);
-    expect((error as UploadError).fileName).toBe('bad.4');
-    expect((error as UploadError).line).toBe(100);
-    expect((error as UploadError).message).toMatch(/^bad\.4, line 100: column 7 \(.*\) is 'x\.5E-03', not a finite number/);
+    expect(error).toBeInstanceOf(VesselHydroError);
+    expect((error as VesselHydroError).fileName).toBe('bad.4');
+    expect((error as VesselHydroError).line).toBe(100);
+    const none = (await readUpload([]).catch((e: unknown) => e)) as VesselHydroError;
+    expect([none.code, none.fileName, none.message]).toEqual(['upload.no-file', undefined, 'No file chosen: pick WAMIT .1 + .3 (+ .hst), a .4 alone, or a plain RAO table.']);
+    expect((error as VesselHydroError).message).toMatch(/^bad\.4, line 100: column 7 \(.*\) is 'x\.5E-03', not a finite number/);
   });
 
   it('solves RAOs from .1 + .3 + .hst + mass JSON that equal the .4 of the same run', async () => {

@@ -1,7 +1,7 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import type { BufferGeometry } from 'three';
-import { hullGeometry, waterlineLoop, type HullShape } from '../../src/three/hull.js';
+import { HullGeometry, waterlineLoop, type HullShape } from '../../src/three/hull.js';
 
 /** Signed volume [m³] of a triangle mesh (divergence theorem) about origin `o`; independent of `o` iff closed. */
 function meshVolume(g: BufferGeometry, o: [number, number, number] = [0, 0, 0], group?: number): number {
@@ -28,13 +28,13 @@ function wigley(L: number, B: number, T: number, nSt: number, nWl: number): Hull
   return { attributes: { LOA: L, BOA: B, Depth: T }, halfBreadths: { waterlines, stations, table } };
 }
 
-describe('hullGeometry', () => {
+describe('HullGeometry', () => {
   it('a box table gives the exact box volume, closed (volume independent of the origin)', () => {
     const box: HullShape = {
       attributes: { LOA: 40, BOA: 12, Depth: 5 },
       halfBreadths: { waterlines: [0, 0.5, 1], stations: [0, 0.5, 1], table: [[1, 1, 1], [1, 1, 1], [1, 1, 1]] },
     };
-    const g = hullGeometry(box, { draft: 2 });
+    const g = new HullGeometry(box, { draft: 2 });
     expect(meshVolume(g)).toBeCloseTo(40 * 12 * 5, 6);
     expect(meshVolume(g, [100, -50, 30])).toBeCloseTo(40 * 12 * 5, 6);
     g.computeBoundingBox();
@@ -47,7 +47,7 @@ describe('hullGeometry', () => {
       attributes: { LOA: 40, BOA: 12, Depth: 5 },
       halfBreadths: { waterlines: [0, 1], stations: [0, 1], table: [[1, 1], [1, 1]] },
     };
-    const g = hullGeometry(box, { draft: 2 });
+    const g = new HullGeometry(box, { draft: 2 });
     // Group 0 is open at the waterline; with the origin on the waterplane the lid adds no volume.
     expect(meshVolume(g, [0, 0, 2], 0)).toBeCloseTo(40 * 12 * 2, 6);
   });
@@ -55,20 +55,20 @@ describe('hullGeometry', () => {
   it('a sampled Wigley hull converges to its analytic volume', () => {
     const L = 100, B = 10, T = 6.25;
     const exact = (4 / 9) * L * B * T;
-    const coarse = Math.abs(meshVolume(hullGeometry(wigley(L, B, T, 11, 6))) / exact - 1);
-    const fine = Math.abs(meshVolume(hullGeometry(wigley(L, B, T, 41, 21))) / exact - 1);
+    const coarse = Math.abs(meshVolume(new HullGeometry(wigley(L, B, T, 11, 6))) / exact - 1);
+    const fine = Math.abs(meshVolume(new HullGeometry(wigley(L, B, T, 41, 21))) / exact - 1);
     expect(coarse).toBeLessThan(0.05);
     expect(fine).toBeLessThan(0.004);
     expect(fine).toBeLessThan(coarse / 8); // second-order convergence of the linear loft
     // Moving the hull (origin shift) keeps the volume: the mesh is closed.
-    const g = hullGeometry(wigley(L, B, T, 21, 11), { draft: 3 });
+    const g = new HullGeometry(wigley(L, B, T, 21, 11), { draft: 3 });
     expect(meshVolume(g, [-30, 7, 2])).toBeCloseTo(meshVolume(g), 6);
   });
 
   it('a row of vertices lies exactly on the draft, and the waterline loop follows the table', () => {
     const hull = wigley(80, 12, 8, 21, 5);
     const draft = 5; // between waterlines 0.5 and 0.75 of Depth
-    const g = hullGeometry(hull, { draft });
+    const g = new HullGeometry(hull, { draft });
     const p = g.getAttribute('position');
     let onDraft = 0;
     for (let i = 0; i < p.count; i++) if (Math.abs(p.getZ(i) - draft) < 1e-5) onDraft++;
@@ -89,7 +89,7 @@ describe('hullGeometry', () => {
       halfBreadths: { waterlines: [0, 0.5, 0.5, 1], stations: [0, 0.5, 1], table: [[0.5, 0.5, 0.5], [0.5, 0.5, 0.5], [1, 1, 1], [1, 1, 1]] },
     };
     for (const draft of [undefined, 2, 3, 4.5]) {
-      const g = hullGeometry(stepped, draft === undefined ? {} : { draft });
+      const g = new HullGeometry(stepped, draft === undefined ? {} : { draft });
       expect(meshVolume(g)).toBeCloseTo(0.75 * L * B * D, 6);
       expect(meshVolume(g, [5, -2, 9])).toBeCloseTo(0.75 * L * B * D, 6);
       if (draft !== undefined) {
@@ -105,12 +105,12 @@ describe('hullGeometry', () => {
       attributes: { LOA: L, BOA: B, Depth: D },
       halfBreadths: { waterlines: [0, 0, 1], stations: [0, 0, 1], table: [[0, 0.9, 0.9], [0, 1, 1], [0, 1, 1]] },
     };
-    const g = hullGeometry(transom, { draft: 1.5 });
+    const g = new HullGeometry(transom, { draft: 1.5 });
     expect(meshVolume(g)).toBeCloseTo(L * B * D, 6);
     expect(meshVolume(g, [-3, 4, 1])).toBeCloseTo(L * B * D, 6);
     expect(meshVolume(g, [0, 0, 1.5], 0)).toBeCloseTo(L * B * 1.5, 6);
-    expect(() => hullGeometry({ ...transom, halfBreadths: { ...transom.halfBreadths, stations: [0, 0.5, 0.4] } }))
-      .toThrow('hullGeometry: structure.hull.halfBreadths.stations[2] must not be aft of the previous station (sort them ascending; a repeated value is a step)');
+    expect(() => new HullGeometry({ ...transom, halfBreadths: { ...transom.halfBreadths, stations: [0, 0.5, 0.4] } }))
+      .toThrow('HullGeometry: structure.hull.halfBreadths.stations[2] must not be aft of the previous station (sort them ascending; a repeated value is a step)');
   });
 
   it('says which table entry is wrong', () => {
@@ -118,16 +118,16 @@ describe('hullGeometry', () => {
       attributes: { LOA: 10, BOA: 4, Depth: 2 },
       halfBreadths: { waterlines: [0, 1], stations: [0, 1], table: [[1, 1], [1, -0.5]] },
     };
-    expect(() => hullGeometry(bad)).toThrow('hullGeometry: structure.hull.halfBreadths.table[1][1] must be a half-breadth fraction ≥ 0 or null, got -0.5');
+    expect(() => new HullGeometry(bad)).toThrow('HullGeometry: structure.hull.halfBreadths.table[1][1] must be a half-breadth fraction ≥ 0 or null, got -0.5');
     const short: HullShape = { ...bad, halfBreadths: { ...bad.halfBreadths, table: [[1, 1]] } };
-    expect(() => hullGeometry(short)).toThrow('has 1 rows but there are 2 waterlines');
+    expect(() => new HullGeometry(short)).toThrow('has 1 rows but there are 2 waterlines');
   });
 
   const px121 = new URL('../fixtures/vesseljs/PX121.json', import.meta.url);
   it('meshes the real PX121 table with nulls (closed, full extent)', () => {
     const spec = JSON.parse(readFileSync(px121, 'utf8')) as { structure: { hull: HullShape } };
     const hull = spec.structure.hull;
-    const g = hullGeometry(hull, { draft: 6.5 });
+    const g = new HullGeometry(hull, { draft: 6.5 });
     const v = meshVolume(g);
     expect(v).toBeGreaterThan(0);
     expect(meshVolume(g, [40, 3, -7])).toBeCloseTo(v, 3);

@@ -1,10 +1,10 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { Color, Matrix4, Mesh, Vector3, type BufferGeometry } from 'three';
-import { OceanSurface, seabedObject } from '../../src/three/ocean.js';
-import { CatenaryLineObject, HawserObject, tensionColor, markerObject } from '../../src/three/lines.js';
+import { OceanSurface, SeabedObject } from '../../src/three/ocean.js';
+import { CatenaryLineObject, HawserObject, tensionColor, MarkerObject } from '../../src/three/lines.js';
 import { SceneSync } from '../../src/three/sync.js';
-import { boxObject, derivedBoxes, derivedBoxesGeometry, shipObject, type DerivedObjectsSpec } from '../../src/three/objects.js';
+import { BoxObject, derivedBoxes, derivedBoxesGeometry, ShipObject, type DerivedObjectsSpec } from '../../src/three/objects.js';
 import type { HullShape } from '../../src/three/hull.js';
 
 /** Rz(ψ)·Ry(θ)·Rx(φ) applied to v, written out independently of three.js. */
@@ -19,9 +19,9 @@ describe('OceanSurface', () => {
   it('draws the given elevation function at every vertex and time', () => {
     const zeta = (x: number, y: number, t: number): number => 1.5 * Math.cos(0.8 * t - 0.05 * (x * Math.cos(0.3) + y * Math.sin(0.3)));
     const ocean = new OceanSurface(zeta, { size: 200, segments: 40, centerX: 10, centerY: -20 });
-    const before = ocean.mesh.geometry.getAttribute('position').array;
+    const before = ocean.geometry.getAttribute('position').array;
     ocean.update(3.7);
-    const p = ocean.mesh.geometry.getAttribute('position');
+    const p = ocean.geometry.getAttribute('position');
     expect(p.array).toBe(before); // rewritten in place
     let worst = 0;
     for (let i = 0; i < p.count; i++) worst = Math.max(worst, Math.abs(p.getZ(i) - zeta(p.getX(i), p.getY(i), 3.7)));
@@ -33,7 +33,7 @@ describe('OceanSurface', () => {
   it('normals are exact for a tilted plane and second-order for a wave', () => {
     const plane = new OceanSurface((x, y) => 0.1 * x - 0.2 * y, { size: 50, segments: 10 });
     plane.update(0);
-    const n = plane.mesh.geometry.getAttribute('normal');
+    const n = plane.geometry.getAttribute('normal');
     const len = Math.hypot(0.1, 0.2, 1);
     for (let i = 0; i < n.count; i++) {
       expect(n.getX(i)).toBeCloseTo(-0.1 / len, 6);
@@ -43,8 +43,8 @@ describe('OceanSurface', () => {
     const k = 2 * Math.PI / 60;
     const wave = new OceanSurface((x) => 1 * Math.sin(k * x), { size: 120, segments: 120 });
     wave.update(0);
-    const w = wave.mesh.geometry.getAttribute('normal');
-    const p = wave.mesh.geometry.getAttribute('position');
+    const w = wave.geometry.getAttribute('normal');
+    const p = wave.geometry.getAttribute('position');
     let worst = 0;
     for (let i = 0; i < w.count; i++) {
       const col = i % 121;
@@ -56,9 +56,9 @@ describe('OceanSurface', () => {
   });
 
   it('seabed lies at z = −depth and rejects a non-positive depth', () => {
-    const bed = seabedObject(45, { gridSpacing: 0 });
+    const bed = new SeabedObject(45, { gridSpacing: 0 });
     expect(bed.children[0]!.position.z).toBe(-45);
-    expect(() => seabedObject(0)).toThrow('seabedObject: depth must be a finite positive depth [m], got 0');
+    expect(() => new SeabedObject(0)).toThrow('SeabedObject: depth must be a finite positive depth [m], got 0');
   });
 });
 
@@ -71,7 +71,7 @@ describe('lines', () => {
     line.setShape(anchor, fairlead, profile);
     expect(line.pointCount).toBe(6);
     // The drawn attribute itself holds the new vertices (not a copy).
-    const drawn = line.line.geometry.getAttribute('position');
+    const drawn = line.geometry.getAttribute('position');
     expect(drawn.getX(5)).toBeCloseTo(fairlead[0]!, 4);
     expect(drawn.getZ(5)).toBeCloseTo(fairlead[2]!, 4);
     const last = line.vertex(5);
@@ -84,7 +84,7 @@ describe('lines', () => {
     expect(line.pointCount).toBe(3);
     expect(line.vertex(2)).toEqual([7, 8, 9]);
     line.setBroken(true);
-    expect(line.line.visible).toBe(false);
+    expect(line.visible).toBe(false);
     expect(() => new CatenaryLineObject(1)).toThrow('maxPoints must be an integer ≥ 2, got 1');
   });
 
@@ -115,8 +115,8 @@ describe('SceneSync', () => {
 
   it('moves each body so body points follow x_earth = r + Rz·Ry·Rx · x_body', () => {
     const sync = new SceneSync();
-    const a = sync.addBody(boxObject({ length: 20, breadth: 8, height: 4, draft: 2 }));
-    const b = sync.addBody(boxObject({ length: 10, breadth: 4, height: 3, draft: 1 }));
+    const a = sync.addBody(new BoxObject({ length: 20, breadth: 8, height: 4, draft: 2 }));
+    const b = sync.addBody(new BoxObject({ length: 10, breadth: 4, height: 3, draft: 1 }));
     const poses = [5, -3, 0.4, 0.05, -0.03, 0.8, -40, 12, -0.2, -0.1, 0.02, 2.5];
     sync.update({ time: 0, poses });
     sync.root.updateMatrixWorld(true);
@@ -140,7 +140,7 @@ describe('SceneSync', () => {
     const hawser = new HawserObject();
     sync.addLine(line);
     sync.addHawser(hawser);
-    sync.addStatic(markerObject([0, 0, -30]));
+    sync.addStatic(new MarkerObject([0, 0, -30]));
     const profile = [{ x: 0, z: 0 }, { x: 5, z: 1 }, { x: 10, z: 20 }];
     sync.update({
       time: 1, poses: [],
@@ -149,11 +149,11 @@ describe('SceneSync', () => {
     });
     expect(ocean.heightAt(0, 0)).toBeCloseTo(Math.sin(-5 + 1), 6);
     expect(line.vertex(2)).toEqual([10, 0, -10]);
-    expect(line.line.geometry.getAttribute('position').getX(2)).toBe(10);
-    expect(hawser.line.geometry.getAttribute('position').getY(1)).toBe(5);
-    expect(hawser.line.material.color.r).toBe(1);
+    expect(line.geometry.getAttribute('position').getX(2)).toBe(10);
+    expect(hawser.geometry.getAttribute('position').getY(1)).toBe(5);
+    expect(hawser.material.color.r).toBe(1);
     sync.update({ time: 2, poses: [], lines: [{ anchor: [0, 0, -30], fairlead: [10, 0, -10], profile, tensionRatio: 1.2, broken: true }] });
-    expect(line.line.visible).toBe(false);
+    expect(line.visible).toBe(false);
   });
 });
 
@@ -175,7 +175,7 @@ function groupVolume(g: BufferGeometry, group: number, offset: Vector3): number 
 
 describe('ship and box objects', () => {
   it('a box body has its waterplane at body z = 0 and the displaced volume L·B·T below it', () => {
-    const box = boxObject({ length: 30, breadth: 10, height: 5, draft: 1.5 });
+    const box = new BoxObject({ length: 30, breadth: 10, height: 5, draft: 1.5 });
     const content = box.children[0]!;
     const hull = content.children.find((c) => c.name === 'hull') as Mesh;
     expect(groupVolume(hull.geometry, 0, content.position)).toBeCloseTo(30 * 10 * 1.5, 6);
@@ -198,7 +198,7 @@ describe('ship and box objects', () => {
     expect(g.getAttribute('color').getX(24 * tank1)).toBeCloseTo(c.r, 6);
     g.computeBoundingBox();
     expect(g.boundingBox!.min.z).toBeCloseTo(Math.min(...boxes.map((b) => b.zBase)), 4);
-    const ship = shipObject({ hull: spec.structure.hull, draft: 6.5, boxes });
+    const ship = new ShipObject({ hull: spec.structure.hull, draft: 6.5, boxes });
     expect(ship.children[0]!.position.toArray()).toEqual([-41, -0, -6.5]);
     expect(ship.children[0]!.children.map((o) => o.name)).toEqual(['hull', 'waterline', 'derivedObjects']);
   });
