@@ -1,7 +1,7 @@
 // Seed paper Sect. 5.4: a box barge on calm water released from an initial heave, roll and pitch; the 6-DOF
 // equations of motion (Fossen 2011) are solved in real time and the motion decays through damping.
-import { advancingModel, FossenModel, Scenario } from 'vessel-hydro';
-import { boxObject, BoxObject, OceanSurface } from 'vessel-hydro/three';
+import { FossenModel, Scenario } from 'vessel-hydro';
+import { BoxObject, OceanSurface } from 'vessel-hydro/three';
 import { createCasePage, commonParams } from './shared/casePage.js';
 import { BARGE, BARGE_HEIGHT, bargeModelCoefficients, type CoefficientSource } from './shared/barge.js';
 

@@ -5,7 +5,7 @@
  * to RAO × A from the `.4` file. Users can upload their own WAMIT files or RAO table.
  */
 import { parseWamit4, type RaoTable, raoTableFromWamit4, RegularWaveResponse, Scenario, SimulationClock } from 'vessel-hydro';
-import { boxObject, BoxObject, OceanSurface } from 'vessel-hydro/three';
+import { BoxObject, OceanSurface } from 'vessel-hydro/three';
 import { createLayout, addSpacer } from './shared/page.js';
 import { createViewer } from './shared/viewer.js';
 import { createControls, type ParamSpec } from './shared/params.js';
@@ -18,7 +18,7 @@ import { DOF_NAMES } from './bem/curves.js';
 import { loadCaseTexts } from './bem/data.js';
 import { FPSO_HULL, SUEZMAX_HULL } from './bem/design.js';
 import { assembleMassMatrix, parseMassProperties, type BemBody } from './bem/massProperties.js';
-import { raoWave, regularWaveElevation, regularWaveFromParams, RegularWaveRaoModel } from './bem/motion.js';
+import { raoWave, regularWaveFromParams } from './bem/motion.js';
 import { readUpload, type UploadReport } from './bem/upload.js';
 import { createMultiUpload } from './bem/uploadPanel.js';
 

@@ -4,8 +4,8 @@
 import psvText from '../specs/psv.json?raw';
 import bargeText from '../specs/barge.json?raw';
 import type { Group } from 'three';
-import { type FleetVessel, JensenFleet, type JensenHullParams, jensenParamsFromFloatingCondition, parseShipSpec, type PoseAtTimeModel, RegularWave, Scenario, Ship, type ShipSpec, VesselHydroError } from 'vessel-hydro';
-import { derivedBoxes, OceanSurface, shipObject, ShipObject } from 'vessel-hydro/three';
+import { type FleetVessel, JensenFleet, type JensenHullParams, jensenParamsFromFloatingCondition, parseShipSpec, RegularWave, Scenario, Ship, type ShipSpec, VesselHydroError } from 'vessel-hydro';
+import { derivedBoxes, OceanSurface, ShipObject } from 'vessel-hydro/three';
 import { createCasePage, commonParams } from './shared/casePage.js';
 import { createUpload } from './shared/upload.js';
 

@@ -1,8 +1,8 @@
 // Seed paper Sect. 5.5: the barge of Sect. 5.4 held by a spread of catenary mooring lines. The lines' quasi-static
 // loads enter the 6-DOF equations of motion; each line is drawn as its catenary (resting on the seabed where it
 // touches down), coloured by tension / breaking load, and disappears when it breaks.
-import { advancingModel, earthFrameForces, FossenModel, MooringSystem, Scenario, spreadMooring } from 'vessel-hydro';
-import { boxObject, BoxObject, CatenaryLineObject, type LineState, markerObject, MarkerObject, OceanSurface, seabedObject, SeabedObject } from 'vessel-hydro/three';
+import { earthFrameForces, FossenModel, MooringSystem, Scenario, spreadMooring } from 'vessel-hydro';
+import { BoxObject, CatenaryLineObject, type LineState, MarkerObject, OceanSurface, SeabedObject } from 'vessel-hydro/three';
 import type { Object3D } from 'three';
 import { createCasePage, commonParams } from './shared/casePage.js';
 import type { PlotSeries } from './shared/plot.js';

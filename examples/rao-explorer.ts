@@ -5,7 +5,7 @@
  * external stiffness Cᴱ of the library's own mooring lines and hawsers. Every slider re-solves the curves.
  */
 import { type RaoTable, RegularWaveResponse, Scenario, SimulationClock } from 'vessel-hydro';
-import { boxObject, BoxObject, OceanSurface } from 'vessel-hydro/three';
+import { BoxObject, OceanSurface } from 'vessel-hydro/three';
 import { createLayout, addSpacer } from './shared/page.js';
 import { createViewer } from './shared/viewer.js';
 import { LivePlot } from './shared/plot.js';
@@ -15,7 +15,7 @@ import './bem/bem.css';
 import { amplitudeUnit, DOF_NAMES } from './bem/curves.js';
 import { loadCaseTexts } from './bem/data.js';
 import { DEFAULT_MOORING, FPSO_HULL, POLYESTER_DIAMETER, POLYESTER_EA, SUEZMAX_HULL, WATER_DEPTH, polyesterWeightInWater } from './bem/design.js';
-import { raoWave, regularWaveElevation, regularWaveFromParams, RegularWaveRaoModel } from './bem/motion.js';
+import { raoWave, regularWaveFromParams } from './bem/motion.js';
 import { DEFAULT_EXPLORER, EXPLORER_DOFS, explorerSeries, type ExplorerParams, type ExplorerResult } from './bem/explorer.js';
 import { loadBemCase, type OffloadingCases } from './bem/models.js';
 import { RaoChart, type ChartCurve } from './bem/raoChart.js';

@@ -6,7 +6,7 @@
  * the line and hawser tensions; the catenaries and hawsers follow the moving fairleads.
  */
 import { type ProcessChannel, type RaoTable, RegularWaveResponse, Scenario, SimulationClock, VesselHydroError } from 'vessel-hydro';
-import { boxObject, BoxObject, CatenaryLineObject, HawserObject, markerObject, MarkerObject, OceanSurface, seabedObject, SeabedObject } from 'vessel-hydro/three';
+import { BoxObject, CatenaryLineObject, HawserObject, MarkerObject, OceanSurface, SeabedObject } from 'vessel-hydro/three';
 import { createLayout, addSpacer } from './shared/page.js';
 import { createViewer } from './shared/viewer.js';
 import { createControls, type ParamSpec } from './shared/params.js';
@@ -18,7 +18,7 @@ import { amplitudeRows } from './bem/amplitudeTable.js';
 import { loadCaseTexts } from './bem/data.js';
 import { COUPLINGS, DEFAULT_MOORING, FPSO_HULL, SUEZMAX_HULL, WATER_DEPTH } from './bem/design.js';
 import { caseFromUpload, chooseOffloadingModel, loadBemCase, solveModel, type HydroModel, type OffloadingCases } from './bem/models.js';
-import { raoWave, regularWaveElevation, regularWaveFromParams, RegularWaveRaoModel } from './bem/motion.js';
+import { raoWave, regularWaveFromParams } from './bem/motion.js';
 import { OffloadingState, LINE_POINTS, type SpringDrawState } from './bem/offloadingState.js';
 import { buildSpreadMooring, type SpreadMooring } from './bem/spreadMooring.js';
 import { readUpload } from './bem/upload.js';

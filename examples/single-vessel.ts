@@ -1,8 +1,8 @@
 // Seed paper Sect. 5.2: one PSV in a regular wave, motions from the closed-form expressions of Jensen et al.
 // (2004). Sliders for the wave and for scaling the ship in x, y, z (rebuilds hull, weights and response).
 import psvText from '../specs/psv.json?raw';
-import { jensenParamsFromFloatingCondition, JensenVessel, parseShipSpec, type PoseAtTimeModel, RegularWave, scaleShip, Scenario, Ship } from 'vessel-hydro';
-import { derivedBoxes, OceanSurface, shipObject, ShipObject } from 'vessel-hydro/three';
+import { jensenParamsFromFloatingCondition, JensenVessel, parseShipSpec, RegularWave, scaleShip, Scenario, Ship } from 'vessel-hydro';
+import { derivedBoxes, OceanSurface, ShipObject } from 'vessel-hydro/three';
 import { createCasePage, commonParams } from './shared/casePage.js';
 
 const DEG = Math.PI / 180;
