@@ -1,80 +1,307 @@
 /**
  * vessel-hydro core: ship entities and hydrostatics, waves, closed-form / time-domain / frequency-domain
  * motions, catenary moorings and hawsers. Runs the same in Node and in a browser; never imports three or the DOM.
- * Each area adds its exports under its own heading below.
+ *
+ * The public surface is this explicit list (no `export *`): a name not listed here is internal and may change.
+ * The API reference (TypeDoc, docs/api) documents exactly these names; tests/docs/api.test.ts checks that, and
+ * docs/API.md names the stable contract among them. Layers as in docs/ARCHITECTURE.md, lowest first.
  */
 
-// --- math ---
-export * from './math/complex.js';
-export * from './math/rotation.js';
-export * from './math/matrix.js';
-
 // --- errors and warnings ---
-export * from './errors.js';
-export * from './warnings.js';
+export { VesselHydroError, type ErrorLocation } from './errors.js';
+export { ignoreWarnings, type HydroWarning, type WarningHandler } from './warnings.js';
 
-// --- environment (waves, spectra) ---
-export * from './environment/environment.js';
-export * from './environment/random.js';
-export * from './environment/spectra.js';
-export * from './environment/irregular.js';
-export * from './environment/waves.js';
+// --- math: complex numbers, matrices, rotations ---
+export {
+  cabs,
+  cadd,
+  carg,
+  cdiv,
+  cmul,
+  complex,
+  conj,
+  cscale,
+  csub,
+  expi,
+  fromPolar,
+  type Complex,
+} from './math/complex.js';
+export { addBlock, addMatrix, zeroMatrix, type Matrix, type ReadonlyMatrix } from './math/matrix.js';
+export { SingularMatrixError } from './math/linear.js';
+export { rotationMatrixZyx } from './math/rotation.js';
+export { OdeError } from './math/ode.js';
 
-// --- ship entities, spec I/O, hydrostatics, weights ---
-export * from './ship/spec.js';
-export * from './io/shipSpec.js';
-export * from './ship/weight.js';
-export * from './ship/Hull.js';
-export * from './ship/hydrostatics.js';
-export * from './ship/hullSteelWeight.js';
-export * from './ship/BaseObject.js';
-export * from './ship/DerivedObject.js';
-export * from './ship/ShipState.js';
-export * from './ship/Structure.js';
-export * from './ship/Ship.js';
-export * from './ship/frames.js';
-export * from './ship/scale.js';
+// --- environment: water, waves, spectra, irregular seas ---
+export { defaultEnvironment, Environment, type EnvironmentOptions } from './environment/environment.js';
+export {
+  dispersionOmega,
+  encounterFrequency,
+  RegularWave,
+  waveCelerity,
+  waveGroupVelocity,
+  wavelength,
+  waveNumber,
+  WaveParameterError,
+  type RegularWaveOptions,
+} from './environment/waves.js';
+export {
+  bretschneider,
+  bretschneiderSpectrum,
+  cos2sSpreading,
+  discretiseSpreading,
+  jonswap,
+  jonswapSpectrum,
+  PM_TP_OVER_T1,
+  PM_TP_OVER_TZ,
+  spectralMoments,
+  SpectrumError,
+  tabulatedSpectrum,
+  type BretschneiderParams,
+  type DirectionalSpreading,
+  type JonswapParams,
+  type JonswapSpectrum,
+  type MomentOptions,
+  type SpectralMoments,
+  type SpectrumOptions,
+  type SpectrumTable,
+  type SpreadingDiscretisation,
+  type SpreadingForm,
+  type TabulatedSpectrumOptions,
+  type WaveSpectrum,
+} from './environment/spectra.js';
+export { RandomSeedError, SeededRandom } from './environment/random.js';
+export {
+  IrregularSea,
+  irregularSea,
+  OceanGridEvaluator,
+  type FrequencyBinning,
+  type IrregularSeaOptions,
+  type OceanGrid,
+  type SeaComponents,
+} from './environment/irregular.js';
 
-// --- closed-form motions (Jensen) and fleets ---
-export * from './motion/jensen.js';
-export * from './motion/fleet.js';
-// --- the one motion contract, the still model, RAO responses in regular waves ---
-export { hasPoseAt, ClosedFormModel, type MotionModel, type PoseAtTime, type BodyPlacement } from './motion/model.js';
-export * from './motion/still.js';
-export * from './motion/raoResponse.js';
+// --- ship entities and hydrostatics ---
+export {
+  SpecError,
+  type BaseObjectSpec,
+  type BulkheadSpec,
+  type CalculationParametersSpec,
+  type DeckSpec,
+  type DerivedObjectSpec,
+  type FullnessCGMappingSpec,
+  type HalfBreadthsSpec,
+  type HullAttributesSpec,
+  type HullSpec,
+  type JsonValue,
+  type NumberOrBlank,
+  type ObjectOverrideSpec,
+  type ObjectOverridesSpec,
+  type ParseShipSpecOptions,
+  type ReferenceStateSpec,
+  type ShipSpec,
+  type ShipStateSpec,
+  type StructureSpec,
+  type WeightInformationSpec,
+} from './ship/spec.js';
+export { Ship, type FloatingCondition, type MassProperties, type ShipOptions } from './ship/Ship.js';
+export {
+  DEFAULT_PRISMATIC_LENGTH_RATIO,
+  Hull,
+  type SectionProperties,
+  type WaterplaneBounds,
+  type WaterplaneProperties,
+} from './ship/Hull.js';
+export {
+  draftAtMass,
+  hullHydrostatics,
+  HydrostaticsError,
+  submergedVolume,
+  type Hydrostatics,
+  type HydrostaticsErrorCode,
+} from './ship/hydrostatics.js';
+export { Structure, type Inertia, type WeightComponent } from './ship/Structure.js';
+export { hullSteelWeight, type HullSteelInputs } from './ship/hullSteelWeight.js';
+export { BaseObject } from './ship/BaseObject.js';
+export { DerivedObject } from './ship/DerivedObject.js';
+export { ShipState, type ObjectState, type OverrideTarget } from './ship/ShipState.js';
+export { type ShipWeight, type XYZ } from './ship/weight.js';
+export { bodyToSpec, midshipBodyOrigin, specToBody, type BodyFrameOrigin } from './ship/frames.js';
+export { scaleShip, type ScaleFactors, type ScaleShipOptions } from './ship/scale.js';
 
-// --- imported hydrodynamics: WAMIT/Nemoh/RAO readers, RAO tables, frequency solver ---
+// --- hydrodynamic data: databases, RAO tables, DOF names, the coupled frequency-domain solve ---
+export { DOF_NAMES, DOF_UNITS, dofIndex, dofLabel, dofName, type DofKey, type DofName } from './hydro/dofs.js';
+export { type AxisLookupOptions } from './hydro/axes.js';
+export { HydroDatabase, type WamitForceMatrices, type WamitTransferData } from './hydro/database.js';
+export { RaoTable, raoTableFromWamit4, type RaoData, type RaoTableOptions } from './hydro/raoTable.js';
+export { blockDiagonal, rigidBodyMassMatrix, type RigidBodyProperties } from './hydro/massMatrix.js';
+export { criticalDampingMatrix, naturalPeriod, solveRaos, type SolveRaosOptions } from './hydro/frequency.js';
+
+// --- mooring lines, hawsers, fenders, stiffness ---
+export { MooringError, type MooringErrorCode } from './mooring/errors.js';
+export {
+  CatenarySolution,
+  solveCatenary,
+  type CatenaryInitialGuess,
+  type CatenaryInput,
+  type CatenaryPoint,
+  type CatenaryProfile,
+  type CatenaryStiffness,
+} from './mooring/catenary.js';
+export { MooringLine, type MooringLineOptions, type MooringLineSpec } from './mooring/line.js';
+export { mooringStiffness, MooringSystem, type MooringSystemOptions } from './mooring/system.js';
+export { spreadMooring, type SpreadMooringOptions } from './mooring/layouts.js';
+export {
+  Fender,
+  Hawser,
+  hawserStiffness,
+  type FenderOptions,
+  type HawserOptions,
+  type HawserStiffnessOptions,
+  type SpringLinkMode,
+  type SpringLinkOptions,
+} from './mooring/hawser.js';
+
+// --- readers and writers: ship specs, WAMIT, Nemoh, plain RAO tables ---
+export { parseShipSpec } from './io/shipSpec.js';
 export { WamitParseError, type ParseErrorDetail } from './io/text.js';
-export * from './hydro/dofs.js';
-export type { AxisLookupOptions } from './hydro/axes.js';
-export * from './hydro/database.js';
-export * from './io/wamit.js';
-export * from './io/nemoh.js';
-export * from './io/raoTable.js';
-export * from './math/linear.js';
-export * from './hydro/massMatrix.js';
-export * from './hydro/raoTable.js';
-export * from './hydro/frequency.js';
+export {
+  parseWamit1,
+  parseWamit2,
+  parseWamit3,
+  parseWamit4,
+  parseWamitFrc,
+  parseWamitHst,
+  parseWamitMmx,
+  readWamit,
+  type ReadWamitOptions,
+  type Wamit1Data,
+  type Wamit3Data,
+  type Wamit4Data,
+  type WamitFiles,
+  type WamitFirstColumn,
+  type WamitHstData,
+  type WamitOptions,
+} from './io/wamit.js';
+export {
+  parseNemohExcitation,
+  parseNemohHydrostatics,
+  parseNemohRadiation,
+  readNemoh,
+  type NemohFiles,
+  type NemohOptions,
+} from './io/nemoh.js';
+export {
+  formatRaoTable,
+  parseRaoTable,
+  type PlainRaoTableData,
+  type RaoTableParseOptions,
+  type RaoTableUnits,
+} from './io/raoTable.js';
 
-// --- mooring lines, hawsers, stiffness ---
-export * from './mooring/errors.js';
-export * from './mooring/catenary.js';
-export * from './mooring/line.js';
-export * from './mooring/system.js';
-export * from './mooring/layouts.js';
-export * from './mooring/hawser.js';
+// --- motion models (one contract) and response statistics ---
+export { ClosedFormModel, hasPoseAt, type BodyPlacement, type MotionModel, type PoseAtTime } from './motion/model.js';
+export { StillModel } from './motion/still.js';
+export {
+  JensenInputError,
+  jensenMotions,
+  jensenParamsFromFloatingCondition,
+  JensenVessel,
+  prepareJensenHull,
+  type JensenFloatingConditionLike,
+  type JensenHull,
+  type JensenHullParams,
+  type JensenMotions,
+  type JensenOptions,
+  type JensenVesselOptions,
+  type JensenVesselPlacement,
+  type JensenWave,
+} from './motion/jensen.js';
+export { JensenFleet, type FleetVessel, type JensenFleetOptions } from './motion/fleet.js';
+export { RegularWaveResponse, type RaoWave, type RegularWaveResponseOptions } from './motion/raoResponse.js';
+export {
+  FossenModel,
+  FossenModelError,
+  type CoriolisTerms,
+  type ForceFunction,
+  type FossenModelOptions,
+  type FossenState,
+  type Matrix6,
+} from './motion/fossen.js';
+export {
+  bemCoefficients,
+  combineForces,
+  earthFrameForces,
+  regularWaveForces,
+  regularWaveForcesFromDatabase,
+  type BemCoefficientOptions,
+  type BemCoefficients,
+  type EarthLoadFunction,
+  type RegularWaveForceOptions,
+} from './motion/timeDomain.js';
+export {
+  bargeCoefficients,
+  BargeError,
+  shipCoefficients,
+  type BargeCoefficients,
+  type BargeHydrostatics,
+  type BargeParticulars,
+  type ShipCoefficientOptions,
+  type ShipCoefficients,
+} from './motion/bargeCoefficients.js';
+export {
+  dofChannel,
+  dofChannels,
+  IrregularResponse,
+  logFrequencies,
+  momentsOfTable,
+  mostProbableMaximum,
+  pointMotionChannel,
+  relativeMotionChannel,
+  ResponseError,
+  responseSpectra,
+  responseStatistics,
+  seaResponseStatistics,
+  statisticsFromMoments,
+  transferFromJensen,
+  transferFromRaoTable,
+  transferMoments,
+  transferSquared,
+  type BodyPoint,
+  type CustomChannel,
+  type IrregularResponseOptions,
+  type LinearChannel,
+  type PointMotionOptions,
+  type RaoTableLike,
+  type RelativeMotionOptions,
+  type ResponseChannel,
+  type ResponseSpectrum,
+  type ResponseStatistics,
+  type SeaResponseOptions,
+  type SeaState,
+  type SpectralResponseOptions,
+  type TransferFunction,
+  type TransferMoments,
+  type TransferSquaredOptions,
+} from './motion/response.js';
+export {
+  operabilityFraction,
+  operabilityIndex,
+  operabilityTable,
+  type CallbackCriterion,
+  type LimitedStatistic,
+  type OperabilityCell,
+  type OperabilityCriterion,
+  type OperabilityOptions,
+  type OperabilityTable,
+  type StatisticLimit,
+} from './motion/operability.js';
 
-// --- time domain (Fossen) ---
-export * from './math/ode.js';
-export * from './motion/fossen.js';
-export * from './motion/bargeCoefficients.js';
-export * from './motion/timeDomain.js';
-
-// --- irregular seas and response statistics ---
-export * from './motion/response.js';
-export * from './motion/operability.js';
-
-// --- simulation: scenario, clock, process ---
-export * from './simulation/clock.js';
-export * from './simulation/process.js';
-export * from './simulation/scenario.js';
+// --- simulation: the one clock, scenarios, recorded processes ---
+export { SimulationClock, type SimulationClockOptions } from './simulation/clock.js';
+export {
+  Scenario,
+  type ScenarioBody,
+  type ScenarioOptions,
+  type ScenarioRecordOptions,
+} from './simulation/scenario.js';
+export { ProcessRecorder, type ProcessChannel, type ProcessRecorderOptions } from './simulation/process.js';

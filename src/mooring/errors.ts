@@ -22,14 +22,7 @@ export class MooringError extends VesselHydroError {
   declare readonly code: MooringErrorCode;
 
   /** An error with a stable `code`, the message (what is wrong, how to fix it) and the offending input as `field`. */
-  constructor(code: MooringErrorCode, message: string, location?: ErrorLocation);
-  /**
-   * Message only, code `mooring.invalid-input`: the form used before the codes existed (examples/bem still uses
-   * it).
-   * @deprecated Give the code and the field: `new MooringError(code, message, { field })`.
-   */
-  constructor(message: string);
-  constructor(codeOrMessage: string, message?: string, location: ErrorLocation = {}) {
-    super(message === undefined ? 'mooring.invalid-input' : codeOrMessage, message ?? codeOrMessage, location);
+  constructor(code: MooringErrorCode, message: string, location: ErrorLocation = {}) {
+    super(code, message, location);
   }
 }

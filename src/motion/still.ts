@@ -34,7 +34,3 @@ export class StillModel extends ClosedFormModel {
   }
 }
 
-/** A model that does not move: `bodyCount` bodies resting at `placements` (default the earth origin, heading 0). */
-export function stillModel(bodyCount: number, placements?: readonly Readonly<BodyPlacement>[]): StillModel {
-  return new StillModel(bodyCount, placements);
-}

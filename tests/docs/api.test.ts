@@ -79,6 +79,18 @@ function contractNames(markdown: string): { required: string[]; calls: string[];
 }
 
 describe('the public-name list equals the API reference', () => {
+  it('the entries list their public names explicitly (no `export *`, so no helper leaks out)', () => {
+    for (const { file } of API_ENTRIES) {
+      const text = readFileSync(resolve(root, file), 'utf8');
+      expect(text.match(/^export \*.*$/gm) ?? [], file).toEqual([]);
+      expect(text).toMatch(/^export \{/m);
+    }
+    // Internal helpers that once leaked through `export *` stay internal.
+    for (const helper of ['jsonPathKey', 'flatToMatrix', 'trapezoidWeights', 'jensenPoseInto', 'complexLuFactor', 'FLEET_POSE_STRIDE']) {
+      expect(helper in core, helper).toBe(false);
+    }
+  });
+
   for (const { file, module } of API_ENTRIES) {
     it(`${module}: TypeDoc documents exactly the names ${file} exports`, () => {
       const exported = exportedNames(api.program, root, file);

@@ -3,23 +3,9 @@
  * environment layer's errors as VesselHydroErrors with stable codes and fields.
  */
 import { describe, expect, it } from 'vitest';
-import {
-  Environment,
-  JensenVessel,
-  RandomSeedError,
-  RegularWave,
-  SeededRandom,
-  SpectrumError,
-  VesselHydroError,
-  WaveParameterError,
-  bretschneiderSpectrum,
-  encounterFrequency,
-  encounterFrequencyFromWaveNumber,
-  jensenEncounterFrequency,
-  jonswapSpectrum,
-  waveNumber,
-  type HydroWarning,
-} from '../../src/index.js';
+import { Environment, JensenVessel, RandomSeedError, RegularWave, SeededRandom, SpectrumError, VesselHydroError, WaveParameterError, bretschneiderSpectrum, encounterFrequency, jonswapSpectrum, waveNumber, type HydroWarning } from '../../src/index.js';
+import { encounterFrequencyFromWaveNumber } from '../../src/environment/waves.js';
+import { jensenEncounterFrequency } from '../../src/motion/jensen.js';
 
 function thrown(run: () => unknown): VesselHydroError {
   try {

@@ -1,19 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import {
-  PM_TP_OVER_T1,
-  PM_TP_OVER_TZ,
-  SpectrumError,
-  bretschneider,
-  bretschneiderSpectrum,
-  cos2sSpreading,
-  discretiseSpreading,
-  jonswap,
-  jonswapNormalisation,
-  jonswapSpectrum,
-  spectralMoments,
-  tabulatedSpectrum,
-  type HydroWarning,
-} from '../../src/index.js';
+import { PM_TP_OVER_T1, PM_TP_OVER_TZ, SpectrumError, bretschneider, bretschneiderSpectrum, cos2sSpreading, discretiseSpreading, jonswap, jonswapSpectrum, spectralMoments, tabulatedSpectrum, type HydroWarning } from '../../src/index.js';
+import { jonswapNormalisation } from '../../src/environment/spectra.js';
 
 // Independent reference values (Abramowitz & Stegun table 6.1).
 const GAMMA_3_4 = 1.2254167024651776;

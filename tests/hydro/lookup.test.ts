@@ -1,6 +1,7 @@
 /** Lookup by value and by DOF name on HydroDatabase and RaoTable, and the one definition of the DOF names. */
 import { describe, expect, it } from 'vitest';
-import { DOF_NAMES, DOF_UNITS, dofFromName, dofIndex, dofLabel, dofName, dofUnit, HydroDatabase, RaoTable, VesselHydroError, dofChannel } from '../../src/index.js';
+import { DOF_NAMES, DOF_UNITS, dofIndex, dofLabel, dofName, HydroDatabase, RaoTable, VesselHydroError, dofChannel } from '../../src/index.js';
+import { dofFromName, dofUnit } from '../../src/hydro/dofs.js';
 
 const n = 12; // two bodies
 const periods = Float64Array.from([4, 8, 12]);

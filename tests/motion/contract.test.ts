@@ -5,35 +5,8 @@
  */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import {
-  BargeError,
-  FossenModel,
-  FossenModelError,
-  JensenInputError,
-  ProcessRecorder,
-  ResponseError,
-  Scenario,
-  SimulationClock,
-  VesselHydroError,
-  IrregularResponse,
-  JensenFleet,
-  JensenVessel,
-  RegularWave,
-  RegularWaveResponse,
-  bargeCoefficients,
-  carg,
-  cabs,
-  hasPoseAt,
-  irregularSea,
-  jensenMotions,
-  jonswapSpectrum,
-  parseWamit4,
-  raoTableFromWamit4,
-  stillModel,
-  type JensenHullParams,
-  type MotionModel,
-  type TransferFunction,
-} from '../../src/index.js';
+import { BargeError, FossenModel, FossenModelError, JensenInputError, ProcessRecorder, ResponseError, Scenario, SimulationClock, VesselHydroError, IrregularResponse, JensenFleet, JensenVessel, RegularWave, RegularWaveResponse, bargeCoefficients, carg, cabs, hasPoseAt, irregularSea, jensenMotions, jonswapSpectrum, parseWamit4, raoTableFromWamit4, type JensenHullParams, type MotionModel, type TransferFunction } from '../../src/index.js';
+import { StillModel } from '../../src/motion/still.js';
 
 const HEADING = Math.PI / 6; // 30°
 const hull: JensenHullParams = { length: 90, beam: 16, draft: 5.2, blockCoefficient: 0.66, waterplaneCoefficient: 0.8, gmt: 1.3 };
@@ -98,7 +71,7 @@ const MODELS: ModelCase[] = [
   },
   {
     name: 'StillModel',
-    make: () => stillModel(2, [{ x: 100, heading: HEADING }, { x: -30, y: 20, z: -1, heading: 1 }]),
+    make: () => new StillModel(2, [{ x: 100, heading: HEADING }, { x: -30, y: 20, z: -1, heading: 1 }]),
     splitTolerance: 0,
   },
 ];
@@ -279,11 +252,11 @@ describe('motion and simulation errors are VesselHydroErrors with a stable code 
     expect([response instanceof ResponseError, response.code, response.field]).toEqual([true, 'response.invalid', 'dofCount']);
     const barge = caught(() => bargeCoefficients({ length: 100, beam: 20, draft: 5, kg: Number.NaN, radiiOfGyration: [7, 30, 30] }));
     expect([barge instanceof BargeError, barge.code, barge.field]).toEqual([true, 'barge.invalid-input', 'kg']);
-    const placed = caught(() => stillModel(2, [{ x: 1 }]));
+    const placed = caught(() => new StillModel(2, [{ x: 1 }]));
     expect([placed.code, placed.field]).toEqual(['motion.invalid-placement', 'placements']);
-    const step = caught(() => stillModel(1).advance(-1));
+    const step = caught(() => new StillModel(1).advance(-1));
     expect([step.code, step.field, step.message]).toEqual(['motion.invalid-step', 'dt', 'StillModel.advance: dt must be a finite number of seconds ≥ 0, got -1']);
-    const scenario = caught(() => new Scenario({ bodies: [{ name: 'a' }], model: stillModel(2) }));
+    const scenario = caught(() => new Scenario({ bodies: [{ name: 'a' }], model: new StillModel(2) }));
     expect([scenario.code, scenario.field]).toEqual(['scenario.invalid-model', 'model.bodyCount']);
     expect(caught(() => new SimulationClock({ fixedStep: 0 })).code).toBe('clock.invalid-option');
     expect(caught(() => new ProcessRecorder({ channels: [] })).code).toBe('process.invalid-option');

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { complexLuFactor, complexLuSolve, realLuFactor, realLuSolve, SingularMatrixError, solveRealSystem } from '../../src/index.js';
+import { SingularMatrixError } from '../../src/index.js';
+import { complexLuFactor, complexLuSolve, realLuFactor, realLuSolve, solveRealSystem } from '../../src/math/linear.js';
 
 /** Deterministic pseudo-random numbers in [−1, 1). */
 function random(seed: number): () => number {

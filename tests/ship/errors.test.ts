@@ -1,6 +1,7 @@
 /** Ship-layer errors are VesselHydroErrors: SpecError keeps its JSON path and puts it into `field` too. */
 import { describe, expect, it } from 'vitest';
-import { SpecError, VesselHydroError, validateShipSpec } from '../../src/index.js';
+import { SpecError, VesselHydroError } from '../../src/index.js';
+import { validateShipSpec } from '../../src/ship/spec.js';
 
 describe('SpecError', () => {
   it('is a VesselHydroError with code spec.invalid and field = path', () => {

@@ -1,7 +1,7 @@
 import { describe, it, expect } from 'vitest';
 import { Scenario } from '../../src/simulation/scenario.js';
 import { ClosedFormModel, placeMotionInto, resolvePlacements, type MotionModel } from '../../src/motion/model.js';
-import { stillModel } from '../../src/motion/still.js';
+import { StillModel } from '../../src/motion/still.js';
 
 /** Regular heave and roll: heave = A cos(ωt), roll = B sin(ωt). */
 class Harmonic extends ClosedFormModel {
@@ -123,7 +123,7 @@ describe('Scenario', () => {
   });
 
   it('pauses with the clock and keeps a still model at its placement', () => {
-    const sc = new Scenario({ bodies: [{ name: 'a' }], model: stillModel(1, [{ x: 3, y: 4 }]) });
+    const sc = new Scenario({ bodies: [{ name: 'a' }], model: new StillModel(1, [{ x: 3, y: 4 }]) });
     sc.clock.pause();
     sc.update(1);
     expect(sc.time).toBe(0);
@@ -131,7 +131,7 @@ describe('Scenario', () => {
   });
 
   it('switches models and rejects a model with another body count', () => {
-    const sc = new Scenario({ bodies: [{ name: 'a' }], model: stillModel(1), clock: { fixedStep: 0.01 } });
+    const sc = new Scenario({ bodies: [{ name: 'a' }], model: new StillModel(1), clock: { fixedStep: 0.01 } });
     sc.advance(1);
     sc.setModel(harmonic(1, 1, 1, 0));
     expect(sc.model.time).toBe(sc.time); // the new model takes over at the current time
@@ -142,7 +142,7 @@ describe('Scenario', () => {
     sc.setModel(ode);
     expect(ode.time).toBe(sc.time);
     expect(sc.poses[2]).toBe(0.5);
-    expect(() => sc.setModel(stillModel(2))).toThrow('Scenario: the model moves 2 bodies but the case has 1; give one body per model body');
+    expect(() => sc.setModel(new StillModel(2))).toThrow('Scenario: the model moves 2 bodies but the case has 1; give one body per model body');
   });
 
   it('reset resets the model to time 0 and then calls onReset', () => {
