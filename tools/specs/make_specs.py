@@ -6,7 +6,7 @@
 barge.json   box barge 42 x 8 x 4 m with one cargo tank.
 psv.json     platform supply vessel 80 x 18 x 8 m: analytic hull form (bilge radius, rising stern with an immersed
              transom, fine bow with a rising forefoot — `null` where there is no hull), tanks and deck equipment.
-fpso.json    FPSO 316.5 x 56 x 23 m, box hull (as the BEM model in ../shared/bem/fpso), ballast condition: draft 10 m,
+fpso.json    FPSO 316.5 x 56 x 23 m, box hull (as the BEM model in data/fpso), ballast condition: draft 10 m,
              KG 9.9 m (seed paper Table 1), radii of gyration from the BEM model.
 suezmax.json Suezmax 264.8 x 48 x 18 m, box hull, loaded condition: draft 16.4 m, KG 10 m.
 
@@ -419,7 +419,8 @@ def solve_box(name, L, B, D, T, KG, radii, cp, decks, bulkheads, fixed_items, ca
 
 
 def bem_radii(case):
-    path = os.path.join(HERE, '..', '..', '..', 'shared', 'bem', case, case + '.json')
+    # The Capytaine run's mass properties, as copied into data/ (same files as the shared BEM set).
+    path = os.path.join(HERE, '..', '..', 'data', case, case + '.json')
     with open(path) as fh:
         body = json.load(fh)['bodies'][0]
     return [r(v, 4) for v in body['radii_of_gyration']]

@@ -2,7 +2,7 @@
 // Vessel.js is not part of this project: fetch it yourself and point VESSELJS at its `source/jsm` folder, e.g.
 //   git clone https://github.com/shiplab/vesseljs /tmp/vesseljs   (reference run: commit f5af042)
 //   echo '{"type":"module"}' > /tmp/vesseljs/source/package.json
-//   VESSELJS=/tmp/vesseljs/source/jsm node tools/vesseljs-reference/reference.mjs ../shared/vesseljs-specs \
+//   VESSELJS=/tmp/vesseljs/source/jsm node tools/vesseljs-reference/reference.mjs tests/fixtures/vesseljs \
 //     > tests/ship/fixtures/vesseljs-reference.json
 // Load states: the design state, every tank empty (common fullness 0), every tank full (common fullness 1), and for
 // PX121 one tank (Tank3) overridden by id to 0.9 on top of the design state.
