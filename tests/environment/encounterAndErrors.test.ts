@@ -6,16 +6,7 @@ import { describe, expect, it } from 'vitest';
 import { Environment, JensenVessel, RandomSeedError, RegularWave, SeededRandom, SpectrumError, VesselHydroError, WaveParameterError, bretschneiderSpectrum, encounterFrequency, jonswapSpectrum, waveNumber, type HydroWarning } from '../../src/index.js';
 import { encounterFrequencyFromWaveNumber } from '../../src/environment/waves.js';
 import { jensenEncounterFrequency } from '../../src/motion/jensen.js';
-
-function thrown(run: () => unknown): VesselHydroError {
-  try {
-    run();
-  } catch (error) {
-    expect(error).toBeInstanceOf(VesselHydroError);
-    return error as VesselHydroError;
-  }
-  throw new Error('expected an error');
-}
+import { thrown } from '../helpers/thrown.js';
 
 describe('encounter frequency, one formula', () => {
   it('ω_e = ω − k U cos β with k from the Environment (deep and finite depth, other g)', () => {

@@ -2,6 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { DOF_NAMES, DOF_UNITS, dofIndex, dofLabel, dofName, HydroDatabase, RaoTable, VesselHydroError, dofChannel } from '../../src/index.js';
 import { dofFromName, dofUnit } from '../../src/hydro/dofs.js';
+import { thrown } from '../helpers/thrown.js';
 
 const n = 12; // two bodies
 const periods = Float64Array.from([4, 8, 12]);
@@ -23,16 +24,6 @@ function database(): HydroDatabase {
     excitation,
     restoring: Float64Array.from({ length: n * n }, (_, k) => 100 * Math.floor(k / n) + (k % n)),
   });
-}
-
-function thrown(run: () => unknown): VesselHydroError {
-  try {
-    run();
-  } catch (error) {
-    expect(error).toBeInstanceOf(VesselHydroError);
-    return error as VesselHydroError;
-  }
-  throw new Error('expected an error');
 }
 
 describe('DOF names, defined once', () => {
