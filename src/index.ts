@@ -225,7 +225,6 @@ export {
   type ForceFunction,
   type FossenModelOptions,
   type FossenState,
-  type Matrix6,
 } from './motion/fossen.js';
 export {
   bemCoefficients,

@@ -18,6 +18,7 @@ import type { ShipState } from '../ship/ShipState.js';
 import { midshipBodyOrigin } from '../ship/frames.js';
 import { rigidBodyMassMatrix } from '../hydro/massMatrix.js';
 import { VesselHydroError } from '../errors.js';
+import type { ReadonlyMatrix } from '../math/matrix.js';
 
 /** Main particulars of a box-shaped barge. */
 export interface BargeParticulars {
@@ -42,7 +43,7 @@ export interface BargeParticulars {
    */
   dampingRatios?: ArrayLike<number>;
   /** Further linear damping added to the ratio-based one [N·s/m, N·s, N·m·s/rad]; default zero. */
-  damping?: ReadonlyArray<ArrayLike<number>>;
+  damping?: ReadonlyMatrix;
   /** Water density and gravity; default sea water, g = 9.81 m/s². */
   environment?: Environment;
   /** Receives `barge.unstable` (GM ≤ 0). */
@@ -286,7 +287,7 @@ export interface ShipCoefficientOptions {
   /** Fractions of critical damping per DOF, as in {@link BargeParticulars.dampingRatios}. */
   dampingRatios?: ArrayLike<number>;
   /** Further linear damping [SI], as in {@link BargeParticulars.damping}. */
-  damping?: ReadonlyArray<ArrayLike<number>>;
+  damping?: ReadonlyMatrix;
   /** Receives `barge.unstable`. */
   onWarning?: WarningHandler;
 }

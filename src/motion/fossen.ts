@@ -16,9 +16,7 @@ import { DormandPrinceStepper } from '../math/ode.js';
 import { rotationMatrixZyx } from '../math/rotation.js';
 import { VesselHydroError } from '../errors.js';
 import type { MotionModel } from './model.js';
-
-/** A 6×6 matrix as rows (`m[i][j]`); SI units of the DOFs (N/m, N·m/rad, kg, kg·m, kg·m² …). */
-export type Matrix6 = ReadonlyArray<ArrayLike<number>>;
+import type { ReadonlyMatrix } from '../math/matrix.js';
 
 /**
  * External generalized forces τ: adds body-frame forces [N] and moments about the body origin [N·m] into
@@ -31,16 +29,16 @@ export type ForceFunction = (t: number, pose: Float64Array, velocity: Float64Arr
 /** Options of a {@link FossenModel}. */
 export interface FossenModelOptions {
   /** Rigid-body mass matrix M_RB about the body origin [kg, kg·m, kg·m²] (Fossen 2011, eq. 3.44). */
-  mass: Matrix6;
+  mass: ReadonlyMatrix;
   /** Added mass M_A [kg, kg·m, kg·m²] (a constant matrix: one frequency, or an estimate). */
-  addedMass: Matrix6;
+  addedMass: ReadonlyMatrix;
   /** Linear damping B [N·s/m, N·s, N·m·s/rad]. */
-  damping: Matrix6;
+  damping: ReadonlyMatrix;
   /**
    * Linear hydrostatic + gravitational restoring C about the floating condition [N/m, N/rad, N·m/rad]
    * (WAMIT `.hst` convention): g(η) = C η, applied in the body frame (small roll and pitch).
    */
-  restoring: Matrix6;
+  restoring: ReadonlyMatrix;
   /** External forces τ (mooring, waves, user); see {@link ForceFunction}. */
   forces?: ForceFunction;
   /** Internal integration step [s] (numerics, not a clock); default 0.2. Each step is one Dormand–Prince interval (about 19 right-hand-side evaluations; the integrator's own error control keeps the accuracy). */
@@ -394,7 +392,7 @@ function checkVector6(values: ArrayLike<number>, field: string): void {
   }
 }
 
-function readMatrix6(matrix: Matrix6, field: string, out = new Float64Array(36)): Float64Array {
+function readMatrix6(matrix: ReadonlyMatrix, field: string, out = new Float64Array(36)): Float64Array {
   if (!Array.isArray(matrix) || matrix.length !== 6) {
     throw new FossenModelError(field, `must be a 6×6 matrix given as 6 rows of 6 numbers, got ${describe(matrix)}`);
   }

@@ -11,6 +11,7 @@
  */
 import type { Complex } from '../math/complex.js';
 import { VesselHydroError } from '../errors.js';
+import type { ReadonlyMatrix } from '../math/matrix.js';
 import type { HydroDatabase } from '../hydro/database.js';
 import type { WarningHandler } from '../warnings.js';
 import { ignoreWarnings } from '../warnings.js';
@@ -116,13 +117,13 @@ export function regularWaveForces(options: RegularWaveForceOptions): ForceFuncti
 /** Options of {@link bemCoefficients}. */
 export interface BemCoefficientOptions {
   /** Rigid-body mass matrix M_RB of the body about its origin, 6×6 (e.g. `rigidBodyMassMatrix`). */
-  mass: ReadonlyArray<ArrayLike<number>>;
+  mass: ReadonlyMatrix;
   /** Wave period [s] whose A(ω) and B(ω) to take; the nearest period of the data is used. */
   periodS: number;
   /** Body index n for multibody data (DOFs 6n .. 6n+5); default 0. Coupling to other bodies is dropped. */
   body?: number;
   /** Added to the radiation damping, e.g. viscous roll damping [SI]; 6×6, default zero. */
-  externalDamping?: ReadonlyArray<ArrayLike<number>>;
+  externalDamping?: ReadonlyMatrix;
   /** Receives `fossen.period-nearest` when `periodS` is not one of the data's periods. */
   onWarning?: WarningHandler;
 }
@@ -170,7 +171,7 @@ export function bemCoefficients(db: HydroDatabase, options: BemCoefficientOption
       message: `period ${periodS} s is not in the data; using the nearest, ${used} s (interpolate the data for other periods)`,
     });
   }
-  const block = (m: ReadonlyArray<ArrayLike<number>>): number[][] =>
+  const block = (m: ReadonlyMatrix): number[][] =>
     Array.from({ length: 6 }, (_, i) => Array.from({ length: 6 }, (_, j) => m[6 * body + i]![6 * body + j]!));
   const damping = block(db.damping(iPeriod));
   if (options.externalDamping !== undefined) {
