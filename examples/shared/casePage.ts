@@ -1,8 +1,9 @@
 /**
- * The common wiring of a simulation page: layout, 3-D viewer, HUD (time, pause/resume, reset), live plot,
+ * The common wiring of a simulation page: layout, 3-D viewer, HUD (time, pause/resume, reset), live plots,
  * lil-gui controls with URL parameters, and the `window.vesselHydro` hook. A page supplies its parameter
  * declaration, a `build` that (re)creates its scenario and scene objects, and optional per-frame work.
- * `paused` and `timeScale` are handled here for every page.
+ * `paused` and `timeScale` are handled here for every page. Optional: more plots, extra panels (left column,
+ * right side), extra hook fields, a reset callback, closed GUI folders.
  */
 import type { Scenario } from 'vessel-hydro';
 import { createLayout, addSpacer, type PageLayout } from './page.js';
@@ -26,13 +27,41 @@ export function commonParams(timeScale = 1): CommonParams {
   };
 }
 
+/** One live plot of a case page: the plot's options and how the page shows it. */
+export interface CasePlotOptions extends LivePlotOptions {
+  /** `data-testid` of the plot panel. */
+  testId?: string;
+  /** Prefix of this plot's curve labels in the hook's `series()` (e.g. `FPSO ` for `FPSO heave`); default none. */
+  seriesPrefix?: string;
+  /**
+   * Whether the plot applies to `scenario` (e.g. a second vessel's plot when there is one); a plot that does not
+   * is hidden, not attached, not ticked and left out of `series()`. Default: always.
+   */
+  shown?: (scenario: Scenario) => boolean;
+}
+
+/** Extra panels of a case page (created once, after the HUD and before the first `build`). */
+export interface CasePanels {
+  /** Panels of the left column, below the HUD (the plots stay at the bottom). */
+  left?: readonly HTMLElement[];
+  /** Panels of a fixed container on the right (under the GUI); its class is `rightClass`. */
+  right?: readonly HTMLElement[];
+  /** Class of the right container (positions it); default `vh-right-panels`. */
+  rightClass?: string;
+  /** Elements appended to the page body as they are (e.g. a chart area). */
+  body?: readonly HTMLElement[];
+}
+
 /** Options of {@link createCasePage}. */
 export interface CasePageOptions<S extends CommonParams> {
   title: string;
   description: string;
+  /** Title of the GUI panel; default `title`. */
+  guiTitle?: string;
   params: S;
   camera: ViewerOptions;
-  plot: LivePlotOptions;
+  /** The live plot, or several (the first is `ctx.plot`; all are `ctx.plots`, top to bottom). */
+  plot: LivePlotOptions | readonly CasePlotOptions[];
   /**
    * (Re)builds what depends on `changed` parameters (all of them on the first call) and returns the current
    * scenario. Validate before replacing anything, so a failure keeps the previous case.
@@ -42,6 +71,18 @@ export interface CasePageOptions<S extends CommonParams> {
   frame: (scenario: Scenario, wallSeconds: number, ctx: CasePageContext<S>) => void;
   /** Whether the HUD shows a reset button (restarts the scenario at t = 0); default true. */
   reset?: boolean;
+  /** Called after the reset button restarted the scenario. */
+  onReset?: (scenario: Scenario, ctx: CasePageContext<S>) => void;
+  /** Extra panels, built with the page's context (their callbacks may use it later). */
+  panels?: (ctx: CasePageContext<S>) => CasePanels;
+  /** Extra (or replacing) fields of `window.vesselHydro`, e.g. a page's own read-outs for tests and scripts. */
+  hook?: (ctx: CasePageContext<S>) => Partial<VesselHydroHook<ParamValues<S>>> & Record<string, unknown>;
+  /** GUI folders shown closed at start. */
+  closedFolders?: readonly string[];
+  /** Class added to `document.body` (page-specific layout). */
+  bodyClass?: string;
+  /** Class toggled (besides the `hidden` attribute) on a plot panel that is not shown. */
+  hiddenPlotClass?: string;
 }
 
 /** What a page's callbacks can use. */
@@ -49,29 +90,59 @@ export interface CasePageContext<S extends ParamSpec> {
   readonly layout: PageLayout;
   readonly viewer: Viewer;
   readonly hud: Hud;
+  /** The first live plot. */
   readonly plot: LivePlot;
+  /** Every live plot, in the order given. */
+  readonly plots: readonly LivePlot[];
   readonly controls: Controls<S>;
+  /** The current scenario (undefined before the first `build` returned). */
+  readonly scenario: Scenario | undefined;
+}
+
+/** The hook's `series()` of several plots: one time axis (the first plot's), curve labels with their prefixes. */
+export function mergeSeries(parts: readonly { prefix: string; plot: LivePlot }[]): { time: number[]; values: Record<string, number[]> } {
+  const values: Record<string, number[]> = {};
+  let time: number[] = [];
+  parts.forEach(({ prefix, plot }, i) => {
+    const d = plot.data();
+    if (i === 0) time = d.time;
+    for (const [label, v] of Object.entries(d.values)) values[prefix + label] = v;
+  });
+  return { time, values };
 }
 
 /** Builds the page, runs the first `build`, installs the hook and starts the frame loop. */
 export async function createCasePage<S extends CommonParams>(options: CasePageOptions<S>): Promise<CasePageContext<S>> {
+  if (options.bodyClass) document.body.classList.add(options.bodyClass);
   const layout = createLayout();
   const viewer = createViewer(layout.viewport, options.camera);
   let scenario: Scenario | undefined;
-  const plot = new LivePlot(options.plot);
+  const plotOptions: readonly CasePlotOptions[] = Array.isArray(options.plot) ? options.plot : [options.plot as LivePlotOptions];
+  const plots = plotOptions.map((o) => {
+    const p = new LivePlot(o);
+    if (o.testId) p.element.dataset.testid = o.testId;
+    return p;
+  });
+  const attached: (Scenario | undefined)[] = plots.map(() => undefined);
+  const isShown = (i: number): boolean => scenario !== undefined && (plotOptions[i]!.shown?.(scenario) ?? true);
   // `controls` is assigned below; the callbacks only run after that.
   let ctx: CasePageContext<S> | undefined;
-  let attached: Scenario | undefined;
 
   const syncClock = (params: ParamValues<S>): void => {
     if (!scenario) return;
     scenario.clock.setTimeScale(params.timeScale as number);
     scenario.clock.setPaused(params.paused as boolean);
-    if (attached !== scenario || plot.recorderDetached) {
-      plot.attach(scenario.process);
-      attached = scenario;
-    }
+    plots.forEach((plot, i) => {
+      const shown = isShown(i);
+      plot.element.hidden = !shown;
+      if (options.hiddenPlotClass) plot.element.classList.toggle(options.hiddenPlotClass, !shown);
+      if (shown && (attached[i] !== scenario || plot.recorderDetached)) {
+        plot.attach(scenario!.process);
+        attached[i] = scenario;
+      }
+    });
   };
+  const redraw = (): void => plots.forEach((plot, i) => isShown(i) && plot.redraw());
 
   const apply = async (changed: readonly (keyof S)[], params: ParamValues<S>): Promise<void> => {
     const rest = changed.filter((k) => k !== 'paused' && k !== 'timeScale');
@@ -85,10 +156,11 @@ export async function createCasePage<S extends CommonParams>(options: CasePageOp
       }
     }
     syncClock(params);
-    plot.redraw();
+    redraw();
   };
 
-  const controls = createControls(options.params, { title: options.title, apply, container: layout.right });
+  const controls = createControls(options.params, { title: options.guiTitle ?? options.title, apply, container: layout.right });
+  for (const folder of controls.gui.folders) if (options.closedFolders?.includes(folder._title)) folder.close();
   const hud = createHud({
     title: options.title,
     description: options.description,
@@ -97,25 +169,37 @@ export async function createCasePage<S extends CommonParams>(options: CasePageOp
     setPaused: (p) => controls.set({ paused: p } as Partial<ParamValues<S>>),
     ...(options.reset === false ? {} : {
       reset: () => {
-        scenario?.reset();
-        plot.redraw();
+        if (!scenario) return;
+        scenario.reset();
+        options.onReset?.(scenario, ctx!);
+        redraw();
       },
     }),
   });
-  ctx = { layout, viewer, hud, plot, controls };
+  ctx = { layout, viewer, hud, plot: plots[0]!, plots, controls, get scenario() { return scenario; } };
   layout.column.appendChild(hud.element);
+  const panels = options.panels?.(ctx) ?? {};
+  layout.column.append(...(panels.left ?? []));
   addSpacer(layout.column);
-  layout.column.appendChild(plot.element);
+  layout.column.append(...plots.map((p) => p.element));
+  if (panels.right && panels.right.length > 0) {
+    const right = document.createElement('div');
+    right.className = panels.rightClass ?? 'vh-right-panels';
+    right.append(...panels.right);
+    document.body.appendChild(right);
+  }
+  document.body.append(...(panels.body ?? []));
 
   const hook: VesselHydroHook<ParamValues<S>> = {
     params: controls.params,
     setParams: (partial) => controls.set(partial),
     time: () => scenario?.time ?? 0,
     bodies: () => scenario?.bodies() ?? [],
-    series: () => plot.data(),
+    series: () => mergeSeries(plots.flatMap((plot, i) => (isShown(i) ? [{ prefix: plotOptions[i]!.seriesPrefix ?? '', plot }] : []))),
     csv: () => scenario?.toCSV() ?? '',
     ready: false,
   };
+  if (options.hook) Object.assign(hook, options.hook(ctx));
   installHook(hook);
 
   await apply(Object.keys(options.params) as (keyof S)[], controls.params);
@@ -123,7 +207,7 @@ export async function createCasePage<S extends CommonParams>(options: CasePageOp
     if (!scenario) return;
     scenario.update(dt);
     options.frame(scenario, dt, ctx!);
-    plot.tick(dt);
+    for (let i = 0; i < plots.length; i++) if (isShown(i)) plots[i]!.tick(dt);
     hud.update();
   });
   viewer.start();
