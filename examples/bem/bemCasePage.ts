@@ -231,38 +231,35 @@ export function createBemCasePage<S extends BemParams>(options: BemCasePageOptio
   let table: AmplitudePanel | undefined;
   const { build, frame, verification, upload, charts, panels, rightPosition, hook, ocean, ...page } = options;
 
-  const extend = (base: CasePageContext<S>): BemCasePageContext<S> => {
-    const extra = {
+  // The case page calls `panels` once, before the first `build`: the BEM context is made there.
+  const casePanels = (base: CasePageContext<S>): CasePanels => {
+    const charted = new Map<string, RaoChart>();
+    const uploadPanel = upload && createMultiUpload({ label: upload.label, onFiles: (files) => upload.onFiles(files, c) });
+    const c: BemCasePageContext<S> = Object.assign(base, {
       rao: new RaoWaveCase(base.viewer.sync, ocean),
-      charts: new Map<string, RaoChart>(),
-      upload: undefined as MultiUpload | undefined,
+      charts: charted,
+      upload: uploadPanel,
       reload: (changed?: readonly (keyof S)[]): Promise<void> => {
         restartNext = true;
         return base.controls.refresh(changed);
       },
-    };
-    return Object.assign(base, extra);
-  };
-
-  const casePanels = (base: CasePageContext<S>): CasePanels => {
-    const c = (ctx = extend(base));
+    });
+    ctx = c;
     const right: HTMLElement[] = [];
     if (verification?.title) right.push((table = new AmplitudePanel(verification.title)).element);
-    if (upload) {
-      const u = createMultiUpload({ label: upload.label, onFiles: (files) => upload.onFiles(files, c) });
-      for (const b of upload.buttons ?? []) u.element.appendChild(uploadButton(b, () => b.onClick(c), u));
-      (c as { upload: MultiUpload | undefined }).upload = u;
-      right.push(u.element);
+    if (uploadPanel) {
+      for (const b of upload.buttons ?? []) uploadPanel.element.appendChild(uploadButton(b, () => b.onClick(c), uploadPanel));
+      right.push(uploadPanel.element);
     }
-    return { left: panels?.(c) ?? [], right, rightClass: `bem-right ${rightPosition ?? 'bem-below-gui'}`, body: charts ? [chartGrid(charts, c.charts as Map<string, RaoChart>)] : [] };
+    return { left: panels?.(c) ?? [], right, rightClass: `bem-right ${rightPosition ?? 'bem-below-gui'}`, body: charts ? [chartGrid(charts, charted)] : [] };
   };
 
   return createCasePage<S>({
     ...page,
     hiddenPlotClass: 'bem-hidden',
     panels: casePanels,
-    async build(changed, params, base) {
-      const c = ctx ?? extend(base);
+    async build(changed, params) {
+      const c = ctx!;
       const view = await build(changed, params, c);
       const restart = restartNext;
       restartNext = false;
@@ -270,8 +267,8 @@ export function createBemCasePage<S extends BemParams>(options: BemCasePageOptio
       if (view === undefined) throw new VesselHydroError('page.no-case', 'createBemCasePage: the first build must return a case', { field: 'build' });
       return c.rao.show(view, params as unknown as RegularWaveParams, restart);
     },
-    frame(scenario, dt, base) {
-      frame(scenario, dt, ctx ?? extend(base));
+    frame(scenario, dt) {
+      frame(scenario, dt, ctx!);
       if (table && verification && tableDue(dt)) table.show(ctx!.rao.amplitudes(verification.body));
     },
     onReset: () => {

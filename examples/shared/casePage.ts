@@ -111,38 +111,60 @@ export function mergeSeries(parts: readonly { prefix: string; plot: LivePlot }[]
   return { time, values };
 }
 
+/** The live plots of a page: which apply to the scenario, attached to its recorder, ticked, merged for the hook. */
+class CasePlots {
+  readonly plots: LivePlot[];
+  private readonly attached: (Scenario | undefined)[];
+
+  constructor(private readonly options: readonly CasePlotOptions[], private readonly hiddenClass?: string) {
+    this.plots = options.map((o) => {
+      const p = new LivePlot(o);
+      if (o.testId) p.element.dataset.testid = o.testId;
+      return p;
+    });
+    this.attached = this.plots.map(() => undefined);
+  }
+
+  private shown(i: number, scenario: Scenario | undefined): boolean {
+    return scenario !== undefined && (this.options[i]!.shown?.(scenario) ?? true);
+  }
+
+  /** Shows the plots that apply to `scenario` and attaches them to its recorder (after a rebuild or `setSeries`). */
+  sync(scenario: Scenario): void {
+    this.plots.forEach((plot, i) => {
+      const shown = this.shown(i, scenario);
+      plot.element.hidden = !shown;
+      if (this.hiddenClass) plot.element.classList.toggle(this.hiddenClass, !shown);
+      if (shown && (this.attached[i] !== scenario || plot.recorderDetached)) {
+        plot.attach(scenario.process);
+        this.attached[i] = scenario;
+      }
+    });
+  }
+
+  redraw(scenario: Scenario | undefined): void {
+    this.plots.forEach((plot, i) => this.shown(i, scenario) && plot.redraw());
+  }
+
+  tick(scenario: Scenario, wallSeconds: number): void {
+    for (let i = 0; i < this.plots.length; i++) if (this.shown(i, scenario)) this.plots[i]!.tick(wallSeconds);
+  }
+
+  /** The hook's `series()`: the shown plots' curves with their prefixes. */
+  series(scenario: Scenario | undefined): { time: number[]; values: Record<string, number[]> } {
+    return mergeSeries(this.plots.flatMap((plot, i) => (this.shown(i, scenario) ? [{ prefix: this.options[i]!.seriesPrefix ?? '', plot }] : [])));
+  }
+}
+
 /** Builds the page, runs the first `build`, installs the hook and starts the frame loop. */
 export async function createCasePage<S extends CommonParams>(options: CasePageOptions<S>): Promise<CasePageContext<S>> {
   if (options.bodyClass) document.body.classList.add(options.bodyClass);
   const layout = createLayout();
   const viewer = createViewer(layout.viewport, options.camera);
   let scenario: Scenario | undefined;
-  const plotOptions: readonly CasePlotOptions[] = Array.isArray(options.plot) ? options.plot : [options.plot as LivePlotOptions];
-  const plots = plotOptions.map((o) => {
-    const p = new LivePlot(o);
-    if (o.testId) p.element.dataset.testid = o.testId;
-    return p;
-  });
-  const attached: (Scenario | undefined)[] = plots.map(() => undefined);
-  const isShown = (i: number): boolean => scenario !== undefined && (plotOptions[i]!.shown?.(scenario) ?? true);
+  const plots = new CasePlots(Array.isArray(options.plot) ? options.plot : [options.plot as LivePlotOptions], options.hiddenPlotClass);
   // `controls` is assigned below; the callbacks only run after that.
   let ctx: CasePageContext<S> | undefined;
-
-  const syncClock = (params: ParamValues<S>): void => {
-    if (!scenario) return;
-    scenario.clock.setTimeScale(params.timeScale as number);
-    scenario.clock.setPaused(params.paused as boolean);
-    plots.forEach((plot, i) => {
-      const shown = isShown(i);
-      plot.element.hidden = !shown;
-      if (options.hiddenPlotClass) plot.element.classList.toggle(options.hiddenPlotClass, !shown);
-      if (shown && (attached[i] !== scenario || plot.recorderDetached)) {
-        plot.attach(scenario!.process);
-        attached[i] = scenario;
-      }
-    });
-  };
-  const redraw = (): void => plots.forEach((plot, i) => isShown(i) && plot.redraw());
 
   const apply = async (changed: readonly (keyof S)[], params: ParamValues<S>): Promise<void> => {
     const rest = changed.filter((k) => k !== 'paused' && k !== 'timeScale');
@@ -155,8 +177,10 @@ export async function createCasePage<S extends CommonParams>(options: CasePageOp
         throw e;
       }
     }
-    syncClock(params);
-    redraw();
+    scenario.clock.setTimeScale(params.timeScale as number);
+    scenario.clock.setPaused(params.paused as boolean);
+    plots.sync(scenario);
+    plots.redraw(scenario);
   };
 
   const controls = createControls(options.params, { title: options.guiTitle ?? options.title, apply, container: layout.right });
@@ -172,30 +196,20 @@ export async function createCasePage<S extends CommonParams>(options: CasePageOp
         if (!scenario) return;
         scenario.reset();
         options.onReset?.(scenario, ctx!);
-        redraw();
+        plots.redraw(scenario);
       },
     }),
   });
-  ctx = { layout, viewer, hud, plot: plots[0]!, plots, controls, get scenario() { return scenario; } };
+  ctx = { layout, viewer, hud, plot: plots.plots[0]!, plots: plots.plots, controls, get scenario() { return scenario; } };
   layout.column.appendChild(hud.element);
-  const panels = options.panels?.(ctx) ?? {};
-  layout.column.append(...(panels.left ?? []));
-  addSpacer(layout.column);
-  layout.column.append(...plots.map((p) => p.element));
-  if (panels.right && panels.right.length > 0) {
-    const right = document.createElement('div');
-    right.className = panels.rightClass ?? 'vh-right-panels';
-    right.append(...panels.right);
-    document.body.appendChild(right);
-  }
-  document.body.append(...(panels.body ?? []));
+  addPanels(layout, options.panels?.(ctx) ?? {}, plots.plots);
 
   const hook: VesselHydroHook<ParamValues<S>> = {
     params: controls.params,
     setParams: (partial) => controls.set(partial),
     time: () => scenario?.time ?? 0,
     bodies: () => scenario?.bodies() ?? [],
-    series: () => mergeSeries(plots.flatMap((plot, i) => (isShown(i) ? [{ prefix: plotOptions[i]!.seriesPrefix ?? '', plot }] : []))),
+    series: () => plots.series(scenario),
     csv: () => scenario?.toCSV() ?? '',
     ready: false,
   };
@@ -207,10 +221,24 @@ export async function createCasePage<S extends CommonParams>(options: CasePageOp
     if (!scenario) return;
     scenario.update(dt);
     options.frame(scenario, dt, ctx!);
-    for (let i = 0; i < plots.length; i++) if (isShown(i)) plots[i]!.tick(dt);
+    plots.tick(scenario, dt);
     hud.update();
   });
   viewer.start();
   hook.ready = true;
   return ctx;
+}
+
+/** Left panels below the HUD, the plots at the bottom of the column, the right container and body elements. */
+function addPanels(layout: PageLayout, panels: CasePanels, plots: readonly LivePlot[]): void {
+  layout.column.append(...(panels.left ?? []));
+  addSpacer(layout.column);
+  layout.column.append(...plots.map((p) => p.element));
+  if (panels.right && panels.right.length > 0) {
+    const right = document.createElement('div');
+    right.className = panels.rightClass ?? 'vh-right-panels';
+    right.append(...panels.right);
+    document.body.appendChild(right);
+  }
+  document.body.append(...(panels.body ?? []));
 }
