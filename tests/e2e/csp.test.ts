@@ -22,6 +22,24 @@ const TIME_INTEGRATION_PAGES = ['barge-decay.html', 'moored-barge.html'];
 /** A chunk is numeric's when it holds the operator table numeric builds with Function on load. */
 const NUMERIC_MARKER = /numeric\.ops2\s*=/;
 
+/**
+ * The pages a browser visits: every page of the site, but of TypeDoc's generated reference (docs/api/, one page per
+ * documented name, all from one template and one script) only its index, hierarchy and the first page of each
+ * folder (module, class, interface, function, type, variable). Every built page, generated or not, still gets the
+ * static checks below (no inline script or style, no remote resource).
+ */
+function browserPages(pages: readonly string[]): string[] {
+  const seenFolder = new Set<string>();
+  return pages.filter((p) => {
+    const m = /^docs\/api\/(?:([^/]+)\/)?[^/]+\.html$/.exec(p);
+    if (!m) return true;
+    if (!m[1]) return true; // docs/api/index.html, hierarchy.html
+    if (seenFolder.has(m[1])) return false;
+    seenFolder.add(m[1]);
+    return true;
+  });
+}
+
 /** Every .html file under `dir`, relative, with forward slashes. */
 function htmlPages(dir: string): string[] {
   const out: string[] = [];
@@ -199,7 +217,10 @@ describe('hardened site: CSP, numeric only where needed, safe uploads', () => {
   it("every page runs under default-src 'self'; script-src 'self' 'unsafe-eval' with zero violations, uploads included", async () => {
     const report: string[] = [];
     const uploadPages: string[] = [];
-    for (const p of pages) {
+    const visited = browserPages(pages);
+    // The reference is sampled, not skipped: its pages are there and some of each kind are visited.
+    expect(visited.filter((p) => p.startsWith('docs/api/')).length).toBeGreaterThanOrEqual(5);
+    for (const p of visited) {
       const { page, problems } = await visit(server.url, p);
       // Pages with upload controls: the upload rules, under the same policy (a violation while handling a file counts).
       if (!p.startsWith('docs/') && (await page.$('input[type="file"]')) && (await page.evaluate(() => window.vesselHydro?.ready === true))) {
@@ -219,7 +240,7 @@ describe('hardened site: CSP, numeric only where needed, safe uploads', () => {
 
   it("pages that never load numeric also run under script-src 'self' (no 'unsafe-eval')", async () => {
     const graph = chunkGraph(site);
-    const strictPages = pages.filter((p) => !numericChain(graph, p, true));
+    const strictPages = browserPages(pages).filter((p) => !numericChain(graph, p, true));
     expect(strictPages.length).toBeGreaterThan(5);
     const report: string[] = [];
     for (const p of strictPages) {
