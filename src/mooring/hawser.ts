@@ -12,7 +12,8 @@
  */
 import { MooringError } from './errors.js';
 import { formatNumber as fmt } from './format.js';
-import { addPointStiffness, leverJacobian, rotatePoint, rotationZyx, zeroMatrix } from './pose.js';
+import { addPointStiffness, leverJacobian, rotatePoint, rotationZyx } from './pose.js';
+import { zeroMatrix } from '../math/matrix.js';
 
 /** Input of {@link hawserStiffness}: earth-frame points and body origins at the reference pose [m]. */
 export interface HawserStiffnessOptions {

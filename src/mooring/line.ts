@@ -6,7 +6,8 @@ import type { WarningHandler } from '../warnings.js';
 import { CatenarySolution, type CatenaryInput } from './catenary.js';
 import { MooringError } from './errors.js';
 import { formatNumber as fmt } from './format.js';
-import { addPointStiffness, leverJacobian, rotatePoint, rotationZyx, zeroMatrix } from './pose.js';
+import { addPointStiffness, leverJacobian, rotatePoint, rotationZyx } from './pose.js';
+import { zeroMatrix } from '../math/matrix.js';
 
 /**
  * A catenary mooring line (API.md). `anchor` is in the earth frame (z = 0 at the calm free surface, the anchor on

@@ -55,13 +55,6 @@ export function rotatePoint(rotation: Float64Array, f: ArrayLike<number>, out: F
   return out;
 }
 
-/** An n×n matrix of zeros as nested arrays. */
-export function zeroMatrix(n: number): number[][] {
-  const m: number[][] = [];
-  for (let i = 0; i < n; i++) m.push(new Array<number>(n).fill(0));
-  return m;
-}
-
 /**
  * Adds the stiffness block of a point load into the 6N×6N matrix `k` (force = −K·q convention):
  * K_XY += [I; [a_X]×] · T · [I | A_Y] (+ [0 0; 0 [F_X]× A_X] when `force` is given, the geometric term of the

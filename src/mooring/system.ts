@@ -6,7 +6,7 @@
 import type { WarningHandler } from '../warnings.js';
 import { MooringError } from './errors.js';
 import { MooringLine, type MooringLineSpec } from './line.js';
-import { zeroMatrix } from './pose.js';
+import { zeroMatrix } from '../math/matrix.js';
 
 /** Options of a {@link MooringSystem}. */
 export interface MooringSystemOptions {
