@@ -34,7 +34,7 @@ function checkDepthAndG(where: string, depth: number, g: number): void {
 
 /**
  * Wave number k [rad/m] of a linear gravity wave of circular frequency `omega` [rad/s] in water of depth
- * `depth` [m]: the root of the dispersion relation ω² = g k tanh(k h) (e.g. Faltinsen 1990, Sea Loads on
+ * `depth` [m], the root of the dispersion relation ω² = g k tanh(k h) (e.g. Faltinsen 1990, Sea Loads on
  * Ships and Offshore Structures, Table 2.1). Deep water (`depth = Infinity`, or k h so large that
  * tanh(k h) = 1 in double precision) gives k = ω²/g exactly. Finite depth: Newton's method on
  * y tanh y = ω² h / g (y = k h) from Eckart's (1952) estimate, converged to 1e-15 relative.
@@ -65,7 +65,7 @@ export function waveNumber(omega: number, depth = Infinity, g = 9.81): number {
 }
 
 /**
- * Circular frequency ω [rad/s] of a linear wave of wave number `k` [rad/m]: ω = √(g k tanh(k h)), the
+ * Circular frequency ω [rad/s] of a linear wave of wave number `k` [rad/m], ω = √(g k tanh(k h)), the
  * inverse of {@link waveNumber}.
  */
 export function dispersionOmega(k: number, depth = Infinity, g = 9.81): number {

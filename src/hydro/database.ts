@@ -178,7 +178,7 @@ export class HydroDatabase {
   }
 
   /**
-   * Added mass A_ij [kg, kg·m, kg·m²] at the grid period `period` [s]: force in DOF `i` from acceleration of DOF `j`
+   * Added mass A_ij [kg, kg·m, kg·m²] at the grid period `period` [s], the force in DOF `i` from acceleration of DOF `j`
    * (each an index, a name of body 0, or `{ name, body }`).
    * @throws VesselHydroError when the period is not on the grid or a DOF is unknown
    */
