@@ -1,6 +1,6 @@
 /**
- * Reader of the mass-properties JSON that accompanies each BEM case in `data/` (`NAME.json`, written by the
- * generator of `../shared/bem`): per body its name, main dimensions, body origin in the earth frame and the
+ * Reader of the mass-properties JSON that accompanies each BEM case in `data/` (`NAME.json`, written with the Capytaine
+ * run that produced the WAMIT files): per body its name, main dimensions, body origin in the earth frame and the
  * 6×6 rigid-body mass matrix about that origin. Validated once; a bad field raises a `VesselHydroError` (`mass-properties.invalid`)
  * with its JSON path.
  */

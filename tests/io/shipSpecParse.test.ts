@@ -4,6 +4,7 @@ import { SpecError, type ShipSpec } from '../../src/ship/spec.js';
 import { Ship } from '../../src/ship/Ship.js';
 import { Hull } from '../../src/ship/Hull.js';
 import type { HydroWarning } from '../../src/warnings.js';
+import { thrown } from '../helpers/thrown.js';
 
 /** A small valid specification, rebuilt for every test so that each can break one field. */
 function valid(): Record<string, any> {
@@ -48,15 +49,6 @@ function valid(): Record<string, any> {
   };
 }
 
-function errorOf(fn: () => unknown): SpecError {
-  try {
-    fn();
-  } catch (error) {
-    expect(error).toBeInstanceOf(SpecError);
-    return error as SpecError;
-  }
-  throw new Error('expected a SpecError');
-}
 
 describe('parseShipSpec: valid input', () => {
   it('returns an equal deep copy', () => {
@@ -262,7 +254,7 @@ describe('parseShipSpec: bad input names the JSON path and the rule', () => {
     it(c.name, () => {
       const spec = valid();
       c.edit(spec);
-      const error = errorOf(() => parseShipSpec(spec));
+      const error = thrown(() => parseShipSpec(spec), SpecError);
       expect(error.path).toBe(c.path);
       expect(error.message).toBe(c.message);
       expect(error.rule.length).toBeGreaterThan(0);
@@ -273,23 +265,23 @@ describe('parseShipSpec: bad input names the JSON path and the rule', () => {
   it('puts the file name first when given', () => {
     const spec = valid();
     spec.structure.hull.attributes.Depth = 0;
-    const error = errorOf(() => parseShipSpec(spec, { fileName: 'ship.json' }));
+    const error = thrown(() => parseShipSpec(spec, { fileName: 'ship.json' }), SpecError);
     expect(error.message).toBe('ship.json: structure.hull.attributes.Depth: must be a finite number > 0 (found 0).');
     expect(error.fileName).toBe('ship.json');
   });
   it('rejects bad JSON text and non-objects at the root', () => {
-    expect(errorOf(() => parseShipSpec('{ "structure": ')).path).toBe('');
-    expect(errorOf(() => parseShipSpec([1, 2])).message).toBe('(root): must be a JSON object with structure, baseObjects and derivedObjects (found [1,2]).');
+    expect(thrown(() => parseShipSpec('{ "structure": '), SpecError).path).toBe('');
+    expect(thrown(() => parseShipSpec([1, 2]), SpecError).message).toBe('(root): must be a JSON object with structure, baseObjects and derivedObjects (found [1,2]).');
   });
   it('quotes keys that are not identifiers in the path', () => {
     const spec = valid();
     spec.designState.objectOverrides.derivedByID = { 'Tank 1': { fullness: 'full' } };
-    expect(errorOf(() => parseShipSpec(spec)).path).toBe('designState.objectOverrides.derivedByID["Tank 1"].fullness');
+    expect(thrown(() => parseShipSpec(spec), SpecError).path).toBe('designState.objectOverrides.derivedByID["Tank 1"].fullness');
   });
   it('validates a hull given directly to new Hull', () => {
     const spec = valid();
     spec.structure.hull.halfBreadths.stations = [0];
-    const error = errorOf(() => new Hull(spec.structure.hull));
+    const error = thrown(() => new Hull(spec.structure.hull), SpecError);
     expect(error.path).toBe('structure.hull.halfBreadths.stations');
   });
 });

@@ -2,20 +2,11 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { parseFortranNumber } from '../../src/io/text.js';
 import { parseWamit1, parseWamit3, parseWamit4, parseWamitHst, raoTableFromWamit4, readWamit, WamitParseError, type HydroWarning } from '../../src/index.js';
+import { thrown } from '../helpers/thrown.js';
 
 const fixture = (name: string): string => readFileSync(new URL(`../fixtures/wamit/${name}`, import.meta.url), 'utf8');
 const data = (name: string, ext: string): string => readFileSync(new URL(`../../data/${name}/${name}.${ext}`, import.meta.url), 'utf8');
 
-/** The thrown WamitParseError (fails the test when nothing or something else is thrown). */
-function parseError(run: () => unknown): WamitParseError {
-  try {
-    run();
-  } catch (error) {
-    expect(error).toBeInstanceOf(WamitParseError);
-    return error as WamitParseError;
-  }
-  throw new Error('expected a WamitParseError');
-}
 
 /** A deterministic shuffle (LCG), so the test is reproducible. */
 function shuffled<T>(items: T[]): T[] {
@@ -84,44 +75,44 @@ describe('headings that are not on a regular grid', () => {
 
 describe('malformed files: typed errors with file, line and the fix', () => {
   it('a truncated last line', () => {
-    const error = parseError(() => parseWamit3(fixture('truncated.3'), { fileName: 'truncated.3' }));
+    const error = thrown(() => parseWamit3(fixture('truncated.3'), { fileName: 'truncated.3' }), WamitParseError);
     expect(error.fileName).toBe('truncated.3');
     expect(error.line).toBe(3);
     expect(error.message).toBe('truncated.3, line 3: the last row has 6 columns, expected 7 (PER BETA I |X| phase Re X Im X): the file looks truncated; export it again or delete the incomplete row.');
   });
   it('NaN in a number column', () => {
-    const error = parseError(() => parseWamit1(fixture('nan.1'), { fileName: 'nan.1' }));
+    const error = thrown(() => parseWamit1(fixture('nan.1'), { fileName: 'nan.1' }), WamitParseError);
     expect(error.line).toBe(4);
     expect(error.message).toBe("nan.1, line 4: column 4 (A) is 'NaN', not a finite number; expected columns PER I J A B.");
   });
   it('text in a number column', () => {
-    const error = parseError(() => parseWamit1(fixture('text.1'), { fileName: 'text.1' }));
+    const error = thrown(() => parseWamit1(fixture('text.1'), { fileName: 'text.1' }), WamitParseError);
     expect(error.line).toBe(2);
     expect(error.message).toBe("text.1, line 2: column 5 (B) is 'abc', not a finite number; expected columns PER I J A B.");
   });
   it('NaN as the first column is not mistaken for a header', () => {
-    const error = parseError(() => parseWamit4('10 0 1 1 0 1 0\nNaN 0 3 1 0 1 0\n'));
+    const error = thrown(() => parseWamit4('10 0 1 1 0 1 0\nNaN 0 3 1 0 1 0\n'), WamitParseError);
     expect(error.message).toBe("WAMIT .4 file, line 2: column 1 (PER) is 'NaN', not a finite number; expected columns PER BETA I |ξ| phase Re ξ Im ξ. Fix or remove this row.");
   });
   it('duplicate rows', () => {
-    const error = parseError(() => parseWamitHst(fixture('duplicate.hst'), { fileName: 'duplicate.hst' }));
+    const error = thrown(() => parseWamitHst(fixture('duplicate.hst'), { fileName: 'duplicate.hst' }), WamitParseError);
     expect(error.line).toBe(4);
     expect(error.message).toBe('duplicate.hst, line 4: duplicate row for I 3, J 3 (first given on line 1); remove one of them.');
-    const dup3 = parseError(() => parseWamit3('10 0 1 1 0 1 0\n10 0 1 1 0 1 0\n'));
+    const dup3 = thrown(() => parseWamit3('10 0 1 1 0 1 0\n10 0 1 1 0 1 0\n'), WamitParseError);
     expect(dup3.message).toBe('WAMIT .3 file, line 2: duplicate row for PER 10, BETA 0, I 1 (first given on line 1); remove one of them.');
-    const dup1 = parseError(() => parseWamit1('-1 1 1 5\n-1 1 1 5\n'));
+    const dup1 = thrown(() => parseWamit1('-1 1 1 5\n-1 1 1 5\n'), WamitParseError);
     expect(dup1.message).toBe('WAMIT .1 file, line 2: duplicate row for PER -1, I 1, J 1 (first given on line 1); remove one of them.');
   });
   it('a row with a column too many in the middle of a file', () => {
-    const error = parseError(() => parseWamitHst('1 1 2\n3 3 1 7\n5 5 1\n'));
+    const error = thrown(() => parseWamitHst('1 1 2\n3 3 1 7\n5 5 1\n'), WamitParseError);
     expect(error.message).toBe('WAMIT .hst file, line 2: found 4 columns, expected 3 (I J C). Check that this is the right file type and that no row is split or merged.');
   });
   it('a DOF index that is not a positive integer, and a finite-period row without damping', () => {
-    expect(parseError(() => parseWamitHst('0 1 2\n')).message).toBe("WAMIT .hst file, line 1: column 1 (I) is '0'; a DOF index must be a positive integer (1..6N).");
-    expect(parseError(() => parseWamit1('10 1 1 5\n')).message).toBe('WAMIT .1 file, line 1: a row at a finite period needs 5 columns (PER I J A B), found 4: the damping B is missing.');
+    expect(thrown(() => parseWamitHst('0 1 2\n'), WamitParseError).message).toBe("WAMIT .hst file, line 1: column 1 (I) is '0'; a DOF index must be a positive integer (1..6N).");
+    expect(thrown(() => parseWamit1('10 1 1 5\n'), WamitParseError).message).toBe('WAMIT .1 file, line 1: a row at a finite period needs 5 columns (PER I J A B), found 4: the damping B is missing.');
   });
   it('a file without data rows', () => {
-    expect(parseError(() => parseWamit3('just a title\n\n')).message).toBe('WAMIT .3 file: no data rows (PER BETA I |X| phase Re Im) found; is this the right file?');
+    expect(thrown(() => parseWamit3('just a title\n\n'), WamitParseError).message).toBe('WAMIT .3 file: no data rows (PER BETA I |X| phase Re Im) found; is this the right file?');
   });
 });
 
@@ -180,7 +171,7 @@ describe('.3fk + .3sc, .frc and .mmx', () => {
     expect(alt1.vcg).toBe(1);
     expect(alt1.radiiOfGyration).toEqual([[14.1, 0, 0], [0, 28, 0], [0, 0, 29]]);
     expect(alt1.mass).toBeNull();
-    expect(parseError(() => parseWamitFrc('title\n1 1 1\n1025\n0 0 1\n1\n1 2 3\n', { fileName: 'bad.frc' })).message).toBe("bad.frc, line 6: expected 6 number(s) for row 1 of the mass matrix, found '1 2 3'.");
+    expect(thrown(() => parseWamitFrc('title\n1 1 1\n1025\n0 0 1\n1\n1 2 3\n', { fileName: 'bad.frc' }), WamitParseError).message).toBe("bad.frc, line 6: expected 6 number(s) for row 1 of the mass matrix, found '1 2 3'.");
   });
   it('.mmx rows fill the mass, damping and stiffness matrices; readWamit attaches them', async () => {
     const { parseWamitMmx } = await import('../../src/index.js');
@@ -203,14 +194,14 @@ describe('.3fk + .3sc, .frc and .mmx', () => {
 
 describe('a number cut off in the last row and the optional .4 in readWamit', () => {
   it('names the truncation', () => {
-    const error = parseError(() => parseWamit3('10 0 1 1 0 1 0\n10 0 3 1 0 1 0.0E+', { fileName: 'cut.3' }));
+    const error = thrown(() => parseWamit3('10 0 1 1 0 1 0\n10 0 3 1 0 1 0.0E+', { fileName: 'cut.3' }), WamitParseError);
     expect(error.message).toBe("cut.3, line 2: column 7 (Im X) is '0.0E+', not a finite number; expected columns PER BETA I |X| phase Re X Im X. The file looks truncated in its last row; export it again or delete the incomplete row.");
   });
   it('keeps the .4 RAOs as motionRaos, and explains what to do with a .4 alone', () => {
     const db = readWamit({ '1': data('barge', '1'), '3': data('barge', '3'), '4': data('barge', '4') });
     expect(db.motionRaos?.values).toEqual(parseWamit4(data('barge', '4')).values);
     expect(db.bodyCount).toBe(1);
-    expect(parseError(() => readWamit({ '4': data('barge', '4') })).message).toBe('WAMIT.1: readWamit needs the .1 file (added mass and damping); to animate a .4 file alone use raoTableFromWamit4(parseWamit4(text)).');
+    expect(thrown(() => readWamit({ '4': data('barge', '4') }), WamitParseError).message).toBe('WAMIT.1: readWamit needs the .1 file (added mass and damping); to animate a .4 file alone use raoTableFromWamit4(parseWamit4(text)).');
   });
 });
 

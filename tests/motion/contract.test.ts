@@ -7,6 +7,7 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { BargeError, FossenModel, FossenModelError, JensenInputError, ProcessRecorder, ResponseError, Scenario, SimulationClock, VesselHydroError, IrregularResponse, JensenFleet, JensenVessel, RegularWave, RegularWaveResponse, bargeCoefficients, carg, cabs, hasPoseAt, irregularSea, jensenMotions, jonswapSpectrum, parseWamit4, raoTableFromWamit4, type JensenHullParams, type MotionModel, type TransferFunction } from '../../src/index.js';
 import { StillModel } from '../../src/motion/still.js';
+import { thrown } from '../helpers/thrown.js';
 
 const HEADING = Math.PI / 6; // 30°
 const hull: JensenHullParams = { length: 90, beam: 16, draft: 5.2, blockCoefficient: 0.66, waterplaneCoefficient: 0.8, gmt: 1.3 };
@@ -235,30 +236,21 @@ describe('MotionModel contract: the numbers', () => {
 
 describe('motion and simulation errors are VesselHydroErrors with a stable code and field', () => {
   it('names the code and the offending option', () => {
-    const caught = (f: () => unknown): VesselHydroError => {
-      try {
-        f();
-      } catch (e) {
-        if (e instanceof VesselHydroError) return e;
-        throw e;
-      }
-      throw new Error('did not throw');
-    };
-    const fossen = caught(() => new FossenModel({ ...coefficients, fixedStep: -1 }));
+    const fossen = thrown(() => new FossenModel({ ...coefficients, fixedStep: -1 }));
     expect([fossen instanceof FossenModelError, fossen.code, fossen.field]).toEqual([true, 'fossen.invalid-option', 'fixedStep']);
-    const jensen = caught(() => new JensenVessel({ ...hull, gmt: -1 }, new RegularWave({ amplitude: 1, period: 8 })));
+    const jensen = thrown(() => new JensenVessel({ ...hull, gmt: -1 }, new RegularWave({ amplitude: 1, period: 8 })));
     expect([jensen instanceof JensenInputError, jensen.code, jensen.field]).toEqual([true, 'jensen.invalid-input', 'hullParams.gmt']);
-    const response = caught(() => new IrregularResponse(irregularSea(seaSpectrum, { count: 5 }), () => ZERO, { dofCount: 7 }));
+    const response = thrown(() => new IrregularResponse(irregularSea(seaSpectrum, { count: 5 }), () => ZERO, { dofCount: 7 }));
     expect([response instanceof ResponseError, response.code, response.field]).toEqual([true, 'response.invalid', 'dofCount']);
-    const barge = caught(() => bargeCoefficients({ length: 100, beam: 20, draft: 5, kg: Number.NaN, radiiOfGyration: [7, 30, 30] }));
+    const barge = thrown(() => bargeCoefficients({ length: 100, beam: 20, draft: 5, kg: Number.NaN, radiiOfGyration: [7, 30, 30] }));
     expect([barge instanceof BargeError, barge.code, barge.field]).toEqual([true, 'barge.invalid-input', 'kg']);
-    const placed = caught(() => new StillModel(2, [{ x: 1 }]));
+    const placed = thrown(() => new StillModel(2, [{ x: 1 }]));
     expect([placed.code, placed.field]).toEqual(['motion.invalid-placement', 'placements']);
-    const step = caught(() => new StillModel(1).advance(-1));
+    const step = thrown(() => new StillModel(1).advance(-1));
     expect([step.code, step.field, step.message]).toEqual(['motion.invalid-step', 'dt', 'StillModel.advance: dt must be a finite number of seconds ≥ 0, got -1']);
-    const scenario = caught(() => new Scenario({ bodies: [{ name: 'a' }], model: new StillModel(2) }));
+    const scenario = thrown(() => new Scenario({ bodies: [{ name: 'a' }], model: new StillModel(2) }));
     expect([scenario.code, scenario.field]).toEqual(['scenario.invalid-model', 'model.bodyCount']);
-    expect(caught(() => new SimulationClock({ fixedStep: 0 })).code).toBe('clock.invalid-option');
-    expect(caught(() => new ProcessRecorder({ channels: [] })).code).toBe('process.invalid-option');
+    expect(thrown(() => new SimulationClock({ fixedStep: 0 })).code).toBe('clock.invalid-option');
+    expect(thrown(() => new ProcessRecorder({ channels: [] })).code).toBe('process.invalid-option');
   });
 });

@@ -7,6 +7,7 @@ import {
   BoxObject, CatenaryLineObject, HawserObject, HullGeometry, MarkerObject, OceanSurface, SceneSync, SeabedObject, ShipObject,
   type HullShape,
 } from '../../src/three/index.js';
+import { thrown } from '../helpers/thrown.js';
 
 /** Spies on `dispose` of every geometry and material below `object`; returns the spies (one per distinct resource). */
 function spyResources(object: Object3D): ReturnType<typeof vi.fn>[] {
@@ -107,15 +108,6 @@ describe('dispose()', () => {
 });
 
 describe('errors of the scene layer are VesselHydroErrors with codes', () => {
-  const thrown = (f: () => unknown): VesselHydroError => {
-    try {
-      f();
-    } catch (error) {
-      expect(error).toBeInstanceOf(VesselHydroError);
-      return error as VesselHydroError;
-    }
-    throw new Error('did not throw');
-  };
 
   it('names the option or table entry', () => {
     const ocean = thrown(() => new OceanSurface(() => 0, { size: -1 }));
