@@ -69,17 +69,20 @@ export interface BemOptions {
 /**
  * The influence matrices of a panel set for one wavenumber at a time, factored, with a solve that returns the hull
  * potential for a normal-velocity right-hand side. When every panel has a mirror image about y = 0 (mesh, lids and
- * bodies all symmetric), only the rows of the half y > 0 are assembled and the system splits exactly into a
- * symmetric and an antisymmetric half-size system (K_HH ± K_HM): any right-hand side is split into its two parts,
- * a quarter of the LU work and half the assembly, the same answer.
+ * bodies all symmetric; panels on y = 0 may be their own image), only the rows of the half y ≥ 0 are assembled and
+ * the system splits exactly into a symmetric and an antisymmetric half-size system (K_HH ± K_HM; the panels on
+ * y = 0 carry no antisymmetric source): any right-hand side is split into its two parts, about a quarter of the LU
+ * work and half the assembly, the same answer.
  */
 class InfluenceSystem {
   private readonly set: PanelSet;
   private readonly hullCount: number;
   /** Assembled rows: all panels, or the half y > 0 when symmetric. */
   private readonly rows: Int32Array;
-  /** Mirror panel of each row (symmetric case), else null. */
+  /** Mirror panel of each row (symmetric case), else null; panels on y = 0 that are their own mirror come last. */
   private readonly mirror: Int32Array | null;
+  /** Rows that have a distinct mirror partner (the first `pairCount` rows); the rest lie on y = 0. */
+  private readonly pairCount: number;
   private readonly rank: RankineMatrices;
   private readonly near: NearPairs;
   private readonly table = new DeepGreenTable();
@@ -103,9 +106,11 @@ class InfluenceSystem {
     if (pairs) {
       this.rows = pairs.half;
       this.mirror = pairs.mirror;
+      this.pairCount = pairs.pairCount;
     } else {
       this.rows = Int32Array.from({ length: n }, (_, i) => i);
       this.mirror = null;
+      this.pairCount = 0;
     }
     const nr = this.rows.length;
     this.rank = rankineMatrices(set, this.rows, depth);
@@ -115,7 +120,11 @@ class InfluenceSystem {
     const m = this.mirror ? nr : n;
     const count = this.mirror ? 2 : 1;
     this.blocks = [];
-    for (let b = 0; b < count; b++) this.blocks.push({ k: this.mirror ? new Float64Array(2 * m * m) : this.kRows, s: this.mirror ? new Float64Array(2 * m * m) : this.sRows, pivots: new Int32Array(m) });
+    // symmetric block: all assembled rows; antisymmetric block: the paired rows only (σ vanishes on y = 0 panels)
+    for (let b = 0; b < count; b++) {
+      const size = b === 0 ? m : this.pairCount;
+      this.blocks.push({ k: this.mirror ? new Float64Array(2 * size * size) : this.kRows, s: this.mirror ? new Float64Array(2 * size * size) : this.sRows, pivots: new Int32Array(size) });
+    }
     this.bufA = new Float64Array(2 * m);
     this.bufB = new Float64Array(2 * m);
     this.bufC = new Float64Array(2 * m);
@@ -137,23 +146,39 @@ class InfluenceSystem {
       return;
     }
     const m = this.rows.length;
+    const mp = this.pairCount;
     const plus = this.blocks[0]!;
     const minus = this.blocks[1]!;
+    const kr = this.kRows;
+    const sr = this.sRows;
     for (let a = 0; a < m; a++) {
       for (let b = 0; b < m; b++) {
         const hh = 2 * (a * n + this.rows[b]!);
-        const hm = 2 * (a * n + mirror[b]!);
         const at = 2 * (a * m + b);
-        for (let c = 0; c < 2; c++) {
-          plus.k[at + c] = this.kRows[hh + c]! + this.kRows[hm + c]!;
-          minus.k[at + c] = this.kRows[hh + c]! - this.kRows[hm + c]!;
-          plus.s[at + c] = this.sRows[hh + c]! + this.sRows[hm + c]!;
-          minus.s[at + c] = this.sRows[hh + c]! - this.sRows[hm + c]!;
+        if (b >= mp) {
+          // a source on y = 0 is its own mirror: one column in the symmetric system, none in the antisymmetric one
+          plus.k[at] = kr[hh]!;
+          plus.k[at + 1] = kr[hh + 1]!;
+          plus.s[at] = sr[hh]!;
+          plus.s[at + 1] = sr[hh + 1]!;
+          continue;
+        }
+        const hm = 2 * (a * n + mirror[b]!);
+        plus.k[at] = kr[hh]! + kr[hm]!;
+        plus.k[at + 1] = kr[hh + 1]! + kr[hm + 1]!;
+        plus.s[at] = sr[hh]! + sr[hm]!;
+        plus.s[at + 1] = sr[hh + 1]! + sr[hm + 1]!;
+        if (a < mp) {
+          const am = 2 * (a * mp + b);
+          minus.k[am] = kr[hh]! - kr[hm]!;
+          minus.k[am + 1] = kr[hh + 1]! - kr[hm + 1]!;
+          minus.s[am] = sr[hh]! - sr[hm]!;
+          minus.s[am + 1] = sr[hh + 1]! - sr[hm + 1]!;
         }
       }
     }
-    blockedComplexLu(plus.k, m, this.blocks[0]!.pivots);
-    blockedComplexLu(minus.k, m, this.blocks[1]!.pivots);
+    blockedComplexLu(plus.k, m, plus.pivots);
+    if (mp > 0) blockedComplexLu(minus.k, mp, minus.pivots);
   }
 
   /** Source strengths σ (interleaved, all panels) for the normal velocity `rhs` (interleaved, all panels). */
@@ -165,10 +190,11 @@ class InfluenceSystem {
       complexLuSolve(block.k, n, block.pivots, rhs, sigma);
       return;
     }
-    const m = this.rows.length;
     const rows = this.rows;
     for (let sign = 0; sign < 2; sign++) {
       const f = sign === 0 ? 1 : -1;
+      const m = sign === 0 ? this.rows.length : this.pairCount;
+      if (m === 0) continue;
       const v = this.bufB;
       for (let a = 0; a < m; a++) {
         const h = rows[a]!, g = mirror[a]!;
@@ -181,6 +207,7 @@ class InfluenceSystem {
         const h = rows[a]!, g = mirror[a]!;
         sigma[2 * h] = (sign === 0 ? 0 : sigma[2 * h]!) + part[2 * a]!;
         sigma[2 * h + 1] = (sign === 0 ? 0 : sigma[2 * h + 1]!) + part[2 * a + 1]!;
+        if (g === h) continue;
         sigma[2 * g] = (sign === 0 ? 0 : sigma[2 * g]!) + f * part[2 * a]!;
         sigma[2 * g + 1] = (sign === 0 ? 0 : sigma[2 * g + 1]!) + f * part[2 * a + 1]!;
       }
@@ -198,9 +225,10 @@ class InfluenceSystem {
       matVec(this.sRows, n, n, hull, sigma, phi, 0);
       return;
     }
-    const m = this.rows.length;
     const rows = this.rows;
     for (let sign = 0; sign < 2; sign++) {
+      const m = sign === 0 ? this.rows.length : this.pairCount;
+      if (m === 0) continue;
       const v = this.bufB;
       for (let a = 0; a < m; a++) {
         const h = rows[a]!, g = mirror[a]!;
@@ -219,7 +247,7 @@ class InfluenceSystem {
           phi[2 * h] = (sign === 0 ? 0 : phi[2 * h]!) + part[2 * a]!;
           phi[2 * h + 1] = (sign === 0 ? 0 : phi[2 * h + 1]!) + part[2 * a + 1]!;
         }
-        if (g < hull) {
+        if (g < hull && g !== h) {
           phi[2 * g] = (sign === 0 ? 0 : phi[2 * g]!) + f * part[2 * a]!;
           phi[2 * g + 1] = (sign === 0 ? 0 : phi[2 * g + 1]!) + f * part[2 * a + 1]!;
         }
@@ -246,12 +274,14 @@ function matVec(a: Float64Array, _rows: number, columns: number, rowsOut: number
 }
 
 /**
- * Mirror images about y = 0: when every panel p has a partner with the mirrored centroid, area and normal (and no
- * panel is its own mirror), the panels with y > 0 (`half`) and their partners (`mirror`); else null.
+ * Mirror images about y = 0: when every panel p has a partner with the mirrored centroid, area and normal, or lies
+ * on y = 0 and is its own mirror (centroid on the plane, n_y = 0, corners symmetric: e.g. keel panels across the
+ * centreline), the rows to assemble (`half`: the panels with y > 0, then those on y = 0), their partners (`mirror`,
+ * the panel itself on y = 0) and the number of paired rows; else null.
  */
-function mirrorPairs(set: PanelSet): { half: Int32Array; mirror: Int32Array } | null {
+function mirrorPairs(set: PanelSet): { half: Int32Array; mirror: Int32Array; pairCount: number } | null {
   const n = set.count;
-  if (n < 2 || n % 2 !== 0) return null;
+  if (n < 2) return null;
   let size = 0;
   for (let p = 0; p < n; p++) size = Math.max(size, set.radii[p]!);
   const tol = 1e-6 * Math.max(size, 1e-9);
@@ -260,9 +290,23 @@ function mirrorPairs(set: PanelSet): { half: Int32Array; mirror: Int32Array } | 
   for (let p = 0; p < n; p++) index.set(key(set.centroids[3 * p]!, set.centroids[3 * p + 1]!, set.centroids[3 * p + 2]!), p);
   const half: number[] = [];
   const mirror: number[] = [];
+  const self: number[] = [];
+  const c = set.corners;
   for (let p = 0; p < n; p++) {
     const y = set.centroids[3 * p + 1]!;
-    if (Math.abs(y) <= tol) return null;
+    if (Math.abs(y) <= tol) {
+      if (Math.abs(set.normals[3 * p + 1]!) > 1e-6) return null;
+      // every corner has its mirror among the panel's corners
+      for (let v = 0; v < 4; v++) {
+        let found = false;
+        for (let w = 0; w < 4 && !found; w++) {
+          found = Math.abs(c[12 * p + 3 * v]! - c[12 * p + 3 * w]!) <= tol && Math.abs(c[12 * p + 3 * v + 1]! + c[12 * p + 3 * w + 1]!) <= tol && Math.abs(c[12 * p + 3 * v + 2]! - c[12 * p + 3 * w + 2]!) <= tol;
+        }
+        if (!found) return null;
+      }
+      self.push(p);
+      continue;
+    }
     if (y < 0) continue;
     const q = index.get(key(set.centroids[3 * p]!, -y, set.centroids[3 * p + 2]!));
     if (q === undefined) return null;
@@ -272,8 +316,9 @@ function mirrorPairs(set: PanelSet): { half: Int32Array; mirror: Int32Array } | 
     half.push(p);
     mirror.push(q);
   }
-  if (2 * half.length !== n) return null;
-  return { half: Int32Array.from(half), mirror: Int32Array.from(mirror) };
+  const pairCount = half.length;
+  if (pairCount === 0 || 2 * pairCount + self.length !== n) return null;
+  return { half: Int32Array.from([...half, ...self]), mirror: Int32Array.from([...mirror, ...self]), pairCount };
 }
 
 const NEAR_FACTOR = 3;
