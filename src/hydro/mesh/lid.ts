@@ -176,7 +176,16 @@ export function waterplaneLid(mesh: PanelMesh, options: WaterplaneLidOptions = {
         const n = piece.length / 2;
         const at = (k: number): number[] => [piece[2 * k]!, piece[2 * k + 1]!, z];
         if (n <= 4) corners.push(...at(0), ...at(1), ...at(2), ...at(n === 4 ? 3 : 2));
-        else for (let k = 1; k < n - 1; k++) corners.push(...at(0), ...at(k), ...at(k + 1), ...at(k + 1));
+        else {
+          // fan from the piece's vertex mean (not from a corner), so a mirror-symmetric waterline gets a mirror-symmetric lid
+          let mx = 0, my = 0;
+          for (let k = 0; k < n; k++) {
+            mx += piece[2 * k]!;
+            my += piece[2 * k + 1]!;
+          }
+          const mid = [mx / n, my / n, z];
+          for (let k = 0; k < n; k++) corners.push(...mid, ...at(k), ...at((k + 1) % n), ...at((k + 1) % n));
+        }
       }
     }
   }
