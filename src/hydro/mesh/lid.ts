@@ -5,7 +5,7 @@
  * Method: the waterline is the loop (or loops, one per hull of the mesh) of panel edges at z = 0 that belong to
  * one panel only. A square grid of cells of side `panelSize` covers each loop; each cell is intersected with the
  * loop's polygon (Sutherland–Hodgman, the convex cell clipping the polygon) and the piece becomes one quadrilateral,
- * or a fan of triangles when it has more corners. Loops inside another loop (a moonpool) are not cut out.
+ * or a fan of triangles from its vertex mean when it has more corners (so a mirror-symmetric waterline gives a mirror-symmetric lid). Loops inside another loop (a moonpool) are not cut out.
  */
 import { VesselHydroError } from '../../errors.js';
 import { meshFromCorners, type PanelMesh } from './panelMesh.js';
