@@ -1,8 +1,9 @@
 // The panel-method solver on a hull of specs/ (issue 14, "one of specs/ meshed by meshFromHull"): the PSV at its
 // design draft panelled by meshFromHull (warped quadrilaterals split into flat triangles), the same panels
 // (tests/fixtures/bem/psv-hull/psv.gdf) solved by Capytaine (tools/capytaine/spec_hull_reference.py →
-// capytaine.json). Added mass (and damping, a known failure below) within 3 % of the diagonal scale, exciting forces within 3 % of each DOF's
-// peak and 4° where they matter (≥ 10 % of the peak), RAOs within 3 % of each DOF's peak (Capytaine's with the
+// capytaine.json, Gauss-Legendre 2 quadrature and the exact 2k/r₁ term: see the README there). Added mass and damping
+// within 3 % of the diagonal scale, exciting forces within 3 % of each DOF's peak and 4° where they matter (≥ 10 % of
+// the peak), RAOs within 3 % of each DOF's peak (from Capytaine's coefficients with the same mass matrix and the
 // restoring below), restoring within 1 % of the diagonal scale against the spec's own offsets hydrostatics
 // (Capytaine's waterplane moments use one point per panel, a few % off on 4 m panels).
 //
@@ -95,11 +96,8 @@ describe('panel method on the PSV of specs/ against Capytaine on the same panels
     expect(addedMass.worst, addedMass.where).toBeLessThan(0.03);
   });
 
-  // KNOWN FAILURE (reported to the bem branch): the roll damping B44 differs by 5.9 % of its scale at T = 8 s.
-  // Without the lid solveBem is 3.1 % above Capytaine there; its lid adds another 3 % where Capytaine's lid changes
-  // B44 by 0.4 % (irregular frequencies are near 4 s, far from 8 s). it.fails turns red once the two agree: then
-  // make it a plain it().
-  it.fails('radiation damping within 3 % of the diagonal scale', () => {
+  // Against Capytaine's default one-point quadrature this was 5.7 % (B44 at 8 s); see the fixture README.
+  it('radiation damping within 3 % of the diagonal scale', () => {
     const damping = matrixError('B', (ip) => c.db.damping(ip), c.ref.radiation_damping, c.ref.periods);
     expect(damping.worst, damping.where).toBeLessThan(0.03);
   });
@@ -110,9 +108,8 @@ describe('panel method on the PSV of specs/ against Capytaine on the same panels
     expect(x.phaseDeg.worst, x.phaseDeg.where).toBeLessThan(4);
   });
 
-  // KNOWN FAILURE, the consequence of B44 above: with no viscous damping the roll RAO at 9 s in beam seas (next to
-  // the roll resonance) differs by 21 % of its peak; the other DOFs agree within 3 %.
-  it.fails('RAOs within 3 % of each DOF peak', () => {
+  // Undamped (no viscous roll damping), so the roll RAO near its resonance (about 9.4 s) is the sharpest check.
+  it('RAOs within 3 % of each DOF peak', () => {
     const rao = transferError('ξ', (ip, ih, k) => c.raos.value(ip, ih, k), c.ref.rao_re, c.ref.rao_im, c.ref.periods, c.ref.headings);
     expect(rao.amplitude.worst, rao.amplitude.where).toBeLessThan(0.03);
   });

@@ -34,8 +34,10 @@ export function bemSection(root: string): ValidationSection {
   const cr = restoringError(db.restoring, offsets);
   const comparisons: Comparison[] = [
     comparison('PSV added mass A(ω), all 36 entries', a, 'relative', tol(root, /expect\(addedMass\.worst, addedMass\.where\)\.toBeLessThan\(([^)]+)\)/)),
+    comparison('PSV radiation damping B(ω), all 36 entries', b, 'relative', tol(root, /expect\(damping\.worst, damping\.where\)\.toBeLessThan\(([^)]+)\)/)),
     comparison('PSV exciting force X(ω, β) (Froude–Krylov + diffraction)', x.amplitude, 'relative', tol(root, /expect\(x\.amplitude\.worst, x\.amplitude\.where\)\.toBeLessThan\(([^)]+)\)/)),
     comparison('PSV exciting force phase, where |X| ≥ 10 % of the DOF peak', x.phaseDeg, 'deg', tol(root, /expect\(x\.phaseDeg\.worst, x\.phaseDeg\.where\)\.toBeLessThan\(([^)]+)\)/)),
+    comparison('PSV RAOs ξ(ω, β), no external damping', xi.amplitude, 'relative', tol(root, /expect\(rao\.amplitude\.worst, rao\.amplitude\.where\)\.toBeLessThan\(([^)]+)\)/)),
     comparison('PSV restoring C (heave, roll, pitch; weight included) vs the spec’s offsets hydrostatics', cr, 'relative', tol(root, /expect\(restoring\.worst, restoring\.where\)\.toBeLessThan\(([^)]+)\)/)),
   ];
   const periods = ref.periods;
@@ -95,20 +97,12 @@ export function bemSection(root: string): ValidationSection {
     title: 'Panel method (solveBem) against Capytaine on a hull of specs/',
     intro: [
       `The PSV of specs/psv.json at its design draft, panelled by meshFromHull (${c.mesh.panelCount} panels), freely floating (mass ρ∇ of the mesh, centre of gravity above the centre of buoyancy at the spec’s KG, radii of gyration of its weight model), is solved by solveBem (constant-strength panels, infinite depth, irregular-frequency lid) and by ${ref.source.split(',')[0]} on the same panels (${ref.lid_panel_count} lid panels of its own). ${periods.length} periods from ${periods[0]} to ${periods[periods.length - 1]} s, headings ${ref.headings.map((h) => `${(h * DEG).toFixed(0)}°`).join(', ')}.`,
-      'Radiation damping and RAOs are not yet within the issue’s 3 %: the roll damping B44 of solveBem is 3 % above Capytaine’s without the lid and its lid adds another 3 % (Capytaine’s lid changes B44 by 0.4 %), which with no viscous damping moves the roll RAO next to resonance by 21 % of its peak. They are shown in the last table and not counted as passed.',
-      'Measures, as in tests/hydro/bemSpecHull.test.ts: added mass and damping entry (i, j) against √(s_i s_j), s_i the largest diagonal value of DOF i over the periods; exciting forces and RAOs |z − z_ref| against the peak of the DOF over periods and headings; phases where the reference is at least 10 % of that peak; restoring (heave, roll, pitch) against the diagonal scale, the reference being the spec’s own hydrostatics (hullHydrostatics integrates the table of offsets exactly; Capytaine’s waterplane moments take one point per panel, a few % off on 4 m panels). Capytaine’s RAOs use vessel-hydro’s restoring, so that the RAOs compare the hydrodynamic coefficients. Warped quadrilaterals of meshFromHull are split into flat triangles and a back-to-back pair of panels at the forefoot is left out, so that both codes see one geometry. Both codes use e^{+iωt} here (Capytaine’s values conjugated) and the incident wave at the earth origin as phase reference.',
+      'Capytaine runs with Gauss-Legendre 2 panel quadrature and gf_singularities = "low_freq_with_rankine_part" (tools/capytaine/spec_hull_reference.py). With its one-point default the roll damping B44 came out 4 % of its scale lower on these panels (5.7 % from solveBem): the one-point wave part of the panels at the waterline, and of the lid panels on themselves, is the error there (docs/BEM.md). Capytaine’s RAOs are solved in the generator from its coefficients with the case’s mass matrix and restoring.',
+      'Measures, as in tests/hydro/bemSpecHull.test.ts: added mass and damping entry (i, j) against √(s_i s_j), s_i the largest diagonal value of DOF i over the periods; exciting forces and RAOs |z − z_ref| against the peak of the DOF over periods and headings; phases where the reference is at least 10 % of that peak; restoring (heave, roll, pitch) against the diagonal scale, the reference being the spec’s own hydrostatics (hullHydrostatics integrates the table of offsets exactly; Capytaine’s waterplane moments take one point per panel, a few % off on 4 m panels). Both RAOs use the same mass matrix and vessel-hydro’s restoring, so that the RAOs compare the hydrodynamic coefficients. Warped quadrilaterals of meshFromHull are split into flat triangles and a back-to-back pair of panels at the forefoot is left out, so that both codes see one geometry. Both codes use e^{+iωt} here (Capytaine’s values conjugated) and the incident wave at the earth origin as phase reference.',
     ],
     comparisons,
     plots,
     tables: [
-      {
-        caption: 'Not yet within the issue’s bounds (it.fails in the test, reported): radiation damping and RAOs',
-        head: ['quantity', 'worst error', 'where', 'bound of the issue'],
-        rows: [
-          ['radiation damping B(ω), all 36 entries, against √(s_i s_j)', `${(b.worst * 100).toFixed(1)} %`, b.where, '3 %'],
-          ['RAOs ξ(ω, β), no external damping, against each DOF’s peak', `${(xi.amplitude.worst * 100).toFixed(1)} %`, xi.amplitude.where, '3 %'],
-        ],
-      },
       { caption: 'Restoring (weight terms included) against hullHydrostatics of the table of offsets', head: ['entry', 'vessel-hydro (panels)', 'offsets of specs/psv.json', 'error / diagonal scale'], rows },
     ],
   };
