@@ -21,12 +21,14 @@ describe('validation report', () => {
     expect(report.sections.map((s) => s.id)).toEqual(['raos', 'catenary', 'hydrostatics', 'decay', 'spectra', 'bem']);
   });
 
-  it('compares the panel method with Capytaine on the spec hull: A, X, phases and restoring (B and RAOs shown apart)', () => {
+  it('compares the panel method with Capytaine on the spec hull: A, B, X, phases, RAOs and restoring', () => {
     const bem = report.sections.find((s) => s.id === 'bem')!;
-    expect(bem.comparisons).toHaveLength(4);
+    expect(bem.comparisons).toHaveLength(6);
     // 36 entries per period for A and B; 6 DOFs per period and heading for X and ξ.
     expect(bem.comparisons.find((c) => c.name.includes('added mass'))!.count).toBeGreaterThanOrEqual(36 * 8);
+    expect(bem.comparisons.find((c) => c.name.includes('radiation damping'))!.count).toBeGreaterThanOrEqual(36 * 8);
     expect(bem.comparisons.find((c) => c.name.includes('exciting force X'))!.count).toBeGreaterThanOrEqual(6 * 8 * 3);
+    expect(bem.comparisons.find((c) => c.name.includes('RAOs'))!.count).toBeGreaterThanOrEqual(6 * 8 * 3);
     expect(bem.plots.length).toBeGreaterThanOrEqual(12);
     for (const p of bem.plots) expect(Array.from(p.series[0]!.y).every(Number.isFinite)).toBe(true);
   });
