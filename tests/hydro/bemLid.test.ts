@@ -13,7 +13,7 @@ import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { solveBem } from '../../src/hydro/bem/solver.js';
 import type { HydroDatabase } from '../../src/hydro/database.js';
-import { meshOf } from './bemHelpers.js';
+import { caseBodies, loadCase, meshOf } from './bemHelpers.js';
 
 interface Variant { addedMass: number[]; damping: number[] }
 interface Level {
@@ -86,6 +86,25 @@ describe('irregular-frequency lid under refinement (cylinder, T = 2.5 s)', () =>
         const fromDefault = Math.abs(level.results.default.lid.damping[k]! - finest.damping[k]!);
         const fromAccurate = Math.abs(level.results.accurate.lid.damping[k]! - finest.damping[k]!);
         expect(fromAccurate, `B ${study.dofs[k]}`).toBeLessThan(fromDefault);
+      }
+    }
+  });
+
+  it('the answer does not depend on how far below z = 0 the lid lies (0.1 % … 3 % of a lid cell), as it must not', () => {
+    // cylinder.json's hull and lid (rings 2/3 m wide); the exact image and 2k/r₁ integrals keep the lid rows right as
+    // the lid approaches its image, where a one-point rule (Capytaine's default) drifts towards the no-lid answer
+    const c = loadCase('cylinder');
+    const b = c.bodies[0]!;
+    const at = (fraction: number): HydroDatabase => {
+      const lid = meshOf(b.lidVertices.map((v) => [v[0]!, v[1]!, (-fraction * 2) / 3]), b.lidPanels, 'lid');
+      return solveBem([{ ...caseBodies(c, false)[0]!, lid }], { periods: [2.5], headings: [], rho: c.rho, g: c.g });
+    };
+    const reference = at(0.01);
+    for (const fraction of [0.001, 0.03]) {
+      const db = at(fraction);
+      for (const i of [0, 2, 4]) {
+        expect(Math.abs(db.damping(0)[i]![i]! - reference.damping(0)[i]![i]!) / reference.damping(0)[i]![i]!, `B${i + 1}${i + 1} at ${fraction}`).toBeLessThan(0.002);
+        expect(Math.abs(db.addedMass(0)[i]![i]! - reference.addedMass(0)[i]![i]!) / reference.addedMass(0)[i]![i]!, `A${i + 1}${i + 1} at ${fraction}`).toBeLessThan(0.002);
       }
     }
   });
