@@ -56,7 +56,7 @@ function negligible(scale: Float64Array, i: number): boolean {
  * references use Capytaine's Gauss-Legendre 2 panel quadrature and, in deep water, gf_singularities =
  * "low_freq_with_rankine_part" (tools/capytaine/bem_references.py). With Capytaine's defaults (one point per panel for
  * the whole wave part, 2k/r₁ included) the lid cases differed by up to 5 % at the shortest periods: the lid panels lie
- * 1 % of a panel size below z = 0, so the one-point 2k/r₁ of a lid panel's self-influence is about 50 k·A / size, far
+ * 1 % of a panel size below z = 0, so the one-point 2k/r₁ of a lid panel's self-influence is about 100 k·A / size, far
  * from its integral; more accurate Capytaine settings and a mesh refinement study agree with this solver
  * (docs/BEM.md, "Irregular frequencies: the lid"). `wigley_depth` is the same hull in water 4 m deep.
  */
