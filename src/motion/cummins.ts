@@ -246,6 +246,11 @@ export class CumminsModel implements MotionModel {
   private startTime = 0;
   private gridSteps = 0;
   private modelTime = 0;
+  // Grid step whose trial step (advance to a time between grid points) left its end state in yNext, or −1: the next
+  // step() from that grid point takes it instead of integrating the same step again.
+  private trialGrid = -1;
+  // Grid step whose k1 = f(y) is already known (f(yNext) of the trial step that ended there), or −1.
+  private slopeGrid = -1;
 
   /** Builds the model: checks the options, fits (or takes) the radiation memory, prepares the excitation; see {@link CumminsModelOptions}. */
   constructor(options: CumminsModelOptions) {
@@ -592,6 +597,8 @@ export class CumminsModel implements MotionModel {
     this.memoryPast1.fill(0);
     this.phasorIndex = NaN;
     this.excitationIndex.fill(NaN);
+    this.trialGrid = -1;
+    this.slopeGrid = -1;
     this.output(this.y, null, 0);
   }
 
@@ -728,7 +735,8 @@ export class CumminsModel implements MotionModel {
   private derivative(theta: number, y: Float64Array, excitation: Float64Array, out: Float64Array): void {
     const n = this.n;
     const force = this.force;
-    const t = this.gridTime() + theta * this.timeStep;
+    // start + (steps + θ)·h: the end of a step (θ = 1) is bitwise the next step's start, so loads that cache on t hit.
+    const t = this.startTime + (this.gridSteps + theta) * this.timeStep;
     for (let d = 0; d < n; d++) force[d] = excitation[d]!;
     if (this.loads.length > 0) {
       const xs = this.xScratch;
@@ -837,7 +845,8 @@ export class CumminsModel implements MotionModel {
     const eHalf = this.excitation(base + 1);
     const e1 = this.excitation(base + 2);
     const { k1, k2, k3, k4, stage } = this;
-    this.derivative(0, y, e0, k1);
+    if (this.slopeGrid === this.gridSteps) k1.set(this.fNext);
+    else this.derivative(0, y, e0, k1);
     for (let k = 0; k < size; k++) stage[k] = y[k]! + 0.5 * h * k1[k]!;
     this.derivative(0.5, stage, eHalf, k2);
     for (let k = 0; k < size; k++) stage[k] = y[k]! + 0.5 * h * k2[k]!;
@@ -851,10 +860,15 @@ export class CumminsModel implements MotionModel {
   private step(): void {
     if (this.convLength > 0) this.convolutionHistory();
     this.yStart.set(this.y);
-    this.rungeKutta(this.yNext);
+    // A trial step from this grid point already integrated it (same state, excitation and memory): take its result,
+    // and its f(yNext) is the next step's first slope.
+    const fromTrial = this.trialGrid === this.gridSteps;
+    if (!fromTrial) this.rungeKutta(this.yNext);
+    this.trialGrid = -1;
     this.checkDivergence(this.yNext, this.gridTime() + this.timeStep);
     this.y.set(this.yNext);
     this.gridSteps++;
+    this.slopeGrid = fromTrial ? this.gridSteps : -1;
   }
 
   /** The next step without committing it (for interpolation); fNext = f(yNext). */
@@ -862,6 +876,7 @@ export class CumminsModel implements MotionModel {
     // The history update belongs to the step: done for the trial, undone after it.
     if (this.convLength > 0) this.convolutionHistory();
     this.rungeKutta(this.yNext);
+    this.trialGrid = this.gridSteps;
     const e1 = this.excitation(2 * this.gridSteps + 2);
     // f(yNext) with the memory of the end of the step (θ = 1).
     this.derivative(1, this.yNext, e1, this.fNext);
