@@ -25,6 +25,11 @@ import type { HydroDatabase } from './database.js';
 import type { IrregularSea } from '../environment/irregular.js';
 import type { DirectionalSpreading, WaveSpectrum } from '../environment/spectra.js';
 
+/** Calls of {@link DriftLoads} phases by rotation before the next exact evaluation. */
+const MAX_ROTATIONS = 64;
+/** Relative time round-off within which a call counts as the next rotated time (8 ε). */
+const TIME_SLACK = 8 * Number.EPSILON;
+
 /** Typed error of the drift loads (`drift.*` codes). */
 export class DriftError extends VesselHydroError {
   /** Error name, `DriftError`. */
@@ -138,8 +143,17 @@ export class DriftLoads {
   /** Aᵢ D_k(ωᵢ, βᵢ), row-major per active DOF. */
   private readonly weighted: Float64Array;
   private readonly active: Int32Array;
+  // cos ψᵢ and sin ψᵢ, ψᵢ = ωᵢ t + φᵢ, at phaseTime: exact at anchorTime, then rotated by the learnt time step
+  // (stepDelta, rotations cos ωᵢδ and sin ωᵢδ) for up to MAX_ROTATIONS calls at anchorTime + kδ.
   private readonly cos: Float64Array;
   private readonly sin: Float64Array;
+  private readonly stepCos: Float64Array;
+  private readonly stepSin: Float64Array;
+  private phaseTime = NaN;
+  private anchorTime = NaN;
+  private rotations = 0;
+  private stepDelta = 0;
+  private candidateDelta = NaN;
 
   /** Tabulates D at the sea's components; throws DriftError for a database without drift or directions outside its headings. */
   constructor(options: Readonly<DriftLoadsOptions>) {
@@ -179,6 +193,8 @@ export class DriftLoads {
     });
     this.cos = new Float64Array(sea.count);
     this.sin = new Float64Array(sea.count);
+    this.stepCos = new Float64Array(sea.count);
+    this.stepSin = new Float64Array(sea.count);
   }
 
   /** Adds the drift loads at time `t` [s] into `out` (6N); `pose` and `velocity` are not used (mean position). */
@@ -199,16 +215,12 @@ export class DriftLoads {
       return this.current;
     }
     const m = this.count;
+    this.phases(t);
     let qc = 0;
     let qs = 0;
     for (let i = 0; i < m; i++) {
-      const psi = this.omega[i]! * t + this.phase[i]!;
-      const c = Math.cos(psi);
-      const s = Math.sin(psi);
-      this.cos[i] = c;
-      this.sin[i] = s;
-      qc += this.amplitude[i]! * c;
-      qs += this.amplitude[i]! * s;
+      qc += this.amplitude[i]! * this.cos[i]!;
+      qs += this.amplitude[i]! * this.sin[i]!;
     }
     for (let j = 0; j < this.active.length; j++) {
       let pc = 0;
@@ -222,6 +234,54 @@ export class DriftLoads {
       this.current[this.active[j]!] = scale * (pc * qc + ps * qs);
     }
     return this.current;
+  }
+
+  /**
+   * cos ψᵢ(t) and sin ψᵢ(t) into {@link cos} and {@link sin}. A time-domain model asks at equally spaced times (the
+   * Runge–Kutta half steps): once the same spacing δ has come twice in a row, a call at anchorTime + kδ rotates the
+   * previous values by ωᵢδ (two products per component instead of a cosine and a sine) for up to MAX_ROTATIONS calls,
+   * then re-anchors on the exact values. The rotated phases are those of anchorTime + kδ, used only when t is that time
+   * to within TIME_SLACK relative round-off (phase error ≤ ωᵢ·8ε·|t|, the size of the round-off of ωᵢt itself).
+   */
+  private phases(t: number): void {
+    if (t === this.phaseTime) return;
+    const m = this.count;
+    const cos = this.cos;
+    const sin = this.sin;
+    const delta = this.stepDelta;
+    const slack = TIME_SLACK * Math.max(1, Math.abs(t));
+    if (delta > 0 && this.rotations < MAX_ROTATIONS && Math.abs(t - (this.anchorTime + (this.rotations + 1) * delta)) <= slack) {
+      const rc = this.stepCos;
+      const rs = this.stepSin;
+      for (let i = 0; i < m; i++) {
+        const c = cos[i]!;
+        const s = sin[i]!;
+        cos[i] = c * rc[i]! - s * rs[i]!;
+        sin[i] = s * rc[i]! + c * rs[i]!;
+      }
+      this.rotations++;
+    } else {
+      const spacing = t - this.phaseTime;
+      for (let i = 0; i < m; i++) {
+        const psi = this.omega[i]! * t + this.phase[i]!;
+        cos[i] = Math.cos(psi);
+        sin[i] = Math.sin(psi);
+      }
+      this.anchorTime = t;
+      this.rotations = 0;
+      // A new spacing seen twice in a row becomes the rotation step (a spacing close to the current one is kept).
+      if (spacing > 0 && Number.isFinite(spacing)) {
+        if (Math.abs(spacing - this.candidateDelta) <= slack && !(Math.abs(spacing - delta) <= 1e-6 * spacing)) {
+          this.stepDelta = spacing;
+          for (let i = 0; i < m; i++) {
+            this.stepCos[i] = Math.cos(this.omega[i]! * spacing);
+            this.stepSin[i] = Math.sin(this.omega[i]! * spacing);
+          }
+        }
+        this.candidateDelta = spacing;
+      }
+    }
+    this.phaseTime = t;
   }
 }
 

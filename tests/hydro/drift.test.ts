@@ -153,6 +153,45 @@ describe('DriftLoads', () => {
     expect(early / full).toBeCloseTo((0.5 * (1 - Math.cos(Math.PI / 4))) ** 2, 12);
   });
 
+  it("Newman's force at a time-domain model's half steps over 3 h (phases by rotation), and at scattered times, equals the double sum to 1e-11 of its range", () => {
+    const sea = irregularSea(spectrum, { count: 40, seed: 5, heading: 0.2 });
+    const d = Array.from({ length: sea.count }, (_, i) => meanDriftCoefficients(db, sea.omega[i]!, sea.direction[i]!));
+    const doubleSum = (t: number): number => {
+      let sum = 0;
+      for (let i = 0; i < sea.count; i++) {
+        for (let j = 0; j < sea.count; j++) {
+          const psi = sea.omega[i]! * t + sea.phase[i]! - sea.omega[j]! * t - sea.phase[j]!;
+          sum += sea.amplitude[i]! * sea.amplitude[j]! * 0.5 * (d[i]![0]! + d[j]![0]!) * Math.cos(psi);
+        }
+      }
+      return sum;
+    };
+    const h = 0.05;
+    const start = 12.3;
+    const loads = new DriftLoads({ database: db, sea });
+    const errors: number[] = [];
+    const values: number[] = [];
+    // CumminsModel's stage times start + (n + θ) h, θ = 0, ½, ½, 1 (the repeated ones are cached).
+    for (let n = 0; n < 216000; n++) {
+      for (const theta of [0, 0.5, 0.5, 1]) {
+        const t = start + (n + theta) * h;
+        const value = loads.evaluate(t)[0]!;
+        if (n % 4999 === 0 && theta === 0.5) {
+          const expected = doubleSum(t);
+          errors.push(Math.abs(value - expected));
+          values.push(Math.abs(expected));
+        }
+      }
+    }
+    const range = Math.max(...values);
+    expect(range).toBeGreaterThan(0);
+    expect(Math.max(...errors) / range).toBeLessThan(1e-11);
+    // Scattered times (each one exact), going back and forth.
+    for (const t of [5000.01, 3.7, 10799.95, 10799.975, 10800, 10800.025, 7.1, 7.1, 2000]) {
+      expect(Math.abs(loads.evaluate(t)[0]! - doubleSum(t)) / range, `t = ${t}`).toBeLessThan(1e-11);
+    }
+  });
+
   it('mean offset under mean drift equals K⁻¹F̄ within 2 % (FossenModel surge), and under Newman slow drift within 2 % over 10 h (RK4 surge oscillator)', () => {
     const sea = irregularSea(spectrum, { count: 200, seed: 11 });
     const meanLoads = new DriftLoads({ database: db, sea, model: 'mean' });
