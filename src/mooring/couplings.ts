@@ -11,6 +11,7 @@ import { Fender, Hawser } from './hawser.js';
 import type { MooringLine } from './line.js';
 import type { MooringSystem } from './system.js';
 import { zeroMatrix } from '../math/matrix.js';
+import { rotationZyx } from './pose.js';
 
 /** A body's mooring in a {@link CouplingLoads}: which body it holds and its lines. */
 export interface BodyMooring {
@@ -66,6 +67,9 @@ export class CouplingLoads {
   readonly lineBroken: Uint8Array;
   private readonly lineBody: Int32Array;
   private readonly bodyPose = new Float64Array(6);
+  /** Each body's rotation matrix at the poses being evaluated (9 per body), computed once for all its links and lines. */
+  private readonly rotations: Float64Array;
+  private readonly rotation = new Float64Array(9);
 
   /** Collects the couplings; throws MooringError `mooring.invalid-input` for a link or mooring on a body ≥ `bodyCount`. */
   constructor(options: Readonly<CouplingLoadsOptions>) {
@@ -106,6 +110,7 @@ export class CouplingLoads {
     this.fenderGaps = new Float64Array(this.fenders.length);
     this.lineTensions = new Float64Array(lines.length);
     this.lineBroken = new Uint8Array(lines.length);
+    this.rotations = new Float64Array(9 * bodyCount);
   }
 
   /**
@@ -129,26 +134,30 @@ export class CouplingLoads {
     if (pose.length < n || (out !== null && out.length < n)) {
       throw new MooringError('mooring.buffer-too-small', `couplingLoads needs poses and loads of ${n} numbers (6 per body), got ${pose.length} and ${out === null ? '-' : out.length}.`, { field: pose.length < n ? 'pose' : 'out' });
     }
+    const rotations = this.rotations;
+    const rotation = this.rotation;
+    const bodyPose = this.bodyPose;
+    for (let b = 0; b < this.bodyCount; b++) {
+      for (let k = 0; k < 6; k++) bodyPose[k] = pose[6 * b + k]!;
+      rotationZyx(bodyPose, rotation);
+      for (let k = 0; k < 9; k++) rotations[9 * b + k] = rotation[k]!;
+    }
     for (let i = 0; i < this.hawsers.length; i++) {
       const hawser = this.hawsers[i]!;
-      if (out !== null) hawser.addLoads(pose, out);
-      else hawser.update(pose);
+      hawser.evaluateRotated(pose, rotations, out);
       this.hawserTensions[i] = hawser.tension;
     }
     for (let i = 0; i < this.fenders.length; i++) {
       const fender = this.fenders[i]!;
-      if (out !== null) fender.addLoads(pose, out);
-      else fender.update(pose);
+      fender.evaluateRotated(pose, rotations, out);
       this.fenderLoads[i] = fender.tension;
       this.fenderGaps[i] = fender.distance - fender.freeLength;
     }
-    const bodyPose = this.bodyPose;
     for (let i = 0; i < this.lines.length; i++) {
       const line = this.lines[i]!;
       const body = this.lineBody[i]!;
       for (let k = 0; k < 6; k++) bodyPose[k] = pose[6 * body + k]!;
-      if (out !== null) line.addLoads(bodyPose, out, 6 * body);
-      else line.update(bodyPose);
+      line.evaluateRotated(bodyPose, rotations, body, out, 6 * body);
       this.lineTensions[i] = line.fairleadTension;
       this.lineBroken[i] = line.broken ? 1 : 0;
     }

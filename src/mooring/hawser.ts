@@ -146,6 +146,8 @@ abstract class Link {
   private readonly rotation = new Float64Array(9);
   private readonly pose = new Float64Array(6);
   private readonly jacobianScratch = new Float64Array(9);
+  /** Each body's rotation matrix (9 per body) for the evaluation under way ({@link updateRotated}), else null. */
+  private givenRotations: Float64Array | null = null;
 
   protected constructor(options: Readonly<SpringLinkOptions>, kind: string, pretension: number, table: PiecewiseLinearLaw | null) {
     this.bodyA = options.bodyA ?? 0;
@@ -229,7 +231,10 @@ abstract class Link {
       throw new MooringError('mooring.buffer-too-small', `link needs the poses of body ${body} (${6 * body + 6} numbers), got ${poses.length}.`, { field: 'poses' });
     }
     for (let i = 0; i < 6; i++) this.pose[i] = poses[6 * body + i]!;
-    rotatePoint(rotationZyx(this.pose, this.rotation), point, lever);
+    const given = this.givenRotations;
+    if (given === null) rotationZyx(this.pose, this.rotation);
+    else for (let i = 0; i < 9; i++) this.rotation[i] = given[9 * body + i]!;
+    rotatePoint(this.rotation, point, lever);
     for (let i = 0; i < 3; i++) out[i] = this.pose[i]! + lever[i]!;
   }
 
@@ -251,6 +256,22 @@ abstract class Link {
     const f = this.forceOnB;
     addBodyLoad(out, this.bodyB, this.leverB, f, 1);
     addBodyLoad(out, this.bodyA, this.leverA, f, -1);
+  }
+
+  /**
+   * {@link update} (with `out`: {@link addLoads}) taking each body's rotation matrix from `rotations` (row-major, 9 per
+   * body: `rotationZyx` of its pose) instead of computing it: the same numbers, for a caller that evaluates many links
+   * and lines at one set of poses (`CouplingLoads`).
+   * @internal
+   */
+  evaluateRotated(poses: ArrayLike<number>, rotations: Float64Array, out: Float64Array | number[] | null): void {
+    this.givenRotations = rotations;
+    try {
+      if (out === null) this.update(poses);
+      else this.addLoads(poses, out);
+    } finally {
+      this.givenRotations = null;
+    }
   }
 
   /**

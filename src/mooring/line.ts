@@ -128,8 +128,24 @@ export class MooringLine {
    * @throws MooringError when the pose puts the fairlead below the seabed or out of reach of the line.
    */
   update(pose: ArrayLike<number>): this {
+    return this.solveAt(pose, rotationZyx(pose, this.rotation));
+  }
+
+  /**
+   * {@link update} (with `out`: {@link addLoads} at offset `offset`) taking the body's rotation matrix from
+   * `rotations[9·body …]` (row-major, `rotationZyx` of `pose`) instead of computing it: the same numbers, for a caller
+   * that evaluates many lines at one pose (`CouplingLoads`).
+   * @internal
+   */
+  evaluateRotated(pose: ArrayLike<number>, rotations: Float64Array, body: number, out: Float64Array | number[] | null, offset: number): void {
+    const rotation = this.rotation;
+    for (let i = 0; i < 9; i++) rotation[i] = rotations[9 * body + i]!;
+    this.solveAt(pose, rotation);
+    if (out !== null) this.addTo(out, offset);
+  }
+
+  private solveAt(pose: ArrayLike<number>, rotation: Float64Array): this {
     const a = this.anchor;
-    const rotation = rotationZyx(pose, this.rotation);
     const lever = rotatePoint(rotation, this.fairlead, this.lever);
     const p = this.fairleadPosition;
     p[0] = (pose[0] ?? 0) + lever[0]!;
@@ -184,6 +200,10 @@ export class MooringLine {
   /** Solves for `pose` and adds the force and moment on the body into `out[offset .. offset + 5]`. */
   addLoads(pose: ArrayLike<number>, out: Float64Array | number[], offset = 0): void {
     this.update(pose);
+    this.addTo(out, offset);
+  }
+
+  private addTo(out: Float64Array | number[], offset: number): void {
     for (let i = 0; i < 3; i++) {
       out[offset + i] = out[offset + i]! + this.force[i]!;
       out[offset + 3 + i] = out[offset + 3 + i]! + this.moment[i]!;

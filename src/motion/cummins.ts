@@ -215,8 +215,10 @@ export class CumminsModel implements MotionModel {
   // Excitation.
   private readonly waveCount: number;
   private readonly waveOmega: Float64Array;
-  private readonly waveRe: Float64Array; // [i * n + dof]
+  private readonly waveRe: Float64Array; // [dof * count + i]
   private readonly waveIm: Float64Array;
+  private readonly rampedCos: Float64Array; // ramp · cos ωᵢt of the excitation being summed
+  private readonly rampedSin: Float64Array;
   private readonly phasorCos: Float64Array;
   private readonly phasorSin: Float64Array;
   private readonly halfCos: Float64Array;
@@ -458,10 +460,12 @@ export class CumminsModel implements MotionModel {
       const ai = c.amplitude * Math.sin(phase);
       excitationAt(db, c.omega, c.direction - this.heading, x);
       for (let d = 0; d < n; d++) {
-        this.waveRe[i * n + d] = ar * x[2 * d]! - ai * x[2 * d + 1]!;
-        this.waveIm[i * n + d] = ar * x[2 * d + 1]! + ai * x[2 * d]!;
+        this.waveRe[d * count + i] = ar * x[2 * d]! - ai * x[2 * d + 1]!;
+        this.waveIm[d * count + i] = ar * x[2 * d + 1]! + ai * x[2 * d]!;
       }
     }
+    this.rampedCos = new Float64Array(count);
+    this.rampedSin = new Float64Array(count);
     this.phasorCos = new Float64Array(count);
     this.phasorSin = new Float64Array(count);
     this.halfCos = Float64Array.from(this.waveOmega, (w) => Math.cos(0.5 * w * timeStep));
@@ -685,15 +689,20 @@ export class CumminsModel implements MotionModel {
     this.phasorIndex = index;
     const elapsed = t - this.startTime;
     const ramp = this.rampDuration > 0 && elapsed < this.rampDuration ? 0.5 * (1 - Math.cos((Math.PI * elapsed) / this.rampDuration)) : 1;
-    // Coefficients are stored component-major ([i·n + d]) so that one pass over the components serves every DOF.
+    // Coefficients are stored DOF-major ([d·count + i]): each DOF's sum runs over contiguous components in a local.
     const re = this.waveRe;
     const im = this.waveIm;
-    out.fill(0);
+    const rc = this.rampedCos;
+    const rs = this.rampedSin;
     for (let i = 0; i < count; i++) {
-      const c = ramp * pc[i]!;
-      const s = ramp * ps[i]!;
-      const base = i * n;
-      for (let d = 0; d < n; d++) out[d] = out[d]! + re[base + d]! * c - im[base + d]! * s;
+      rc[i] = ramp * pc[i]!;
+      rs[i] = ramp * ps[i]!;
+    }
+    for (let d = 0; d < n; d++) {
+      const base = d * count;
+      let sum = 0;
+      for (let i = 0; i < count; i++) sum = sum + re[base + i]! * rc[i]! - im[base + i]! * rs[i]!;
+      out[d] = sum;
     }
     return out;
   }

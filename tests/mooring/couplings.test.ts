@@ -57,6 +57,23 @@ describe('CouplingLoads', () => {
     expect(values[6]).toBe(mooring.lines[0]!.fairleadTension);
   });
 
+  it('with both bodies rolled, pitched and yawed (one rotation per body shared by its links and lines) the loads equal each element on its own to 1e-12', () => {
+    const { placement, hawsers, fenders, mooring, couplings } = sideBySide();
+    const pose = [...placement];
+    pose.splice(0, 6, 2, -1.5, 0.3, 0.03, -0.02, 0.05);
+    pose.splice(6, 6, -1, 58.7, -0.2, -0.04, 0.015, -0.03);
+    const out = new Float64Array(12);
+    couplings.loads(0, pose, new Float64Array(12), out);
+    const expected = new Float64Array(12);
+    for (const link of [...hawsers, ...fenders]) link.addLoads(pose, expected);
+    const tensions = [...hawsers, ...fenders].map((l) => l.tension);
+    for (const line of mooring.lines) line.addLoads(pose.slice(0, 6), expected, 0);
+    const scale = Math.max(...Array.from(expected, Math.abs));
+    for (let i = 0; i < 12; i++) expect(Math.abs(out[i]! - expected[i]!) / scale, `load ${i}`).toBeLessThan(1e-12);
+    expect([...couplings.hawserTensions, ...couplings.fenderLoads]).toEqual(tensions);
+    expect(tensions.filter((t) => t !== 0).length).toBeGreaterThan(2);
+  });
+
   it('its 12×12 stiffness equals central differences of its loads', () => {
     const { placement, couplings } = sideBySide();
     const pose = [...placement];
