@@ -169,7 +169,9 @@ export class CatenarySolution {
     const ea = input.ea;
     const w = input.weight;
     const cb = input.seabedFriction ?? 0;
-    validate(xf, zf, length, ea, w, cb);
+    // The checks of validate inline (no call per solve); validate itself runs only to throw its message.
+    const valid = length > 0 && length < Infinity && xf >= 0 && xf < Infinity && ea > 0 && w >= 0 && w < Infinity && cb >= 0 && cb < Infinity && zf >= -1e-9 * length && zf < Infinity;
+    if (!valid) validate(xf, zf, length, ea, w, cb);
     if (zf < 0) zf = 0; // within the round-off band accepted by validate
     this.horizontalSpan = xf;
     this.verticalSpan = zf;

@@ -382,5 +382,26 @@ describe('solveCatenary: errors', () => {
       expect((caught as MooringError).field).toBe(field);
       expect((caught as MooringError).message).toBe(message);
     }
+    // Non-finite values of every input (the solver checks them inline before its per-field messages).
+    const nonFinite: [Partial<CatenaryInput>, string][] = [
+      [{ length: Infinity }, 'length'], [{ length: Number.NaN }, 'length'],
+      [{ horizontalSpan: Infinity }, 'horizontalSpan'], [{ ea: Number.NaN }, 'ea'],
+      [{ weight: Infinity }, 'weight'], [{ weight: Number.NaN }, 'weight'],
+      [{ seabedFriction: Infinity }, 'seabedFriction'], [{ seabedFriction: Number.NaN }, 'seabedFriction'],
+      [{ verticalSpan: Infinity }, 'verticalSpan'], [{ verticalSpan: Number.NaN }, 'verticalSpan'], [{ verticalSpan: -Infinity }, 'verticalSpan'],
+    ];
+    for (const [change, field] of nonFinite) {
+      let caught: unknown;
+      try {
+        solveCatenary({ ...ok, ...change });
+      } catch (error) {
+        caught = error;
+      }
+      expect(caught, JSON.stringify(change)).toBeInstanceOf(MooringError);
+      expect((caught as MooringError).code).toBe('mooring.invalid-input');
+      expect((caught as MooringError).field).toBe(field);
+    }
+    // At the round-off band below the seabed the fairlead counts as on it.
+    expect(solveCatenary({ ...ok, verticalSpan: -1e-10 * ok.length }).verticalSpan).toBe(0);
   });
 });
