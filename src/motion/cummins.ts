@@ -215,8 +215,10 @@ export class CumminsModel implements MotionModel {
   // Excitation.
   private readonly waveCount: number;
   private readonly waveOmega: Float64Array;
-  private readonly waveRe: Float64Array; // [i * n + dof]
+  private readonly waveRe: Float64Array; // [dof * count + i]
   private readonly waveIm: Float64Array;
+  private readonly rampedCos: Float64Array; // ramp · cos ωᵢt of the excitation being summed
+  private readonly rampedSin: Float64Array;
   private readonly phasorCos: Float64Array;
   private readonly phasorSin: Float64Array;
   private readonly halfCos: Float64Array;
@@ -246,6 +248,11 @@ export class CumminsModel implements MotionModel {
   private startTime = 0;
   private gridSteps = 0;
   private modelTime = 0;
+  // Grid step whose trial step (advance to a time between grid points) left its end state in yNext, or −1: the next
+  // step() from that grid point takes it instead of integrating the same step again.
+  private trialGrid = -1;
+  // Grid step whose k1 = f(y) is already known (f(yNext) of the trial step that ended there), or −1.
+  private slopeGrid = -1;
 
   /** Builds the model: checks the options, fits (or takes) the radiation memory, prepares the excitation; see {@link CumminsModelOptions}. */
   constructor(options: CumminsModelOptions) {
@@ -453,10 +460,12 @@ export class CumminsModel implements MotionModel {
       const ai = c.amplitude * Math.sin(phase);
       excitationAt(db, c.omega, c.direction - this.heading, x);
       for (let d = 0; d < n; d++) {
-        this.waveRe[i * n + d] = ar * x[2 * d]! - ai * x[2 * d + 1]!;
-        this.waveIm[i * n + d] = ar * x[2 * d + 1]! + ai * x[2 * d]!;
+        this.waveRe[d * count + i] = ar * x[2 * d]! - ai * x[2 * d + 1]!;
+        this.waveIm[d * count + i] = ar * x[2 * d + 1]! + ai * x[2 * d]!;
       }
     }
+    this.rampedCos = new Float64Array(count);
+    this.rampedSin = new Float64Array(count);
     this.phasorCos = new Float64Array(count);
     this.phasorSin = new Float64Array(count);
     this.halfCos = Float64Array.from(this.waveOmega, (w) => Math.cos(0.5 * w * timeStep));
@@ -592,6 +601,8 @@ export class CumminsModel implements MotionModel {
     this.memoryPast1.fill(0);
     this.phasorIndex = NaN;
     this.excitationIndex.fill(NaN);
+    this.trialGrid = -1;
+    this.slopeGrid = -1;
     this.output(this.y, null, 0);
   }
 
@@ -678,15 +689,20 @@ export class CumminsModel implements MotionModel {
     this.phasorIndex = index;
     const elapsed = t - this.startTime;
     const ramp = this.rampDuration > 0 && elapsed < this.rampDuration ? 0.5 * (1 - Math.cos((Math.PI * elapsed) / this.rampDuration)) : 1;
-    // Coefficients are stored component-major ([i·n + d]) so that one pass over the components serves every DOF.
+    // Coefficients are stored DOF-major ([d·count + i]): each DOF's sum runs over contiguous components in a local.
     const re = this.waveRe;
     const im = this.waveIm;
-    out.fill(0);
+    const rc = this.rampedCos;
+    const rs = this.rampedSin;
     for (let i = 0; i < count; i++) {
-      const c = ramp * pc[i]!;
-      const s = ramp * ps[i]!;
-      const base = i * n;
-      for (let d = 0; d < n; d++) out[d] = out[d]! + re[base + d]! * c - im[base + d]! * s;
+      rc[i] = ramp * pc[i]!;
+      rs[i] = ramp * ps[i]!;
+    }
+    for (let d = 0; d < n; d++) {
+      const base = d * count;
+      let sum = 0;
+      for (let i = 0; i < count; i++) sum = sum + re[base + i]! * rc[i]! - im[base + i]! * rs[i]!;
+      out[d] = sum;
     }
     return out;
   }
@@ -728,7 +744,8 @@ export class CumminsModel implements MotionModel {
   private derivative(theta: number, y: Float64Array, excitation: Float64Array, out: Float64Array): void {
     const n = this.n;
     const force = this.force;
-    const t = this.gridTime() + theta * this.timeStep;
+    // start + (steps + θ)·h: the end of a step (θ = 1) is bitwise the next step's start, so loads that cache on t hit.
+    const t = this.startTime + (this.gridSteps + theta) * this.timeStep;
     for (let d = 0; d < n; d++) force[d] = excitation[d]!;
     if (this.loads.length > 0) {
       const xs = this.xScratch;
@@ -837,7 +854,8 @@ export class CumminsModel implements MotionModel {
     const eHalf = this.excitation(base + 1);
     const e1 = this.excitation(base + 2);
     const { k1, k2, k3, k4, stage } = this;
-    this.derivative(0, y, e0, k1);
+    if (this.slopeGrid === this.gridSteps) k1.set(this.fNext);
+    else this.derivative(0, y, e0, k1);
     for (let k = 0; k < size; k++) stage[k] = y[k]! + 0.5 * h * k1[k]!;
     this.derivative(0.5, stage, eHalf, k2);
     for (let k = 0; k < size; k++) stage[k] = y[k]! + 0.5 * h * k2[k]!;
@@ -851,10 +869,15 @@ export class CumminsModel implements MotionModel {
   private step(): void {
     if (this.convLength > 0) this.convolutionHistory();
     this.yStart.set(this.y);
-    this.rungeKutta(this.yNext);
+    // A trial step from this grid point already integrated it (same state, excitation and memory): take its result,
+    // and its f(yNext) is the next step's first slope.
+    const fromTrial = this.trialGrid === this.gridSteps;
+    if (!fromTrial) this.rungeKutta(this.yNext);
+    this.trialGrid = -1;
     this.checkDivergence(this.yNext, this.gridTime() + this.timeStep);
     this.y.set(this.yNext);
     this.gridSteps++;
+    this.slopeGrid = fromTrial ? this.gridSteps : -1;
   }
 
   /** The next step without committing it (for interpolation); fNext = f(yNext). */
@@ -862,6 +885,7 @@ export class CumminsModel implements MotionModel {
     // The history update belongs to the step: done for the trial, undone after it.
     if (this.convLength > 0) this.convolutionHistory();
     this.rungeKutta(this.yNext);
+    this.trialGrid = this.gridSteps;
     const e1 = this.excitation(2 * this.gridSteps + 2);
     // f(yNext) with the memory of the end of the step (θ = 1).
     this.derivative(1, this.yNext, e1, this.fNext);
