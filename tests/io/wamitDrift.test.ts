@@ -75,7 +75,12 @@ describe('WAMIT .8 / .9 mean drift', () => {
     const head = db.meanDrift(iP, db.headingIndex(0));
     const beam = db.meanDrift(iP, db.headingIndex(Math.PI / 2));
     expect(Math.abs(head.surge / (0.5 * rhoG * 20) - 1)).toBeLessThan(0.05);
-    expect(Math.abs(beam.sway / (0.5 * rhoG * 100) - 1)).toBeLessThan(0.05);
+    // Beam seas: ½ρgA²L is the limit kT → ∞ (full reflection); with the 5 m draft some energy still passes below the
+    // hull (kT = 1.26 at 4 s, 2.24 at 3 s): below the limit, and closer to it at 3 s than at 4 s.
+    const beamAt = (period: number): number => db.meanDrift(db.periodIndex(period), db.headingIndex(Math.PI / 2)).sway / (0.5 * rhoG * 100);
+    expect(beamAt(4)).toBeLessThan(beamAt(3));
+    expect(beamAt(3)).toBeLessThan(1);
+    expect(beamAt(3)).toBeGreaterThan(0.92);
     const following = db.meanDrift(iP, db.headingIndex(Math.PI));
     expect(following.surge / head.surge).toBeCloseTo(-1, 2);
     expect(Math.abs(head.sway)).toBeLessThan(1e-6 * head.surge);

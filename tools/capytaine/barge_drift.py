@@ -28,10 +28,12 @@ L, B, T = body_spec['length'], body_spec['beam'], body_spec['draft']
 
 start = time.time()
 mesh = cpt.mesh_parallelepiped(size=(L, B, T), center=(0, 0, -T / 2), resolution=(30, 8, 4), name='barge')
-mesh = mesh.immersed_part()
+# The box's deck lies on z = 0 and immersed_part() keeps faces ON the free surface: keep the wetted faces only
+# (with the deck kept, generate_lid() finds no waterline and the deck panels themselves sat on the free surface).
+mesh = mesh.extract_faces(np.where(mesh.faces_centers[:, 2] < -1e-6)[0])
 zg = body_spec['zG']
-# A lid on the waterplane removes the irregular frequencies of the short periods.
-body = cpt.FloatingBody(mesh=mesh, lid_mesh=mesh.generate_lid(), dofs=cpt.rigid_body_dofs(rotation_center=(0, 0, 0)), center_of_mass=(0, 0, zg), mass=body_spec['mass'], name='barge')
+# A lid just below the waterplane removes the irregular frequencies of the short periods.
+body = cpt.FloatingBody(mesh=mesh, lid_mesh=mesh.generate_lid(z=-0.01 * T), dofs=cpt.rigid_body_dofs(rotation_center=(0, 0, 0)), center_of_mass=(0, 0, zg), mass=body_spec['mass'], name='barge')
 mass_matrix = np.array(body_spec['mass_matrix'])
 body.inertia_matrix = body.add_dofs_labels_to_matrix(mass_matrix)
 body.hydrostatic_stiffness = body.compute_hydrostatic_stiffness(rho=rho, g=g)
