@@ -181,14 +181,5 @@ export function parseBemArguments(argv: readonly string[]): BemArguments {
   };
 }
 
-/**
- * Splits `count` items over `workers` workers, interleaved (item i to worker i mod workers), so each gets a
- * spread of periods (short and long periods cost alike, but interleaving keeps the loads even anyway); no empty
- * groups.
- */
-export function splitInterleaved(count: number, workers: number): number[][] {
-  const n = Math.max(1, Math.min(workers, count));
-  const groups: number[][] = Array.from({ length: n }, () => []);
-  for (let i = 0; i < count; i++) groups[i % n]!.push(i);
-  return groups;
-}
+// The split of periods over workers is shared with the hull-to-motions page (src/hydro/databaseParts.ts).
+export { splitInterleaved } from '../src/index.js';

@@ -8,9 +8,24 @@ import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { basename, extname, join } from 'node:path';
 import { Worker, parentPort, workerData } from 'node:worker_threads';
-import { createPanelMesh, parseGdf, parseNemohMesh, parseStl, rigidBodyMassMatrix, solveBem, VesselHydroError, writeGdf, writeWamit, type PanelMesh } from '../src/index.js';
-import { parseBemArguments, splitInterleaved, USAGE, type BemArguments } from './args.js';
-import { databaseData, mergeByPeriod, transferables, type DatabaseData } from './database.js';
+import {
+  createPanelMesh,
+  databaseData,
+  databaseTransferables,
+  mergeByPeriod,
+  parseGdf,
+  parseNemohMesh,
+  parseStl,
+  rigidBodyMassMatrix,
+  solveBem,
+  splitInterleaved,
+  VesselHydroError,
+  writeGdf,
+  writeWamit,
+  type DatabaseData,
+  type PanelMesh,
+} from '../src/index.js';
+import { parseBemArguments, USAGE, type BemArguments } from './args.js';
 
 /** A mesh as arrays (vertices [m], 4 indices per panel), with its lid panels when the file has them. */
 interface MeshArrays {
@@ -103,7 +118,7 @@ export function runWorker(): void {
   if (!port || !job?.vesselHydroBem) return;
   try {
     const data = solveJob(job, (done, total) => port.postMessage({ type: 'progress', done, total } satisfies WorkerMessage));
-    port.postMessage({ type: 'result', data } satisfies WorkerMessage, transferables(data));
+    port.postMessage({ type: 'result', data } satisfies WorkerMessage, databaseTransferables(data));
   } catch (e) {
     port.postMessage({ type: 'error', message: describeError(e) } satisfies WorkerMessage);
   }

@@ -1,9 +1,9 @@
 /**
  * Hull to motions, in the browser: a Vessel.js ship spec (one of specs/ or an upload) is panelled by
  * `meshFromHull` at the chosen draft and panel size (or a WAMIT .gdf is uploaded), drawn as panels, solved by the
- * panel-method solver (`solveBem`) in a Web Worker with progress and Cancel, and shown as A(T), B(T), |X|(T) and
- * the RAOs against period beside the closed form of the same ship (Jensen et al. 2004). The WAMIT files of the
- * result (`writeWamit`) and the mesh (`writeGdf`) can be downloaded.
+ * panel-method solver (`solveBem`) in a small pool of Web Workers (the periods split over them) with progress and
+ * Cancel, and shown as A(T), B(T), |X|(T) and the RAOs against period beside the closed form of the same ship
+ * (Jensen et al. 2004). The WAMIT files of the result (`writeWamit`) and the mesh (`writeGdf`) can be downloaded.
  */
 import { criticalDampingMatrix, solveRaos, type HydroDatabase, type RaoTable } from 'vessel-hydro';
 import { PanelMeshObject } from 'vessel-hydro/three';
@@ -47,7 +47,7 @@ document.body.classList.add('vh-htm');
 // Left column: title, then the charts.
 const title = createPanel('Hull to motions: panel method in the browser');
 title.root.classList.add('vh-hud');
-createNote(title.body, 'Pick a ship spec or upload one (.json) or a WAMIT mesh (.gdf), choose draft and panel size, and solve the radiation and diffraction problem here, in a Web Worker. Dashed red: the closed form of the same ship.');
+createNote(title.body, 'Pick a ship spec or upload one (.json) or a WAMIT mesh (.gdf), choose draft and panel size, and solve the radiation and diffraction problem here, in Web Workers (one per core). Dashed red: the closed form of the same ship.');
 const back = document.createElement('a');
 back.href = './index.html';
 back.className = 'vh-back';
@@ -153,7 +153,7 @@ interface ShownResult extends SolveResult {
 }
 
 /** Solves the current case in the worker; the plots and downloads change only when it finishes. */
-async function solve(): Promise<{ elapsedMs: number; panelCount: number; periods: number }> {
+async function solve(): Promise<{ elapsedMs: number; workerMs: number[]; workers: number; panelCount: number; periods: number }> {
   const c = current;
   if (!c) throw new Error('No mesh to solve.');
   const p = controls.params;
@@ -169,7 +169,7 @@ async function solve(): Promise<{ elapsedMs: number; panelCount: number; periods
   result = { ...r, jensen: c.jensen };
   replot(p);
   downloads.set(c.baseName, r.db, c.mesh);
-  return { elapsedMs: r.elapsedMs, panelCount: c.mesh.panelCount, periods: request.periods.length };
+  return { elapsedMs: r.elapsedMs, workerMs: r.workerMs, workers: r.workerMs.length, panelCount: c.mesh.panelCount, periods: request.periods.length };
 }
 
 const controls = createControls(params, {
@@ -197,7 +197,7 @@ const hook: VesselHydroHook<Values> = {
   ready: false,
 };
 Object.assign(hook, {
-  /** Solves the current case (as the Solve button); resolves with the time taken. */
+  /** Solves the current case (as the Solve button); resolves with the wall time, each worker's time [ms] and the case size. */
   solve: () => solve(),
   /** Cancels a running solve. */
   cancel: () => solver.cancel(),
@@ -205,6 +205,8 @@ Object.assign(hook, {
   progress: () => solver.progress.value,
   /** Whether a solve is running. */
   solving: () => solver.running,
+  /** Workers of the running (or last) solve. */
+  workers: () => solver.workerCount,
   /** The mesh drawn: name, panel count, panels drawn. */
   mesh: () => (current ? { name: current.baseName, panelCount: current.mesh.panelCount, drawnPanels: meshObject?.panelCount ?? 0 } : null),
   /** The curves plotted (plain numbers), or null before the first solve. */

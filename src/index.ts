@@ -137,6 +137,8 @@ export { RaoTable, raoTableFromWamit4, type RaoData, type RaoTableOptions } from
 export { blockDiagonal, rigidBodyMassMatrix, type RigidBodyProperties } from './hydro/massMatrix.js';
 // issue 14: BEM solver
 export { solveBem, type BemBody, type BemOptions } from './hydro/bem/solver.js';
+// issue 14: BEM solves split over workers (CLI worker threads, the hull-to-motions page's Web Workers)
+export { databaseData, databaseTransferables, mergeByPeriod, splitInterleaved, type DatabaseData } from './hydro/databaseParts.js';
 export { criticalDampingMatrix, naturalPeriod, solveRaos, type SolveRaosOptions } from './hydro/frequency.js';
 
 // --- mooring lines, hawsers, fenders, stiffness ---

@@ -1,8 +1,9 @@
 /**
- * Messages between the hull-to-motions page and its solver worker, and the HydroDatabase as plain typed arrays
- * (structured clone keeps no class, so the page rebuilds the database from the arrays the worker transfers).
+ * Messages between the hull-to-motions page and its solver workers. Each worker solves some of the periods and
+ * transfers its part as plain typed arrays (`databaseData`; structured clone keeps no class); the page merges the
+ * parts into one HydroDatabase with `mergeByPeriod`, as the `vessel-hydro bem` command merges its worker threads'.
  */
-import { HydroDatabase, type MeanDriftData } from 'vessel-hydro';
+import { mergeByPeriod, type DatabaseData, type HydroDatabase } from 'vessel-hydro';
 
 /** One body of the request: the mesh as arrays plus the solver's body options (earth frame, metres, kg). */
 export interface BodyRequest {
@@ -17,11 +18,11 @@ export interface BodyRequest {
   massMatrix?: number[][];
 }
 
-/** What the page asks the worker to solve. */
+/** What the page asks the workers to solve. */
 export interface SolveRequest {
   id: number;
   body: BodyRequest;
-  /** Periods [s], ascending. */
+  /** Periods [s], ascending (all of the run; each worker solves those of `periodIndices`). */
   periods: number[];
   /** Headings [rad]. */
   headings: number[];
@@ -29,18 +30,10 @@ export interface SolveRequest {
   depth: number;
 }
 
-/** The constructor data of a {@link HydroDatabase} as transferable arrays. */
-export interface DatabaseData {
-  periods: Float64Array;
-  headings: Float64Array;
-  dofCount: number;
-  addedMass: Float64Array[];
-  damping: Float64Array[];
-  excitation: Float64Array;
-  restoring: Float64Array;
-  addedMassZeroFrequency: Float64Array | null;
-  addedMassInfiniteFrequency: Float64Array | null;
-  meanDrift: MeanDriftData | null;
+/** What one worker of the pool gets: the request and the indices into its `periods` this worker solves. */
+export interface WorkerJob {
+  request: SolveRequest;
+  periodIndices: number[];
 }
 
 /** What the worker posts back. */
@@ -49,30 +42,7 @@ export type SolveMessage =
   | { type: 'result'; id: number; data: DatabaseData; elapsedMs: number }
   | { type: 'error'; id: number; message: string };
 
-/** Copies the coefficients of `db` into plain arrays. */
-export function databaseData(db: HydroDatabase): DatabaseData {
-  return {
-    periods: Float64Array.from(db.periods),
-    headings: Float64Array.from(db.headings),
-    dofCount: db.dofCount,
-    addedMass: Array.from(db.periods, (_, i) => Float64Array.from(db.addedMassRowMajor(i))),
-    damping: Array.from(db.periods, (_, i) => Float64Array.from(db.dampingRowMajor(i))),
-    excitation: Float64Array.from(db.excitationInterleaved()),
-    restoring: Float64Array.from(db.restoringRowMajor()),
-    addedMassZeroFrequency: db.addedMassZeroFrequencyFlat ? Float64Array.from(db.addedMassZeroFrequencyFlat) : null,
-    addedMassInfiniteFrequency: db.addedMassInfiniteFrequencyFlat ? Float64Array.from(db.addedMassInfiniteFrequencyFlat) : null,
-    meanDrift: db.meanDriftData ? { ...db.meanDriftData, values: Float64Array.from(db.meanDriftData.values) } : null,
-  };
-}
-
-/** The buffers of `data` (transferred, not copied). */
-export function transferables(data: DatabaseData): ArrayBuffer[] {
-  const arrays = [data.periods, data.headings, data.excitation, data.restoring, ...data.addedMass, ...data.damping];
-  if (data.meanDrift) arrays.push(data.meanDrift.values);
-  return arrays.map((a) => a.buffer as ArrayBuffer);
-}
-
-/** The database again. */
-export function databaseFromData(data: DatabaseData): HydroDatabase {
-  return new HydroDatabase(data);
+/** The database again, from the parts the workers solved (each on some of the periods), sorted by period. */
+export function databaseFromParts(parts: readonly DatabaseData[]): HydroDatabase {
+  return mergeByPeriod(parts);
 }

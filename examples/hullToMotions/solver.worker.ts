@@ -1,19 +1,20 @@
 /**
- * Web Worker of the hull-to-motions page: runs the panel-method solver (`solveBem`) off the main thread, posts
- * its progress (at most every 1 % of the problems) and transfers the coefficients back. The page cancels a run
- * by terminating the worker (the solver is one synchronous call).
+ * Web Worker of the hull-to-motions page: runs the panel-method solver (`solveBem`) off the main thread on the
+ * periods of its job (the page runs a small pool of these, the periods split over them), posts its progress after
+ * each period and transfers its part of the coefficients back (`databaseData`). The page cancels a run by
+ * terminating the workers (the solver is one synchronous call).
  */
-import { createPanelMesh, solveBem } from 'vessel-hydro';
-import { databaseData, transferables, type SolveMessage, type SolveRequest } from './protocol.js';
+import { createPanelMesh, databaseData, databaseTransferables, solveBem } from 'vessel-hydro';
+import type { SolveMessage, WorkerJob } from './protocol.js';
 
-/** Solves one request, posting progress and the result (or the error's message) through `post`. */
-export function runSolve(request: SolveRequest, post: (message: SolveMessage, transfer?: ArrayBuffer[]) => void): void {
+/** Solves the periods of one job, posting progress and the result (or the error's message) through `post`. */
+export function runJob(job: WorkerJob, post: (message: SolveMessage, transfer?: ArrayBuffer[]) => void): void {
   const started = performance.now();
+  const request = job.request;
   try {
     const b = request.body;
     const hull = createPanelMesh(b.vertices, b.panels, b.name);
     const mesh = b.lid ? { ...hull, lid: createPanelMesh(b.lid.vertices, b.lid.panels, `${b.name} lid`) } : hull;
-    let lastPercent = -1;
     const db = solveBem(
       [{
         mesh,
@@ -23,27 +24,22 @@ export function runSolve(request: SolveRequest, post: (message: SolveMessage, tr
         ...(b.massMatrix ? { massMatrix: b.massMatrix } : {}),
       }],
       {
-        periods: request.periods,
+        periods: job.periodIndices.map((i) => request.periods[i]!),
         headings: request.headings,
         depth: request.depth,
-        onProgress: (done, total) => {
-          const percent = Math.floor((100 * done) / total);
-          if (percent > lastPercent || done === total) {
-            lastPercent = percent;
-            post({ type: 'progress', id: request.id, done, total });
-          }
-        },
+        // one message per step: the set-up, then each period
+        onProgress: (done, total) => post({ type: 'progress', id: request.id, done, total }),
       },
     );
     const data = databaseData(db);
-    post({ type: 'result', id: request.id, data, elapsedMs: performance.now() - started }, transferables(data));
+    post({ type: 'result', id: request.id, data, elapsedMs: performance.now() - started }, databaseTransferables(data));
   } catch (e) {
     post({ type: 'error', id: request.id, message: e instanceof Error ? e.message : String(e) });
   }
 }
 
-// Inside a worker only (tests import runSolve from this module too).
+// Inside a worker only (a module may import runJob from here too).
 const scope = globalThis as unknown as { WorkerGlobalScope?: unknown; postMessage: (m: unknown, transfer?: Transferable[]) => void; onmessage: unknown };
 if (typeof scope.WorkerGlobalScope !== 'undefined') {
-  scope.onmessage = (event: MessageEvent<SolveRequest>) => runSolve(event.data, (message, transfer) => scope.postMessage(message, transfer ?? []));
+  scope.onmessage = (event: MessageEvent<WorkerJob>) => runJob(event.data, (message, transfer) => scope.postMessage(message, transfer ?? []));
 }

@@ -1,15 +1,34 @@
 /**
  * Solve panel of the hull-to-motions page: a Solve button, a progress bar, a Cancel button and a status line
- * around one Web Worker per run (a new run or Cancel terminates the running worker, so nothing of it arrives).
+ * around a small pool of Web Workers per run: one per core (`navigator.hardwareConcurrency`, at most
+ * {@link MAX_WORKERS}, at most one per period), the periods split over them interleaved (`splitInterleaved`),
+ * their progress summed into one bar that moves after every period, and their parts merged into one HydroDatabase
+ * (`mergeByPeriod`, as the `vessel-hydro bem` command merges its worker threads'). A new run or Cancel terminates
+ * every worker of the running one, so nothing of it arrives.
  */
-import type { HydroDatabase } from 'vessel-hydro';
+import { splitInterleaved, type DatabaseData, type HydroDatabase } from 'vessel-hydro';
 import { createPanel, type Panel } from '../shared/panels.js';
-import { databaseFromData, type SolveMessage, type SolveRequest } from './protocol.js';
+import { databaseFromParts, type SolveMessage, type SolveRequest, type WorkerJob } from './protocol.js';
+
+/**
+ * Most workers one run starts. Each holds its own influence matrices (about 50 MB for 1,000 panels) and repeats
+ * the frequency-independent set-up (about a tenth of a 20-period solve), so more than 4 gains little.
+ */
+export const MAX_WORKERS = 4;
+
+/** Workers for a run of `periodCount` periods on `cores` logical cores (`navigator.hardwareConcurrency`). */
+export function poolSize(periodCount: number, cores: number | undefined): number {
+  const c = Number.isFinite(cores) && cores! >= 1 ? Math.floor(cores!) : 1;
+  return Math.max(1, Math.min(MAX_WORKERS, c, periodCount));
+}
 
 /** A finished solve. */
 export interface SolveResult {
   db: HydroDatabase;
+  /** Wall time of the run from the start of the workers to the merged database [ms]. */
   elapsedMs: number;
+  /** Time each worker spent in its solve (set-up and its periods) [ms]. */
+  workerMs: number[];
   request: SolveRequest;
 }
 
@@ -21,19 +40,20 @@ export class SolveCancelled extends Error {
   }
 }
 
-/** The panel and its worker. */
+/** The panel and its workers. */
 export class SolverPanel {
   /** The panel (append `panel.root`). */
-  readonly panel: Panel = createPanel('Panel-method solver (Web Worker)');
+  readonly panel: Panel = createPanel('Panel-method solver (Web Workers)');
   /** Starts a run with the page's current case (set by the page). */
   readonly solveButton = document.createElement('button');
   readonly cancelButton = document.createElement('button');
   readonly progress = document.createElement('progress');
   readonly status = document.createElement('div');
-  private worker: Worker | undefined;
+  private workers: Worker[] | undefined;
   private requestId = 0;
   private pending: { reject: (e: Error) => void } | undefined;
   private started = 0;
+  private lastWorkerCount = 0;
 
   constructor(onSolve: () => void) {
     this.solveButton.type = 'button';
@@ -59,65 +79,94 @@ export class SolverPanel {
 
   /** Whether a run is going. */
   get running(): boolean {
-    return this.worker !== undefined;
+    return this.workers !== undefined;
   }
 
-  /** Solves `request` (its id is set here) in a new worker; resolves with the database, rejects on error or cancel. */
+  /** Workers of the running (or last) run. */
+  get workerCount(): number {
+    return this.lastWorkerCount;
+  }
+
+  /** Solves `request` (its id is set here) in new workers; resolves with the merged database, rejects on error or cancel. */
   run(request: Omit<SolveRequest, 'id'>, describe: string): Promise<SolveResult> {
     this.stop(new SolveCancelled('superseded by a new solve'));
-    const worker = new Worker(new URL('./solver.worker.ts', import.meta.url), { type: 'module' });
-    this.worker = worker;
     const full: SolveRequest = { ...request, id: ++this.requestId };
+    const groups = splitInterleaved(full.periods.length, poolSize(full.periods.length, navigator.hardwareConcurrency));
+    const workers = groups.map(() => new Worker(new URL('./solver.worker.ts', import.meta.url), { type: 'module' }));
+    this.workers = workers;
+    this.lastWorkerCount = workers.length;
+    // Steps per worker: its set-up, then one per period (solveBem's onProgress).
+    const done = groups.map(() => 0);
+    const totals = groups.map((g) => g.length + 1);
+    const parts = new Array<DatabaseData | undefined>(groups.length);
+    const workerMs = groups.map(() => 0);
+    let remaining = groups.length;
+    const on = `${workers.length} worker${workers.length === 1 ? '' : 's'}`;
     this.progress.value = 0;
     this.started = performance.now();
-    this.status.textContent = `Solving ${describe} …`;
+    this.status.textContent = `Solving ${describe} on ${on} …`;
     this.solveButton.disabled = true;
     this.cancelButton.disabled = false;
     return new Promise<SolveResult>((resolve, reject) => {
       this.pending = { reject };
-      worker.onmessage = (event: MessageEvent<SolveMessage>) => {
-        const m = event.data;
-        if (m.id !== full.id || this.worker !== worker) return;
-        if (m.type === 'progress') {
-          this.progress.value = m.total > 0 ? m.done / m.total : 0;
-          this.status.textContent = `Solving ${describe}: ${m.done} of ${m.total} problems, ${((performance.now() - this.started) / 1000).toFixed(1)} s`;
-        } else if (m.type === 'error') {
-          this.finish(`Solve failed: ${m.message}`);
-          reject(new Error(m.message));
-        } else {
-          let db: HydroDatabase;
-          try {
-            db = databaseFromData(m.data);
-          } catch (e) {
-            this.finish(`Solve failed: ${e instanceof Error ? e.message : String(e)}`);
-            reject(e instanceof Error ? e : new Error(String(e)));
-            return;
+      const fail = (text: string): void => {
+        this.finish(`Solve failed: ${text}`);
+        reject(new Error(text));
+      };
+      workers.forEach((worker, w) => {
+        worker.onmessage = (event: MessageEvent<SolveMessage>) => {
+          const m = event.data;
+          if (m.id !== full.id || this.workers !== workers) return;
+          if (m.type === 'progress') {
+            done[w] = m.done;
+            totals[w] = m.total;
+            const sumDone = done.reduce((a, b) => a + b, 0);
+            const sumTotal = totals.reduce((a, b) => a + b, 0);
+            this.progress.value = sumTotal > 0 ? sumDone / sumTotal : 0;
+            const periodsDone = done.reduce((a, d) => a + Math.max(0, d - 1), 0);
+            this.status.textContent = `Solving ${describe} on ${on}: ${periodsDone} of ${full.periods.length} periods, ${((performance.now() - this.started) / 1000).toFixed(1)} s`;
+          } else if (m.type === 'error') {
+            fail(m.message);
+          } else {
+            parts[w] = m.data;
+            workerMs[w] = m.elapsedMs;
+            worker.terminate();
+            if (--remaining > 0) return;
+            let db: HydroDatabase;
+            try {
+              db = databaseFromParts(parts as DatabaseData[]);
+            } catch (e) {
+              fail(e instanceof Error ? e.message : String(e));
+              return;
+            }
+            const elapsedMs = performance.now() - this.started;
+            this.progress.value = 1;
+            this.finish(`Solved ${describe} in ${(elapsedMs / 1000).toFixed(1)} s on ${on}.`);
+            resolve({ db, elapsedMs, workerMs, request: full });
           }
-          this.progress.value = 1;
-          this.finish(`Solved ${describe} in ${(m.elapsedMs / 1000).toFixed(1)} s.`);
-          resolve({ db, elapsedMs: m.elapsedMs, request: full });
-        }
-      };
-      worker.onerror = (e) => {
-        e.preventDefault();
-        this.finish(`Solver worker error: ${e.message}`);
-        reject(new Error(e.message));
-      };
-      worker.postMessage(full);
+        };
+        worker.onerror = (e) => {
+          e.preventDefault();
+          if (this.workers !== workers) return;
+          this.finish(`Solver worker error: ${e.message}`);
+          reject(new Error(e.message));
+        };
+        const job: WorkerJob = { request: full, periodIndices: groups[w]! };
+        worker.postMessage(job);
+      });
     });
   }
 
   /** Cancels the running solve (the previous results stay shown). */
   cancel(): void {
-    if (!this.worker) return;
+    if (!this.workers) return;
     this.stop(new SolveCancelled());
     this.progress.value = 0;
     this.status.textContent = 'Cancelled; the plots keep the previous results.';
   }
 
   private stop(reason: Error): void {
-    this.worker?.terminate();
-    this.worker = undefined;
+    this.terminateAll();
     const pending = this.pending;
     this.pending = undefined;
     pending?.reject(reason);
@@ -126,11 +175,15 @@ export class SolverPanel {
   }
 
   private finish(text: string): void {
-    this.worker?.terminate();
-    this.worker = undefined;
+    this.terminateAll();
     this.pending = undefined;
     this.status.textContent = text;
     this.solveButton.disabled = false;
     this.cancelButton.disabled = true;
+  }
+
+  private terminateAll(): void {
+    for (const worker of this.workers ?? []) worker.terminate();
+    this.workers = undefined;
   }
 }

@@ -1,24 +1,37 @@
 /**
- * A HydroDatabase as plain typed arrays (to post between worker threads) and the merge of databases solved on
- * disjoint sets of periods into one, sorted by period.
+ * A HydroDatabase in parts, for solves split over workers (the `vessel-hydro bem` command's worker threads, the
+ * hull-to-motions page's Web Workers): the periods split over the workers, each part's coefficients as plain
+ * typed arrays (structured clone keeps no class), and the merge of the parts, solved on disjoint periods, into one
+ * database sorted by period.
  */
-import { HydroDatabase, VesselHydroError, type MeanDriftData } from '../src/index.js';
+import { VesselHydroError } from '../errors.js';
+import { HydroDatabase, type MeanDriftData } from './database.js';
 
-/** The constructor data of a {@link HydroDatabase}, structured-clone friendly. */
+/** The constructor data of a {@link HydroDatabase} as plain typed arrays (structured-clone friendly, transferable). */
 export interface DatabaseData {
+  /** Wave periods [s], ascending. */
   periods: Float64Array;
+  /** Wave headings β [rad]. */
   headings: Float64Array;
+  /** 6N. */
   dofCount: number;
+  /** Per period: 6N×6N added mass, row-major [kg, kg·m, kg·m²]. */
   addedMass: Float64Array[];
+  /** Per period: 6N×6N radiation damping, row-major [N·s/m, N·s, N·m·s]. */
   damping: Float64Array[];
+  /** Exciting forces per metre of wave amplitude, interleaved (re, im) per (period, heading, DOF) [N/m, N·m/m]. */
   excitation: Float64Array;
+  /** 6N×6N restoring, row-major [N/m, N, N·m]. */
   restoring: Float64Array;
+  /** Zero-frequency added mass, row-major, or null. */
   addedMassZeroFrequency: Float64Array | null;
+  /** Infinite-frequency added mass, row-major, or null. */
   addedMassInfiniteFrequency: Float64Array | null;
+  /** Mean drift coefficients, or null. */
   meanDrift: MeanDriftData | null;
 }
 
-/** Copies the coefficients of `db` into plain arrays. */
+/** Copies the coefficients of `db` into fresh plain arrays (safe to transfer: `db` keeps its own). */
 export function databaseData(db: HydroDatabase): DatabaseData {
   return {
     periods: Float64Array.from(db.periods),
@@ -34,17 +47,30 @@ export function databaseData(db: HydroDatabase): DatabaseData {
   };
 }
 
-/** The buffers of `data`, to transfer instead of copy. */
-export function transferables(data: DatabaseData): ArrayBuffer[] {
+/** The buffers of `data`, to transfer (`postMessage(data, buffers)`) instead of copy. */
+export function databaseTransferables(data: DatabaseData): ArrayBuffer[] {
   const arrays = [data.periods, data.headings, data.excitation, data.restoring, ...data.addedMass, ...data.damping];
+  if (data.addedMassZeroFrequency) arrays.push(data.addedMassZeroFrequency);
+  if (data.addedMassInfiniteFrequency) arrays.push(data.addedMassInfiniteFrequency);
   if (data.meanDrift) arrays.push(data.meanDrift.values);
   return arrays.map((a) => a.buffer as ArrayBuffer);
 }
 
 /**
+ * Splits `count` items (period indices) over `workers` workers, interleaved (item i to worker i mod workers), so
+ * each gets a spread of periods and the loads stay even; no empty groups (at most `count` groups, at least one).
+ */
+export function splitInterleaved(count: number, workers: number): number[][] {
+  const n = Math.max(1, Math.min(workers, count));
+  const groups: number[][] = Array.from({ length: n }, () => []);
+  for (let i = 0; i < count; i++) groups[i % n]!.push(i);
+  return groups;
+}
+
+/**
  * One database from parts solved on disjoint periods with the same headings and DOFs: coefficients sorted by
- * period; restoring and the ω = 0 / ∞ limits from the first part that has them.
- * @throws VesselHydroError `hydro.invalid-data` when the parts disagree on headings or DOFs or share a period
+ * period; restoring and the ω = 0 / ∞ limits from the first part that has them; mean drift when every part has it.
+ * @throws VesselHydroError `hydro.invalid-data` when there are no parts, the parts disagree on headings or DOFs, or share a period
  */
 export function mergeByPeriod(parts: readonly DatabaseData[]): HydroDatabase {
   if (parts.length === 0) throw new VesselHydroError('hydro.invalid-data', 'mergeByPeriod: no parts.', { field: 'parts' });

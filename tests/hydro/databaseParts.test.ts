@@ -1,0 +1,56 @@
+// The split of a panel-method solve over workers (src/hydro/databaseParts.ts, used by the `vessel-hydro bem`
+// command and the hull-to-motions page): solving the periods in interleaved groups and merging the parts gives
+// exactly the database of one solve of all periods (each period is an independent problem), restoring and drift
+// included; the arrays survive a structured clone; bad parts are refused.
+import { describe, it, expect } from 'vitest';
+import { databaseData, databaseTransferables, mergeByPeriod, rigidBodyMassMatrix, solveBem, splitInterleaved, type DatabaseData } from '../../src/index.js';
+import { thrown } from '../helpers/thrown.js';
+import { boxMesh } from '../helpers/meshes.js';
+
+const mesh = boxMesh(10, 4, 2, 1);
+const mass = 1025 * 10 * 4 * 2;
+const body = { mesh, rotationCenter: [0, 0, 0] as [number, number, number], mass, centerOfGravity: [0, 0, -0.5] as [number, number, number], massMatrix: rigidBodyMassMatrix({ mass, cog: [0, 0, -0.5], radiiOfGyration: [1.4, 2.9, 3.0] }) };
+const periods = [3, 4.5, 6, 8, 11];
+const headings = [0, Math.PI / 2, Math.PI];
+
+describe('splitInterleaved', () => {
+  it('deals the items round robin, no empty group', () => {
+    expect(splitInterleaved(5, 2)).toEqual([[0, 2, 4], [1, 3]]);
+    expect(splitInterleaved(2, 8)).toEqual([[0], [1]]);
+    expect(splitInterleaved(3, 1)).toEqual([[0, 1, 2]]);
+    expect(splitInterleaved(3, 0)).toEqual([[0, 1, 2]]);
+  });
+});
+
+describe('mergeByPeriod of interleaved parts', () => {
+  const whole = solveBem([body], { periods, headings, meanDrift: true });
+  // Parts as a worker posts them: plain arrays through a structured clone, periods out of order across parts.
+  const parts: DatabaseData[] = splitInterleaved(periods.length, 2).reverse().map((group) => {
+    const data = databaseData(solveBem([body], { periods: group.map((i) => periods[i]!), headings, meanDrift: true }));
+    expect(databaseTransferables(data).length).toBeGreaterThan(0);
+    return structuredClone(data, { transfer: databaseTransferables(data) });
+  });
+  const merged = mergeByPeriod(parts);
+
+  it('equals one solve of all periods, bit for bit', () => {
+    expect(Array.from(merged.periods)).toEqual(periods);
+    expect(Array.from(merged.headings)).toEqual(Array.from(whole.headings));
+    expect(Array.from(merged.restoringRowMajor())).toEqual(Array.from(whole.restoringRowMajor()));
+    for (let i = 0; i < periods.length; i++) {
+      expect(Array.from(merged.addedMassRowMajor(i))).toEqual(Array.from(whole.addedMassRowMajor(i)));
+      expect(Array.from(merged.dampingRowMajor(i))).toEqual(Array.from(whole.dampingRowMajor(i)));
+    }
+    expect(Array.from(merged.excitationInterleaved())).toEqual(Array.from(whole.excitationInterleaved()));
+    expect(merged.hasMeanDrift).toBe(true);
+    expect(Array.from(merged.meanDriftData!.values)).toEqual(Array.from(whole.meanDriftData!.values));
+    // the drift is not zero (the comparison above would pass on zeros too)
+    expect(Math.abs(merged.meanDrift(0, 0).surge)).toBeGreaterThan(0);
+  });
+
+  it('refuses no parts, a shared period and different headings', () => {
+    expect(thrown(() => mergeByPeriod([])).code).toBe('hydro.invalid-data');
+    const one = databaseData(solveBem([body], { periods: [4], headings }));
+    expect(thrown(() => mergeByPeriod([one, databaseData(solveBem([body], { periods: [4], headings }))])).message).toMatch(/period 4 s is in two parts/);
+    expect(thrown(() => mergeByPeriod([one, databaseData(solveBem([body], { periods: [5], headings: [0] }))])).message).toMatch(/different headings/);
+  });
+});
