@@ -41,7 +41,9 @@ const MESH_PARAMS: readonly string[] = ['hull', 'draft', 'panelSize'];
 const PLOT_PARAMS: readonly string[] = ['dof', 'plotHeadingDeg', 'rollDampingPercent', 'showNormals'];
 
 const layout = createLayout();
-const viewer = createViewer(layout.viewport, { cameraPosition: [-70, -110, 45], target: [0, 0, -3] });
+// The scene is static (one mesh): draw it only when it or the camera changes, so a software-rendered page leaves
+// the cores to the solver's workers.
+const viewer = createViewer(layout.viewport, { cameraPosition: [-70, -110, 45], target: [0, 0, -3], onDemand: true });
 document.body.classList.add('vh-htm');
 
 // Left column: title, then the charts.
@@ -112,6 +114,7 @@ function remesh(p: Values): void {
   meshObject?.dispose();
   meshObject = new PanelMeshObject(next.mesh, { showNormals: p.showNormals });
   viewer.sync.root.add(meshObject);
+  viewer.requestRender();
   const r = next.size;
   viewer.setView([next.center[0] - 0.9 * r, next.center[1] - 1.4 * r, 0.6 * r], [next.center[0], next.center[1], -0.1 * r]);
   meshInfo.replaceChildren(...next.summary.map((line) => {
@@ -178,7 +181,10 @@ const controls = createControls(params, {
   apply: (changed, p) => {
     try {
       if (changed.some((k) => MESH_PARAMS.includes(k as string))) remesh(p);
-      if (changed.includes('showNormals') && meshObject) meshObject.showNormals = p.showNormals;
+      if (changed.includes('showNormals') && meshObject) {
+        meshObject.showNormals = p.showNormals;
+        viewer.requestRender();
+      }
       if (changed.some((k) => PLOT_PARAMS.includes(k as string))) replot(p);
       layout.clearError();
     } catch (e) {
@@ -213,8 +219,10 @@ Object.assign(hook, {
   charts: () => shown,
   /** The WAMIT files of the last result, or null. */
   wamitFiles: () => downloads.files(),
-  /** Frames rendered since the page loaded (the page keeps rendering while it solves). */
+  /** Animation frames run since the page loaded (the main thread keeps running them while it solves). */
   frames: () => frames,
+  /** Scenes drawn since the page loaded (only when the mesh or the camera changed). */
+  renders: () => viewer.renderCount,
 });
 installHook(hook);
 viewer.onFrame((dt) => {

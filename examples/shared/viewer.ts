@@ -17,6 +17,13 @@ export interface ViewerOptions {
   background?: string;
   /** Far clipping distance [m]; default 5000. */
   far?: number;
+  /**
+   * Render only when the view changes (camera moved by the controls or `setView`, canvas resized,
+   * `requestRender()`) instead of every frame; the frame loop and its callbacks still run every frame. For pages
+   * whose scene does not move by itself: a software-rendered page (headless Chromium) otherwise spends a whole
+   * core redrawing the same picture. Default false.
+   */
+  onDemand?: boolean;
 }
 
 /** What {@link createViewer} returns. */
@@ -35,6 +42,10 @@ export interface Viewer {
   setView(position: readonly [number, number, number], target?: readonly [number, number, number]): void;
   /** Starts the animation loop (requestAnimationFrame). */
   start(): void;
+  /** Draws the scene at the next frame (with `onDemand`, after changing the scene; otherwise every frame draws). */
+  requestRender(): void;
+  /** Scenes drawn since the start. */
+  readonly renderCount: number;
 }
 
 /** Creates a full-size WebGL view inside `container` and returns its parts. */
@@ -57,12 +68,19 @@ export function createViewer(container: HTMLElement, options: ViewerOptions): Vi
   const sync = new SceneSync();
   scene.add(sync.root);
   const scratch = new Vector3();
+  const onDemand = options.onDemand === true;
+  let dirty = true;
+  let renders = 0;
+  controls.addEventListener('change', () => {
+    dirty = true;
+  });
 
   const setView = (position: readonly [number, number, number], target: readonly [number, number, number] = [0, 0, 0]): void => {
     sync.toView(position[0], position[1], position[2], camera.position);
     sync.toView(target[0], target[1], target[2], scratch);
     controls.target.copy(scratch);
     controls.update();
+    dirty = true;
   };
   setView(options.cameraPosition, options.target);
 
@@ -72,6 +90,7 @@ export function createViewer(container: HTMLElement, options: ViewerOptions): Vi
     renderer.setSize(w, h, false);
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
+    dirty = true;
   };
   resize();
   new ResizeObserver(resize).observe(container);
@@ -85,7 +104,11 @@ export function createViewer(container: HTMLElement, options: ViewerOptions): Vi
     try {
       for (const cb of callbacks) cb(dt);
       controls.update();
-      renderer.render(scene, camera);
+      if (dirty || !onDemand) {
+        dirty = false;
+        renders++;
+        renderer.render(scene, camera);
+      }
     } catch (e) {
       // Stop rather than repeat the failure every frame; the page's error panel shows it.
       running = false;
@@ -102,6 +125,12 @@ export function createViewer(container: HTMLElement, options: ViewerOptions): Vi
       if (running) return;
       running = true;
       requestAnimationFrame(frame);
+    },
+    requestRender: () => {
+      dirty = true;
+    },
+    get renderCount() {
+      return renders;
     },
   };
 }

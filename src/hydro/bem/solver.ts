@@ -394,6 +394,7 @@ export function solveBem(bodies: readonly BemBody[], options: BemOptions): Hydro
   const excitation = new Float64Array(nP * nH * nDof * 2);
   const rhs = new Float64Array(2 * n);
   const phi = new Float64Array(2 * hullCount);
+  const incident = new Float64Array(2 * hullCount);
   const drift = options.meanDrift ? new Float64Array(nP * nH * nDof) : null;
   const radiationSources = drift ? new Float64Array(nDof * 2 * n) : null;
   const totalSources = drift ? new Float64Array(2 * n) : null;
@@ -437,7 +438,6 @@ export function solveBem(bodies: readonly BemBody[], options: BemOptions): Hydro
       const cb = Math.cos(headings[ih]!);
       const sb = Math.sin(headings[ih]!);
       rhs.fill(0);
-      const incident = new Float64Array(2 * hullCount);
       for (let p = 0; p < hullCount; p++) {
         const x = set.centroids[3 * p]!, y = set.centroids[3 * p + 1]!, z = set.centroids[3 * p + 2]!;
         // cosh k0(z+h)/cosh k0h (e^{kz} in deep water) and its z derivative ratio tanh k0(z+h)
