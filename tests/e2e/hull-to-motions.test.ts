@@ -130,8 +130,8 @@ describe('hull-to-motions.html in Chromium', () => {
     await expect.poll(() => page.workers().length).toBe(pool);
     await page.locator('[data-testid="cancel"]').click();
     expect(await page.evaluate(() => (window.vesselHydro as unknown as HullHook).solving())).toBe(false);
-    // Cancel terminates every worker of the pool.
-    await expect.poll(() => page.workers().length).toBe(0);
+    // Cancel terminates every worker of the pool (Chromium reports a busy worker closed a second or two later).
+    await expect.poll(() => page.workers().length, { timeout: 30_000 }).toBe(0);
     expect(await page.locator('[data-testid="solve-status"]').textContent()).toMatch(/Cancelled/);
     expect(await page.locator('[data-testid="solve"]').isDisabled()).toBe(false);
     // Nothing of the cancelled run arrives later.
