@@ -1,9 +1,9 @@
 /**
  * Hull to motions, in the browser: a Vessel.js ship spec (one of specs/ or an upload) is panelled by
  * `meshFromHull` at the chosen draft and panel size (or a WAMIT .gdf is uploaded), drawn as panels, solved by the
- * panel-method solver (`solveBem`) in a Web Worker with progress and Cancel, and shown as A(T), B(T), |X|(T) and
- * the RAOs against period beside the closed form of the same ship (Jensen et al. 2004). The WAMIT files of the
- * result (`writeWamit`) and the mesh (`writeGdf`) can be downloaded.
+ * panel-method solver (`solveBem`) in a small pool of Web Workers (the periods split over them) with progress and
+ * Cancel, and shown as A(T), B(T), |X|(T) and the RAOs against period beside the closed form of the same ship
+ * (Jensen et al. 2004). The WAMIT files of the result (`writeWamit`) and the mesh (`writeGdf`) can be downloaded.
  */
 import { criticalDampingMatrix, solveRaos, type HydroDatabase, type RaoTable } from 'vessel-hydro';
 import { PanelMeshObject } from 'vessel-hydro/three';
@@ -41,13 +41,15 @@ const MESH_PARAMS: readonly string[] = ['hull', 'draft', 'panelSize'];
 const PLOT_PARAMS: readonly string[] = ['dof', 'plotHeadingDeg', 'rollDampingPercent', 'showNormals'];
 
 const layout = createLayout();
-const viewer = createViewer(layout.viewport, { cameraPosition: [-70, -110, 45], target: [0, 0, -3] });
+// The scene is static (one mesh): draw it only when it or the camera changes, so a software-rendered page leaves
+// the cores to the solver's workers.
+const viewer = createViewer(layout.viewport, { cameraPosition: [-70, -110, 45], target: [0, 0, -3], onDemand: true });
 document.body.classList.add('vh-htm');
 
 // Left column: title, then the charts.
 const title = createPanel('Hull to motions: panel method in the browser');
 title.root.classList.add('vh-hud');
-createNote(title.body, 'Pick a ship spec or upload one (.json) or a WAMIT mesh (.gdf), choose draft and panel size, and solve the radiation and diffraction problem here, in a Web Worker. Dashed red: the closed form of the same ship.');
+createNote(title.body, 'Pick a ship spec or upload one (.json) or a WAMIT mesh (.gdf), choose draft and panel size, and solve the radiation and diffraction problem here, in Web Workers (one per core). Dashed red: the closed form of the same ship.');
 const back = document.createElement('a');
 back.href = './index.html';
 back.className = 'vh-back';
@@ -112,6 +114,7 @@ function remesh(p: Values): void {
   meshObject?.dispose();
   meshObject = new PanelMeshObject(next.mesh, { showNormals: p.showNormals });
   viewer.sync.root.add(meshObject);
+  viewer.requestRender();
   const r = next.size;
   viewer.setView([next.center[0] - 0.9 * r, next.center[1] - 1.4 * r, 0.6 * r], [next.center[0], next.center[1], -0.1 * r]);
   meshInfo.replaceChildren(...next.summary.map((line) => {
@@ -153,7 +156,7 @@ interface ShownResult extends SolveResult {
 }
 
 /** Solves the current case in the worker; the plots and downloads change only when it finishes. */
-async function solve(): Promise<{ elapsedMs: number; panelCount: number; periods: number }> {
+async function solve(): Promise<{ elapsedMs: number; workerMs: number[]; workers: number; panelCount: number; periods: number }> {
   const c = current;
   if (!c) throw new Error('No mesh to solve.');
   const p = controls.params;
@@ -169,7 +172,7 @@ async function solve(): Promise<{ elapsedMs: number; panelCount: number; periods
   result = { ...r, jensen: c.jensen };
   replot(p);
   downloads.set(c.baseName, r.db, c.mesh);
-  return { elapsedMs: r.elapsedMs, panelCount: c.mesh.panelCount, periods: request.periods.length };
+  return { elapsedMs: r.elapsedMs, workerMs: r.workerMs, workers: r.workerMs.length, panelCount: c.mesh.panelCount, periods: request.periods.length };
 }
 
 const controls = createControls(params, {
@@ -178,7 +181,10 @@ const controls = createControls(params, {
   apply: (changed, p) => {
     try {
       if (changed.some((k) => MESH_PARAMS.includes(k as string))) remesh(p);
-      if (changed.includes('showNormals') && meshObject) meshObject.showNormals = p.showNormals;
+      if (changed.includes('showNormals') && meshObject) {
+        meshObject.showNormals = p.showNormals;
+        viewer.requestRender();
+      }
       if (changed.some((k) => PLOT_PARAMS.includes(k as string))) replot(p);
       layout.clearError();
     } catch (e) {
@@ -197,7 +203,7 @@ const hook: VesselHydroHook<Values> = {
   ready: false,
 };
 Object.assign(hook, {
-  /** Solves the current case (as the Solve button); resolves with the time taken. */
+  /** Solves the current case (as the Solve button); resolves with the wall time, each worker's time [ms] and the case size. */
   solve: () => solve(),
   /** Cancels a running solve. */
   cancel: () => solver.cancel(),
@@ -205,14 +211,18 @@ Object.assign(hook, {
   progress: () => solver.progress.value,
   /** Whether a solve is running. */
   solving: () => solver.running,
+  /** Workers of the running (or last) solve. */
+  workers: () => solver.workerCount,
   /** The mesh drawn: name, panel count, panels drawn. */
   mesh: () => (current ? { name: current.baseName, panelCount: current.mesh.panelCount, drawnPanels: meshObject?.panelCount ?? 0 } : null),
   /** The curves plotted (plain numbers), or null before the first solve. */
   charts: () => shown,
   /** The WAMIT files of the last result, or null. */
   wamitFiles: () => downloads.files(),
-  /** Frames rendered since the page loaded (the page keeps rendering while it solves). */
+  /** Animation frames run since the page loaded (the main thread keeps running them while it solves). */
   frames: () => frames,
+  /** Scenes drawn since the page loaded (only when the mesh or the camera changed). */
+  renders: () => viewer.renderCount,
 });
 installHook(hook);
 viewer.onFrame((dt) => {
