@@ -31,6 +31,7 @@
  */
 import { VesselHydroError } from '../errors.js';
 import type { Complex } from '../math/complex.js';
+import { smallestEigenvalue } from '../math/eigen.js';
 import { leastSquares, nonNegativeLeastSquares } from '../math/leastSquares.js';
 import type { HydroDatabase } from '../hydro/database.js';
 import { dofLabel } from '../hydro/dofs.js';
@@ -213,6 +214,8 @@ export class RadiationStateSpace {
     let largest = 0;
     for (let d = 0; d < n; d++) for (const w of this.omega) largest = Math.max(largest, this.damping(w, d, d));
     const matrix = new Float64Array(n * n);
+    const values = new Float64Array(n);
+    const vectors = new Float64Array(n * n);
     let margin = Infinity;
     let at = 0;
     for (let g = 0; g < PASSIVITY_GRID.length; g++) {
@@ -225,7 +228,7 @@ export class RadiationStateSpace {
         matrix[e.col * n + e.row] = matrix[e.col * n + e.row]! + value;
       }
       this.addSections(w, matrix, null);
-      const least = smallestEigenvalue(matrix, n) / (largest || 1);
+      const least = smallestEigenvalue(matrix, n, values, vectors) / (largest || 1);
       if (least < margin) {
         margin = least;
         at = w;
@@ -307,40 +310,6 @@ export class RadiationStateSpace {
     }
     return value;
   }
-}
-
-/** Smallest eigenvalue of a symmetric n×n matrix (row-major, overwritten) by cyclic Jacobi rotations (Golub & Van Loan, Alg. 8.5.3). */
-function smallestEigenvalue(a: Float64Array, n: number): number {
-  for (let sweep = 0; sweep < 50; sweep++) {
-    let off = 0;
-    for (let p = 0; p < n; p++) for (let q = p + 1; q < n; q++) off += a[p * n + q]! * a[p * n + q]!;
-    if (off < 1e-30) break;
-    for (let p = 0; p < n; p++) {
-      for (let q = p + 1; q < n; q++) {
-        const apq = a[p * n + q]!;
-        if (apq === 0) continue;
-        const theta = (a[q * n + q]! - a[p * n + p]!) / (2 * apq);
-        const t = Math.sign(theta || 1) / (Math.abs(theta) + Math.sqrt(theta * theta + 1));
-        const c = 1 / Math.sqrt(t * t + 1);
-        const s = t * c;
-        for (let k = 0; k < n; k++) {
-          const akp = a[k * n + p]!;
-          const akq = a[k * n + q]!;
-          a[k * n + p] = c * akp - s * akq;
-          a[k * n + q] = s * akp + c * akq;
-        }
-        for (let k = 0; k < n; k++) {
-          const apk = a[p * n + k]!;
-          const aqk = a[q * n + k]!;
-          a[p * n + k] = c * apk - s * aqk;
-          a[q * n + k] = s * apk + c * aqk;
-        }
-      }
-    }
-  }
-  let least = Infinity;
-  for (let k = 0; k < n; k++) least = Math.min(least, a[k * n + k]!);
-  return least;
 }
 
 function entryTransfer(e: RadiationFitEntry, omega: number): Complex {
