@@ -4,8 +4,8 @@
  * solve of Eq. 5 at the table's frequency), for the FPSO at five periods including the resonances.
  */
 import { describe, expect, it } from 'vitest';
-import { CumminsModel, RegularWave, naturalPeriod, solveRaos } from '../../src/index.js';
-import { cases, harmonic, type Case } from './cumminsCases.js';
+import { naturalPeriod } from '../../src/index.js';
+import { cases, linearLimitErrors, type Case } from './cumminsCases.js';
 
 /**
  * The issue's bound: 1 % in amplitude and 2° in phase. The response at a lightly damped resonance is as accurate as the
@@ -20,43 +20,12 @@ const DEFAULT_FIT_AMPLITUDE = 0.02;
 const DEFAULT_FIT_PHASE_DEG = 2.5;
 
 function check(c: Case, periodsToTest: number[], headingDeg: number, memory: 'state-space' | 'convolution', fit: { tolerance: number; maxOrder?: number }, bounds: { amplitude: number; phaseDeg: number }): void {
-  const raos = solveRaos(c.db, { mass: c.mass, externalStiffness: c.stiffness, externalDamping: c.damping });
-  const heading = (headingDeg * Math.PI) / 180;
-  const ih = c.db.headingIndex(heading);
-  const n = c.db.dofCount;
   const worst = [0, 0];
-  for (const period of periodsToTest) {
-    const ip = c.db.periodIndex(period);
-    const wave = new RegularWave({ amplitude: 1, period, heading });
-    const model = new CumminsModel({ database: c.db, mass: c.mass, externalStiffness: c.stiffness, externalDamping: c.damping, waves: wave, rampDuration: 60, memory, fit });
-    model.advance(600);
-    const samples = Math.round((8 * period) / 0.05);
-    const times = new Float64Array(samples);
-    const values = Array.from({ length: n }, () => new Float64Array(samples));
-    for (let k = 0; k < samples; k++) {
-      model.advance(0.05);
-      times[k] = model.time;
-      for (let d = 0; d < n; d++) values[d]![k] = model.pose[d]!;
-    }
-    let largest = [0, 0];
-    for (let d = 0; d < n; d++) {
-      const x = raos.value(ip, ih, d);
-      const group = d % 6 < 3 ? 0 : 1;
-      largest[group] = Math.max(largest[group]!, Math.hypot(x.re, x.im));
-    }
-    for (let d = 0; d < n; d++) {
-      const expected = raos.value(ip, ih, d);
-      const size = Math.hypot(expected.re, expected.im);
-      // DOFs that hardly move in this wave (below 5 % of the largest of their kind) are not compared.
-      if (size < 0.05 * largest[d % 6 < 3 ? 0 : 1]!) continue;
-      const got = harmonic(times, values[d]!, wave.omega);
-      const ratio = Math.hypot(got.re, got.im) / size;
-      const phase = Math.atan2(got.im * expected.re - got.re * expected.im, got.re * expected.re + got.im * expected.im);
-      worst[0] = Math.max(worst[0]!, Math.abs(ratio - 1));
-      worst[1] = Math.max(worst[1]!, Math.abs((phase * 180) / Math.PI));
-      expect(Math.abs(ratio - 1), `${c.name} T = ${period} s DOF ${d} amplitude ratio ${ratio}`).toBeLessThan(bounds.amplitude);
-      expect(Math.abs((phase * 180) / Math.PI), `${c.name} T = ${period} s DOF ${d} phase`).toBeLessThan(bounds.phaseDeg);
-    }
+  for (const { period, dof, ratio, phaseDeg } of linearLimitErrors(c, periodsToTest, headingDeg, { memory, fit })) {
+    worst[0] = Math.max(worst[0]!, Math.abs(ratio - 1));
+    worst[1] = Math.max(worst[1]!, Math.abs(phaseDeg));
+    expect(Math.abs(ratio - 1), `${c.name} T = ${period} s DOF ${dof} amplitude ratio ${ratio}`).toBeLessThan(bounds.amplitude);
+    expect(Math.abs(phaseDeg), `${c.name} T = ${period} s DOF ${dof} phase`).toBeLessThan(bounds.phaseDeg);
   }
   console.log(`${c.name} (${memory}): largest amplitude error ${(100 * worst[0]!).toFixed(3)} %, phase ${worst[1]!.toFixed(3)}°`);
 }

@@ -5,8 +5,8 @@
  * linear limit against solveRaos.
  */
 import { describe, expect, it } from 'vitest';
-import { CumminsModel, RegularWave, fitRadiationStateSpace, irregularSea, jonswapSpectrum, naturalPeriod, solveRaos, type RadiationStateSpace } from '../../src/index.js';
-import { cases, harmonic } from './cumminsCases.js';
+import { CumminsModel, fitRadiationStateSpace, irregularSea, jonswapSpectrum, naturalPeriod, type RadiationStateSpace } from '../../src/index.js';
+import { cases, linearLimitErrors } from './cumminsCases.js';
 
 let cached: RadiationStateSpace | null = null;
 /** Tolerance the side-by-side matrix fit is built with (RMS over the table of the diagonal entries; see the report in TIME_DOMAIN.md). */
@@ -138,40 +138,11 @@ describe('12-DOF linear limit', () => {
     const table = Array.from(c.db.periods);
     const nearest = (t: number): number => table.reduce((a, b) => (Math.abs(b - t) < Math.abs(a - t) ? b : a));
     const periods = [...new Set([nearest(naturalPeriod(c.db, c.mass, 2)), nearest(naturalPeriod(c.db, c.mass, 3)), nearest(naturalPeriod(c.db, c.mass, 9)), 8, 10, 14, 20])].slice(0, 5);
-    const raos = solveRaos(c.db, { mass: c.mass, externalStiffness: c.stiffness, externalDamping: c.damping });
-    const heading = (150 * Math.PI) / 180;
-    const ih = c.db.headingIndex(heading);
-    const n = 12;
     const worst = [0, 0];
-    for (const period of periods) {
-      const ip = c.db.periodIndex(period);
-      const wave = new RegularWave({ amplitude: 1, period, heading });
-      const model = new CumminsModel({ database: c.db, mass: c.mass, externalStiffness: c.stiffness, externalDamping: c.damping, waves: wave, rampDuration: 60, radiation });
-      model.advance(600);
-      const samples = Math.round((8 * period) / 0.05);
-      const times = new Float64Array(samples);
-      const values = Array.from({ length: n }, () => new Float64Array(samples));
-      for (let k = 0; k < samples; k++) {
-        model.advance(0.05);
-        times[k] = model.time;
-        for (let d = 0; d < n; d++) values[d]![k] = model.pose[d]!;
-      }
-      const largest = [0, 0];
-      for (let d = 0; d < n; d++) {
-        const x = raos.value(ip, ih, d);
-        largest[d % 6 < 3 ? 0 : 1] = Math.max(largest[d % 6 < 3 ? 0 : 1]!, Math.hypot(x.re, x.im));
-      }
-      for (let d = 0; d < n; d++) {
-        const expected = raos.value(ip, ih, d);
-        const size = Math.hypot(expected.re, expected.im);
-        if (size < 0.05 * largest[d % 6 < 3 ? 0 : 1]!) continue;
-        const got = harmonic(times, values[d]!, wave.omega);
-        const ratio = Math.hypot(got.re, got.im) / size;
-        const phase = (Math.atan2(got.im * expected.re - got.re * expected.im, got.re * expected.re + got.im * expected.im) * 180) / Math.PI;
-        worst[0] = Math.max(worst[0]!, Math.abs(ratio - 1));
-        worst[1] = Math.max(worst[1]!, Math.abs(phase));
-        console.log(`T ${period} DOF ${d}: amplitude ${(100 * (ratio - 1)).toFixed(2)} %, phase ${phase.toFixed(2)}°`);
-      }
+    for (const { period, dof, ratio, phaseDeg } of linearLimitErrors(c, periods, 150, { radiation })) {
+      worst[0] = Math.max(worst[0]!, Math.abs(ratio - 1));
+      worst[1] = Math.max(worst[1]!, Math.abs(phaseDeg));
+      console.log(`T ${period} DOF ${dof}: amplitude ${(100 * (ratio - 1)).toFixed(2)} %, phase ${phaseDeg.toFixed(2)}°`);
     }
     console.log('side-by-side periods', periods, 'largest amplitude error', (100 * worst[0]!).toFixed(2), '%, phase', worst[1]!.toFixed(2), '°');
     expect(worst[0]).toBeLessThan(LINEAR_AMPLITUDE);

@@ -4,7 +4,7 @@
  * every DOF has restoring, and the frequency-domain reference helpers.
  */
 import { readFileSync } from 'node:fs';
-import { hawserStiffness, readWamit, type HydroDatabase } from '../../src/index.js';
+import { CumminsModel, RegularWave, hawserStiffness, readWamit, solveRaos, type CumminsModelOptions, type HydroDatabase } from '../../src/index.js';
 
 export interface Case {
   name: string;
@@ -100,4 +100,56 @@ export function harmonic(times: ArrayLike<number>, values: ArrayLike<number>, om
   }
   // a cos − … : x = a cos + b sin = Re{(a − i b) e^{iωt}}
   return { re: x[0]!, im: -x[1]! };
+}
+
+/** One compared DOF of a linear-limit run: amplitude ratio time domain / solveRaos and phase difference [deg]. */
+export interface SteadyStateError {
+  period: number;
+  dof: number;
+  ratio: number;
+  phaseDeg: number;
+}
+
+/**
+ * Linear limit of `c`: for each period, a CumminsModel in a regular wave of 1 m at `headingDeg` (ramp 60 s, 600 s to
+ * settle, then 8 periods sampled at 0.05 s), the steady-state harmonic of every DOF against solveRaos at the table's
+ * frequency. DOFs that hardly move (below 5 % of the largest translation, or rotation, in that wave) are left out.
+ * `model` adds the memory options (memory, fit or radiation).
+ */
+export function linearLimitErrors(c: Case, periods: readonly number[], headingDeg: number, model: Pick<CumminsModelOptions, 'memory' | 'fit' | 'radiation'>): SteadyStateError[] {
+  const raos = solveRaos(c.db, { mass: c.mass, externalStiffness: c.stiffness, externalDamping: c.damping });
+  const heading = (headingDeg * Math.PI) / 180;
+  const ih = c.db.headingIndex(heading);
+  const n = c.db.dofCount;
+  const out: SteadyStateError[] = [];
+  for (const period of periods) {
+    const ip = c.db.periodIndex(period);
+    const wave = new RegularWave({ amplitude: 1, period, heading });
+    const run = new CumminsModel({ database: c.db, mass: c.mass, externalStiffness: c.stiffness, externalDamping: c.damping, waves: wave, rampDuration: 60, ...model });
+    run.advance(600);
+    const samples = Math.round((8 * period) / 0.05);
+    const times = new Float64Array(samples);
+    const values = Array.from({ length: n }, () => new Float64Array(samples));
+    for (let k = 0; k < samples; k++) {
+      run.advance(0.05);
+      times[k] = run.time;
+      for (let d = 0; d < n; d++) values[d]![k] = run.pose[d]!;
+    }
+    const largest = [0, 0];
+    for (let d = 0; d < n; d++) {
+      const x = raos.value(ip, ih, d);
+      const group = d % 6 < 3 ? 0 : 1;
+      largest[group] = Math.max(largest[group]!, Math.hypot(x.re, x.im));
+    }
+    for (let d = 0; d < n; d++) {
+      const expected = raos.value(ip, ih, d);
+      const size = Math.hypot(expected.re, expected.im);
+      if (size < 0.05 * largest[d % 6 < 3 ? 0 : 1]!) continue;
+      const got = harmonic(times, values[d]!, wave.omega);
+      const ratio = Math.hypot(got.re, got.im) / size;
+      const phase = Math.atan2(got.im * expected.re - got.re * expected.im, got.re * expected.re + got.im * expected.im);
+      out.push({ period, dof: d, ratio, phaseDeg: (phase * 180) / Math.PI });
+    }
+  }
+  return out;
 }
