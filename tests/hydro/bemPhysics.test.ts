@@ -11,7 +11,7 @@ import { createPanelMesh, type PanelMesh } from '../../src/hydro/mesh/panelMesh.
 import { loadCase, caseBodies } from './bemHelpers.js';
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { meshFromHull, parseShipSpec, Ship } from '../../src/index.js';
+import { meshFromHull, parseShipSpec, Ship, type HydroDatabase } from '../../src/index.js';
 
 const RHO = 1025;
 const G = 9.81;
@@ -58,6 +58,31 @@ function volume(mesh: PanelMesh): number {
   let v = 0;
   for (let p = 0; p < mesh.panelCount; p++) v += mesh.centroids[3 * p + 2]! * mesh.normals[3 * p + 2]! * mesh.areas[p]!;
   return v;
+}
+
+/** The mesh with every vertex at y > 0.1 m moved by 1e-5 m: above the mirror-detection tolerance, far below any effect on the answer. */
+function unmirrored(mesh: PanelMesh, name: string): PanelMesh {
+  const v = Float64Array.from(mesh.vertices);
+  for (let i = 0; i < mesh.vertexCount; i++) if (v[3 * i + 1]! > 0.1) v[3 * i + 1] = v[3 * i + 1]! + 1e-5;
+  return createPanelMesh(v, mesh.panels, name);
+}
+
+/** The symmetric-split solve equals the full one: A, B within 1e-3 of the larger diagonal, X within 1e-3 of its peak (one period, two headings). */
+function expectSameAnswers(sym: HydroDatabase, full: HydroDatabase): void {
+  const A = sym.addedMass(0), Af = full.addedMass(0), B = sym.damping(0), Bf = full.damping(0);
+  for (let i = 0; i < 6; i++) {
+    for (let j = 0; j < 6; j++) {
+      const sA = Math.max(Math.abs(A[i]![i]!), Math.abs(A[j]![j]!));
+      const sB = Math.max(Math.abs(B[i]![i]!), Math.abs(B[j]![j]!));
+      expect(Math.abs(A[i]![j]! - Af[i]![j]!) / sA).toBeLessThan(1e-3);
+      expect(Math.abs(B[i]![j]! - Bf[i]![j]!) / sB).toBeLessThan(1e-3);
+    }
+  }
+  for (let ih = 0; ih < 2; ih++) {
+    const X = sym.excitation(0, ih), Xf = full.excitation(0, ih);
+    const peak = Math.max(...X.map((x) => Math.hypot(x.re, x.im)));
+    for (let i = 0; i < 6; i++) expect(Math.hypot(X[i]!.re - Xf[i]!.re, X[i]!.im - Xf[i]!.im) / peak).toBeLessThan(1e-3);
+  }
 }
 
 describe('solveBem: closed forms', () => {
@@ -185,29 +210,14 @@ describe('solveBem: y = 0 symmetry', () => {
     const c = loadCase('wigley');
     const bodies = caseBodies(c);
     // break the mirror symmetry by 1e-5 m (above the detection tolerance, far below any effect on the answer)
-    const v = Float64Array.from(bodies[0]!.mesh.vertices);
-    for (let i = 0; i < bodies[0]!.mesh.vertexCount; i++) if (v[3 * i + 1]! > 0.1) v[3 * i + 1] = v[3 * i + 1]! + 1e-5;
-    const broken = [{ ...bodies[0]!, mesh: createPanelMesh(v, bodies[0]!.mesh.panels, 'wigley, not symmetric') }];
+    const broken = [{ ...bodies[0]!, mesh: unmirrored(bodies[0]!.mesh, 'wigley, not symmetric') }];
     expect(usesMirrorSymmetry(bodies)).toBe(true);
     expect(usesMirrorSymmetry(broken)).toBe(false);
     expect(usesMirrorSymmetry(caseBodies(loadCase('boxes')))).toBe(true); // the two boxes mirror each other
     const options = { periods: [3.5], headings: [Math.PI, (3 * Math.PI) / 4] };
     const sym = solveBem(bodies, options);
     const full = solveBem(broken, options);
-    const A = sym.addedMass(0), Af = full.addedMass(0), B = sym.damping(0), Bf = full.damping(0);
-    for (let i = 0; i < 6; i++) {
-      for (let j = 0; j < 6; j++) {
-        const sA = Math.max(Math.abs(A[i]![i]!), Math.abs(A[j]![j]!));
-        const sB = Math.max(Math.abs(B[i]![i]!), Math.abs(B[j]![j]!));
-        expect(Math.abs(A[i]![j]! - Af[i]![j]!) / sA).toBeLessThan(1e-3);
-        expect(Math.abs(B[i]![j]! - Bf[i]![j]!) / sB).toBeLessThan(1e-3);
-      }
-    }
-    for (let ih = 0; ih < 2; ih++) {
-      const X = sym.excitation(0, ih), Xf = full.excitation(0, ih);
-      const peak = Math.max(...X.map((x) => Math.hypot(x.re, x.im)));
-      for (let i = 0; i < 6; i++) expect(Math.hypot(X[i]!.re - Xf[i]!.re, X[i]!.im - Xf[i]!.im) / peak).toBeLessThan(1e-3);
-    }
+    expectSameAnswers(sym, full);
   });
 });
 
@@ -219,29 +229,14 @@ describe('solveBem: symmetry with panels on the centreplane', () => {
     for (let p = 0; p < mesh.panelCount; p++) if (Math.abs(mesh.centroids[3 * p + 1]!) < 1e-9) onPlane++;
     expect(onPlane).toBeGreaterThan(0);
     const bodies: BemBody[] = [{ mesh, rotationCenter: [0, 0, 0] }];
-    const v = Float64Array.from(mesh.vertices);
-    for (let i = 0; i < mesh.vertexCount; i++) if (v[3 * i + 1]! > 0.1) v[3 * i + 1] = v[3 * i + 1]! + 1e-5;
-    const broken: BemBody[] = [{ mesh: createPanelMesh(v, mesh.panels, 'barge, not symmetric'), rotationCenter: [0, 0, 0] }];
+    const broken: BemBody[] = [{ mesh: unmirrored(mesh, 'barge, not symmetric'), rotationCenter: [0, 0, 0] }];
     expect(usesMirrorSymmetry(bodies)).toBe(true);
     expect(usesMirrorSymmetry(bodies, false)).toBe(true);
     expect(usesMirrorSymmetry(broken)).toBe(false);
     const options = { periods: [6], headings: [Math.PI, (3 * Math.PI) / 4] };
     const sym = solveBem(bodies, options);
     const full = solveBem(broken, options);
-    const A = sym.addedMass(0), Af = full.addedMass(0), B = sym.damping(0), Bf = full.damping(0);
-    for (let i = 0; i < 6; i++) {
-      for (let j = 0; j < 6; j++) {
-        const sA = Math.max(Math.abs(A[i]![i]!), Math.abs(A[j]![j]!));
-        const sB = Math.max(Math.abs(B[i]![i]!), Math.abs(B[j]![j]!));
-        expect(Math.abs(A[i]![j]! - Af[i]![j]!) / sA).toBeLessThan(1e-3);
-        expect(Math.abs(B[i]![j]! - Bf[i]![j]!) / sB).toBeLessThan(1e-3);
-      }
-    }
-    for (let ih = 0; ih < 2; ih++) {
-      const X = sym.excitation(0, ih), Xf = full.excitation(0, ih);
-      const peak = Math.max(...X.map((x) => Math.hypot(x.re, x.im)));
-      for (let i = 0; i < 6; i++) expect(Math.hypot(X[i]!.re - Xf[i]!.re, X[i]!.im - Xf[i]!.im) / peak).toBeLessThan(1e-3);
-    }
+    expectSameAnswers(sym, full);
   });
 });
 
