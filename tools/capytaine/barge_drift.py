@@ -19,6 +19,8 @@ import capytaine as cpt
 from capytaine.post_pro import rao
 from capytaine.post_pro.mean_drift_force import far_field_mean_drift_force
 
+from boxes import wetted_box
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 case = json.load(open(os.path.join(ROOT, 'data', 'barge', 'barge.json')))
@@ -27,10 +29,8 @@ rho, g = case['rho'], case['g']
 L, B, T = body_spec['length'], body_spec['beam'], body_spec['draft']
 
 start = time.time()
-mesh = cpt.mesh_parallelepiped(size=(L, B, T), center=(0, 0, -T / 2), resolution=(30, 8, 4), name='barge')
-# The box's deck lies on z = 0 and immersed_part() keeps faces ON the free surface: keep the wetted faces only
-# (with the deck kept, generate_lid() finds no waterline and the deck panels themselves sat on the free surface).
-mesh = mesh.extract_faces(np.where(mesh.faces_centers[:, 2] < -1e-6)[0])
+# wetted faces only (boxes.py: immersed_part() would keep the deck ON the free surface)
+mesh = wetted_box((L, B, T), (0, 0, -T / 2), (30, 8, 4), 'barge')
 zg = body_spec['zG']
 # A lid just below the waterplane removes the irregular frequencies of the short periods.
 body = cpt.FloatingBody(mesh=mesh, lid_mesh=mesh.generate_lid(z=-0.01 * T), dofs=cpt.rigid_body_dofs(rotation_center=(0, 0, 0)), center_of_mass=(0, 0, zg), mass=body_spec['mass'], name='barge')

@@ -14,17 +14,16 @@ import capytaine as cpt
 from capytaine.post_pro import rao
 from capytaine.post_pro.mean_drift_force import far_field_mean_drift_force
 
+from boxes import wetted_box
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, '..', '..')
 case = json.load(open(os.path.join(ROOT, 'data', 'barge', 'barge.json')))
 spec = case['bodies'][0]
 rho, g = case['rho'], case['g']
 L, B, T = spec['length'], spec['beam'], spec['draft']
-mesh = cpt.mesh_parallelepiped(size=(L, B, T), center=(0, 0, -T / 2), resolution=(20, 6, 3), name='barge').immersed_part()
-# the parallelepiped's deck (all vertices on z = 0) is not wetted surface: keep the hull only
-faces = np.asarray(mesh.faces)
-wet = [f for f in faces if not np.all(np.abs(np.asarray(mesh.vertices)[f][:, 2]) < 1e-9)]
-mesh = cpt.Mesh(np.asarray(mesh.vertices), np.array(wet), name='barge')
+# the parallelepiped's deck (on z = 0) is not wetted surface: keep the hull only (boxes.py)
+mesh = wetted_box((L, B, T), (0, 0, -T / 2), (20, 6, 3), 'barge')
 lid = mesh.generate_lid(z=-0.01 * T)
 M = np.array(spec['mass_matrix'])
 cog = (0.0, 0.0, spec['zG'])

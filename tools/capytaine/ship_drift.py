@@ -21,6 +21,8 @@ import capytaine as cpt
 from capytaine.post_pro import rao
 from capytaine.post_pro.mean_drift_force import far_field_mean_drift_force
 
+from boxes import wetted_box
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 RESOLUTION = {'fpso': (40, 8, 3), 'suezmax': (36, 8, 4)}
@@ -32,9 +34,7 @@ def run(name):
     rho, g = case['rho'], case['g']
     L, B, T = spec['length'], spec['beam'], spec['draft']
     start = time.time()
-    box = cpt.mesh_parallelepiped(size=(L, B, T), center=(0, 0, -T / 2), resolution=RESOLUTION[name], name=name)
-    # the deck lies on z = 0 and immersed_part() would keep it ON the free surface: keep the wetted faces only
-    mesh = box.extract_faces(np.where(box.faces_centers[:, 2] < -1e-6)[0])
+    mesh = wetted_box((L, B, T), (0, 0, -T / 2), RESOLUTION[name], name)
     body = cpt.FloatingBody(mesh=mesh, lid_mesh=mesh.generate_lid(z=-0.01 * T), dofs=cpt.rigid_body_dofs(rotation_center=(0, 0, 0)), center_of_mass=(0, 0, spec['zG']), mass=spec['mass'], name=name)
     body.inertia_matrix = body.add_dofs_labels_to_matrix(np.array(spec['mass_matrix']))
     body.hydrostatic_stiffness = body.compute_hydrostatic_stiffness(rho=rho, g=g)
