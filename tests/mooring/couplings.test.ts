@@ -9,6 +9,21 @@ import { fenderLoadDeflection, PNEUMATIC_FENDER_CURVE, ROPE_CURVES, ropeLoadElon
 import { thrown } from '../helpers/thrown.js';
 
 const diag = (values: readonly number[]): number[][] => values.map((v, i) => values.map((_, j) => (i === j ? v : 0)));
+
+/** A free mass m [kg] (no added mass, damping or restoring; rotations held by 1e9) leaving x = 0 at surge speed v [m/s] under `forces`. */
+function freeMass(m: number, v: number, forces: ConstructorParameters<typeof FossenModel>[0]['forces']): FossenModel {
+  return new FossenModel({
+    mass: diag([m, m, m, 1e9, 1e9, 1e9]),
+    addedMass: diag([0, 0, 0, 0, 0, 0]),
+    damping: diag([0, 0, 0, 0, 0, 0]),
+    restoring: diag([0, 0, 0, 0, 0, 0]),
+    coriolis: 'none',
+    fixedStep: 0.05,
+    tolerance: 1e-9,
+    forces,
+    initialState: { pose: [0, 0, 0, 0, 0, 0], velocity: [v, 0, 0, 0, 0, 0] },
+  });
+}
 const spread = (radius: number) => spreadMooring({ lineCount: 4, fairleadRadius: radius, fairleadZ: -8, anchorRadius: 900, depth: 250, length: 950, ea: 1.2e9, weight: 1100, azimuthOffset: Math.PI / 4 });
 
 /** Two bodies side by side: an FPSO at the origin and a tanker at y = 60 m; poses 12 long. */
@@ -162,19 +177,9 @@ describe('nonlinear couplings in a time-domain run (FossenModel, one body in sur
     const hawser = new Hawser({ bodyA: -1, bodyB: 0, pointA: [-10, 0, 0], pointB: [0, 0, 0], stiffness: k, freeLength: 10.5 });
     const couplings = couplingLoads({ bodyCount: 1, links: [hawser] });
     let minTension = Infinity;
-    const model = new FossenModel({
-      mass: diag([m, m, m, 1e9, 1e9, 1e9]),
-      addedMass: diag([0, 0, 0, 0, 0, 0]),
-      damping: diag([0, 0, 0, 0, 0, 0]),
-      restoring: diag([0, 0, 0, 0, 0, 0]),
-      coriolis: 'none',
-      fixedStep: 0.05,
-      tolerance: 1e-9,
-      forces: (t, pose, velocity, out) => {
-        couplings.loads(t, pose, velocity, out);
-        minTension = Math.min(minTension, couplings.hawserTensions[0]!);
-      },
-      initialState: { pose: [0, 0, 0, 0, 0, 0], velocity: [v, 0, 0, 0, 0, 0] },
+    const model = freeMass(m, v, (t, pose, velocity, out) => {
+      couplings.loads(t, pose, velocity, out);
+      minTension = Math.min(minTension, couplings.hawserTensions[0]!);
     });
     let peak = 0;
     let slackAgain = false;
@@ -215,17 +220,7 @@ describe('nonlinear couplings in a time-domain run (FossenModel, one body in sur
     expect(peak).toBeGreaterThan(table.tension[2]!);
     const hawser = new Hawser({ bodyA: -1, bodyB: 0, pointA: [-60, 0, 0], pointB: [0, 0, 0], loadElongation: table, freeLength: 61 });
     const couplings = couplingLoads({ bodyCount: 1, links: [hawser] });
-    const model = new FossenModel({
-      mass: diag([m, m, m, 1e9, 1e9, 1e9]),
-      addedMass: diag([0, 0, 0, 0, 0, 0]),
-      damping: diag([0, 0, 0, 0, 0, 0]),
-      restoring: diag([0, 0, 0, 0, 0, 0]),
-      coriolis: 'none',
-      fixedStep: 0.05,
-      tolerance: 1e-9,
-      forces: couplings.loads,
-      initialState: { pose: [0, 0, 0, 0, 0, 0], velocity: [v, 0, 0, 0, 0, 0] },
-    });
+    const model = freeMass(m, v, couplings.loads);
     let maxTension = 0;
     for (let step = 0; step < 4000; step++) {
       model.advance(0.01);
