@@ -1,24 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import { Fender, Hawser, hawserStiffness } from '../../src/mooring/hawser.js';
 import { MooringError } from '../../src/mooring/errors.js';
+import { numericStiffness as centralDifferences } from '../helpers/linkStiffness.js';
 
-/** −∂(loads)/∂poses of a link by central differences, 6N DOFs. */
+/** −∂(loads)/∂poses of a link by central differences (steps 1e-4 m, 1e-7 rad). */
 function numericStiffness(link: Hawser | Fender, poses: readonly number[]): number[][] {
-  const n = poses.length;
-  const k = Array.from({ length: n }, () => new Array<number>(n).fill(0));
-  for (let j = 0; j < n; j++) {
-    const step = j % 6 < 3 ? 1e-4 : 1e-7;
-    const plus = [...poses];
-    const minus = [...poses];
-    plus[j]! += step;
-    minus[j]! -= step;
-    const fp = new Array<number>(n).fill(0);
-    const fm = new Array<number>(n).fill(0);
-    link.addLoads(plus, fp);
-    link.addLoads(minus, fm);
-    for (let i = 0; i < n; i++) k[i]![j] = -(fp[i]! - fm[i]!) / (2 * step);
-  }
-  return k;
+  return centralDifferences(link, poses, { translation: 1e-4, rotation: 1e-7 });
 }
 
 function maxAbs(m: number[][]): number {

@@ -2,25 +2,12 @@ import { describe, expect, it } from 'vitest';
 import { Fender, Hawser, hawserStiffness } from '../../src/mooring/hawser.js';
 import { fenderLoadDeflection, PNEUMATIC_FENDER_CURVE, ROPE_CURVES, ropeLoadElongation } from '../../src/mooring/linkTables.js';
 import { MooringError } from '../../src/mooring/errors.js';
+import { numericStiffness as centralDifferences } from '../helpers/linkStiffness.js';
 import { thrown } from '../helpers/thrown.js';
 
-/** −∂(loads)/∂poses of a link by central differences. */
+/** −∂(loads)/∂poses of a link by central differences (steps 1e-5 m, 1e-8 rad). */
 function numericStiffness(link: Hawser | Fender, poses: readonly number[]): number[][] {
-  const n = poses.length;
-  const k = Array.from({ length: n }, () => new Array<number>(n).fill(0));
-  for (let j = 0; j < n; j++) {
-    const step = j % 6 < 3 ? 1e-5 : 1e-8;
-    const plus = [...poses];
-    const minus = [...poses];
-    plus[j]! += step;
-    minus[j]! -= step;
-    const fp = new Array<number>(n).fill(0);
-    const fm = new Array<number>(n).fill(0);
-    link.addLoads(plus, fp);
-    link.addLoads(minus, fm);
-    for (let i = 0; i < n; i++) k[i]![j] = -(fp[i]! - fm[i]!) / (2 * step);
-  }
-  return k;
+  return centralDifferences(link, poses, { translation: 1e-5, rotation: 1e-8 });
 }
 
 /** Independent piecewise-linear interpolation with linear extrapolation past the end. */
