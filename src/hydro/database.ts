@@ -75,6 +75,44 @@ export interface MeanDriftData {
 }
 
 /**
+ * One body of a database: its name, the earth-frame point its six DOFs refer to (WAMIT's body origin,
+ * Capytaine's rotation centre) and its rigid-body mass matrix where the source gives one.
+ */
+export interface HydroBody {
+  /** Name (unique within the database), e.g. the mesh's file name without extension; default `body 1`, `body 2` … */
+  readonly name: string;
+  /** Earth-frame origin of the body's DOFs at the reference pose [m]; moments and rotations are about it. */
+  readonly origin: readonly [number, number, number];
+  /** 6×6 rigid-body mass matrix about `origin` [kg, kg·m, kg·m²], or null when the source gives none. */
+  readonly massMatrix: Matrix | null;
+}
+
+/** What a reader or solver knows of a body; missing fields take the {@link HydroBody} defaults. */
+export interface HydroBodyInput {
+  name?: string;
+  origin?: readonly number[];
+  massMatrix?: Matrix | null;
+}
+
+function resolveBodies(inputs: readonly HydroBodyInput[] | undefined, bodyCount: number, fallbackOrigins: readonly (readonly number[])[] | undefined): readonly HydroBody[] {
+  if (inputs && inputs.length !== bodyCount) throw new VesselHydroError('hydro.invalid-data', `HydroDatabase: ${inputs.length} bodies given for ${bodyCount} (dofCount / 6).`, { field: 'bodies' });
+  const bodies: HydroBody[] = [];
+  const names = new Set<string>();
+  for (let b = 0; b < bodyCount; b++) {
+    const input = inputs?.[b];
+    const name = input?.name ?? `body ${b + 1}`;
+    if (names.has(name)) throw new VesselHydroError('hydro.invalid-data', `HydroDatabase: body name "${name}" is used twice; give each body its own name.`, { field: `bodies[${b}].name` });
+    names.add(name);
+    const given = input?.origin ?? fallbackOrigins?.[b] ?? [0, 0, 0];
+    if (given.length !== 3 || !given.every(Number.isFinite)) throw new VesselHydroError('hydro.invalid-data', `HydroDatabase: body "${name}" origin must be three finite coordinates [m].`, { field: `bodies[${b}].origin` });
+    const mass = input?.massMatrix ?? null;
+    if (mass && (mass.length !== 6 || mass.some((row) => row.length !== 6))) throw new VesselHydroError('hydro.invalid-data', `HydroDatabase: body "${name}" mass matrix must be 6×6.`, { field: `bodies[${b}].massMatrix` });
+    bodies.push(Object.freeze({ name, origin: Object.freeze([given[0]!, given[1]!, given[2]!]) as readonly [number, number, number], massMatrix: mass }));
+  }
+  return Object.freeze(bodies);
+}
+
+/**
  * Hydrodynamic coefficients of one or several bodies on a period × heading grid, dimensional (SI), e^{+iωt},
  * phases relative to the incident wave at the earth origin. Matrices are 6N×6N in the DOF order of CONVENTIONS.md.
  *
@@ -111,6 +149,8 @@ export class HydroDatabase {
   readonly motionRaos: WamitTransferData | null;
   /** Mean drift coefficients when present (see {@link meanDriftLoads}), else null. */
   readonly meanDriftData: MeanDriftData | null;
+  /** The N bodies in DOF order (body b owns DOFs 6b … 6b + 5): names, origins and mass matrices where known. */
+  readonly bodies: readonly HydroBody[];
   private readonly addedMassFlat: Float64Array[];
   private readonly dampingFlat: Float64Array[];
   private readonly excitationFlat: Float64Array;
@@ -130,6 +170,8 @@ export class HydroDatabase {
     forceMatrices?: WamitForceMatrices | null;
     motionRaos?: WamitTransferData | null;
     meanDrift?: MeanDriftData | null;
+    /** One entry per body (N = dofCount / 6); default names `body 1` …, origins from `meanDrift.bodyOrigins` or the earth origin. */
+    bodies?: readonly HydroBodyInput[];
   }) {
     const n = data.dofCount;
     const nP = data.periods.length;
@@ -154,6 +196,8 @@ export class HydroDatabase {
     const drift = data.meanDrift ?? null;
     if (drift && drift.values.length !== nP * nH * n) throw new VesselHydroError('hydro.invalid-data', `HydroDatabase: meanDrift.values must hold ${nP}×${nH}×${n} values.`, { field: 'meanDrift' });
     this.meanDriftData = drift;
+    if (!Number.isInteger(n / 6) || n <= 0) throw new VesselHydroError('hydro.invalid-data', `HydroDatabase: dofCount ${n} is not a positive multiple of 6.`, { field: 'dofCount' });
+    this.bodies = resolveBodies(data.bodies, n / 6, drift?.bodyOrigins);
   }
 
   /** True when the database carries mean drift coefficients (WAMIT `.8`/`.9`, or the panel-method solver). */
