@@ -89,8 +89,11 @@ export interface HydroBody {
 
 /** What a reader or solver knows of a body; missing fields take the {@link HydroBody} defaults. */
 export interface HydroBodyInput {
+  /** Body name; default `body b` (1-based). */
   name?: string;
+  /** Earth-frame origin of the body's DOFs [m] (three coordinates); default the drift data's origin or [0, 0, 0]. */
   origin?: readonly number[];
+  /** 6×6 rigid-body mass matrix about `origin` [kg, kg·m, kg·m²]; default null (not known). */
   massMatrix?: Matrix | null;
 }
 
