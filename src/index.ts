@@ -329,8 +329,12 @@ export {
 
 // --- motion: Cummins time domain ---
 export { CumminsModel, type CumminsLoad, type CumminsModelOptions } from './motion/cummins.js';
-export { RadiationKernels, radiationKernels, type RadiationKernelOptions } from './motion/radiationMemory.js';
-export { RadiationStateSpace, fitRadiationStateSpace, type RadiationFitDiagnostics, type RadiationFitEntry, type RadiationFitOptions, type RadiationFitSection } from './motion/radiationFit.js';
+export { RadiationKernels, radiationKernels, type RadiationKernelOptions } from './motion/radiation/kernels.js';
+export { fitRadiationStateSpace } from './motion/radiation/fit.js';
+export type { RadiationFitOptions } from './motion/radiation/fitOptions.js';
+export { RadiationStateSpace, type RadiationFitDiagnostics } from './motion/radiation/stateSpace.js';
+export type { RadiationFitEntry } from './motion/radiation/entry.js';
+export type { RadiationFitSection } from './motion/radiation/section.js';
 
 // --- simulation: the one clock, scenarios, recorded processes ---
 export { SimulationClock, type SimulationClockOptions } from './simulation/clock.js';

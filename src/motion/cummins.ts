@@ -22,8 +22,10 @@ import { dofName } from '../hydro/dofs.js';
 import { RegularWave } from '../environment/waves.js';
 import { IrregularSea } from '../environment/irregular.js';
 import type { BodyPlacement, MotionModel } from './model.js';
-import { fitRadiationStateSpace, type RadiationFitOptions, type RadiationStateSpace } from './radiationFit.js';
-import { radiationKernels, type RadiationKernels } from './radiationMemory.js';
+import { fitRadiationStateSpace } from './radiation/fit.js';
+import type { RadiationFitOptions } from './radiation/fitOptions.js';
+import { radiationKernels, type RadiationKernels } from './radiation/kernels.js';
+import type { RadiationStateSpace } from './radiation/stateSpace.js';
 
 /**
  * A load on the bodies: adds into `out` (6N) earth-axis forces [N] and moments about each body origin [N·m] for time

@@ -10,7 +10,7 @@ import { DriftLoads, slowDriftStd } from '../../src/hydro/drift.js';
 import { irregularSea } from '../../src/environment/irregular.js';
 import { jonswapSpectrum } from '../../src/environment/spectra.js';
 import { CumminsModel } from '../../src/motion/cummins.js';
-import { fitRadiationStateSpace } from '../../src/motion/radiationFit.js';
+import { fitRadiationStateSpace } from '../../src/motion/radiation/fit.js';
 import { solveLinear } from './solve.js';
 
 const data = (ext: string): string => readFileSync(new URL(`../../data/barge/barge.${ext}`, import.meta.url), 'utf8');

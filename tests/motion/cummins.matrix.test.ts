@@ -1,5 +1,5 @@
 /**
- * The matrix fit of the radiation memory (radiationMatrixFit.ts) on the 12-DOF FPSO + Suezmax side-by-side database:
+ * The matrix fit of the radiation memory (src/motion/radiation/matrixFit.ts) on the 12-DOF FPSO + Suezmax side-by-side database:
  * passive for the whole 12×12 matrix (checked independently: the scaled Re K̂(iω) admits a Cholesky factorisation on a
  * dense grid), no energy created in a 1 h undamped run, stable free decay and 3-hour irregular-sea run, and the
  * linear limit against solveRaos.

@@ -14,9 +14,10 @@
  * A∞ comes from the database (the WAMIT PER = 0 row) when it has one, or else from Ogilvie's relation as the
  * least-squares constant over the table, A∞ = mean_k [A(ω_k) + (1/ω_k) ∫ K(t) sin ω_k t dt].
  */
-import { VesselHydroError } from '../errors.js';
-import type { HydroDatabase } from '../hydro/database.js';
-import { dofLabel } from '../hydro/dofs.js';
+import { VesselHydroError } from '../../errors.js';
+import type { HydroDatabase } from '../../hydro/database.js';
+import { linearFourierIntegrals } from '../../math/fourierIntegrals.js';
+import { radiationSamples, type RadiationSamples } from './samples.js';
 
 /** Options of {@link radiationKernels}. */
 export interface RadiationKernelOptions {
@@ -30,107 +31,10 @@ export interface RadiationKernelOptions {
   addedMassInfinity?: 'database' | 'ogilvie';
 }
 
-/**
- * The radiation damping and added mass of a database on an ascending frequency axis, ready for kernels and fits:
- * `omega` [rad/s] ascending (the table's frequencies), `damping` and `addedMass` per frequency as row-major n×n.
- * @internal
- */
-export interface RadiationSamples {
-  readonly dofCount: number;
-  readonly omega: Float64Array;
-  readonly damping: Float64Array[];
-  readonly addedMass: Float64Array[];
-}
-
-/** Fewest table frequencies a kernel is computed from. */
-const MIN_FREQUENCIES = 8;
-
-/**
- * The database's damping and added mass in ascending frequency, checked for what a kernel needs: at least
- * {@link MIN_FREQUENCIES} periods, and a band that holds the damping peak of every DOF that has damping
- * (a peak at the band's end means the low or the high frequencies are missing).
- * @throws VesselHydroError `cummins.too-few-periods`, `cummins.missing-low-frequencies`, `cummins.missing-high-frequencies`
- * @internal
- */
-export function radiationSamples(db: HydroDatabase): RadiationSamples {
-  const n = db.dofCount;
-  const count = db.periods.length;
-  if (count < MIN_FREQUENCIES) {
-    throw new VesselHydroError('cummins.too-few-periods', `CumminsModel: the hydrodynamic database has ${count} wave periods; the radiation kernel needs at least ${MIN_FREQUENCIES}, from well below to well above the damping peak of every DOF.`, { field: 'database.periods' });
-  }
-  const omega = new Float64Array(count);
-  const damping: Float64Array[] = [];
-  const addedMass: Float64Array[] = [];
-  for (let k = 0; k < count; k++) {
-    const ip = count - 1 - k; // periods ascend, frequencies descend
-    omega[k] = db.omegas[ip]!;
-    damping.push(db.dampingRowMajor(ip));
-    addedMass.push(db.addedMassRowMajor(ip));
-  }
-  let largest = 0;
-  for (let k = 0; k < count; k++) for (let d = 0; d < n; d++) largest = Math.max(largest, Math.abs(damping[k]![d * n + d]!) * (d % 6 < 3 ? 1 : 0));
-  for (let d = 0; d < n; d++) {
-    let peak = 0;
-    let at = 0;
-    for (let k = 0; k < count; k++) {
-      const value = damping[k]![d * n + d]!;
-      if (value > peak) {
-        peak = value;
-        at = k;
-      }
-    }
-    if (!(peak > 0)) continue;
-    const name = dofLabel(d, n);
-    if (at === 0) {
-      throw new VesselHydroError('cummins.missing-low-frequencies', `CumminsModel: the radiation damping of ${name} is largest at the longest period of the database (${db.periods[count - 1]!.toFixed(2)} s), so its peak and its fall towards zero frequency are missing; add longer periods to the BEM run.`, { field: 'database.periods' });
-    }
-    if (at === count - 1) {
-      throw new VesselHydroError('cummins.missing-high-frequencies', `CumminsModel: the radiation damping of ${name} is largest at the shortest period of the database (${db.periods[0]!.toFixed(2)} s), so its peak and its high-frequency tail are missing; add shorter periods to the BEM run.`, { field: 'database.periods' });
-    }
-  }
-  return { dofCount: n, omega, damping, addedMass };
-}
-
-/**
- * ∫ f(x) cos(w x) dx and ∫ f(x) sin(w x) dx of the piecewise-linear f through (x_k, f_k), exact, written to out[0]
- * and out[1]. Uses precomputed c_k = cos(w x_k), s_k = sin(w x_k).
- * @internal
- */
-export function linearFourierIntegrals(x: ArrayLike<number>, f: ArrayLike<number>, c: ArrayLike<number>, s: ArrayLike<number>, w: number, count: number, out: Float64Array): Float64Array {
-  let cosine = 0;
-  let sine = 0;
-  for (let k = 0; k + 1 < count; k++) {
-    const h = x[k + 1]! - x[k]!;
-    if (!(h > 0)) continue;
-    const f0 = f[k]!;
-    const f1 = f[k + 1]!;
-    const wh = w * h;
-    if (Math.abs(wh) < 1e-2) {
-      // Simpson's rule on f·cos and f·sin (the closed form below loses digits to cancellation when wh is small).
-      const half = 0.5 * wh;
-      const ch = Math.cos(half);
-      const sh = Math.sin(half);
-      const cm = c[k]! * ch - s[k]! * sh;
-      const sm = s[k]! * ch + c[k]! * sh;
-      const fm = 0.5 * (f0 + f1);
-      cosine += (h / 6) * (f0 * c[k]! + 4 * fm * cm + f1 * c[k + 1]!);
-      sine += (h / 6) * (f0 * s[k]! + 4 * fm * sm + f1 * s[k + 1]!);
-      continue;
-    }
-    const slope = (f1 - f0) / h;
-    // ∫ f cos = [f sin/w + f' cos/w²], ∫ f sin = [−f cos/w + f' sin/w²]
-    cosine += (f1 * s[k + 1]! - f0 * s[k]!) / w + (slope * (c[k + 1]! - c[k]!)) / (w * w);
-    sine += (-f1 * c[k + 1]! + f0 * c[k]!) / w + (slope * (s[k + 1]! - s[k]!)) / (w * w);
-  }
-  out[0] = cosine;
-  out[1] = sine;
-  return out;
-}
-
 /** The frequency axis of the kernel integral: 0, the table, and the geometric ω⁻⁴ tail. */
 interface DampingAxis {
   omega: Float64Array;
-  /** Index in `omega` of the table's frequency k is k + 1. */
+  /** Index in `omega` of the table's highest frequency (the table's frequency k is at k + LOW_POINTS). */
   tailStart: number;
 }
 
@@ -239,9 +143,22 @@ export function radiationKernels(db: HydroDatabase, options: RadiationKernelOpti
   if (!(tailExtent > 1) || !Number.isFinite(tailExtent)) throw new VesselHydroError('cummins.invalid-option', `radiationKernels: tailExtent must be a finite multiple > 1 of the highest frequency, got ${tailExtent}.`, { field: 'tailExtent' });
   const samples = radiationSamples(db);
   const n = samples.dofCount;
-  const axis = dampingAxis(samples.omega, tailExtent);
+  const values = kernelValues(samples, dampingAxis(samples.omega, tailExtent), timeStep, Math.round(duration / timeStep) + 1);
+  const fromDatabase = db.addedMassInfiniteFrequencyFlat;
+  const wanted = options.addedMassInfinity ?? (fromDatabase ? 'database' : 'ogilvie');
+  if (wanted === 'database' && !fromDatabase) {
+    throw new VesselHydroError('cummins.no-infinite-frequency-added-mass', 'radiationKernels: the database has no infinite-frequency added mass (WAMIT PER = 0 row); use addedMassInfinity: \'ogilvie\'.', { field: 'addedMassInfinity' });
+  }
+  const kernels = new RadiationKernels(n, timeStep, values, new Float64Array(n * n), wanted);
+  if (wanted === 'database') kernels.addedMassInfinity.set(fromDatabase!);
+  else ogilvieAddedMassInfinity(kernels, samples, kernels.addedMassInfinity);
+  return kernels;
+}
+
+/** K_ij(t_k) = (2/π) ∫ B_ij(ω) cos ωt_k dω on `times` steps of Δt, at index (k·n + i)·n + j; entries with no damping stay zero. */
+function kernelValues(samples: RadiationSamples, axis: DampingAxis, timeStep: number, times: number): Float64Array {
+  const n = samples.dofCount;
   const points = axis.omega.length;
-  const times = Math.round(duration / timeStep) + 1;
   const values = new Float64Array(times * n * n);
   const b = new Float64Array(points);
   const c = new Float64Array(points);
@@ -267,23 +184,23 @@ export function radiationKernels(db: HydroDatabase, options: RadiationKernelOpti
       values[k * n * n + entries[q]!] = (2 / Math.PI) * result[0]!;
     }
   }
-  const fromDatabase = db.addedMassInfiniteFrequencyFlat;
-  const wanted = options.addedMassInfinity ?? (fromDatabase ? 'database' : 'ogilvie');
-  if (wanted === 'database' && !fromDatabase) {
-    throw new VesselHydroError('cummins.no-infinite-frequency-added-mass', 'radiationKernels: the database has no infinite-frequency added mass (WAMIT PER = 0 row); use addedMassInfinity: \'ogilvie\'.', { field: 'addedMassInfinity' });
+  return values;
+}
+
+/**
+ * A∞ by Ogilvie's relation as the least-squares constant over the table, A∞ = mean_k [A(ω_k) + (1/ω_k) ∫ K sin ω_k t dt],
+ * written to `out` (row-major n×n, may be the kernels' own A∞, which must still be zero) and returned.
+ */
+function ogilvieAddedMassInfinity(kernels: RadiationKernels, samples: RadiationSamples, out: Float64Array): Float64Array {
+  // With A∞ still zero, addedMassFromKernel gives −(1/ω)∫K sin ωt dt.
+  const n = samples.dofCount;
+  const count = samples.omega.length;
+  for (let e = 0; e < n * n; e++) {
+    const i = Math.floor(e / n);
+    const j = e % n;
+    let sum = 0;
+    for (let k = 0; k < count; k++) sum += samples.addedMass[k]![e]! - kernels.addedMassFromKernel(samples.omega[k]!, i, j);
+    out[e] = sum / count;
   }
-  const kernels = new RadiationKernels(n, timeStep, values, new Float64Array(n * n), wanted);
-  if (wanted === 'database') kernels.addedMassInfinity.set(fromDatabase!);
-  else {
-    // With A∞ still zero, addedMassFromKernel gives −(1/ω)∫K sin ωt dt.
-    const count = samples.omega.length;
-    for (let e = 0; e < n * n; e++) {
-      const i = Math.floor(e / n);
-      const j = e % n;
-      let sum = 0;
-      for (let k = 0; k < count; k++) sum += samples.addedMass[k]![e]! - kernels.addedMassFromKernel(samples.omega[k]!, i, j);
-      kernels.addedMassInfinity[e] = sum / count;
-    }
-  }
-  return kernels;
+  return out;
 }
