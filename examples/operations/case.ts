@@ -111,26 +111,17 @@ export function hullGap(bemCase: BemCase): HullGap {
 
 /**
  * The state-space radiation memory of the run: each ship's own fit (`fitRadiationStateSpace` of the FPSO alone and
- * of the Suezmax alone, default 2 % tolerance) side by side in one 12-DOF realisation — the memory of each hull on
- * itself, without the hydrodynamic interaction between the hulls (which the excitation keeps). The side-by-side
- * table itself has no stable state-space fit: its piston-mode resonance in the gap gives lightly damped poles near
- * 0.78 rad/s, and a 12-DOF fit of it (30 % tolerance, 166 states) grows without bound after about 600 s even in calm
- * water. `'convolution'` memory uses the side-by-side kernels with the interaction.
+ * of the Suezmax alone, default 2 % tolerance) side by side in one 12-DOF realisation
+ * (`RadiationStateSpace.blockDiagonal`) — the memory of each hull on itself, without the hydrodynamic interaction
+ * between the hulls (which the excitation keeps). The side-by-side table itself has no stable state-space fit: its
+ * piston-mode resonance in the gap gives lightly damped poles near 0.78 rad/s, and a 12-DOF fit of it (30 %
+ * tolerance, 166 states) grows without bound after about 600 s even in calm water. `'convolution'` memory uses the
+ * side-by-side kernels with the interaction.
  * @throws VesselHydroError `page.no-ship-data` when the case was built without the ships' own data
  */
 export function shipsRadiation(c: OperationCase): RadiationStateSpace {
   if (!c.ships) throw new VesselHydroError('page.no-ship-data', 'The state-space memory is fitted on each ship alone: load the case with data/fpso and data/suezmax.', { field: 'ships' });
-  const fpso = fitRadiationStateSpace(c.ships.fpso);
-  const suezmax = fitRadiationStateSpace(c.ships.suezmax);
-  const addedMassInfinity = new Float64Array(144);
-  for (let i = 0; i < 6; i++) {
-    for (let j = 0; j < 6; j++) {
-      addedMassInfinity[i * 12 + j] = fpso.addedMassInfinity[i * 6 + j]!;
-      addedMassInfinity[(i + 6) * 12 + j + 6] = suezmax.addedMassInfinity[i * 6 + j]!;
-    }
-  }
-  const entries = [...fpso.entries, ...suezmax.entries.map((e) => ({ ...e, row: e.row + 6, col: e.col + 6 }))];
-  return new RadiationStateSpace(12, addedMassInfinity, 'database', entries, Math.max(fpso.tolerance, suezmax.tolerance), fpso.omega);
+  return RadiationStateSpace.blockDiagonal([fitRadiationStateSpace(c.ships.fpso), fitRadiationStateSpace(c.ships.suezmax)]);
 }
 
 /** Gap between the FPSO's starboard side and the Suezmax's port side at rest [m] (the BEM case's). */

@@ -4,6 +4,7 @@
  * Its realisation is the state-space model the {@link CumminsModel} integrates; fits of separate bodies combine into one
  * system with {@link RadiationStateSpace.blockDiagonal}.
  */
+import { VesselHydroError } from '../../errors.js';
 import type { Complex } from '../../math/complex.js';
 import { smallestEigenvalue } from '../../math/eigen.js';
 import { entryKernel, entryTransfer, type RadiationFitEntry } from './entry.js';
@@ -41,7 +42,8 @@ export interface RadiationFitDiagnostics {
 
 /**
  * The fitted radiation memory of a database: A∞ and one rational approximation per significant entry; its
- * realisation is the state-space model the {@link CumminsModel} integrates. Build with {@link fitRadiationStateSpace}.
+ * realisation is the state-space model the {@link CumminsModel} integrates. Build with {@link fitRadiationStateSpace};
+ * combine the fits of separate bodies with {@link RadiationStateSpace.blockDiagonal}.
  */
 export class RadiationStateSpace {
   /** 6N. */
@@ -74,6 +76,38 @@ export class RadiationStateSpace {
     this.sections = sections;
     this.lookup = new Map(entries.map((e) => [e.row * dofCount + e.col, e]));
     this.diagnostics = diagnostics ?? { form: sections.length > 0 ? 'matrix' : 'entrywise', dampingError: 0, addedMassError: 0, diagonalDampingError: 0, diagonalAddedMassError: 0, dampingProjection: 0, projectedFrequencies: [], addedMassInfinity: source, addedMassInfinityCorrection: 0 };
+  }
+
+  /**
+   * The fits of separate bodies as one system: fit k on the diagonal block of its DOFs (after the DOFs of the fits
+   * before it, in the order given), every coupling between the blocks zero — each body's radiation memory on itself,
+   * without the hydrodynamic interaction between the bodies. A∞ is block diagonal, entries and sections move to their
+   * block, the tolerance is the largest of the fits', `omega` the union of their frequencies, and the diagnostics the
+   * worst of theirs (largest errors and A∞ correction, most negative projection, all projected frequencies).
+   * @param fits the bodies' fits (e.g. `fitRadiationStateSpace` of each body's own database), each 6 or 6N DOFs
+   * @throws VesselHydroError `cummins.invalid-option` for an empty list or fits whose A∞ comes from different sources
+   */
+  static blockDiagonal(fits: readonly RadiationStateSpace[]): RadiationStateSpace {
+    if (fits.length === 0) throw new VesselHydroError('cummins.invalid-option', 'RadiationStateSpace.blockDiagonal: give at least one fit.', { field: 'fits' });
+    const source = fits[0]!.addedMassInfinitySource;
+    fits.forEach((fit, k) => {
+      if (fit.addedMassInfinitySource !== source) throw new VesselHydroError('cummins.invalid-option', `RadiationStateSpace.blockDiagonal: fit ${k} takes A∞ from '${fit.addedMassInfinitySource}', fit 0 from '${source}'; fit all bodies with the same addedMassInfinity option.`, { field: `fits[${k}].addedMassInfinitySource` });
+    });
+    const n = fits.reduce((sum, fit) => sum + fit.dofCount, 0);
+    const infinity = new Float64Array(n * n);
+    const entries: RadiationFitEntry[] = [];
+    const sections: RadiationFitSection[] = [];
+    let offset = 0;
+    for (const fit of fits) {
+      const m = fit.dofCount;
+      for (let i = 0; i < m; i++) infinity.set(fit.addedMassInfinity.subarray(i * m, (i + 1) * m), (offset + i) * n + offset);
+      for (const e of fit.entries) entries.push({ ...e, row: e.row + offset, col: e.col + offset });
+      for (const section of fit.sections) sections.push(shiftedSection(section, m, offset, n));
+      offset += m;
+    }
+    const tolerance = Math.max(...fits.map((fit) => fit.tolerance));
+    const omega = Float64Array.from(sortedUnion(fits.map((fit) => fit.omega)));
+    return new RadiationStateSpace(n, infinity, source, entries, tolerance, omega, sections, combinedDiagnostics(fits, sections.length > 0));
   }
 
   /** Total number of states of the realisation (the entries' orders plus two per direction of each section). */
@@ -187,4 +221,36 @@ export class RadiationStateSpace {
     const e = this.entry(i, j);
     return e ? value + entryKernel(e, t) : value;
   }
+}
+
+/** `section` of an m-DOF fit moved to DOFs offset … offset + m − 1 of an n-DOF system (its eigenvectors padded with zeros). */
+function shiftedSection(section: RadiationFitSection, m: number, offset: number, n: number): RadiationFitSection {
+  const directions = section.values.length;
+  const vectors = new Float64Array(directions * n);
+  for (let r = 0; r < directions; r++) vectors.set(section.vectors.subarray(r * m, (r + 1) * m), r * n + offset);
+  return { naturalFrequency: section.naturalFrequency, dampingRatio: section.dampingRatio, values: Float64Array.from(section.values), vectors };
+}
+
+/** The distinct values of several ascending arrays, ascending. */
+function sortedUnion(arrays: readonly ArrayLike<number>[]): number[] {
+  const all = arrays.flatMap((a) => Array.from(a)).sort((a, b) => a - b);
+  return all.filter((v, k) => k === 0 || v !== all[k - 1]);
+}
+
+/** The diagnostics of a block-diagonal combination: the worst of the parts' (see {@link RadiationStateSpace.blockDiagonal}). */
+function combinedDiagnostics(fits: readonly RadiationStateSpace[], hasSections: boolean): RadiationFitDiagnostics {
+  const parts = fits.map((fit) => fit.diagnostics);
+  const largest = (key: 'dampingError' | 'addedMassError' | 'diagonalDampingError' | 'diagonalAddedMassError' | 'addedMassInfinityCorrection'): number => Math.max(...parts.map((d) => d[key]));
+  const source = fits[0]!.addedMassInfinitySource;
+  return {
+    form: hasSections ? 'matrix' : 'entrywise',
+    dampingError: largest('dampingError'),
+    addedMassError: largest('addedMassError'),
+    diagonalDampingError: largest('diagonalDampingError'),
+    diagonalAddedMassError: largest('diagonalAddedMassError'),
+    dampingProjection: Math.min(...parts.map((d) => d.dampingProjection)),
+    projectedFrequencies: sortedUnion(parts.map((d) => d.projectedFrequencies)),
+    addedMassInfinity: parts.some((d) => d.addedMassInfinity.endsWith(' + fit')) ? `${source} + fit` : source,
+    addedMassInfinityCorrection: largest('addedMassInfinityCorrection'),
+  };
 }
