@@ -10,7 +10,7 @@ import { spreadMooring } from '../src/mooring/layouts.js';
 import { MooringSystem } from '../src/mooring/system.js';
 import { bargeCoefficients } from '../src/motion/bargeCoefficients.js';
 import { FossenModel } from '../src/motion/fossen.js';
-import { bemCoefficients, combineForces, earthFrameForces, regularWaveForcesFromDatabase } from '../src/motion/timeDomain.js';
+import { bemCoefficients, combineForces, earthFrameForces, regularWaveForcesFromDatabase } from '../src/motion/fossenForces.js';
 
 const lines = spreadMooring({
   lineCount: 8,

@@ -249,7 +249,7 @@ export {
   type JensenWave,
 } from './motion/jensen.js';
 export { JensenFleet, type FleetVessel, type JensenFleetOptions } from './motion/fleet.js';
-export { RegularWaveResponse, type RaoWave, type RegularWaveResponseOptions } from './motion/raoResponse.js';
+export { RegularWaveResponse, type RaoWave, type RegularWaveResponseOptions } from './motion/regularWaveResponse.js';
 export {
   FossenModel,
   FossenModelError,
@@ -268,7 +268,7 @@ export {
   type BemCoefficients,
   type EarthLoadFunction,
   type RegularWaveForceOptions,
-} from './motion/timeDomain.js';
+} from './motion/fossenForces.js';
 export {
   bargeCoefficients,
   BargeError,

@@ -12,8 +12,8 @@ import { MooringLine } from '../../src/mooring/line.js';
 import { MooringSystem, mooringStiffness } from '../../src/mooring/system.js';
 import { bargeCoefficients } from '../../src/motion/bargeCoefficients.js';
 import { FossenModel } from '../../src/motion/fossen.js';
-import type { EarthLoadFunction } from '../../src/motion/timeDomain.js';
-import { bemCoefficients, combineForces, earthFrameForces, regularWaveForcesFromDatabase } from '../../src/motion/timeDomain.js';
+import type { EarthLoadFunction } from '../../src/motion/fossenForces.js';
+import { bemCoefficients, combineForces, earthFrameForces, regularWaveForcesFromDatabase } from '../../src/motion/fossenForces.js';
 import type { HydroWarning } from '../../src/warnings.js';
 
 const lines = spreadMooring({
