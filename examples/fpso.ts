@@ -5,11 +5,11 @@
  * to RAO × A from the `.4` file. Users can upload their own WAMIT files or RAO table.
  */
 import { parseWamit4, type RaoTable, raoTableFromWamit4 } from 'vessel-hydro';
-import { DOF_NAMES } from './bem/curves.js';
-import { loadCaseTexts } from './bem/data.js';
-import { clockParams, createBemCasePage, type BemHull, hullsOf, waveParams } from './bem/bemCasePage.js';
-import { assembleMassMatrix, parseMassProperties, type BemMassProperties } from './bem/massProperties.js';
-import { readUpload, type UploadReport } from './bem/upload.js';
+import { DOF_NAMES } from './imported/curves.js';
+import { loadCaseTexts } from './imported/data.js';
+import { clockParams, createBemCasePage, type BemHull, hullsOf, waveParams } from './imported/bemCasePage.js';
+import { assembleMassMatrix, parseMassProperties, type BemMassProperties } from './imported/massProperties.js';
+import { readUpload, type UploadReport } from './imported/upload.js';
 
 const params = {
   ...waveParams({ periodMin: 1, heading: [0, 360, 15], folder: 'Wave' }),

@@ -8,8 +8,8 @@
  */
 import { mostProbableMaximum, Scenario, TimeDomainRun, type ProcessChannel } from 'vessel-hydro';
 import { createCasePage, commonParams, type CasePageContext } from './shared/casePage.js';
-import { everySeconds } from './bem/bemCasePage.js';
-import { WATER_DEPTH } from './bem/design.js';
+import { everySeconds } from './imported/bemCasePage.js';
+import { WATER_DEPTH } from './imported/design.js';
 import { BODY_NAMES, buildOperation, TRANSIENT, type Operation, type OperationCase, type OperationSettings } from './operations/case.js';
 import { loadOperationCase } from './operations/caseData.js';
 import { linearPrediction, linearRaos, type LinearPrediction } from './operations/linear.js';

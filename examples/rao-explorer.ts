@@ -4,14 +4,14 @@
  * solved live by the library's coupled solver (Eq. 5) from the Capytaine `.1`/`.3`/`.hst` files, with the
  * external stiffness Cᴱ of the library's own mooring lines and hawsers. Every slider re-solves the curves.
  */
-import { clockParams, createBemCasePage, fpsoHull, mooringParams, notePanel, suezmaxHull, waveParams, type BemCasePageContext } from './bem/bemCasePage.js';
-import { amplitudeUnit, DOF_NAMES } from './bem/curves.js';
-import { loadCaseTexts } from './bem/data.js';
-import { POLYESTER_DIAMETER, POLYESTER_EA, WATER_DEPTH, polyesterWeightInWater } from './bem/design.js';
-import { DEFAULT_EXPLORER, EXPLORER_DOFS, explorerSeries, type ExplorerResult } from './bem/explorer.js';
-import { loadBemCase, type OffloadingCases } from './bem/models.js';
-import type { ChartCurve } from './bem/raoChart.js';
-import { spreadMooringStiffness } from './bem/spreadMooring.js';
+import { clockParams, createBemCasePage, fpsoHull, mooringParams, notePanel, suezmaxHull, waveParams, type BemCasePageContext } from './imported/bemCasePage.js';
+import { amplitudeUnit, DOF_NAMES } from './imported/curves.js';
+import { loadCaseTexts } from './imported/data.js';
+import { POLYESTER_DIAMETER, POLYESTER_EA, WATER_DEPTH, polyesterWeightInWater } from './imported/design.js';
+import { DEFAULT_EXPLORER, EXPLORER_DOFS, explorerSeries, type ExplorerResult } from './imported/explorer.js';
+import { loadBemCase, type OffloadingCases } from './imported/models.js';
+import type { ChartCurve } from './imported/raoChart.js';
+import { spreadMooringStiffness } from './imported/spreadMooring.js';
 
 const PREVIEW = 'Preview in a regular wave';
 const params = {

@@ -8,13 +8,13 @@
 import { type ProcessChannel, type RaoTable, type Scenario, type ScenarioOptions, VesselHydroError } from 'vessel-hydro';
 import { type ShipObject, CatenaryLineObject, HawserObject, MarkerObject, SeabedObject } from 'vessel-hydro/three';
 import type { PlotSeries } from './shared/plot.js';
-import { clockParams, createBemCasePage, fpsoHull, mooringParams, type BemCasePageContext, type BemHull, suezmaxHull, waveParams, everySeconds } from './bem/bemCasePage.js';
-import { loadCaseTexts } from './bem/data.js';
-import { COUPLINGS, WATER_DEPTH } from './bem/design.js';
-import { caseFromUpload, chooseOffloadingModel, loadBemCase, solveModel, type HydroModel, type OffloadingCases } from './bem/models.js';
-import { OffloadingState, LINE_POINTS, type SpringDrawState } from './bem/offloadingState.js';
-import { buildSpreadMooring, type SpreadMooring } from './bem/spreadMooring.js';
-import { readUpload, type UploadFile } from './bem/upload.js';
+import { clockParams, createBemCasePage, fpsoHull, mooringParams, type BemCasePageContext, type BemHull, suezmaxHull, waveParams, everySeconds } from './imported/bemCasePage.js';
+import { loadCaseTexts } from './imported/data.js';
+import { COUPLINGS, WATER_DEPTH } from './imported/design.js';
+import { caseFromUpload, chooseOffloadingModel, loadBemCase, solveModel, type HydroModel, type OffloadingCases } from './imported/models.js';
+import { OffloadingState, LINE_POINTS, type SpringDrawState } from './imported/offloadingState.js';
+import { buildSpreadMooring, type SpreadMooring } from './imported/spreadMooring.js';
+import { readUpload, type UploadFile } from './imported/upload.js';
 
 const params = {
   suezmaxPresent: { value: true as boolean, label: 'Suezmax present', folder: 'Case' },

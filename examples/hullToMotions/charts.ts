@@ -4,7 +4,7 @@
  * closed form of the same ship (Jensen et al. 2004: heave, roll and pitch only) where the case has a ship spec.
  */
 import { cabs, carg, type HydroDatabase, type RaoTable, type TransferFunction } from 'vessel-hydro';
-import { RaoChart, type ChartCurve } from '../bem/raoChart.js';
+import { RaoChart, type ChartCurve } from '../imported/raoChart.js';
 
 /** DOF names in CONVENTIONS.md order. */
 export const DOFS = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'] as const;

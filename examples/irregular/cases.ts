@@ -4,7 +4,7 @@
  * function, the data the operability worker rebuilds it from, the crane point and (side-by-side) the hawser.
  */
 import { VesselHydroError, parseWamit4, raoTableFromWamit4, transferFromJensen, transferFromRaoTable, type JensenHullParams, type TransferFunction } from 'vessel-hydro';
-import type { HullSpecName } from '../bem/specHulls.js';
+import type { HullSpecName } from '../imported/specHulls.js';
 import type { HawserCriterion, OperabilitySource } from './operability.worker.js';
 
 /** The case names, as the `caseName` parameter offers them. */

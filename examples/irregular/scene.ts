@@ -6,7 +6,7 @@
 import { Scenario, type IrregularResponse, type IrregularSea, type OceanGridEvaluator } from 'vessel-hydro';
 import { BoxObject, OceanSurface } from 'vessel-hydro/three';
 import type { Viewer } from '../shared/viewer.js';
-import { specShipObject } from '../bem/specHulls.js';
+import { specShipObject } from '../imported/specHulls.js';
 import type { IrregularCase } from './cases.js';
 
 /** Segments of the ocean patch along each side. */

@@ -21,9 +21,9 @@ import {
   HullGap,
   VesselHydroError,
 } from 'vessel-hydro';
-import { DEFAULT_MOORING } from '../bem/design.js';
-import { loadBemCase, type BemCase, type BemCaseTexts } from '../bem/models.js';
-import { buildSpreadMooring, type SpreadMooring } from '../bem/spreadMooring.js';
+import { DEFAULT_MOORING } from '../imported/design.js';
+import { loadBemCase, type BemCase, type BemCaseTexts } from '../imported/models.js';
+import { buildSpreadMooring, type SpreadMooring } from '../imported/spreadMooring.js';
 import { OperationChannels } from './channels.js';
 import { buildLinks, linearisedStiffness, REST_POSES, type OperationLinks } from './links.js';
 import { COMPONENTS, GAMMA, RAMP, TRANSIENT, BODY_NAMES, type OperationSettings } from './settings.js';

@@ -1,5 +1,5 @@
 /** The operation's case with the side-by-side data files bundled by Vite (page, Web Worker, Node bundle). */
-import { loadCaseTexts, loadDriftText } from '../bem/data.js';
+import { loadCaseTexts, loadDriftText } from '../imported/data.js';
 import { operationCase, type OperationCase } from './case.js';
 
 /** Loads the texts of `data/side-by-side/` (and the ships' own data with their `.8` drift) and builds the case. */

@@ -1,13 +1,13 @@
 /**
  * The couplings of the side-by-side operation as the time domain takes them (seed paper Sect. 5.8): the FPSO's
- * spread mooring (`../bem/spreadMooring.ts`, Table 2's polyester), four polyester hawsers with pretension and a
+ * spread mooring (`../imported/spreadMooring.ts`, Table 2's polyester), four polyester hawsers with pretension and a
  * nonlinear load–elongation curve, and four pneumatic fenders with a nonlinear load–deflection curve, placed where
- * the frequency-domain pages put their linear springs (`../bem/design.ts`). Plain data (points in each body's
+ * the frequency-domain pages put their linear springs (`../imported/design.ts`). Plain data (points in each body's
  * frame, loads in N): the page, its Web Worker and the Node study build the library's objects from it.
  */
 import { fenderLoadDeflection, PNEUMATIC_FENDER_CURVE, ROPE_CURVES, ropeLoadElongation, type LoadDeflectionTable, type LoadElongationTable } from 'vessel-hydro';
-import { COUPLINGS, SUEZMAX_ALONGSIDE_ORIGIN } from '../bem/design.js';
-import { HAWSER_BREAKING_LOAD } from '../bem/offloadingState.js';
+import { COUPLINGS, SUEZMAX_ALONGSIDE_ORIGIN } from '../imported/design.js';
+import { HAWSER_BREAKING_LOAD } from '../imported/offloadingState.js';
 
 /** Body origins of FPSO and Suezmax in the earth frame at rest [m]. */
 export const ORIGINS: readonly (readonly [number, number, number])[] = [[0, 0, 0], SUEZMAX_ALONGSIDE_ORIGIN];

@@ -17,7 +17,7 @@ import {
   type RaoTable,
   type ResponseStatistics,
 } from 'vessel-hydro';
-import type { BemCase } from '../bem/models.js';
+import type { BemCase } from '../imported/models.js';
 import { REST_POSES, linearisedStiffness, type OperationLinks } from './links.js';
 
 /** The RAOs of the coupled system: `bemCase` with the couplings' linearised stiffness and `externalDamping`. */

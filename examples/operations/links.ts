@@ -5,7 +5,7 @@
  * with their load–deflection table, all in one `CouplingLoads`; and their linearisation about the rest poses, the Cᴱ of the frequency domain.
  */
 import { CouplingLoads, Fender, Hawser, MooringSystem, type MooringLineSpec } from 'vessel-hydro';
-import { LINE_BREAKING_LOAD } from '../bem/offloadingState.js';
+import { LINE_BREAKING_LOAD } from '../imported/offloadingState.js';
 import { ORIGINS, fenderLayouts, hawserLayouts, type FenderLayout, type HawserLayout } from './layout.js';
 
 /** Which couplings a run has. */

@@ -2,7 +2,7 @@
  * What the Node entry of the operability study (`tools/operability.mjs`) needs from the page's case, bundled once
  * by Vite and imported by every worker thread: the case, the grid bookkeeping and one cell's run.
  */
-import { HAWSER_BREAKING_LOAD } from '../bem/offloadingState.js';
+import { HAWSER_BREAKING_LOAD } from '../imported/offloadingState.js';
 import { SAFETY_FACTOR } from './settings.js';
 import { DEFAULT_SETTINGS, type OperationSettings } from './settings.js';
 import { allowedTension, type StudyRequest } from './study.js';

@@ -4,7 +4,7 @@
  * (at most 8), with a progress bar and Cancel. Each cell shows its largest tension [kN], red above the allowed
  * tension (MBL / safety factor), green below.
  */
-import { HAWSER_BREAKING_LOAD } from '../bem/offloadingState.js';
+import { HAWSER_BREAKING_LOAD } from '../imported/offloadingState.js';
 import { SAFETY_FACTOR, type OperationSettings } from './settings.js';
 import { allowedTension, splitCells, studyCells, type CellResult, type StudyRequest } from './study.js';
 import type { WorkerMessage, WorkerRequest } from './operability.worker.js';

@@ -6,9 +6,9 @@
  */
 import type { IrregularSea, MooringLineSpec, OceanGridEvaluator } from 'vessel-hydro';
 import { CatenaryLineObject, HawserObject, MarkerObject, OceanSurface, SeabedObject, type HawserState } from 'vessel-hydro/three';
-import { WATER_DEPTH } from '../bem/design.js';
-import { LINE_POINTS, OffloadingState } from '../bem/offloadingState.js';
-import { specShipObject } from '../bem/specHulls.js';
+import { WATER_DEPTH } from '../imported/design.js';
+import { LINE_POINTS, OffloadingState } from '../imported/offloadingState.js';
+import { specShipObject } from '../imported/specHulls.js';
 import type { Viewer } from '../shared/viewer.js';
 
 /** Segments of the ocean patch along each side. */

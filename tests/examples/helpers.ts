@@ -2,7 +2,7 @@
 import { readFileSync } from 'node:fs';
 import { resolve, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import type { BemCaseTexts } from '../../examples/bem/models.js';
+import type { BemCaseTexts } from '../../examples/imported/models.js';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 

@@ -3,10 +3,10 @@
 // frequency-domain prediction uses, and the operability study's grid bookkeeping.
 import { describe, expect, it } from 'vitest';
 import { HullGap, ROPE_CURVES, TimeDomainRun, VesselHydroError, type MotionModel } from '../../src/index.js';
-import { COUPLINGS } from '../../examples/bem/design.js';
-import { HAWSER_BREAKING_LOAD } from '../../examples/bem/offloadingState.js';
-import { buildSpreadMooring } from '../../examples/bem/spreadMooring.js';
-import { DEFAULT_MOORING } from '../../examples/bem/design.js';
+import { COUPLINGS } from '../../examples/imported/design.js';
+import { HAWSER_BREAKING_LOAD } from '../../examples/imported/offloadingState.js';
+import { buildSpreadMooring } from '../../examples/imported/spreadMooring.js';
+import { DEFAULT_MOORING } from '../../examples/imported/design.js';
 import { OperationChannels } from '../../examples/operations/channels.js';
 import { LiveRun } from '../../examples/operations/liveRun.js';
 import { deflectionAt, fenderLayouts, hawserLayouts, ORIGINS } from '../../examples/operations/layout.js';

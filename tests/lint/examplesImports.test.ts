@@ -23,7 +23,7 @@ describe('examples import only vessel-hydro and vessel-hydro/three (eslint.confi
 
   it('reports deeper paths, type-only imports and the src/ barrels too', async () => {
     for (const [code, file] of [
-      ["import type { RaoTable } from '../../src/hydro/raoTable.js';\nexport type T = RaoTable;\n", 'examples/bem/x.ts'],
+      ["import type { RaoTable } from '../../src/hydro/raoTable.js';\nexport type T = RaoTable;\n", 'examples/imported/x.ts'],
       ["import { Ship } from '../../src/index.js';\nexport const s = Ship;\n", 'examples/shared/x.ts'],
       ["import { SceneSync } from '../src/three/index.js';\nexport const s = SceneSync;\n", 'examples/x.js'],
     ] as const) {

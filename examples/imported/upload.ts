@@ -15,7 +15,7 @@ import {
   type RaoTable,
 } from 'vessel-hydro';
 import { checkUpload, MAX_UPLOAD_BYTES } from '../shared/upload.js';
-import { assembleMassMatrix, parseMassProperties, type BemBody } from './massProperties.js';
+import { assembleMassMatrix, parseMassProperties, type MassPropertiesBody } from './massProperties.js';
 
 export { MAX_UPLOAD_BYTES };
 
@@ -77,7 +77,7 @@ export interface UploadResult {
   table: RaoTable;
   db: HydroDatabase | null;
   /** Bodies (names, origins) when known from a mass JSON. */
-  bodies: BemBody[] | null;
+  bodies: MassPropertiesBody[] | null;
   /** The 6N×6N mass matrix used (coefficients only). */
   mass: number[][] | null;
   report: UploadReport;
@@ -162,7 +162,7 @@ async function readCoefficients(byKind: Map<UploadKind, UploadFile>, options: Re
   const db = readWamit(texts, { baseName: base, rho: options.rho, g: options.g });
   let mass: number[][] | null = null;
   let massSource = '';
-  let bodies: BemBody[] | null = null;
+  let bodies: MassPropertiesBody[] | null = null;
   const json = byKind.get('json');
   if (json) {
     let parsed: unknown;

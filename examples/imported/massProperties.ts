@@ -6,8 +6,8 @@
  */
 import { blockDiagonal, defaultEnvironment, VesselHydroError } from 'vessel-hydro';
 
-/** One body of a BEM case. */
-export interface BemBody {
+/** One body of a BEM case's mass-properties file (not the library's `BemBody`, the solver input). */
+export interface MassPropertiesBody {
   /** Body name, e.g. `fpso`. */
   name: string;
   /** Length, beam, draft [m]. */
@@ -24,7 +24,7 @@ export interface BemBody {
 
 /** The bodies of a BEM case and the fluid it was computed for. */
 export interface BemMassProperties {
-  bodies: BemBody[];
+  bodies: MassPropertiesBody[];
   /** Water density [kg/m³] of the BEM run. */
   rho: number;
   /** Gravity [m/s²] of the BEM run. */
@@ -60,7 +60,7 @@ export function parseMassProperties(json: unknown, fileName = 'mass properties J
   if (!Array.isArray(root.bodies) || root.bodies.length === 0) {
     throw invalid(fileName, 'bodies', 'expected a non-empty array of bodies, each with name, origin and mass_matrix (6×6).');
   }
-  const bodies = root.bodies.map((raw: unknown, b: number): BemBody => {
+  const bodies = root.bodies.map((raw: unknown, b: number): MassPropertiesBody => {
     const at = `bodies[${b}]`;
     if (typeof raw !== 'object' || raw === null) throw invalid(fileName, at, 'expected an object.');
     const body = raw as Record<string, unknown>;
@@ -90,6 +90,6 @@ export function parseMassProperties(json: unknown, fileName = 'mass properties J
 }
 
 /** Block-diagonal 6N×6N mass matrix of `bodies` in DOF order (body n owns DOFs 6n..6n+5). */
-export function assembleMassMatrix(bodies: readonly BemBody[]): number[][] {
+export function assembleMassMatrix(bodies: readonly MassPropertiesBody[]): number[][] {
   return blockDiagonal(bodies.map((body) => body.massMatrix));
 }

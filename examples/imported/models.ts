@@ -7,7 +7,7 @@
 import { addBlock, addMatrix, criticalDampingMatrix, readWamit, solveRaos, VesselHydroError, zeroMatrix, type HydroDatabase, type RaoTable } from 'vessel-hydro';
 import { couplingStiffness } from './couplings.js';
 import { COUPLINGS } from './design.js';
-import { assembleMassMatrix, parseMassProperties, type BemBody, type BemMassProperties } from './massProperties.js';
+import { assembleMassMatrix, parseMassProperties, type MassPropertiesBody, type BemMassProperties } from './massProperties.js';
 import { buildSpreadMooring, spreadMooringStiffness, type SpreadMooring, type SpreadMooringParams } from './spreadMooring.js';
 
 /** Texts of one BEM case in `data/NAME/`: WAMIT `.1`, `.3`, `.hst`, the `.4` (for checks), the `.8` drift if any, and the mass JSON. */
@@ -158,7 +158,7 @@ export function chooseOffloadingModel(
 }
 
 /** Bodies of a model in order, with their names and earth-frame origins. */
-export function modelBodies(model: HydroModel): BemBody[] {
+export function modelBodies(model: HydroModel): MassPropertiesBody[] {
   return model.bemCase.properties.bodies;
 }
 
@@ -168,7 +168,7 @@ export function modelBodies(model: HydroModel): BemBody[] {
  * count matches.
  * @throws RangeError when neither gives one body per 6 DOFs
  */
-export function caseFromUpload(name: string, db: HydroDatabase, mass: number[][], bodies: BemBody[] | null, template: BemCase): BemCase {
+export function caseFromUpload(name: string, db: HydroDatabase, mass: number[][], bodies: MassPropertiesBody[] | null, template: BemCase): BemCase {
   const count = db.dofCount / 6;
   const list = bodies ?? (template.properties.bodies.length === count ? template.properties.bodies : null);
   if (list === null || list.length !== count) {

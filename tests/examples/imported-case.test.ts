@@ -1,12 +1,12 @@
 /**
- * Case logic of the BEM pages (examples/bem): mass properties, the FPSO spread mooring, the side-by-side
+ * Case logic of the BEM pages (examples/imported): mass properties, the FPSO spread mooring, the side-by-side
  * hawser/fender matrix, toggles → model, and RAOs with and without Cᴱ. References: the BEM `.4` files of data/
  * (Capytaine), an independent complex Gaussian elimination of Eq. 5, finite differences of catenary forces, and
  * invariances (symmetric layouts, rigid motions of the assembly).
  */
 import { beforeAll, describe, expect, it } from 'vitest';
 import { parseWamit4, raoTableFromWamit4, solveCatenary } from '../../src/index.js';
-import { couplingStiffness, SIDE_BY_SIDE_ORIGINS } from '../../examples/bem/couplings.js';
+import { couplingStiffness, SIDE_BY_SIDE_ORIGINS } from '../../examples/imported/couplings.js';
 import {
   COUPLINGS,
   DEFAULT_MOORING,
@@ -15,11 +15,11 @@ import {
   polyesterWeightInWater,
   SPREAD_LAYOUT,
   WATER_DEPTH,
-} from '../../examples/bem/design.js';
-import { parseMassProperties } from '../../examples/bem/massProperties.js';
+} from '../../examples/imported/design.js';
+import { parseMassProperties } from '../../examples/imported/massProperties.js';
 import { VesselHydroError } from '../../src/errors.js';
-import { buildModel, chooseOffloadingModel, loadBemCase, solveModel, type OffloadingCases } from '../../examples/bem/models.js';
-import { buildSpreadMooring, fairleadTension, spreadMooringStiffness } from '../../examples/bem/spreadMooring.js';
+import { buildModel, chooseOffloadingModel, loadBemCase, solveModel, type OffloadingCases } from '../../examples/imported/models.js';
+import { buildSpreadMooring, fairleadTension, spreadMooringStiffness } from '../../examples/imported/spreadMooring.js';
 import { caseTexts, complexSolve, dataText, maxAbs } from './helpers.js';
 
 const cases: OffloadingCases = {

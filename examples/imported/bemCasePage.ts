@@ -12,7 +12,7 @@ import type { NumberParam, ParamValues } from '../shared/params.js';
 import './bem.css';
 import { AmplitudePanel, amplitudeRows, type AmplitudeRow } from './amplitudeTable.js';
 import { DEFAULT_MOORING, FPSO_HULL, SUEZMAX_HULL, type HullDimensions } from './design.js';
-import type { BemBody } from './massProperties.js';
+import type { MassPropertiesBody } from './massProperties.js';
 import { raoWave, regularWaveFromParams, type RegularWaveParams } from './motion.js';
 import { RaoChart } from './raoChart.js';
 import type { UploadFile } from './upload.js';
@@ -92,7 +92,7 @@ export function suezmaxHull(name = 'Suezmax', origin: readonly number[] = [0, -5
  * Hulls of `count` bodies from a mass JSON's bodies (an upload's, when it had one): body 0 is always called FPSO
  * (the plots and the hook read its channels by that name); sizes not on file are Table 1's (FPSO, then Suezmax).
  */
-export function hullsOf(bodies: readonly BemBody[] | null, count: number): BemHull[] {
+export function hullsOf(bodies: readonly MassPropertiesBody[] | null, count: number): BemHull[] {
   return Array.from({ length: count }, (_, i) => {
     const b = bodies?.[i];
     const hull = i === 0 ? FPSO_HULL : SUEZMAX_HULL;

@@ -1,12 +1,12 @@
 /**
- * Upload path of the BEM pages (examples/bem/upload.ts): a `.4` alone, `.1` + `.3` + `.hst` (+ mass JSON),
+ * Upload path of the BEM pages (examples/imported/upload.ts): a `.4` alone, `.1` + `.3` + `.hst` (+ mass JSON),
  * and the messages for malformed, unknown, oversized or incomplete uploads. References: the library's own
  * `.4` reader on the same text, and the exact error texts (file and line).
  */
 import { describe, expect, it } from 'vitest';
 import { formatRaoTable, parseWamit4, raoTableFromWamit4 } from '../../src/index.js';
 import { VesselHydroError } from '../../src/errors.js';
-import { classifyUpload, readUpload, type UploadFile } from '../../examples/bem/upload.js';
+import { classifyUpload, readUpload, type UploadFile } from '../../examples/imported/upload.js';
 import { dataText } from './helpers.js';
 
 function file(name: string, text: string, size = text.length): UploadFile {
