@@ -9,16 +9,9 @@
  */
 import type { Environment } from '../environment/environment.js';
 import { jonswapSpectrum, type DirectionalSpreading, type WaveSpectrum } from '../environment/spectra.js';
-import {
-  ResponseError,
-  logFrequencies,
-  statisticsFromMoments,
-  transferMoments,
-  trapezoidWeights,
-  type ResponseChannel,
-  type ResponseStatistics,
-  type TransferFunction,
-} from './response.js';
+import { ResponseError, type ResponseChannel } from './irregular/channels.js';
+import { logFrequencies, statisticsFromMoments, transferMoments, trapezoidWeights, type ResponseStatistics } from './irregular/spectralStatistics.js';
+import type { TransferFunction } from './irregular/transferFunction.js';
 
 /** Which statistic a limit applies to. */
 export type LimitedStatistic = 'significant' | 'significantAmplitude' | 'rms' | 'mostProbableMaximum';

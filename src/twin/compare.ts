@@ -1,10 +1,10 @@
 /**
  * The twin's comparison of measured and modelled channels and its threshold alarms. Statistics are those of the
- * irregular-sea module (src/motion/response.ts): spectral moments m_n = ∫ ωⁿ S(ω) dω of each channel's Welch
+ * irregular-sea module (src/motion/irregular/spectralStatistics.ts): spectral moments m_n = ∫ ωⁿ S(ω) dω of each channel's Welch
  * spectrum (`momentsOfTable`) turned into RMS, zero-crossing period and most probable maximum by
  * `statisticsFromMoments` — the same numbers `responseStatistics` gives for a modelled sea state.
  */
-import { momentsOfTable, statisticsFromMoments, type ResponseStatistics } from '../motion/response.js';
+import { momentsOfTable, statisticsFromMoments, type ResponseStatistics } from '../motion/irregular/spectralStatistics.js';
 import { TwinError, welchCrossSpectra } from './spectral.js';
 
 function sampleInterval(where: string, time: ArrayLike<number>): number {

@@ -270,11 +270,11 @@ describe('IrregularResponse time histories', () => {
     const t = 321;
     response.poseAt(t + dt, a);
     response.poseAt(t - dt, b);
-    response.dofRatesAt(t, v, 1);
+    response.dofRatesAt(t, 1, v);
     expect((a[2]! - b[2]!) / (2 * dt)).toBeCloseTo(v[2]!, 6);
-    response.dofRatesAt(t + dt, a, 1);
-    response.dofRatesAt(t - dt, b, 1);
-    response.dofRatesAt(t, acc, 2);
+    response.dofRatesAt(t + dt, 1, a);
+    response.dofRatesAt(t - dt, 1, b);
+    response.dofRatesAt(t, 2, acc);
     expect((a[2]! - b[2]!) / (2 * dt)).toBeCloseTo(acc[2]!, 5);
   });
 
