@@ -1,7 +1,7 @@
 // Closed-form response of one hull (issue 2). Run: npx vitest bench --run bench/jensen.bench.ts
 import { bench, describe } from 'vitest';
 import { jensenMotions, prepareJensenHull, type JensenHullParams } from '../src/index.js';
-import { jensenResponseInto } from '../src/motion/jensen.js';
+import { jensenResponseInto } from '../src/motion/jensen/motions.js';
 
 const params: JensenHullParams = { length: 120, beam: 19.2, draft: 6, blockCoefficient: 0.68, waterplaneCoefficient: 0.8, gmt: 1.6, speed: 6 };
 const hull = prepareJensenHull(params);

@@ -235,19 +235,15 @@ export { ClosedFormModel, hasPoseAt, type BodyPlacement, type MotionModel, type 
 export { StillModel } from './motion/still.js';
 export {
   JensenInputError,
-  jensenMotions,
   jensenParamsFromFloatingCondition,
-  JensenVessel,
   prepareJensenHull,
   type JensenFloatingConditionLike,
   type JensenHull,
   type JensenHullParams,
-  type JensenMotions,
   type JensenOptions,
-  type JensenVesselOptions,
-  type JensenVesselPlacement,
-  type JensenWave,
-} from './motion/jensen.js';
+} from './motion/jensen/hull.js';
+export { jensenMotions, type JensenMotions, type JensenWave } from './motion/jensen/motions.js';
+export { JensenVessel, type JensenVesselOptions, type JensenVesselPlacement } from './motion/jensen/vessel.js';
 export { JensenFleet, type FleetVessel, type JensenFleetOptions } from './motion/fleet.js';
 export { RegularWaveResponse, type RaoWave, type RegularWaveResponseOptions } from './motion/regularWaveResponse.js';
 export {

@@ -8,16 +8,9 @@ import { encounterFrequencyFromWaveNumber, type RegularWave } from '../environme
 import { ignoreWarnings } from '../warnings.js';
 import { VesselHydroError } from '../errors.js';
 import { ClosedFormModel } from './model.js';
-import {
-  JensenInputError,
-  jensenPoseInto,
-  jensenResponseInto,
-  prepareJensenHull,
-  jensenDepthWarning,
-  type JensenHull,
-  type JensenHullParams,
-  type JensenOptions,
-} from './jensen.js';
+import { JensenInputError, prepareJensenHull, type JensenHull, type JensenHullParams, type JensenOptions } from './jensen/hull.js';
+import { jensenDepthWarning, jensenResponseInto } from './jensen/motions.js';
+import { jensenPoseInto } from './jensen/vessel.js';
 
 /** One vessel of a fleet: earth-frame position of its body origin at t = 0 [m], heading ψ [rad], speed [m/s], hull. */
 export interface FleetVessel {
@@ -183,7 +176,7 @@ export class JensenFleet extends ClosedFormModel {
       poses[o] = (this.x0[i] as number) + travelled * (this.cosPsi[i] as number);
       poses[o + 1] = (this.y0[i] as number) + travelled * (this.sinPsi[i] as number);
       poses[o + 5] = this.psi[i] as number;
-      jensenPoseInto(poses, o, this.amplitudes, 6 * i, amplitude, (this.encounterFrequencies[i] as number) * t + (this.spatialPhases[i] as number));
+      jensenPoseInto(this.amplitudes, 6 * i, amplitude, (this.encounterFrequencies[i] as number) * t + (this.spatialPhases[i] as number), poses, o);
     }
     return poses;
   }

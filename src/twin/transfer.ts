@@ -6,7 +6,8 @@
  *   `new RaoTable(parseRaoTable(text))` (src/io/raoTable.ts).
  */
 import { RaoTable } from '../hydro/raoTable.js';
-import { jensenResponseInto, prepareJensenHull, type JensenHullParams, type JensenOptions } from '../motion/jensen.js';
+import { prepareJensenHull, type JensenHullParams, type JensenOptions } from '../motion/jensen/hull.js';
+import { jensenResponseInto } from '../motion/jensen/motions.js';
 import { TwinError } from './spectral.js';
 
 /** Grid of {@link raoTableFromJensen}. */

@@ -5,7 +5,7 @@
 import { describe, expect, it } from 'vitest';
 import { Environment, JensenVessel, RandomSeedError, RegularWave, SeededRandom, SpectrumError, VesselHydroError, WaveParameterError, bretschneiderSpectrum, encounterFrequency, jonswapSpectrum, waveNumber, type HydroWarning } from '../../src/index.js';
 import { encounterFrequencyFromWaveNumber } from '../../src/environment/waves.js';
-import { jensenEncounterFrequency } from '../../src/motion/jensen.js';
+import { jensenEncounterFrequency } from '../../src/motion/jensen/motions.js';
 import { thrown } from '../helpers/thrown.js';
 
 describe('encounter frequency, one formula', () => {

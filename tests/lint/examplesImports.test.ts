@@ -14,10 +14,10 @@ async function errors(code: string, file: string): Promise<{ ruleId: string | nu
 
 describe('examples import only vessel-hydro and vessel-hydro/three (eslint.config.js)', () => {
   it('reports an import of a src/ module from a page', async () => {
-    const found = await errors("import { x } from '../src/motion/jensen.js';\nexport const y = x;\n", 'examples/x.ts');
+    const found = await errors("import { x } from '../src/motion/jensen/motions.js';\nexport const y = x;\n", 'examples/x.ts');
     expect(found).toHaveLength(1);
     expect(found[0]!.ruleId).toBe('no-restricted-imports');
-    expect(found[0]!.message).toContain("'../src/motion/jensen.js' import is restricted");
+    expect(found[0]!.message).toContain("'../src/motion/jensen/motions.js' import is restricted");
     expect(found[0]!.message).toContain("Pages import only the public entries 'vessel-hydro' and 'vessel-hydro/three'");
   });
 

@@ -5,7 +5,8 @@
  * `(w, b, dof) => dof === 2 ? jensenMotions(hull, { omega: w, heading: b }).heave : ZERO`.
  */
 import type { Complex } from '../../math/complex.js';
-import { jensenResponseInto, prepareJensenHull, type JensenHullParams, type JensenOptions } from '../jensen.js';
+import { prepareJensenHull, type JensenHullParams, type JensenOptions } from '../jensen/hull.js';
+import { jensenResponseInto } from '../jensen/motions.js';
 
 /** Complex transfer function of DOF `dof` [m/m or rad/m] at ω [rad/s] and wave heading β [rad] relative to the body x axis. */
 export type TransferFunction = (omega: number, heading: number, dof: number) => Complex;
