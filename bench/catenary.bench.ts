@@ -3,7 +3,8 @@
  * Each bench iteration is one solve; ops/s = solves per second.
  */
 import { bench, describe } from 'vitest';
-import { CatenarySolution, solveCatenary, type CatenaryInput } from '../src/mooring/catenary.js';
+import { CatenarySolution, solveCatenary } from '../src/mooring/catenary/solution.js';
+import type { CatenaryInput } from '../src/mooring/catenary/input.js';
 
 // A chain line of an FPSO in 250 m of water, touching down; the fairlead moves with a 12 s, 3 m surge and a
 // 1 m heave sampled at 60 frames per second (the per-frame use of the 3-D lines).

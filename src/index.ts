@@ -143,15 +143,8 @@ export { criticalDampingMatrix, naturalPeriod, solveRaos, type SolveRaosOptions 
 
 // --- mooring lines, hawsers, fenders, stiffness ---
 export { MooringError, type MooringErrorCode } from './mooring/errors.js';
-export {
-  CatenarySolution,
-  solveCatenary,
-  type CatenaryInitialGuess,
-  type CatenaryInput,
-  type CatenaryPoint,
-  type CatenaryProfile,
-  type CatenaryStiffness,
-} from './mooring/catenary.js';
+export { CatenarySolution, solveCatenary } from './mooring/catenary/solution.js';
+export { type CatenaryInitialGuess, type CatenaryInput, type CatenaryPoint, type CatenaryProfile, type CatenaryStiffness } from './mooring/catenary/input.js';
 export { MooringLine, type MooringLineOptions, type MooringLineSpec } from './mooring/line.js';
 export { mooringStiffness, MooringSystem, type MooringSystemOptions } from './mooring/system.js';
 export { spreadMooring, type SpreadMooringOptions } from './mooring/layouts.js';

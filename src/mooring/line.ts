@@ -3,7 +3,8 @@
  * quasi-static elastic catenary in the vertical plane through both ends (seed paper Sect. 3.3.2 / 3.4.3).
  */
 import type { WarningHandler } from '../warnings.js';
-import { CatenarySolution, type CatenaryInput } from './catenary.js';
+import { CatenarySolution } from './catenary/solution.js';
+import type { CatenaryInput } from './catenary/input.js';
 import { MooringError } from './errors.js';
 import { formatNumber as fmt } from './format.js';
 import { addPointStiffness, leverJacobian, rotatePoint, rotationZyx } from './pose.js';

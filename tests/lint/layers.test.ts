@@ -22,7 +22,7 @@ describe('layer rule', () => {
     ['ship imports hydro', 'src/ship/__layer_probe__.ts', "import { HydroDatabase } from '../hydro/database.js';\nexport const x = HydroDatabase;"],
     ['motion imports three', 'src/motion/__layer_probe__.ts', "import { SceneSync } from '../three/sync.js';\nexport const x = SceneSync;"],
     ['a type-only import counts', 'src/environment/__layer_probe__.ts', "import type { ShipState } from '../ship/ShipState.js';\nexport type X = ShipState;"],
-    ['a re-export counts', 'src/hydro/__layer_probe__.ts', "export { solveCatenary } from '../mooring/catenary.js';"],
+    ['a re-export counts', 'src/hydro/__layer_probe__.ts', "export { solveCatenary } from '../mooring/catenary/solution.js';"],
     ['mooring imports io', 'src/mooring/__layer_probe__.ts', "import { readWamit } from '../io/wamit.js';\nexport const x = readWamit;"],
     ['io imports simulation', 'src/io/__layer_probe__.ts', "import { SimulationClock } from '../simulation/clock.js';\nexport const x = SimulationClock;"],
     ['the base imports a layer', 'src/errors.ts', "import { Ship } from './ship/Ship.js';\nexport const x = Ship;"],
@@ -40,7 +40,7 @@ describe('layer rule', () => {
     ['ship imports math and environment', 'src/ship/__layer_probe__.ts', "import { cmul } from '../math/complex.js';\nimport { waveNumber } from '../environment/waves.js';\nexport const x = [cmul, waveNumber];"],
     ['io imports ship (the reader over the spec types)', 'src/io/__layer_probe__.ts', "import { validateShipSpec } from '../ship/spec.js';\nexport const x = validateShipSpec;"],
     ['three imports the core', 'src/three/__layer_probe__.ts', "import { FossenModel } from '../motion/fossen.js';\nimport { RaoTable } from '../hydro/raoTable.js';\nexport const x = [FossenModel, RaoTable];"],
-    ['a layer imports itself and the base', 'src/mooring/__layer_probe__.ts', "import { solveCatenary } from './catenary.js';\nimport { VesselHydroError } from '../errors.js';\nimport { ignoreWarnings } from '../warnings.js';\nexport const x = [solveCatenary, VesselHydroError, ignoreWarnings];"],
+    ['a layer imports itself and the base', 'src/mooring/__layer_probe__.ts', "import { solveCatenary } from './catenary/solution.js';\nimport { VesselHydroError } from '../errors.js';\nimport { ignoreWarnings } from '../warnings.js';\nexport const x = [solveCatenary, VesselHydroError, ignoreWarnings];"],
     ['the entries import their package', 'src/three/index.ts', "export * from '../index.js';\nexport * from './sync.js';"],
   ];
   for (const [what, file, code] of DOWNWARD) {

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { CatenarySolution, solveCatenary, type CatenaryInput } from '../../src/mooring/catenary.js';
+import { CatenarySolution, solveCatenary } from '../../src/mooring/catenary/solution.js';
+import type { CatenaryInput } from '../../src/mooring/catenary/input.js';
 import { MooringError } from '../../src/mooring/errors.js';
 import { VesselHydroError } from '../../src/errors.js';
 

@@ -1,6 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { solveCatenary, type CatenaryInput, type CatenaryProfile } from '../../src/mooring/catenary.js';
+import { solveCatenary } from '../../src/mooring/catenary/solution.js';
+import type { CatenaryInput, CatenaryProfile } from '../../src/mooring/catenary/input.js';
 
 interface Fixture {
   input: CatenaryInput;

@@ -3,7 +3,7 @@ import { spreadMooring } from '../../src/mooring/layouts.js';
 import { MooringLine, type MooringLineSpec } from '../../src/mooring/line.js';
 import { MooringSystem, mooringStiffness } from '../../src/mooring/system.js';
 import { MooringError } from '../../src/mooring/errors.js';
-import { solveCatenary } from '../../src/mooring/catenary.js';
+import { solveCatenary } from '../../src/mooring/catenary/solution.js';
 import type { HydroWarning } from '../../src/warnings.js';
 
 const TRANSLATION_STEP = 1e-3;
