@@ -1,9 +1,10 @@
 /**
  * Reader of Vessel.js ship specification files: JSON text (or an already parsed value) to a validated
- * `ShipSpec`. The types and the validation rules belong to the ship layer (`ship/spec.ts`); this file does the
+ * `ShipSpec`. The types and the validation rules belong to the ship layer (`ship/spec.ts`, `ship/specValidation.ts`); this file does the
  * text → JSON part, so that a syntax error names the file, line and column.
  */
-import { SpecError, validateShipSpec, type ParseShipSpecOptions, type ShipSpec } from '../ship/spec.js';
+import { SpecError, type ParseShipSpecOptions, type ShipSpec } from '../ship/spec.js';
+import { validateShipSpec } from '../ship/specValidation.js';
 import { jsonErrorPosition } from './text.js';
 
 /**

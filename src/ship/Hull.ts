@@ -1,4 +1,5 @@
-import { cloneSpecJson, validateHullSpec, type HullAttributesSpec, type HullSpec, type HalfBreadthsSpec } from './spec.js';
+import { cloneSpecJson, type HullAttributesSpec, type HullSpec, type HalfBreadthsSpec } from './spec.js';
+import { validateHullSpec } from './specValidation.js';
 
 /** Bounds of a partial waterplane (a deck plate) [m, spec frame]; missing sides are unbounded. */
 export interface WaterplaneBounds {

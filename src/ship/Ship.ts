@@ -1,5 +1,6 @@
 import { defaultEnvironment, type Environment } from '../environment/environment.js';
-import { cloneSpecJson, validateShipSpec, type ParseShipSpecOptions, type ShipSpec } from './spec.js';
+import { cloneSpecJson, type ParseShipSpecOptions, type ShipSpec } from './spec.js';
+import { validateShipSpec } from './specValidation.js';
 import type { WarningHandler } from '../warnings.js';
 import { BaseObject } from './BaseObject.js';
 import { DerivedObject } from './DerivedObject.js';

@@ -1,6 +1,6 @@
+import { validateShipStateSpec } from './specValidation.js';
 import {
   cloneSpecJson,
-  validateShipStateSpec,
   type CalculationParametersSpec,
   type ObjectOverrideSpec,
   type ObjectOverridesSpec,

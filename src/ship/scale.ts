@@ -1,5 +1,6 @@
 import { VesselHydroError } from '../errors.js';
-import { validateShipSpec, type ShipSpec } from './spec.js';
+import type { ShipSpec } from './spec.js';
+import { validateShipSpec } from './specValidation.js';
 
 /** Linear scale factors of the main dimensions (default 1). */
 export interface ScaleFactors {

@@ -1,7 +1,7 @@
 /** Ship-layer errors are VesselHydroErrors: SpecError keeps its JSON path and puts it into `field` too. */
 import { describe, expect, it } from 'vitest';
 import { SpecError, VesselHydroError } from '../../src/index.js';
-import { validateShipSpec } from '../../src/ship/spec.js';
+import { validateShipSpec } from '../../src/ship/specValidation.js';
 
 describe('SpecError', () => {
   it('is a VesselHydroError with code spec.invalid and field = path', () => {
