@@ -33,7 +33,7 @@ function bemModel(): FossenModel {
   c.damping[3]![3]! += 2 * 0.05 * Math.sqrt(c.restoring[3]![3]! * (mass[3]![3]! + c.addedMass[3]![3]!));
   const waves = regularWaveForcesFromDatabase(db, { iPeriod: c.iPeriod, iHeading: 3, amplitude: 1, rampDuration: 30 });
   const system = new MooringSystem(lines);
-  const model = new FossenModel({ ...c, coriolis: 'rigid-body', forces: combineForces(earthFrameForces(system.addForces), waves) });
+  const model = new FossenModel({ ...c, coriolis: 'rigid-body', forces: combineForces(earthFrameForces(system.addLoads), waves) });
   model.setState({ pose: [0, 0, 0, 0, 0, 0] });
   model.advance(60);
   return model;
@@ -42,7 +42,7 @@ function bemModel(): FossenModel {
 function geometryModel(): FossenModel {
   const c = bargeCoefficients({ length: 100, beam: 20, draft: 5, kg: 6, dampingRatios: [0, 0, 0.1, 0.1, 0.1, 0] });
   const system = new MooringSystem(lines);
-  const model = new FossenModel({ ...c, forces: earthFrameForces(system.addForces) });
+  const model = new FossenModel({ ...c, forces: earthFrameForces(system.addLoads) });
   model.setState({ pose: [0.5, 0, 0.2, 0.05, 0.01, 0.02] });
   return model;
 }

@@ -66,7 +66,7 @@ void createCasePage({
     sys.loads(initial); // solve every line once: a line too short for the anchor spread throws MooringError here
     const model = new FossenModel({
       mass: c.mass, addedMass: c.addedMass, damping: c.damping, restoring: c.restoring,
-      forces: earthFrameForces(sys.addForces), fixedStep: 0.05, coriolis: 'rigid-body',
+      forces: earthFrameForces(sys.addLoads), fixedStep: 0.05, coriolis: 'rigid-body',
       initialState: { pose: initial },
     });
 

@@ -224,7 +224,7 @@ export {
 } from './io/raoTable.js';
 
 // --- motion models (one contract) and response statistics ---
-export { ClosedFormModel, hasPoseAt, type BodyPlacement, type MotionModel, type PoseAtTime } from './motion/model.js';
+export { ClosedFormModel, hasPoseAt, type BodyPlacement, type LoadFunction, type MotionModel, type PoseAtTime } from './motion/model.js';
 export { StillModel } from './motion/still.js';
 export {
   JensenInputError,
@@ -243,7 +243,6 @@ export {
   FossenModel,
   FossenModelError,
   type CoriolisTerms,
-  type ForceFunction,
   type FossenModelOptions,
   type FossenState,
 } from './motion/fossen.js';
@@ -255,7 +254,6 @@ export {
   regularWaveForcesFromDatabase,
   type BemCoefficientOptions,
   type BemCoefficients,
-  type EarthLoadFunction,
   type RegularWaveForceOptions,
 } from './motion/fossenForces.js';
 export {

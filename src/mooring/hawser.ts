@@ -81,7 +81,7 @@ export function hawserStiffness(options: Readonly<HawserStiffnessOptions>): numb
   const leverA = sub3(pA, vector3(options.originA, 'originA'));
   const leverB = sub3(pB, vector3(options.originB, 'originB'));
   const out = zeroMatrix(6 * bodyCount);
-  addLinkStiffness(out, bodyA, bodyB, pA, pB, leverA, leverB, crossJacobian(leverA), crossJacobian(leverB), pretension, k, 'pointB');
+  addLinkStiffness(bodyA, bodyB, pA, pB, leverA, leverB, crossJacobian(leverA), crossJacobian(leverB), pretension, k, 'pointB', out);
   return out;
 }
 
@@ -213,15 +213,16 @@ abstract class Link {
   }
 
   private place(poses: ArrayLike<number>): void {
-    this.position(poses, this.bodyA, this.pointA, this.positionA, this.leverA);
-    this.position(poses, this.bodyB, this.pointB, this.positionB, this.leverB);
+    this.position(poses, this.bodyA, this.pointA, this.leverA, this.positionA);
+    this.position(poses, this.bodyB, this.pointB, this.leverB, this.positionB);
     const dx = this.positionB[0]! - this.positionA[0]!;
     const dy = this.positionB[1]! - this.positionA[1]!;
     const dz = this.positionB[2]! - this.positionA[2]!;
     this.distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
   }
 
-  private position(poses: ArrayLike<number>, body: number, point: Float64Array, out: Float64Array, lever: Float64Array): void {
+  /** Earth position of `point` of body `body` into `out` and its rotated lever arm into `lever`. */
+  private position(poses: ArrayLike<number>, body: number, point: Float64Array, lever: Float64Array, out: Float64Array): void {
     if (body < 0) {
       out.set(point);
       lever.fill(0);
@@ -254,8 +255,8 @@ abstract class Link {
   addLoads(poses: ArrayLike<number>, out: Float64Array | number[]): void {
     this.update(poses);
     const f = this.forceOnB;
-    addBodyLoad(out, this.bodyB, this.leverB, f, 1);
-    addBodyLoad(out, this.bodyA, this.leverA, f, -1);
+    addBodyLoad(this.bodyB, this.leverB, f, 1, out);
+    addBodyLoad(this.bodyA, this.leverA, f, -1, out);
   }
 
   /**
@@ -320,7 +321,6 @@ abstract class Link {
       return leverJacobian(pose, point, new Float64Array(9));
     };
     addLinkStiffness(
-      out,
       this.bodyA,
       this.bodyB,
       this.positionA,
@@ -332,6 +332,7 @@ abstract class Link {
       this.tension,
       slope,
       'points',
+      out,
     );
     return out;
   }
@@ -403,7 +404,7 @@ export class Fender extends Link {
   }
 }
 
-function addBodyLoad(out: Float64Array | number[], body: number, lever: Float64Array, force: Float64Array, sign: number): void {
+function addBodyLoad(body: number, lever: Float64Array, force: Float64Array, sign: number, out: Float64Array | number[]): void {
   if (body < 0) return;
   const o = 6 * body;
   const fx = sign * force[0]!;
@@ -419,7 +420,6 @@ function addBodyLoad(out: Float64Array | number[], body: number, lever: Float64A
 
 /** The four body blocks of a two-point link (see the module comment). */
 function addLinkStiffness(
-  out: number[][],
   bodyA: number,
   bodyB: number,
   pA: ArrayLike<number>,
@@ -431,6 +431,7 @@ function addLinkStiffness(
   tension: number,
   slope: number,
   field: string,
+  out: number[][],
 ): void {
   const d = [pB[0]! - pA[0]!, pB[1]! - pA[1]!, pB[2]! - pA[2]!];
   const length = Math.hypot(d[0]!, d[1]!, d[2]!);
@@ -448,10 +449,10 @@ function addLinkStiffness(
   }
   const forceB = n.map((v) => -tension * v);
   const forceA = n.map((v) => tension * v);
-  addPointStiffness(out, bodyB, bodyB, s, leverB, jacobianB, forceB, jacobianB);
-  addPointStiffness(out, bodyB, bodyA, minus, leverB, jacobianA);
-  addPointStiffness(out, bodyA, bodyA, s, leverA, jacobianA, forceA, jacobianA);
-  addPointStiffness(out, bodyA, bodyB, minus, leverA, jacobianB);
+  addPointStiffness(bodyB, bodyB, s, leverB, jacobianB, forceB, out);
+  addPointStiffness(bodyB, bodyA, minus, leverB, jacobianA, null, out);
+  addPointStiffness(bodyA, bodyA, s, leverA, jacobianA, forceA, out);
+  addPointStiffness(bodyA, bodyB, minus, leverA, jacobianB, null, out);
 }
 
 function hawserLaw(table: LoadElongationTable, owner: string): PiecewiseLinearLaw {

@@ -214,15 +214,16 @@ export class MooringLine {
   /**
    * Linearised 6×6 restoring matrix of this line about `pose` (force = −K·q): the catenary's 2×2 fairlead
    * stiffness turned into a 3×3 point stiffness (plus the H/x term of the line plane turning), carried to the
-   * body origin through the lever arm, plus the geometric term of the rotating lever arm. Zero when broken.
+   * body origin through the lever arm, plus the geometric term of the rotating lever arm, added into the block of body
+   * `body` of `out` (6N×6N; default a new 6×6 for body 0) and returned. Nothing is added when broken.
    */
-  stiffness(pose: ArrayLike<number> = ZERO_POSE, out: number[][] = zeroMatrix(6), body = 0): number[][] {
+  stiffness(pose: ArrayLike<number> = ZERO_POSE, body = 0, out: number[][] = zeroMatrix(6)): number[][] {
     this.update(pose);
     if (this.broken) return out;
     const t = new Float64Array(9);
     this.pointStiffness(t);
     const jacobian = leverJacobian(pose, this.fairlead, new Float64Array(9));
-    addPointStiffness(out, body, body, t, this.lever, jacobian, this.force, jacobian);
+    addPointStiffness(body, body, t, this.lever, jacobian, this.force, out);
     return out;
   }
 

@@ -56,20 +56,20 @@ export function rotatePoint(rotation: Float64Array, f: ArrayLike<number>, out: F
 }
 
 /**
- * Adds the stiffness block of a point load into the 6N×6N matrix `k` (force = −K·q convention):
- * K_XY += [I; [a_X]×] · T · [I | A_Y] (+ [0 0; 0 [F_X]× A_X] when `force` is given, the geometric term of the
- * moment arm), where T = −∂F_X/∂p_Y (3×3 row-major) is the translational stiffness of the load on point X with
- * respect to point Y, a_X the lever arm of X, A_Y the lever Jacobian of Y. Bodies < 0 are earth-fixed (skipped).
+ * Adds the stiffness block of a point load into the 6N×6N matrix `out` (force = −K·q convention):
+ * K_XY += [I; [a_X]×] · T · [I | A_Y] (+ [0 0; 0 [F_X]× A_X] on the diagonal block X = Y when `force` is given, the
+ * geometric term of the moment arm, A_X = A_Y there), where T = −∂F_X/∂p_Y (3×3 row-major) is the translational
+ * stiffness of the load on point X with respect to point Y, a_X the lever arm of X, A_Y the lever Jacobian of Y.
+ * Bodies < 0 are earth-fixed (skipped).
  */
 export function addPointStiffness(
-  k: number[][],
   bodyX: number,
   bodyY: number,
   t: ArrayLike<number>,
   leverX: ArrayLike<number>,
   jacobianY: ArrayLike<number>,
-  force?: ArrayLike<number>,
-  jacobianX?: ArrayLike<number>,
+  force: ArrayLike<number> | null,
+  out: number[][],
 ): void {
   if (bodyX < 0 || bodyY < 0) return;
   const ax = leverX[0]!;
@@ -91,13 +91,14 @@ export function addPointStiffness(
     rows[5] = ax * t1 - ay * t0;
     for (let r = 0; r < 6; r++) {
       const value = rows[r]!;
-      const row = k[ox + r]!;
+      const row = out[ox + r]!;
       // [I | A_Y]: translation column c, rotation columns j weighted by A_Y[c][j].
       row[oy + c] = row[oy + c]! + value;
       for (let j = 0; j < 3; j++) row[oy + 3 + j] = row[oy + 3 + j]! + value * jacobianY[3 * c + j]!;
     }
   }
-  if (force && jacobianX && bodyX === bodyY) {
+  if (force !== null && bodyX === bodyY) {
+    const jacobianX = jacobianY;
     // [F]× A: column j is F × A[:, j].
     const fx = force[0]!;
     const fy = force[1]!;
@@ -106,9 +107,9 @@ export function addPointStiffness(
       const a0 = jacobianX[j]!;
       const a1 = jacobianX[3 + j]!;
       const a2 = jacobianX[6 + j]!;
-      k[ox + 3]![ox + 3 + j]! += fy * a2 - fz * a1;
-      k[ox + 4]![ox + 3 + j]! += fz * a0 - fx * a2;
-      k[ox + 5]![ox + 3 + j]! += fx * a1 - fy * a0;
+      out[ox + 3]![ox + 3 + j]! += fy * a2 - fz * a1;
+      out[ox + 4]![ox + 3 + j]! += fz * a0 - fx * a2;
+      out[ox + 5]![ox + 3 + j]! += fx * a1 - fy * a0;
     }
   }
 }

@@ -19,13 +19,12 @@ export interface MooringSystemOptions {
 }
 
 /**
- * Several mooring lines on one body. `loads(pose)` returns the total force (earth axes) and moment about the
- * body origin as a reused length-6 buffer; `addForces` has the signature of a time-domain `forces` callback.
+ * Several mooring lines on one body. `loads(pose, out?)` fills `out` with the total force (earth axes) and moment about
+ * the body origin; `addLoads` adds them into `out` and is an earth-frame `LoadFunction` of the time-domain models.
  */
 export class MooringSystem {
   /** The lines, in the order given. */
   readonly lines: readonly MooringLine[];
-  private readonly buffer = new Float64Array(6);
 
   /** Uses the given `MooringLine`s as they are and builds the specs into lines named `line <index>` (or `options.names`). */
   constructor(lines: readonly (MooringLineSpec | MooringLine)[], options: MooringSystemOptions = {}) {
@@ -44,27 +43,26 @@ export class MooringSystem {
 
   /**
    * Total load of the lines on the body for `pose` (x, y, z, roll, pitch, yaw): [Fx, Fy, Fz, Mx, My, Mz] in
-   * N and N·m, earth axes, moments about the body origin. Writes into `out` (default: an internal buffer that the
-   * next call overwrites) and returns it.
+   * N and N·m, earth axes, moments about the body origin. Writes into `out` (default: a new array) and returns it.
    */
-  loads(pose: ArrayLike<number>, out: Float64Array | number[] = this.buffer): Float64Array | number[] {
+  loads(pose: ArrayLike<number>, out: Float64Array | number[] = new Float64Array(6)): Float64Array | number[] {
     for (let i = 0; i < 6; i++) out[i] = 0;
     for (const line of this.lines) line.addLoads(pose, out);
     return out;
   }
 
   /**
-   * Adds the mooring load into `out` (length ≥ 6): the `forces(t, pose, velocity, out)` callback of the
-   * time-domain model. Quasi-static, so `t` and `velocity` are not used.
+   * Adds the mooring load for `pose` into `out` (length ≥ 6; earth axes, moments about the body origin): an earth-frame
+   * `LoadFunction` (wrap it with `earthFrameForces` for `FossenModel`). Quasi-static, so `t` and `velocity` are not used.
    */
-  readonly addForces = (_t: number, pose: ArrayLike<number>, _velocity: ArrayLike<number>, out: Float64Array | number[]): void => {
+  readonly addLoads = (_t: number, pose: ArrayLike<number>, _velocity: ArrayLike<number>, out: Float64Array | number[]): void => {
     for (const line of this.lines) line.addLoads(pose, out);
   };
 
   /** Linearised 6×6 restoring matrix about `pose` (force = −K·q), summed over the lines. */
   stiffness(pose?: ArrayLike<number>): number[][] {
     const k = zeroMatrix(6);
-    for (const line of this.lines) line.stiffness(pose, k);
+    for (const line of this.lines) line.stiffness(pose, 0, k);
     return k;
   }
 

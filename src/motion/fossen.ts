@@ -15,16 +15,8 @@
 import { DormandPrinceStepper } from '../math/ode.js';
 import { rotationMatrixZyx } from '../math/rotation.js';
 import { VesselHydroError } from '../errors.js';
-import type { MotionModel } from './model.js';
+import type { LoadFunction, MotionModel } from './model.js';
 import type { ReadonlyMatrix } from '../math/matrix.js';
-
-/**
- * External generalized forces τ: adds body-frame forces [N] and moments about the body origin [N·m] into
- * `out` (length 6, zeroed by the caller) for the state at time `t` [s]. Called inside the right-hand side at
- * every integrator stage, so it sees the state the integrator is trying; it must not allocate or keep the
- * arrays. `pose` is [x, y, z, φ, θ, ψ] (earth frame, m and rad), `velocity` is ν (body frame, m/s and rad/s).
- */
-export type ForceFunction = (t: number, pose: Float64Array, velocity: Float64Array, out: Float64Array) => void;
 
 /** Options of a {@link FossenModel}. */
 export interface FossenModelOptions {
@@ -39,8 +31,13 @@ export interface FossenModelOptions {
    * (WAMIT `.hst` convention): g(η) = C η, applied in the body frame (small roll and pitch).
    */
   restoring: ReadonlyMatrix;
-  /** External forces τ (mooring, waves, user); see {@link ForceFunction}. */
-  forces?: ForceFunction;
+  /**
+   * External generalized forces τ (mooring, waves, user), a {@link LoadFunction} in the body frame: body-frame forces
+   * [N] and moments about the body origin [N·m] added into `out` (length 6, zeroed by the model before the call) for
+   * the state the integrator is trying; `pose` is [x, y, z, φ, θ, ψ] (earth frame, m and rad), `velocity` is ν (body
+   * frame, m/s and rad/s). Earth-frame loads: wrap them with `earthFrameForces`.
+   */
+  forces?: LoadFunction;
   /** Internal integration step [s] (numerics, not a clock); default 0.2. Each step is one Dormand–Prince interval (about 19 right-hand-side evaluations; the integrator's own error control keeps the accuracy). */
   fixedStep?: number;
   /**
@@ -128,7 +125,7 @@ export class FossenModel implements MotionModel {
   private readonly massSym = new Float64Array(36);
   private readonly dampingMatrix = new Float64Array(36);
   private readonly restoringMatrix = new Float64Array(36);
-  private readonly forces: ForceFunction | undefined;
+  private readonly forces: LoadFunction | undefined;
   private readonly afterStep: FossenModelOptions['afterStep'];
   private readonly coriolis: boolean;
   private readonly initialPose = new Float64Array(6);

@@ -15,25 +15,16 @@ import type { ReadonlyMatrix } from '../math/matrix.js';
 import type { HydroDatabase } from '../hydro/database.js';
 import type { WarningHandler } from '../warnings.js';
 import { ignoreWarnings } from '../warnings.js';
-import type { CoriolisTerms, ForceFunction } from './fossen.js';
+import type { CoriolisTerms } from './fossen.js';
+import type { LoadFunction } from './model.js';
 import { rotationMatrixZyx } from '../math/rotation.js';
 
 /**
- * Adds loads in earth axes into `out` (length 6): forces [N] and moments about the body origin [N·m] for the
- * state at `t` [s]. `MooringSystem.addForces` has this shape.
+ * One body-frame {@link LoadFunction} (for `FossenModel`'s `forces`) from several earth-frame ones — forces [N] and
+ * moments about the body origin [N·m] in earth axes, such as `MooringSystem.addLoads`: their sum, rotated into the
+ * body frame with Rᵀ(Θ) for forces and moments alike (Fossen 2011, eq. 2.18). Allocates nothing per call.
  */
-export type EarthLoadFunction = (
-  t: number,
-  pose: Float64Array,
-  velocity: Float64Array,
-  out: Float64Array,
-) => void;
-
-/**
- * One {@link ForceFunction} from several earth-axis load functions: their sum, rotated into the body frame
- * with Rᵀ(Θ) for forces and moments alike (Fossen 2011, eq. 2.18). Allocates nothing per call.
- */
-export function earthFrameForces(...loads: EarthLoadFunction[]): ForceFunction {
+export function earthFrameForces(...loads: LoadFunction[]): LoadFunction {
   const earth = new Float64Array(6);
   const rot = new Float64Array(9);
   return (t, pose, velocity, out) => {
@@ -50,8 +41,8 @@ export function earthFrameForces(...loads: EarthLoadFunction[]): ForceFunction {
   };
 }
 
-/** Sum of several body-frame {@link ForceFunction}s (each adds into `out`). Allocates nothing per call. */
-export function combineForces(...forces: ForceFunction[]): ForceFunction {
+/** Sum of several {@link LoadFunction}s of one frame (each adds into `out`). Allocates nothing per call. */
+export function combineForces(...forces: LoadFunction[]): LoadFunction {
   return (t, pose, velocity, out) => {
     for (const force of forces) force(t, pose, velocity, out);
   };
@@ -80,9 +71,9 @@ export interface RegularWaveForceOptions {
 /**
  * Linear regular-wave exciting loads τ(t) = Re{X(ω, β) A e^{i(ωt + φ0)}} about the body origin (WAMIT manual,
  * Sect. 4.3, with CONVENTIONS.md's e^{+iωt}): first order, at the mean position and the heading β relative to
- * the body, added in the body frame (see the module comment). A {@link ForceFunction}.
+ * the body, added in the body frame (see the module comment). A body-frame {@link LoadFunction}.
  */
-export function regularWaveForces(options: RegularWaveForceOptions): ForceFunction {
+export function regularWaveForces(options: RegularWaveForceOptions): LoadFunction {
   const { excitation, omega, amplitude, phase = 0, rampDuration = 0 } = options;
   if (excitation.length !== 6) {
     throw new VesselHydroError('fossen.invalid-forces', `regularWaveForces: excitation needs 6 complex values (one body), got ${excitation.length}`, { field: 'excitation' });
@@ -197,7 +188,7 @@ export function bemCoefficients(db: HydroDatabase, options: BemCoefficientOption
 export function regularWaveForcesFromDatabase(
   db: HydroDatabase,
   options: { iPeriod: number; iHeading: number; amplitude: number; phase?: number; rampDuration?: number; body?: number },
-): ForceFunction {
+): LoadFunction {
   const body = options.body ?? 0;
   const all = db.excitation(options.iPeriod, options.iHeading);
   return regularWaveForces({

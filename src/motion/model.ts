@@ -36,6 +36,17 @@ export interface MotionModel {
 }
 
 /**
+ * The one load callback of the time-domain models: adds forces [N] and moments [N·m] for the state at time `t` [s]
+ * into `out` (6 per body, not zeroed by the callback: it accumulates). `pose` holds the earth-frame pose of every body
+ * origin (x, y, z [m], roll, pitch, yaw [rad]); `velocity` the velocities as the model keeps them (body-frame ν for
+ * `FossenModel`, earth-frame rates for `CumminsModel`). The frame of the loads — body axes, or earth axes with
+ * moments about each body origin — is stated by the option that takes the callback (`FossenModel`'s `forces`: body
+ * frame; `earthFrameForces` turns earth-frame ones into it). Called inside the right-hand side at every
+ * integrator stage, so it must not allocate or keep the arrays.
+ */
+export type LoadFunction = (t: number, pose: Float64Array, velocity: Float64Array, out: Float64Array) => void;
+
+/**
  * A model whose pose is a closed-form function of time (Jensen, RAO and irregular responses, the still model):
  * besides the contract it answers "pose at time t" for any t without changing its state.
  */

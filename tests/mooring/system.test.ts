@@ -117,14 +117,16 @@ describe('MooringLine and MooringSystem', () => {
     expect(system.loads([5, 0, 0, 0, 0, 0])[0]).toBeLessThan(0);
   });
 
-  it('loads are written into a reused buffer; addForces accumulates like a time-domain callback', () => {
+  it('loads fill the given out and return it (a new array when omitted); addLoads accumulates like a time-domain callback', () => {
     const system = new MooringSystem(chainSpread());
     const first = system.loads([1, 2, 0, 0, 0, 0]);
     const copy = Array.from(first);
-    const second = system.loads([1, 2, 0, 0, 0, 0]);
-    expect(second).toBe(first);
+    const given = new Float64Array([9, 9, 9, 9, 9, 9]);
+    expect(system.loads([1, 2, 0, 0, 0, 0], given)).toBe(given);
+    expect(Array.from(given)).toEqual(copy);
+    expect(system.loads([1, 2, 0, 0, 0, 0])).not.toBe(first);
     const out = new Float64Array([1, 1, 1, 1, 1, 1]);
-    system.addForces(0, [1, 2, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], out);
+    system.addLoads(0, [1, 2, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], out);
     for (let i = 0; i < 6; i++) expect(out[i]).toBeCloseTo(copy[i]! + 1, 6);
   });
 

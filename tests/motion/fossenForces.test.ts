@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { combineForces, earthFrameForces, regularWaveForces } from '../../src/motion/fossenForces.js';
-import type { EarthLoadFunction } from '../../src/motion/fossenForces.js';
+import type { LoadFunction } from '../../src/motion/model.js';
 
-const constantLoad = (load: number[]): EarthLoadFunction => (_t, _pose, _velocity, out) => {
+const constantLoad = (load: number[]): LoadFunction => (_t, _pose, _velocity, out) => {
   for (let i = 0; i < 6; i++) out[i] = out[i]! + load[i]!;
 };
 

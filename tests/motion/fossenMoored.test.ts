@@ -12,7 +12,7 @@ import { MooringLine } from '../../src/mooring/line.js';
 import { MooringSystem, mooringStiffness } from '../../src/mooring/system.js';
 import { bargeCoefficients } from '../../src/motion/bargeCoefficients.js';
 import { FossenModel } from '../../src/motion/fossen.js';
-import type { EarthLoadFunction } from '../../src/motion/fossenForces.js';
+import type { LoadFunction } from '../../src/motion/model.js';
 import { bemCoefficients, combineForces, earthFrameForces, regularWaveForcesFromDatabase } from '../../src/motion/fossenForces.js';
 import type { HydroWarning } from '../../src/warnings.js';
 
@@ -29,7 +29,7 @@ const lines = spreadMooring({
 });
 
 /** Steady earth-frame force [N] at the body origin. */
-const steadyForce = (fx: number, fy = 0): EarthLoadFunction => (_t, _pose, _velocity, out) => {
+const steadyForce = (fx: number, fy = 0): LoadFunction => (_t, _pose, _velocity, out) => {
   out[0] = out[0]! + fx;
   out[1] = out[1]! + fy;
 };
@@ -65,8 +65,8 @@ function solve6(a: number[][], b: number[]): number[] {
   return x;
 }
 
-function equilibrium(force: EarthLoadFunction, system: MooringSystem, seconds = 900): Float64Array {
-  const model = new FossenModel({ ...mooredCoefficients(), forces: earthFrameForces(system.addForces, force) });
+function equilibrium(force: LoadFunction, system: MooringSystem, seconds = 900): Float64Array {
+  const model = new FossenModel({ ...mooredCoefficients(), forces: earthFrameForces(system.addLoads, force) });
   model.setState({ pose: [0, 0, 0, 0, 0, 0] });
   model.advance(seconds);
   return Float64Array.from(model.pose);
@@ -101,9 +101,9 @@ describe('moored barge: dynamics with the lines inside the right-hand side', () 
     for (const [dof, offset] of [[0, 0.3], [5, 0.005]] as const) {
       const system = new MooringSystem(lines);
       let calls = 0;
-      const counted: EarthLoadFunction = (t, pose, velocity, out) => {
+      const counted: LoadFunction = (t, pose, velocity, out) => {
         calls++;
-        system.addForces(t, pose, velocity, out);
+        system.addLoads(t, pose, velocity, out);
       };
       const model = new FossenModel({ ...base, forces: earthFrameForces(counted) });
       const start = Array.from(q0);
@@ -140,7 +140,7 @@ describe('moored barge: one hour in waves with 8 lines', () => {
     const iHeading = Array.from(db.headings).findIndex((h) => Math.abs(h - (3 * Math.PI) / 4) < 1e-9);
     const waves = regularWaveForcesFromDatabase(db, { iPeriod: c.iPeriod, iHeading, amplitude: 1, rampDuration: 30 });
     const system = new MooringSystem(lines, { breakingLoad: 4.9e6 });
-    const model = new FossenModel({ ...c, coriolis: 'rigid-body', forces: combineForces(earthFrameForces(system.addForces), waves) });
+    const model = new FossenModel({ ...c, coriolis: 'rigid-body', forces: combineForces(earthFrameForces(system.addLoads), waves) });
     model.setState({ pose: [0, 0, 0, 0, 0, 0] });
     const max = [0, 0, 0, 0, 0, 0];
     const maxFirstHalf = [0, 0, 0, 0, 0, 0];
