@@ -4,6 +4,7 @@
  * friction), the cold initial guess of Peyrot & Goulois (1979), damped Newton iterations and the bracketing fallback.
  * Internal to `CatenarySolution`: one instance per solution, reused by every solve, so a solve allocates nothing.
  */
+import type { CatenaryShape } from './shape.js';
 
 /**
  * asinh(a/h) − asinh(b/h) for a ≥ b ≥ 0 without cancellation: asinh((a − b)(a + b)/(a√(h²+b²) + b√(h²+a²))),
@@ -15,20 +16,13 @@ export function asinhDifference(a: number, b: number, h: number, difference: num
   return Math.asinh((difference * (a + b)) / (a * sb + b * sa));
 }
 
-/** The line of one solve, its span residuals and their Jacobian at the last (H, V) evaluated, and the Newton result. */
+/**
+ * The span residuals of a line and their Jacobian at the last (H, V) evaluated, and the Newton result. The line (spans,
+ * length, EA, weight > 0, friction) is read from `line`, the solution being solved, as {@link start} found it.
+ */
 export class CatenaryEquations {
-  /** Horizontal anchor–fairlead distance xf [m]. */
-  horizontalSpan = 0;
-  /** Fairlead height above the anchor zf [m]. */
-  verticalSpan = 0;
-  /** Unstretched length L [m]. */
-  length = 0;
-  /** Weight in water per metre w [N/m], > 0. */
-  weight = 0;
-  /** 1/EA [1/N] (0: inextensible). */
-  invEa = 0;
-  /** Seabed friction coefficient cb [-]. */
-  seabedFriction = 0;
+  /** 1/EA of the line [1/N] (0: inextensible). */
+  private invEa = 0;
   /** Span residuals x(H, V) − xf, z(H, V) − zf of the last evaluation [m]. */
   ex = 0;
   ez = 0;
@@ -46,14 +40,13 @@ export class CatenaryEquations {
   guessHorizontal = 0;
   guessVertical = 0;
 
-  /** Sets the line of the next solve and clears the iteration count. */
-  setLine(xf: number, zf: number, length: number, w: number, invEa: number, cb: number): void {
-    this.horizontalSpan = xf;
-    this.verticalSpan = zf;
-    this.length = length;
-    this.weight = w;
-    this.invEa = invEa;
-    this.seabedFriction = cb;
+  /** Equations of `line` (read at every evaluation; {@link start} before each solve). */
+  constructor(private readonly line: Readonly<CatenaryShape>) {}
+
+  /** Starts a solve of the line as it now is: takes its 1/EA and clears the iteration count. */
+  start(): void {
+    const ea = this.line.ea;
+    this.invEa = ea === Infinity ? 0 : 1 / ea;
     this.iterations = 0;
   }
 
@@ -63,7 +56,8 @@ export class CatenaryEquations {
    * differences so that taut, nearly weightless lines keep full precision.
    */
   evaluate(h: number, v: number): void {
-    const { length, weight: w, invEa, seabedFriction: cb } = this;
+    const { length, weight: w, seabedFriction: cb, horizontalSpan, verticalSpan } = this.line;
+    const invEa = this.invEa;
     const wl = w * length;
     const va = v - wl;
     const sa = Math.sqrt(h * h + v * v);
@@ -72,8 +66,8 @@ export class CatenaryEquations {
       const asinhDiff = asinhDifference(v, va, h, wl);
       const sqrtDiff = (wl * (v + va)) / (sa + sb); // √(h²+v²) − √(h²+va²)
       const ratioDiff = (h * h * wl * (v + va)) / ((v * sb + va * sa) * sa * sb); // v/sa − va/sb
-      this.ex = (h / w) * asinhDiff + h * length * invEa - this.horizontalSpan;
-      this.ez = sqrtDiff / w + 0.5 * length * (v + va) * invEa - this.verticalSpan;
+      this.ex = (h / w) * asinhDiff + h * length * invEa - horizontalSpan;
+      this.ez = sqrtDiff / w + 0.5 * length * (v + va) * invEa - verticalSpan;
       this.jxh = (asinhDiff - ratioDiff) / w + length * invEa;
       this.jxv = -(h * sqrtDiff) / (w * sa * sb);
       this.jzh = this.jxv;
@@ -97,8 +91,8 @@ export class CatenaryEquations {
         fxv = (h / w) * invEa;
       }
     }
-    this.ex = lb + (h / w) * Math.asinh(v / h) + h * length * invEa + fx - this.horizontalSpan;
-    this.ez = (v * riseRatio) / w + 0.5 * v * v * invEa / w - this.verticalSpan;
+    this.ex = lb + (h / w) * Math.asinh(v / h) + h * length * invEa + fx - horizontalSpan;
+    this.ez = (v * riseRatio) / w + 0.5 * v * v * invEa / w - verticalSpan;
     this.jxh = (Math.asinh(v / h) - v / sa) / w + length * invEa + fxh;
     this.jxv = -(v * riseRatio) / (w * sa) + fxv;
     this.jzh = -(v * riseRatio) / (w * sa);
@@ -153,7 +147,7 @@ export class CatenaryEquations {
    * on log H. Returns (H, V) for a final Newton polish.
    */
   bracket(): [number, number] {
-    const scale = Math.max(this.weight * this.length, 1e-300);
+    const scale = Math.max(this.line.weight * this.line.length, 1e-300);
     const vFor = (h: number): number => {
       let lo = 0;
       let hi = Math.max(scale, h);
@@ -189,9 +183,10 @@ export class CatenaryEquations {
     return [h, vFor(h)];
   }
 
-  /** Cold initial guess for the line of {@link setLine} into `guessHorizontal`, `guessVertical`. */
+  /** Cold initial guess for the line into `guessHorizontal`, `guessVertical`. */
   coldGuess(distance: number): void {
-    coldGuess(this.horizontalSpan, this.verticalSpan, this.length, this.weight, this.invEa, distance, this);
+    const line = this.line;
+    coldGuess(line.horizontalSpan, line.verticalSpan, line.length, line.weight, this.invEa, distance, this);
   }
 }
 

@@ -74,7 +74,7 @@ export class CatenarySolution {
   constructor() {}
 
   /** The equations and Newton state of the solves (one per solution, reused). */
-  private readonly equations = new CatenaryEquations();
+  private readonly equations = new CatenaryEquations(this);
   /** 1/EA of the last solve [1/N] (0: inextensible). */
   private invEa = 0;
   private pointBuffer: CatenaryPoint[] = [];
@@ -147,7 +147,7 @@ export class CatenarySolution {
     const tol = (input.tolerance ?? DEFAULT_TOLERANCE) * distance;
     const maxIterations = input.maxIterations ?? DEFAULT_MAX_ITERATIONS;
     const equations = this.equations;
-    equations.setLine(xf, zf, length, w, this.invEa, cb);
+    equations.start();
     let h0: number;
     let v0: number;
     const guess = input.initialGuess;
