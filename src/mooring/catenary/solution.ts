@@ -143,7 +143,16 @@ export class CatenarySolution {
       this.solveVertical(xf, zf);
       return this;
     }
+    this.solveByNewton(input, warmStart, distance);
+    return this;
+  }
 
+  /**
+   * The general profiles (suspended, taut, touchdown): Newton iterations on (H, V) from the given guess, the current
+   * tensions (warm start) or the cold guess, then from the cold guess, then from the bracketing fallback.
+   * @throws MooringError `mooring.not-converged` when all three fail.
+   */
+  private solveByNewton(input: Readonly<CatenaryInput>, warmStart: boolean, distance: number): void {
     const tol = (input.tolerance ?? DEFAULT_TOLERANCE) * distance;
     const maxIterations = input.maxIterations ?? DEFAULT_MAX_ITERATIONS;
     const equations = this.equations;
@@ -175,15 +184,14 @@ export class CatenarySolution {
     if (!converged) {
       throw new MooringError(
         'mooring.not-converged',
-        `catenary did not converge for horizontalSpan ${fmt(xf)} m, verticalSpan ${fmt(zf)} m, length ` +
-          `${fmt(length)} m, ea ${fmt(ea)} N, weight ${fmt(w)} N/m (residual ${fmt(Math.hypot(equations.ex, equations.ez))} m); ` +
+        `catenary did not converge for horizontalSpan ${fmt(this.horizontalSpan)} m, verticalSpan ${fmt(this.verticalSpan)} m, length ` +
+          `${fmt(this.length)} m, ea ${fmt(this.ea)} N, weight ${fmt(this.weight)} N/m (residual ${fmt(Math.hypot(equations.ex, equations.ez))} m); ` +
           'please report this configuration.',
       );
     }
     this.fairleadHorizontal = equations.horizontal;
     this.fairleadVertical = equations.vertical;
     this.finishNewton(distance);
-    return this;
   }
 
   /**

@@ -170,58 +170,9 @@ function clampBreadthDraftRatio(which: string, bt: number, onWarning: WarningHan
  */
 export function prepareJensenHull(hullParams: Readonly<JensenHullParams>, options: JensenOptions = {}): JensenHull {
   const onWarning = options.onWarning ?? ignoreWarnings;
-  const env = options.environment ?? defaultEnvironment;
-  const { rho, g } = env;
-  if (hullParams === null || typeof hullParams !== 'object') {
-    throw new JensenInputError('hullParams', 'jensenMotions: hullParams must be an object { length, beam, draft, blockCoefficient, waterplaneCoefficient, gmt }');
-  }
-  const L = requirePositive('hullParams.length', hullParams.length, 'a positive waterline length in m');
-  const B = requirePositive('hullParams.beam', hullParams.beam, 'a positive waterline breadth in m');
-  const T = requirePositive('hullParams.draft', hullParams.draft, 'a positive draft in m');
-  const cbGiven = requirePositive('hullParams.blockCoefficient', hullParams.blockCoefficient, 'a block coefficient in (0, 1]');
-  const cwpGiven = requirePositive('hullParams.waterplaneCoefficient', hullParams.waterplaneCoefficient, 'a waterplane coefficient in (0, 1]');
-  const cb = Math.min(cbGiven, 1);
-  const cwp = Math.min(cwpGiven, 1);
-  // Hydrostatics of a box give coefficients of 1 + a few ulp: accept those as 1.
-  if (cbGiven > 1 + COEFFICIENT_SLACK) throw new JensenInputError('hullParams.blockCoefficient', `jensenMotions: hullParams.blockCoefficient must be a block coefficient in (0, 1], got ${cbGiven}`);
-  if (cwpGiven > 1 + COEFFICIENT_SLACK) throw new JensenInputError('hullParams.waterplaneCoefficient', `jensenMotions: hullParams.waterplaneCoefficient must be a waterplane coefficient in (0, 1], got ${cwpGiven}`);
-  const gmt = requirePositive('hullParams.gmt', hullParams.gmt, 'a positive transverse metacentric height in m (GMt ≤ 0 is an unstable ship with no roll period)');
-  const speed = hullParams.speed ?? 0;
-  if (typeof speed !== 'number' || !Number.isFinite(speed)) {
-    throw new JensenInputError('hullParams.speed', `jensenMotions: hullParams.speed must be a finite forward speed in m/s, got ${String(speed)}`);
-  }
-  const delta = hullParams.prismaticLengthRatio ?? DEFAULT_PRISMATIC_LENGTH_RATIO;
-  if (typeof delta !== 'number' || !(delta > 0 && delta < 1)) {
-    throw new JensenInputError('hullParams.prismaticLengthRatio', `jensenMotions: hullParams.prismaticLengthRatio must be a length ratio in (0, 1), got ${String(delta)}`);
-  }
-  const dampingPercent = hullParams.criticalDampingPercent ?? DEFAULT_CRITICAL_DAMPING_PERCENT;
-  if (typeof dampingPercent !== 'number' || !(dampingPercent >= 0) || !Number.isFinite(dampingPercent)) {
-    throw new JensenInputError('hullParams.criticalDampingPercent', `jensenMotions: hullParams.criticalDampingPercent must be a percentage ≥ 0 of critical roll damping, got ${String(dampingPercent)}`);
-  }
-  let naturalPeriod: number;
-  if (hullParams.naturalRollPeriod !== undefined) {
-    naturalPeriod = requirePositive('hullParams.naturalRollPeriod', hullParams.naturalRollPeriod, 'a positive natural roll period in s');
-  } else {
-    const radius = hullParams.rollRadiusOfGyration === undefined
-      ? DEFAULT_RELATIVE_ROLL_GYRATION * B
-      : requirePositive('hullParams.rollRadiusOfGyration', hullParams.rollRadiusOfGyration, 'a positive roll radius of gyration in m');
-    naturalPeriod = (2 * Math.PI * radius) / Math.sqrt(g * gmt);
-  }
-
-  // Two prisms (Jensen et al. 2004, Sect. 4): full breadth B over δL, breadth γB over (1 − δ)L, same draft,
-  // areas in ratio γ, so that the waterplane is C_wp L B and the volume C_b L B T.
-  let gamma = (cwp - delta) / (1 - delta);
-  if (gamma < GAMMA_MIN) {
-    onWarning({
-      code: 'jensen.breadth-ratio-clamped',
-      message:
-        `jensenMotions: prismaticLengthRatio δ = ${delta} with waterplaneCoefficient ${cwp} gives a narrow-prism breadth ratio ` +
-        `γ = (Cwp − δ)/(1 − δ) = ${gamma.toFixed(3)} below ${GAMMA_MIN.toFixed(3)}; γ is clamped to ${GAMMA_MIN.toFixed(3)} ` +
-        `(volume kept, waterplane area no longer matches). Choose δ < Cwp to avoid this.`,
-    });
-    gamma = GAMMA_MIN;
-  }
-  gamma = Math.min(gamma, 1);
+  const { rho, g } = options.environment ?? defaultEnvironment;
+  const { L, B, T, cb, cwp, gmt, speed, delta, dampingPercent, naturalPeriod } = checkedParticulars(hullParams, g);
+  const gamma = narrowPrismBreadthRatio(cwp, delta, onWarning);
   const area0 = (cb * B * T) / (delta + gamma * (1 - delta));
   const area1 = gamma * area0;
   const B1 = gamma * B;
@@ -269,6 +220,80 @@ export function prepareJensenHull(hullParams: Readonly<JensenHullParams>, option
     omegaScale0: Math.sqrt(B / (2 * g)),
     omegaScale1: Math.sqrt(B1 / (2 * g)),
   };
+}
+
+/** The validated particulars of a hull, defaults filled in (see {@link JensenHullParams}; SI). */
+interface CheckedParticulars {
+  L: number;
+  B: number;
+  T: number;
+  cb: number;
+  cwp: number;
+  gmt: number;
+  speed: number;
+  delta: number;
+  dampingPercent: number;
+  naturalPeriod: number;
+}
+
+/** Checks every hull parameter (throws JensenInputError naming it) and fills in the defaults; g [m/s²] for the roll period. */
+function checkedParticulars(hullParams: Readonly<JensenHullParams>, g: number): CheckedParticulars {
+  if (hullParams === null || typeof hullParams !== 'object') {
+    throw new JensenInputError('hullParams', 'jensenMotions: hullParams must be an object { length, beam, draft, blockCoefficient, waterplaneCoefficient, gmt }');
+  }
+  const L = requirePositive('hullParams.length', hullParams.length, 'a positive waterline length in m');
+  const B = requirePositive('hullParams.beam', hullParams.beam, 'a positive waterline breadth in m');
+  const T = requirePositive('hullParams.draft', hullParams.draft, 'a positive draft in m');
+  const cbGiven = requirePositive('hullParams.blockCoefficient', hullParams.blockCoefficient, 'a block coefficient in (0, 1]');
+  const cwpGiven = requirePositive('hullParams.waterplaneCoefficient', hullParams.waterplaneCoefficient, 'a waterplane coefficient in (0, 1]');
+  const cb = Math.min(cbGiven, 1);
+  const cwp = Math.min(cwpGiven, 1);
+  // Hydrostatics of a box give coefficients of 1 + a few ulp: accept those as 1.
+  if (cbGiven > 1 + COEFFICIENT_SLACK) throw new JensenInputError('hullParams.blockCoefficient', `jensenMotions: hullParams.blockCoefficient must be a block coefficient in (0, 1], got ${cbGiven}`);
+  if (cwpGiven > 1 + COEFFICIENT_SLACK) throw new JensenInputError('hullParams.waterplaneCoefficient', `jensenMotions: hullParams.waterplaneCoefficient must be a waterplane coefficient in (0, 1], got ${cwpGiven}`);
+  const gmt = requirePositive('hullParams.gmt', hullParams.gmt, 'a positive transverse metacentric height in m (GMt ≤ 0 is an unstable ship with no roll period)');
+  const speed = hullParams.speed ?? 0;
+  if (typeof speed !== 'number' || !Number.isFinite(speed)) {
+    throw new JensenInputError('hullParams.speed', `jensenMotions: hullParams.speed must be a finite forward speed in m/s, got ${String(speed)}`);
+  }
+  const delta = hullParams.prismaticLengthRatio ?? DEFAULT_PRISMATIC_LENGTH_RATIO;
+  if (typeof delta !== 'number' || !(delta > 0 && delta < 1)) {
+    throw new JensenInputError('hullParams.prismaticLengthRatio', `jensenMotions: hullParams.prismaticLengthRatio must be a length ratio in (0, 1), got ${String(delta)}`);
+  }
+  const dampingPercent = hullParams.criticalDampingPercent ?? DEFAULT_CRITICAL_DAMPING_PERCENT;
+  if (typeof dampingPercent !== 'number' || !(dampingPercent >= 0) || !Number.isFinite(dampingPercent)) {
+    throw new JensenInputError('hullParams.criticalDampingPercent', `jensenMotions: hullParams.criticalDampingPercent must be a percentage ≥ 0 of critical roll damping, got ${String(dampingPercent)}`);
+  }
+  let naturalPeriod: number;
+  if (hullParams.naturalRollPeriod !== undefined) {
+    naturalPeriod = requirePositive('hullParams.naturalRollPeriod', hullParams.naturalRollPeriod, 'a positive natural roll period in s');
+  } else {
+    const radius = hullParams.rollRadiusOfGyration === undefined
+      ? DEFAULT_RELATIVE_ROLL_GYRATION * B
+      : requirePositive('hullParams.rollRadiusOfGyration', hullParams.rollRadiusOfGyration, 'a positive roll radius of gyration in m');
+    naturalPeriod = (2 * Math.PI * radius) / Math.sqrt(g * gmt);
+  }
+  return { L, B, T, cb, cwp, gmt, speed, delta, dampingPercent, naturalPeriod };
+}
+
+/**
+ * Breadth ratio γ of the narrow prism of the two-prism roll model (Jensen et al. 2004, Sect. 4): full breadth B over
+ * δL, breadth γB over (1 − δ)L, same draft, areas in ratio γ, so that the waterplane is C_wp L B and the volume
+ * C_b L B T. Clamped to [1/6, 1] (below 1/6 with a `jensen.breadth-ratio-clamped` warning).
+ */
+function narrowPrismBreadthRatio(cwp: number, delta: number, onWarning: WarningHandler): number {
+  let gamma = (cwp - delta) / (1 - delta);
+  if (gamma < GAMMA_MIN) {
+    onWarning({
+      code: 'jensen.breadth-ratio-clamped',
+      message:
+        `jensenMotions: prismaticLengthRatio δ = ${delta} with waterplaneCoefficient ${cwp} gives a narrow-prism breadth ratio ` +
+        `γ = (Cwp − δ)/(1 − δ) = ${gamma.toFixed(3)} below ${GAMMA_MIN.toFixed(3)}; γ is clamped to ${GAMMA_MIN.toFixed(3)} ` +
+        `(volume kept, waterplane area no longer matches). Choose δ < Cwp to avoid this.`,
+    });
+    gamma = GAMMA_MIN;
+  }
+  return Math.min(gamma, 1);
 }
 
 /**
