@@ -10,7 +10,16 @@
 import type { Environment } from '../environment/environment.js';
 import { jonswapSpectrum, type DirectionalSpreading, type WaveSpectrum } from '../environment/spectra.js';
 import { ResponseError, type ResponseChannel } from './irregular/channels.js';
-import { logFrequencies, statisticsFromMoments, transferMoments, trapezoidWeights, type ResponseStatistics } from './irregular/spectralStatistics.js';
+import {
+  logFrequencies,
+  statisticsFromMoments,
+  transferMomentOptions,
+  transferMoments,
+  trapezoidWeights,
+  weightedMoments,
+  type ResponseStatistics,
+  type TransferMoments,
+} from './irregular/spectralStatistics.js';
 import type { TransferFunction } from './irregular/transferFunction.js';
 
 /** Which statistic a limit applies to. */
@@ -155,53 +164,22 @@ export function operabilityTable(options: OperabilityOptions): OperabilityTable 
   const tp = positiveList(where, 'tp', options.tp);
   if (!options.headings || options.headings.length < 1) throw new ResponseError(`${where}: headings must list at least one wave heading in rad.`);
   const headings = Float64Array.from(options.headings);
-  const { channels, criteria, transfer } = options;
+  const { channels, criteria } = options;
   checkCriteria(where, criteria, channels);
-  const dofCount = options.dofCount ?? 6;
   const durationS = options.durationS ?? 10800;
   const gamma = options.gamma ?? 3.3;
   const spectrumOf = options.spectrum ?? ((h: number, t: number) => jonswapSpectrum({ hs: h, tp: t, gamma }));
   const progress = options.onProgress;
+  const totalSteps = headings.length + tp.length;
+  let step = 0;
 
-  // One grid covering every cell's band.
-  let lo = Infinity;
-  let hi = 0;
-  for (let j = 0; j < tp.length; j++) {
-    const s = spectrumOf(hs[0]!, tp[j]!);
-    lo = Math.min(lo, s.omegaMin);
-    hi = Math.max(hi, s.omegaMax);
-  }
-  const omega = logFrequencies(lo, hi, options.frequencyCount ?? 400);
+  const omega = sharedFrequencyGrid(hs[0]!, tp, spectrumOf, options.frequencyCount ?? 400);
   const nk = omega.length;
   const q = trapezoidWeights(omega);
+  const integrals = headingIntegrals(options, omega, headings, () => progress?.(++step / totalSteps));
 
-  // Directional integrals Gₙ[(h·nc + c)·nk + k] of |ω_e|ⁿ|H_c|² at each heading (n = 0, 1, 2, 4).
   const nc = channels.length;
   const nh = headings.length;
-  const g0 = new Float64Array(nh * nc * nk);
-  const g1 = new Float64Array(nh * nc * nk);
-  const g2 = new Float64Array(nh * nc * nk);
-  const g4 = new Float64Array(nh * nc * nk);
-  const totalSteps = nh + tp.length;
-  let step = 0;
-  for (let h = 0; h < nh; h++) {
-    const weights = transferMoments(transfer, channels, omega, headings[h]!, {
-      dofCount,
-      ...(options.spreading ? { spreading: options.spreading } : {}),
-      ...(options.directions !== undefined ? { directions: options.directions } : {}),
-      ...(options.speed !== undefined ? { speed: options.speed } : {}),
-      ...(options.environment ? { environment: options.environment } : {}),
-    });
-    for (let c = 0; c < nc; c++) {
-      const at = (h * nc + c) * nk;
-      g0.set(weights[c]!.g0, at);
-      g1.set(weights[c]!.g1, at);
-      g2.set(weights[c]!.g2, at);
-      g4.set(weights[c]!.g4, at);
-    }
-    progress?.(++step / totalSteps);
-  }
-
   const ncells = hs.length * tp.length * nh;
   const go = new Uint8Array(ncells);
   const utilisation = new Float64Array(ncells);
@@ -209,51 +187,88 @@ export function operabilityTable(options: OperabilityOptions): OperabilityTable 
   const stats: Record<string, ResponseStatistics> = {};
   const density = new Float64Array(nk);
   const cell: OperabilityCell = { hs: 0, tp: 0, heading: 0 };
+  const worst = { utilisation: 0, criterion: 0 };
   for (let j = 0; j < tp.length; j++) {
     for (let i = 0; i < hs.length; i++) {
       const spectrum = spectrumOf(hs[i]!, tp[j]!);
       for (let k = 0; k < nk; k++) density[k] = q[k]! * spectrum.density(omega[k]!);
       for (let h = 0; h < nh; h++) {
         for (let c = 0; c < nc; c++) {
-          const base = (h * nc + c) * nk;
-          let m0 = 0;
-          let m1 = 0;
-          let m2 = 0;
-          let m4 = 0;
-          for (let k = 0; k < nk; k++) {
-            const s = density[k]!;
-            m0 += s * g0[base + k]!;
-            m1 += s * g1[base + k]!;
-            m2 += s * g2[base + k]!;
-            m4 += s * g4[base + k]!;
-          }
-          stats[channels[c]!.name] = statisticsFromMoments({ m0, m1, m2, m4 }, durationS, channels[c]!.name);
+          stats[channels[c]!.name] = statisticsFromMoments(weightedMoments(density, integrals, (h * nc + c) * nk), durationS, channels[c]!.name);
         }
         cell.hs = hs[i]!;
         cell.tp = tp[j]!;
         cell.heading = headings[h]!;
-        let worst = -Infinity;
-        let worstIndex = 0;
-        for (let r = 0; r < criteria.length; r++) {
-          const criterion = criteria[r]!;
-          const u = 'utilisation' in criterion ? criterion.utilisation(stats, cell) : stats[criterion.channel]![criterion.statistic] / criterion.limit;
-          if (Number.isNaN(u)) {
-            throw new ResponseError(`${where}: criterion '${criterion.name}' gave NaN at Hs = ${cell.hs} m, Tp = ${cell.tp} s, heading = ${cell.heading} rad; it must return a utilisation (go if ≤ 1).`);
-          }
-          if (u > worst) {
-            worst = u;
-            worstIndex = r;
-          }
-        }
+        governingCriterion(where, criteria, stats, cell, worst);
         const index = (i * tp.length + j) * nh + h;
-        utilisation[index] = worst;
-        governing[index] = worstIndex;
-        go[index] = worst <= 1 ? 1 : 0;
+        utilisation[index] = worst.utilisation;
+        governing[index] = worst.criterion;
+        go[index] = worst.utilisation <= 1 ? 1 : 0;
       }
     }
     progress?.(++step / totalSteps);
   }
   return { hs, tp, headings, criteria: criteria.map((c) => c.name), go, utilisation, governing };
+}
+
+/** One log-spaced grid of `count` frequencies [rad/s] covering the band of every Tp's spectrum (at the first Hs). */
+function sharedFrequencyGrid(hs0: number, tp: Float64Array, spectrumOf: (hs: number, tp: number) => WaveSpectrum, count: number): Float64Array {
+  let lo = Infinity;
+  let hi = 0;
+  for (let j = 0; j < tp.length; j++) {
+    const s = spectrumOf(hs0, tp[j]!);
+    lo = Math.min(lo, s.omegaMin);
+    hi = Math.max(hi, s.omegaMax);
+  }
+  return logFrequencies(lo, hi, count);
+}
+
+/**
+ * Directional integrals Gₙ[(h·nc + c)·nk + k] of |ω_e|ⁿ|H_c|² of every channel c at every heading h (n = 0, 1, 2, 4;
+ * `transferMoments`), laid end to end; `onHeading` is called after each heading.
+ */
+function headingIntegrals(options: OperabilityOptions, omega: Float64Array, headings: Float64Array, onHeading: () => void): TransferMoments {
+  const nc = options.channels.length;
+  const nk = omega.length;
+  const size = headings.length * nc * nk;
+  const all = { g0: new Float64Array(size), g1: new Float64Array(size), g2: new Float64Array(size), g4: new Float64Array(size) };
+  const transferOptions = transferMomentOptions(options, options.spreading);
+  for (let h = 0; h < headings.length; h++) {
+    const weights = transferMoments(options.transfer, options.channels, omega, headings[h]!, transferOptions);
+    for (let c = 0; c < nc; c++) {
+      const at = (h * nc + c) * nk;
+      all.g0.set(weights[c]!.g0, at);
+      all.g1.set(weights[c]!.g1, at);
+      all.g2.set(weights[c]!.g2, at);
+      all.g4.set(weights[c]!.g4, at);
+    }
+    onHeading();
+  }
+  return all;
+}
+
+/** The largest utilisation of the criteria in one cell and the index of the criterion that gives it, into `out`. */
+function governingCriterion(
+  where: string,
+  criteria: readonly OperabilityCriterion[],
+  stats: Readonly<Record<string, ResponseStatistics>>,
+  cell: Readonly<OperabilityCell>,
+  out: { utilisation: number; criterion: number },
+): { utilisation: number; criterion: number } {
+  out.utilisation = -Infinity;
+  out.criterion = 0;
+  for (let r = 0; r < criteria.length; r++) {
+    const criterion = criteria[r]!;
+    const u = 'utilisation' in criterion ? criterion.utilisation(stats, cell) : stats[criterion.channel]![criterion.statistic] / criterion.limit;
+    if (Number.isNaN(u)) {
+      throw new ResponseError(`${where}: criterion '${criterion.name}' gave NaN at Hs = ${cell.hs} m, Tp = ${cell.tp} s, heading = ${cell.heading} rad; it must return a utilisation (go if ≤ 1).`);
+    }
+    if (u > out.utilisation) {
+      out.utilisation = u;
+      out.criterion = r;
+    }
+  }
+  return out;
 }
 
 /**

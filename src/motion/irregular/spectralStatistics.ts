@@ -227,14 +227,41 @@ export function trapezoidWeights(omega: ArrayLike<number>): Float64Array {
   return q;
 }
 
-function weightOptions(seaState: SeaState, options: SpectralResponseOptions): TransferSquaredOptions {
+/**
+ * The options of `transferMoments` from a caller's options (DOF count, quadrature directions, speed, environment) and
+ * the sea's spreading; absent values stay absent so that the defaults of `transferMoments` apply.
+ */
+export function transferMomentOptions(
+  options: Pick<SpectralResponseOptions, 'dofCount' | 'directions' | 'speed' | 'environment'>,
+  spreading: DirectionalSpreading | undefined,
+): TransferSquaredOptions {
   return {
     dofCount: options.dofCount ?? 6,
-    ...(seaState.spreading ? { spreading: seaState.spreading } : {}),
+    ...(spreading ? { spreading } : {}),
     ...(options.directions !== undefined ? { directions: options.directions } : {}),
     ...(options.speed !== undefined ? { speed: options.speed } : {}),
     ...(options.environment ? { environment: options.environment } : {}),
   };
+}
+
+/**
+ * Spectral moments m_n = Σ_k w_k Gₙ[base + k] of directional integrals `g` (as `transferMoments` gives them, possibly
+ * several laid end to end) with weights w_k = q_k S_ζ(ω_k) (trapezoidal weight times wave spectrum) on the same grid.
+ */
+export function weightedMoments(weights: ArrayLike<number>, g: Readonly<TransferMoments>, base = 0): SpectralMoments {
+  const { g0, g1, g2, g4 } = g;
+  let m0 = 0;
+  let m1 = 0;
+  let m2 = 0;
+  let m4 = 0;
+  for (let k = 0; k < weights.length; k++) {
+    const w = weights[k]!;
+    m0 += w * g0[base + k]!;
+    m1 += w * g1[base + k]!;
+    m2 += w * g2[base + k]!;
+    m4 += w * g4[base + k]!;
+  }
+  return { m0, m1, m2, m4 };
 }
 
 /**
@@ -250,7 +277,7 @@ export function responseSpectra(
 ): ResponseSpectrum[] {
   const omega = frequencyGrid('responseSpectra', seaState, options);
   const psi = options.bodyHeading ?? 0;
-  const squared = transferSquared(transfer, channels, omega, seaState.heading - psi, weightOptions(seaState, options));
+  const squared = transferSquared(transfer, channels, omega, seaState.heading - psi, transferMomentOptions(options, seaState.spreading));
   return channels.map((channel, c) => {
     const density = squared[c]!;
     for (let k = 0; k < omega.length; k++) density[k] = density[k]! * seaState.spectrum.density(omega[k]!);
@@ -294,19 +321,9 @@ export function responseStatistics(
   const psi = options.bodyHeading ?? 0;
   const q = trapezoidWeights(omega);
   for (let k = 0; k < omega.length; k++) q[k] = q[k]! * seaState.spectrum.density(omega[k]!);
-  return transferMoments(transfer, channels, omega, seaState.heading - psi, weightOptions(seaState, options)).map((g, c) => {
-    let m0 = 0;
-    let m1 = 0;
-    let m2 = 0;
-    let m4 = 0;
-    for (let k = 0; k < omega.length; k++) {
-      m0 += q[k]! * g.g0[k]!;
-      m1 += q[k]! * g.g1[k]!;
-      m2 += q[k]! * g.g2[k]!;
-      m4 += q[k]! * g.g4[k]!;
-    }
-    return statisticsFromMoments({ m0, m1, m2, m4 }, durationS, channels[c]!.name);
-  });
+  return transferMoments(transfer, channels, omega, seaState.heading - psi, transferMomentOptions(options, seaState.spreading)).map((g, c) =>
+    statisticsFromMoments(weightedMoments(q, g), durationS, channels[c]!.name),
+  );
 }
 
 /** Options of the per-sea (discrete component) functions. */
