@@ -422,6 +422,33 @@ export function irregularSea(spectrum: WaveSpectrum, options: IrregularSeaOption
       });
     }
   }
+  const { omega, amplitude } = binComponents(cdf, a, b, count, calm ? 'calm' : binning, jitter, random);
+  if (!jitter && binning === 'uniform' && !calm && onWarning) {
+    onWarning({
+      code: 'irregular.record-repeats',
+      message: `irregularSea: uniform bins without jitter repeat the record about every 2π/Δω = ${((2 * Math.PI * count) / (b - a)).toFixed(0)} s; keep jitter: true for long simulations.`,
+    });
+  }
+  const direction = new Float64Array(count).fill(heading);
+  if (spreading) spreadDirectionsInto(spreading, heading, random, direction);
+  return new IrregularSea({ omega, amplitude, direction, phase }, environment, seed);
+}
+
+/**
+ * Frequencies [rad/s] and amplitudes [m] of `count` components over [a, b]: one per bin of equal energy or equal width
+ * (`calm`: equal width, zero amplitudes), at a random point of the bin (`jitter`) or its energy midpoint.
+ */
+function binComponents(
+  cdf: Cumulative,
+  a: number,
+  b: number,
+  count: number,
+  binning: 'equal-energy' | 'uniform' | 'calm',
+  jitter: boolean,
+  random: SeededRandom,
+): { omega: Float64Array; amplitude: Float64Array } {
+  const total = cdf.energy[CDF_POINTS - 1]!;
+  const calm = binning === 'calm';
   const omega = new Float64Array(count);
   const amplitude = new Float64Array(count);
   for (let i = 0; i < count; i++) {
@@ -443,33 +470,32 @@ export function irregularSea(spectrum: WaveSpectrum, options: IrregularSeaOption
       amplitude[i] = Math.sqrt(2 * binEnergy);
     }
   }
-  if (!jitter && binning === 'uniform' && !calm && onWarning) {
-    onWarning({
-      code: 'irregular.record-repeats',
-      message: `irregularSea: uniform bins without jitter repeat the record about every 2π/Δω = ${((2 * Math.PI * count) / (b - a)).toFixed(0)} s; keep jitter: true for long simulations.`,
-    });
-  }
+  return { omega, amplitude };
+}
 
-  const direction = new Float64Array(count).fill(heading);
-  if (spreading) {
-    const m = 2048;
-    const theta = new Float64Array(m);
-    const cum = new Float64Array(m);
-    const hw = spreading.halfWidth;
-    const h = (2 * hw) / (m - 1);
-    let prev = spreading.density(-hw);
-    theta[0] = -hw;
-    for (let j = 1; j < m; j++) {
-      theta[j] = -hw + j * h;
-      const d = spreading.density(theta[j]!);
-      cum[j] = cum[j - 1]! + 0.5 * (d + prev) * h;
-      prev = d;
-    }
-    const strata = random.permutation(new Uint32Array(count));
-    for (let i = 0; i < count; i++) {
-      const q = ((strata[i]! + random.next()) / count) * cum[m - 1]!;
-      direction[i] = heading + inverseMonotone(theta, cum, q);
-    }
+/**
+ * One direction per component [rad] into `out` (its length is the component count): heading + θ, θ drawn by
+ * stratified inverse-CDF sampling of the spreading function. Returns `out`.
+ */
+function spreadDirectionsInto(spreading: DirectionalSpreading, heading: number, random: SeededRandom, out: Float64Array): Float64Array {
+  const count = out.length;
+  const m = 2048;
+  const theta = new Float64Array(m);
+  const cum = new Float64Array(m);
+  const hw = spreading.halfWidth;
+  const h = (2 * hw) / (m - 1);
+  let prev = spreading.density(-hw);
+  theta[0] = -hw;
+  for (let j = 1; j < m; j++) {
+    theta[j] = -hw + j * h;
+    const d = spreading.density(theta[j]!);
+    cum[j] = cum[j - 1]! + 0.5 * (d + prev) * h;
+    prev = d;
   }
-  return new IrregularSea({ omega, amplitude, direction, phase }, environment, seed);
+  const strata = random.permutation(new Uint32Array(count));
+  for (let i = 0; i < count; i++) {
+    const q = ((strata[i]! + random.next()) / count) * cum[m - 1]!;
+    out[i] = heading + inverseMonotone(theta, cum, q);
+  }
+  return out;
 }
