@@ -143,15 +143,8 @@ export { criticalDampingMatrix, naturalPeriod, solveRaos, type SolveRaosOptions 
 
 // --- mooring lines, hawsers, fenders, stiffness ---
 export { MooringError, type MooringErrorCode } from './mooring/errors.js';
-export {
-  CatenarySolution,
-  solveCatenary,
-  type CatenaryInitialGuess,
-  type CatenaryInput,
-  type CatenaryPoint,
-  type CatenaryProfile,
-  type CatenaryStiffness,
-} from './mooring/catenary.js';
+export { CatenarySolution, solveCatenary } from './mooring/catenary/solution.js';
+export { type CatenaryInitialGuess, type CatenaryInput, type CatenaryPoint, type CatenaryProfile, type CatenaryStiffness } from './mooring/catenary/input.js';
 export { MooringLine, type MooringLineOptions, type MooringLineSpec } from './mooring/line.js';
 export { mooringStiffness, MooringSystem, type MooringSystemOptions } from './mooring/system.js';
 export { spreadMooring, type SpreadMooringOptions } from './mooring/layouts.js';
@@ -231,30 +224,25 @@ export {
 } from './io/raoTable.js';
 
 // --- motion models (one contract) and response statistics ---
-export { ClosedFormModel, hasPoseAt, type BodyPlacement, type MotionModel, type PoseAtTime } from './motion/model.js';
+export { ClosedFormModel, hasPoseAt, type BodyPlacement, type LoadFunction, type MotionModel, type PoseAtTime } from './motion/model.js';
 export { StillModel } from './motion/still.js';
 export {
   JensenInputError,
-  jensenMotions,
   jensenParamsFromFloatingCondition,
-  JensenVessel,
   prepareJensenHull,
   type JensenFloatingConditionLike,
   type JensenHull,
   type JensenHullParams,
-  type JensenMotions,
   type JensenOptions,
-  type JensenVesselOptions,
-  type JensenVesselPlacement,
-  type JensenWave,
-} from './motion/jensen.js';
+} from './motion/jensen/hull.js';
+export { jensenMotions, type JensenMotions, type JensenWave } from './motion/jensen/motions.js';
+export { JensenVessel, type JensenVesselOptions, type JensenVesselPlacement } from './motion/jensen/vessel.js';
 export { JensenFleet, type FleetVessel, type JensenFleetOptions } from './motion/fleet.js';
-export { RegularWaveResponse, type RaoWave, type RegularWaveResponseOptions } from './motion/raoResponse.js';
+export { RegularWaveResponse, type RaoWave, type RegularWaveResponseOptions } from './motion/regularWaveResponse.js';
 export {
   FossenModel,
   FossenModelError,
   type CoriolisTerms,
-  type ForceFunction,
   type FossenModelOptions,
   type FossenState,
 } from './motion/fossen.js';
@@ -266,9 +254,8 @@ export {
   regularWaveForcesFromDatabase,
   type BemCoefficientOptions,
   type BemCoefficients,
-  type EarthLoadFunction,
   type RegularWaveForceOptions,
-} from './motion/timeDomain.js';
+} from './motion/fossenForces.js';
 export {
   bargeCoefficients,
   BargeError,
@@ -279,41 +266,39 @@ export {
   type ShipCoefficientOptions,
   type ShipCoefficients,
 } from './motion/bargeCoefficients.js';
+export { transferFromJensen, transferFromRaoTable, type RaoTableLike, type TransferFunction } from './motion/irregular/transferFunction.js';
 export {
   dofChannel,
   dofChannels,
-  IrregularResponse,
-  logFrequencies,
-  momentsOfTable,
-  mostProbableMaximum,
   pointMotionChannel,
   relativeMotionChannel,
   ResponseError,
+  type BodyPoint,
+  type CustomChannel,
+  type LinearChannel,
+  type PointMotionOptions,
+  type RelativeMotionOptions,
+  type ResponseChannel,
+} from './motion/irregular/channels.js';
+export {
+  logFrequencies,
+  momentsOfTable,
+  mostProbableMaximum,
   responseSpectra,
   responseStatistics,
   seaResponseStatistics,
   statisticsFromMoments,
-  transferFromJensen,
-  transferFromRaoTable,
   transferMoments,
   transferSquared,
-  type BodyPoint,
-  type CustomChannel,
-  type IrregularResponseOptions,
-  type LinearChannel,
-  type PointMotionOptions,
-  type RaoTableLike,
-  type RelativeMotionOptions,
-  type ResponseChannel,
   type ResponseSpectrum,
   type ResponseStatistics,
   type SeaResponseOptions,
   type SeaState,
   type SpectralResponseOptions,
-  type TransferFunction,
   type TransferMoments,
   type TransferSquaredOptions,
-} from './motion/response.js';
+} from './motion/irregular/spectralStatistics.js';
+export { IrregularResponse, type IrregularResponseOptions } from './motion/irregular/irregularResponse.js';
 export {
   operabilityFraction,
   operabilityIndex,
