@@ -47,23 +47,23 @@ function run(loads: DriftLoads, duration: number, skip: number): { mean: number[
 }
 
 describe('drift in CumminsModel (barge, state-space memory)', () => {
-  it('mean offset under drift equals K⁻¹F̄ within 2 % (surge, sway, yaw; head-quartering sea)', () => {
+  it('mean offset under drift equals K⁻¹F̄ to 1e-6 (surge, sway, yaw; head-quartering sea)', () => {
     const sea = irregularSea(spectrum, { count: 200, seed: 5, heading: Math.PI / 6 });
     const loads = new DriftLoads({ database: db, sea, model: 'mean', rampDuration: 200 });
     // K = hydrostatic restoring + mooring springs (6×6); K⁻¹F̄ solved independently.
     const stiffness = db.restoring.map((row, i) => row.map((v, j) => v + (i === j ? k[i]! : 0)));
     const expected = solveLinear(stiffness, Array.from(loads.mean));
     const { mean } = run(loads, 2400, 1800);
-    for (const dof of [0, 1, 5]) expect(Math.abs(mean[dof]! / expected[dof]! - 1), `dof ${dof}`).toBeLessThan(0.02);
+    for (const dof of [0, 1, 5]) expect(Math.abs(mean[dof]! / expected[dof]! - 1), `dof ${dof}`).toBeLessThan(1e-6);
     expect(expected[0]).toBeGreaterThan(0.3);
   });
 
-  it('slow-drift surge: 3 h mean within 2 % of K⁻¹F̄ and std within 10 % of the frequency-domain estimate', () => {
+  it('slow-drift surge: 3 h mean within 1.5 % of K⁻¹F̄ and std within 5 % of the frequency-domain estimate', () => {
     const sea = irregularSea(spectrum, { count: 200, seed: 12 });
     const loads = new DriftLoads({ database: db, sea });
     const { mean, surgeStd } = run(loads, 3 * 3600 + 600, 600);
-    expect(Math.abs(mean[0]! / (loads.mean[0]! / k[0]!) - 1)).toBeLessThan(0.02);
+    expect(Math.abs(mean[0]! / (loads.mean[0]! / k[0]!) - 1)).toBeLessThan(0.015); // 1.35 % with seed 12
     const estimate = slowDriftStd({ database: db, spectrum, heading: 0, dof: 0, mass: surgeMass, stiffness: k[0]!, damping: b[0]! + db.dampingAt(25, 'surge', 'surge') });
-    expect(Math.abs(surgeStd / estimate - 1)).toBeLessThan(0.1);
+    expect(Math.abs(surgeStd / estimate - 1)).toBeLessThan(0.05); // 4.5 % with seed 12 (one 3 h realisation)
   });
 });

@@ -153,7 +153,7 @@ describe('DriftLoads', () => {
     expect(early / full).toBeCloseTo((0.5 * (1 - Math.cos(Math.PI / 4))) ** 2, 12);
   });
 
-  it("Newman's force at a time-domain model's half steps over 3 h (phases by rotation), and at scattered times, equals the double sum to 1e-11 of its range", () => {
+  it("Newman's force at a time-domain model's half steps over 3 h (phases by rotation), and at scattered times, equals the double sum to 2e-12 of its range", () => {
     const sea = irregularSea(spectrum, { count: 40, seed: 5, heading: 0.2 });
     const d = Array.from({ length: sea.count }, (_, i) => meanDriftCoefficients(db, sea.omega[i]!, sea.direction[i]!));
     const doubleSum = (t: number): number => {
@@ -185,25 +185,25 @@ describe('DriftLoads', () => {
     }
     const range = Math.max(...values);
     expect(range).toBeGreaterThan(0);
-    expect(Math.max(...errors) / range).toBeLessThan(1e-11);
+    expect(Math.max(...errors) / range).toBeLessThan(2e-12); // 6.7e-13 measured
     // Scattered times (each one exact), going back and forth.
     for (const t of [5000.01, 3.7, 10799.95, 10799.975, 10800, 10800.025, 7.1, 7.1, 2000]) {
-      expect(Math.abs(loads.evaluate(t)[0]! - doubleSum(t)) / range, `t = ${t}`).toBeLessThan(1e-11);
+      expect(Math.abs(loads.evaluate(t)[0]! - doubleSum(t)) / range, `t = ${t}`).toBeLessThan(2e-12);
     }
   });
 
-  it('mean offset under mean drift equals K⁻¹F̄ within 2 % (FossenModel surge), and under Newman slow drift within 2 % over 10 h (RK4 surge oscillator)', () => {
+  it('mean offset under mean drift equals K⁻¹F̄ to 1e-6 (FossenModel surge), and under Newman slow drift within 0.2 % over 10 h (RK4 surge oscillator)', () => {
     const sea = irregularSea(spectrum, { count: 200, seed: 11 });
     const meanLoads = new DriftLoads({ database: db, sea, model: 'mean' });
     const expected = meanLoads.mean[0]! / stiffness;
     expect(expected).toBeGreaterThan(0.5);
     const steady = fossenSurge(meanLoads, 3000, 2000);
-    expect(Math.abs(steady.mean / expected - 1)).toBeLessThan(0.02);
+    expect(Math.abs(steady.mean / expected - 1)).toBeLessThan(1e-6);
     const slow = rk4Surge(new DriftLoads({ database: db, sea }), 36000, 600);
-    expect(Math.abs(slow.mean / expected - 1)).toBeLessThan(0.02);
+    expect(Math.abs(slow.mean / expected - 1)).toBeLessThan(0.002); // 0.10 % with seed 11
   });
 
-  it('slow-drift surge std of two 5 h runs (RK4 surge oscillator) within 10 % of the frequency-domain estimate (Newman force spectrum through the surge admittance)', () => {
+  it('slow-drift surge std of two 5 h runs (RK4 surge oscillator) within 2 % of the frequency-domain estimate (Newman force spectrum through the surge admittance)', () => {
     const estimate = slowDriftStd({ database: db, spectrum, heading: 0, dof: 0, mass, stiffness, damping });
     const stds: number[] = [];
     for (const seed of [21, 22]) {
@@ -212,7 +212,7 @@ describe('DriftLoads', () => {
     }
     const rms = Math.sqrt(stds.reduce((a, s) => a + s * s, 0) / stds.length);
     expect(estimate).toBeGreaterThan(0.1);
-    expect(Math.abs(rms / estimate - 1)).toBeLessThan(0.1);
+    expect(Math.abs(rms / estimate - 1)).toBeLessThan(0.02); // 1.6 % with seeds 21, 22
   });
 
   it('a user sea with one component gives the regular-wave drift A² D', () => {

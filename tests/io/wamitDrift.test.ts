@@ -68,7 +68,7 @@ describe('WAMIT .8 / .9 mean drift', () => {
     expect(checked).toBe(23 * 8 * 3);
   });
 
-  it('the barge drift is physical: short-wave limits ½ρgA²B (head seas) and ½ρgA²L (beam seas) within 5 %, antisymmetries, no drift in long waves', () => {
+  it('the barge drift is physical: short-wave limits ½ρgA²B (head seas, within 5 %) and ½ρgA²L (beam seas, from below, within 8 % at 3 s), antisymmetries, no drift in long waves', () => {
     const db = readWamit({ '1': data('1'), '3': data('3'), '8': data('8') });
     const rhoG = reference.rho * reference.g;
     const iP = db.periodIndex(4); // λ = 25 m, a quarter of the barge length
