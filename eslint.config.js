@@ -1,4 +1,5 @@
-// Lint rules that protect users: no HTML injection, no eval, no console output from library or page code.
+// Lint rules that protect users: no HTML injection, no eval, no console output from library, page, CLI or test code
+// (bench/ and tools/ print on purpose).
 import tseslint from 'typescript-eslint';
 import importX from 'eslint-plugin-import-x';
 import { createTypeScriptImportResolver } from 'eslint-import-resolver-typescript';
@@ -60,6 +61,17 @@ export default tseslint.config(
       // console.* however it is reached (window.console, a destructured console).
       'no-console': 'error',
     },
+  },
+  {
+    // Tests print nothing in a normal run: a number worth reading goes into an assertion message, or into an
+    // opt-in report (tests/helpers/report.ts, or process.stdout.write behind an environment variable).
+    files: ['tests/**/*.ts'],
+    rules: { 'no-console': 'error' },
+  },
+  {
+    // Benchmarks and the build/reference tools print their results on purpose.
+    files: ['bench/**/*.ts', 'tools/**/*.ts', 'tools/**/*.mjs', 'tools/**/*.js'],
+    rules: { 'no-console': 'off' },
   },
   {
     // The core never imports three, lil-gui or the DOM (ARCHITECTURE.md).

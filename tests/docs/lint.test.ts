@@ -1,5 +1,5 @@
 // The lint rule that protects users (issue 10): ESLint, run by `npm test`, forbids HTML injection, eval-like
-// calls and console output in src/ and examples/. Each construct is linted through ESLint's Node API as if it
+// calls and console output in src/ and examples/ (and console output in tests/). Each construct is linted through ESLint's Node API as if it
 // were a file in those folders, and must be reported; clean code must not be.
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
@@ -55,6 +55,13 @@ describe('lint rules in src/ and examples/ (eslint.config.js)', () => {
     expect(m?.message).toMatch(/textContent/);
     const [c] = await messages("export function f(): void { console.log('x'); }", 'src/__lint_probe__.ts');
     expect(c?.message).toMatch(/onWarning|console/);
+  });
+
+  it('tests print nothing (no console), while bench/ and tools/ may print their results', async () => {
+    const code = "export function f(): void { console.log('x'); }";
+    expect((await messages(code, 'tests/__lint_probe__.test.ts')).map((m) => m.ruleId)).toContain('no-console');
+    expect(await messages(code, 'bench/__lint_probe__.bench.ts')).toEqual([]);
+    expect(await messages(code, 'tools/docs/__lint_probe__.ts')).toEqual([]);
   });
 
   it('runs in npm test over src and examples', () => {

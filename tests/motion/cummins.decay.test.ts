@@ -8,6 +8,7 @@
 import { describe, expect, it } from 'vitest';
 import { CumminsModel } from '../../src/index.js';
 import { cases } from './cumminsCases.js';
+import { report } from '../helpers/report.js';
 
 describe('CumminsModel free decay', () => {
   it.each(['state-space', 'convolution'] as const)('FPSO heave and roll decay equal the inverse Fourier transform of H(ω) within 2 per cent of the peak (%s memory)', (memory) => {
@@ -120,7 +121,7 @@ describe('CumminsModel free decay', () => {
       const peak = Math.max(...reference.map(Math.abs));
       let worst = 0;
       for (let k = 1; k < times.length; k++) worst = Math.max(worst, Math.abs(simulated[k]![dof]! - reference[k]!) / peak);
-      console.log(`free decay (${memory}) DOF ${dof}: peak ${peak.toFixed(4)}, largest difference ${(100 * worst).toFixed(2)} % of the peak`);
+      report(`free decay (${memory}) DOF ${dof}: peak ${peak.toFixed(4)}, largest difference ${(100 * worst).toFixed(2)} % of the peak`);
       expect(worst).toBeLessThan(0.02);
     }
   });

@@ -8,6 +8,7 @@
 import { describe, expect, it } from 'vitest';
 import { CumminsModel, cos2sSpreading, dofChannels, irregularSea, jonswapSpectrum, seaResponseStatistics, type TransferFunction } from '../../src/index.js';
 import { cases } from './cumminsCases.js';
+import { report } from '../helpers/report.js';
 
 describe('CumminsModel in an irregular sea', () => {
   it('FPSO, Hs 4 m, Tp 11 s, 150° with cos-2s spreading: 3-hour standard deviations within 3 % of the spectral values', () => {
@@ -89,7 +90,7 @@ describe('CumminsModel in an irregular sea', () => {
       let variance = 0;
       for (const v of r) variance += (v - mean) ** 2 / r.length;
       const std = Math.sqrt(variance);
-      console.log(`DOF ${dof}: time domain ${std.toExponential(4)}, spectral ${spectral[dof]!.rms.toExponential(4)}, ratio ${(std / spectral[dof]!.rms).toFixed(4)}`);
+      report(`DOF ${dof}: time domain ${std.toExponential(4)}, spectral ${spectral[dof]!.rms.toExponential(4)}, ratio ${(std / spectral[dof]!.rms).toFixed(4)}`);
       expect(Math.abs(std / spectral[dof]!.rms - 1), `DOF ${dof}`).toBeLessThan(0.03);
     }
   });

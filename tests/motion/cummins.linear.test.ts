@@ -6,6 +6,7 @@
 import { describe, expect, it } from 'vitest';
 import { naturalPeriod } from '../../src/index.js';
 import { cases, linearLimitErrors, type Case } from './cumminsCases.js';
+import { report } from '../helpers/report.js';
 
 /**
  * The issue's bound: 1 % in amplitude and 2° in phase. The response at a lightly damped resonance is as accurate as the
@@ -27,7 +28,7 @@ function check(c: Case, periodsToTest: number[], headingDeg: number, memory: 'st
     expect(Math.abs(ratio - 1), `${c.name} T = ${period} s DOF ${dof} amplitude ratio ${ratio}`).toBeLessThan(bounds.amplitude);
     expect(Math.abs(phaseDeg), `${c.name} T = ${period} s DOF ${dof} phase`).toBeLessThan(bounds.phaseDeg);
   }
-  console.log(`${c.name} (${memory}): largest amplitude error ${(100 * worst[0]!).toFixed(3)} %, phase ${worst[1]!.toFixed(3)}°`);
+  report(`${c.name} (${memory}): largest amplitude error ${(100 * worst[0]!).toFixed(3)} %, phase ${worst[1]!.toFixed(3)}°`);
 }
 
 function fpsoPeriods(): number[] {
@@ -41,7 +42,7 @@ function fpsoPeriods(): number[] {
 describe('CumminsModel linear limit equals solveRaos', () => {
   it('FPSO, 150°: five periods including the heave, roll and pitch resonances within 1 % and 2° (memory fitted to 0.6 %)', () => {
     const periods = fpsoPeriods();
-    console.log('FPSO periods', periods);
+    report(`FPSO periods ${periods.join(', ')}`);
     check(cases().fpso, periods, 150, 'state-space', { tolerance: 0.006, maxOrder: 40 }, { amplitude: LINEAR_AMPLITUDE, phaseDeg: LINEAR_PHASE_DEG });
   });
 

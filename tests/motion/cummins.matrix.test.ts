@@ -7,6 +7,7 @@
 import { describe, expect, it } from 'vitest';
 import { CumminsModel, fitRadiationStateSpace, irregularSea, jonswapSpectrum, naturalPeriod, type RadiationStateSpace } from '../../src/index.js';
 import { cases, linearLimitErrors } from './cumminsCases.js';
+import { report } from '../helpers/report.js';
 
 let cached: RadiationStateSpace | null = null;
 /** Tolerance the side-by-side matrix fit is built with (RMS over the table of the diagonal entries; see the report in TIME_DOMAIN.md). */
@@ -72,7 +73,7 @@ describe('matrix fit of the side-by-side radiation memory', () => {
     expect(fit.diagnostics.projectedFrequencies.length).toBeGreaterThan(0);
     expect(fit.diagnostics.diagonalDampingError).toBeLessThan(FIT_TOLERANCE);
     expect(fit.diagnostics.diagonalAddedMassError).toBeLessThan(FIT_TOLERANCE);
-    console.log('side-by-side matrix fit', JSON.stringify({ ...fit.diagnostics, projectedFrequencies: fit.diagnostics.projectedFrequencies.length }), 'states', fit.stateCount, 'margin', fit.matrixPassivity());
+    report(`side-by-side matrix fit ${JSON.stringify({ ...fit.diagnostics, projectedFrequencies: fit.diagnostics.projectedFrequencies.length })} states ${fit.stateCount} margin ${fit.matrixPassivity()}`);
   });
 
   it('creates no energy: a 1 h undamped side-by-side run without waves never exceeds its initial energy', () => {
@@ -142,9 +143,9 @@ describe('12-DOF linear limit', () => {
     for (const { period, dof, ratio, phaseDeg } of linearLimitErrors(c, periods, 150, { radiation })) {
       worst[0] = Math.max(worst[0]!, Math.abs(ratio - 1));
       worst[1] = Math.max(worst[1]!, Math.abs(phaseDeg));
-      console.log(`T ${period} DOF ${dof}: amplitude ${(100 * (ratio - 1)).toFixed(2)} %, phase ${phaseDeg.toFixed(2)}°`);
+      report(`T ${period} DOF ${dof}: amplitude ${(100 * (ratio - 1)).toFixed(2)} %, phase ${phaseDeg.toFixed(2)}°`);
     }
-    console.log('side-by-side periods', periods, 'largest amplitude error', (100 * worst[0]!).toFixed(2), '%, phase', worst[1]!.toFixed(2), '°');
+    report(`side-by-side periods ${periods.join(', ')} largest amplitude error ${(100 * worst[0]!).toFixed(2)} %, phase ${worst[1]!.toFixed(2)}°`);
     expect(worst[0]).toBeLessThan(LINEAR_AMPLITUDE);
     expect(worst[1]).toBeLessThan(LINEAR_PHASE_DEG);
   });
