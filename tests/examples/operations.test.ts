@@ -66,9 +66,18 @@ describe('operations couplings at rest', () => {
     expect(Math.abs(loads[7]!)).toBeLessThan(1e-6 * only[7]!);
   });
 
-  it('gives symmetric linearised stiffness with the spread mooring on the FPSO block only', () => {
+  it('gives a symmetric linearised stiffness (exactly in translations; 0.3 % where the links’ rest loads add moment terms) with the spread mooring on the FPSO block only', () => {
     const k = linearisedStiffness(links);
     const mooringOnly = linearisedStiffness(buildLinks(spread.lines, { mooring: true, hawsers: false, fenders: false }));
+    // |K_ij − K_ji| against √|K_ii K_jj|. The load terms [F]×A of the pretensioned hawsers and precompressed fenders
+    // make the rotation blocks slightly unsymmetric (0.17 % at pitch–yaw); translations and the mooring are symmetric.
+    const asymmetry = (m: number[][], i: number, j: number): number => Math.abs(m[i]![j]! - m[j]![i]!) / (Math.sqrt(Math.abs(m[i]![i]! * m[j]![j]!)) || 1);
+    for (let i = 0; i < 12; i++) {
+      for (let j = 0; j < 12; j++) {
+        expect(asymmetry(k, i, j), `K[${i}][${j}]`).toBeLessThan(i % 6 < 3 && j % 6 < 3 ? 1e-12 : 3e-3);
+        expect(asymmetry(mooringOnly, i, j), `mooring K[${i}][${j}]`).toBeLessThan(1e-12);
+      }
+    }
     expect(mooringOnly[0]![0]).toBeGreaterThan(0);
     for (let i = 6; i < 12; i++) for (let j = 0; j < 12; j++) expect(mooringOnly[i]![j]).toBe(0);
     // Hawser/fender coupling: surge of one body against the other.
