@@ -1,6 +1,8 @@
 // Transfer tables and synthetic records of the twin against independent values: jensenMotions itself at the grid
-// points, and for a record the statistics seaResponseStatistics computes from the same sea's components (variance and,
-// under way, the zero-crossing period in encounter frequency), the noise level asked for and the elevation's Hs.
+// points; a record sample by sample against the sum of the sea's components through the table, written out here;
+// its statistics against those seaResponseStatistics computes from the same sea's components (variance and, under
+// way, the zero-crossing period in encounter frequency, to the beating of a 2 h record), the noise level asked for
+// and the elevation's Hs.
 import { describe, expect, it } from 'vitest';
 import { cos2sSpreading, dofChannel, irregularSea, jensenMotions, jonswapSpectrum, seaResponseStatistics, transferFromRaoTable } from '../../src/index.js';
 import { raoTableFromJensen } from '../../src/twin/transfer.js';
@@ -40,25 +42,46 @@ describe('raoTableFromJensen', () => {
 
 describe('synthesizeMeasurements', () => {
   const table = raoTableFromJensen(hull);
-  it('variance and encounter-frequency zero-crossing period of each DOF match seaResponseStatistics of the same sea', () => {
-    const record = synthesizeMeasurements(table, { hs: 3, tp: 10, heading: 2.5, spreading: 4, speed: 4, duration: 7200, noise: 0, seed: 99 });
+  const record = synthesizeMeasurements(table, { hs: 3, tp: 10, heading: 2.5, spreading: 4, speed: 4, duration: 7200, noise: 0, seed: 99 });
+  it('each sample is the sum of the sea’s components through the table at the moving ship (e^{+iωt}, encounter phase, none above the table)', () => {
+    const { sea } = record.truth;
+    const transfer = transferFromRaoTable(table);
+    const omegaTop = (2 * Math.PI) / table.periods[0]!;
+    // Response of DOF d at time t: Σ Re{H(ωᵢ, βᵢ) Aᵢ e^{i(ωᵢ t − kᵢ cos βᵢ U t + φᵢ)}}, the ship at x = U t (heading 0).
+    const expected = (d: number | null, t: number): number => {
+      let sum = 0;
+      for (let i = 0; i < sea.count; i++) {
+        const w = sea.omega[i]!;
+        const h = d === null ? { re: 1, im: 0 } : w > omegaTop * (1 + 1e-9) ? { re: 0, im: 0 } : transfer(w, sea.direction[i]!, d);
+        const psi = w * t - sea.waveNumber[i]! * Math.cos(sea.direction[i]!) * 4 * t + sea.phase[i]!;
+        sum += sea.amplitude[i]! * (h.re * Math.cos(psi) - h.im * Math.sin(psi));
+      }
+      return sum;
+    };
+    for (const [name, d] of [['heave', 2], ['roll', 3], ['pitch', 4], ['waveElevation', null]] as const) {
+      const x = record.channels[name];
+      const scale = Math.sqrt(x.reduce((a, v) => a + v * v, 0) / x.length);
+      for (let i = 0; i < x.length; i += 997) expect(Math.abs(x[i]! - expected(d, record.time[i]!)), `${name} at t = ${record.time[i]} s`).toBeLessThan(1e-9 * scale);
+    }
+  });
+  it('variance and encounter-frequency zero-crossing period of each DOF match seaResponseStatistics of the same sea within 4 % and 1.5 % (a 2 h record)', () => {
     const stats = seaResponseStatistics(transferFromRaoTable(table), record.truth.sea, [2, 3, 4].map((d) => dofChannel(d, 6)), { speed: 4 });
+    // The record is exact (test above); what remains is its finite length: components closer than ~1/T in encounter
+    // frequency beat instead of averaging out (seed 99: variance +0.1 %, +2.0 %, −3.4 %; Tz +1.0 %, +0.7 %, +1.2 %).
     ['heave', 'roll', 'pitch'].forEach((name, c) => {
       const x = record.channels[name as 'heave']!;
       const mean = x.reduce((a, b) => a + b, 0) / x.length;
       const variance = x.reduce((a, b) => a + (b - mean) ** 2, 0) / x.length;
-      expect(variance / stats[c]!.m0, name).toBeGreaterThan(0.85);
-      expect(variance / stats[c]!.m0, name).toBeLessThan(1.15);
+      expect(Math.abs(variance / stats[c]!.m0 - 1), name).toBeLessThan(0.04);
       let crossings = 0;
       for (let i = 1; i < x.length; i++) if (x[i - 1]! - mean < 0 && x[i]! - mean >= 0) crossings++;
       const tz = 7200 / crossings;
-      expect(tz / stats[c]!.zeroCrossingPeriod, name).toBeGreaterThan(0.9);
-      expect(tz / stats[c]!.zeroCrossingPeriod, name).toBeLessThan(1.1);
+      expect(Math.abs(tz / stats[c]!.zeroCrossingPeriod - 1), name).toBeLessThan(0.015);
     });
-    // the elevation at the ship: Hs of the sea
+    // the elevation at the ship: Hs of the synthesised sea (4√ of its variance; −0.17 % with seed 99)
     const z = record.channels.waveElevation;
     const zm = z.reduce((a, b) => a + b, 0) / z.length;
-    expect((4 * Math.sqrt(z.reduce((a, b) => a + (b - zm) ** 2, 0) / z.length)) / 3).toBeCloseTo(1, 1);
+    expect(Math.abs((4 * Math.sqrt(z.reduce((a, b) => a + (b - zm) ** 2, 0) / z.length)) / (4 * Math.sqrt(record.truth.sea.variance)) - 1)).toBeLessThan(0.005);
     expect(record.time.length).toBe(14401);
     expect(record.time[1]).toBe(0.5);
   });
@@ -69,8 +92,8 @@ describe('synthesizeMeasurements', () => {
     expect(again.channels.roll).toEqual(noisy.channels.roll);
     const d = noisy.channels.roll.map((v, i) => v - clean.channels.roll[i]!);
     const std = Math.sqrt(d.reduce((a, b) => a + b * b, 0) / d.length);
-    expect(std / noisy.truth.noiseStd.roll).toBeGreaterThan(0.93);
-    expect(std / noisy.truth.noiseStd.roll).toBeLessThan(1.07);
+    // The standard deviation of 2401 Gaussian samples scatters by 1/√(2n) = 1.4 % (seed 5: −2.2 %).
+    expect(Math.abs(std / noisy.truth.noiseStd.roll - 1)).toBeLessThan(0.035);
     const x = clean.channels.roll;
     const m = x.reduce((a, b) => a + b, 0) / x.length;
     expect(noisy.truth.noiseStd.roll / Math.sqrt(x.reduce((a, b) => a + (b - m) ** 2, 0) / x.length)).toBeCloseTo(0.05, 6);
