@@ -1,13 +1,13 @@
-// The validation page's numbers (tools/docs/validation.ts): every comparison found its tolerance in the test
-// that enforces it, is within it, and compared a real set of values; the tolerance reader reads what is
-// written; the rendered page says FAIL when a comparison is out of bounds.
+// The validation page's numbers (tools/docs/validation.ts): every comparison carries a tolerance that its test
+// asserts (imported from the test's tolerances module, and that test really compares against it), is within it,
+// and compared a real set of values; the rendered page shows each tolerance and says FAIL when a comparison is out
+// of bounds.
 import { describe, expect, it, beforeAll } from 'vitest';
-import { mkdtempSync, mkdirSync, rmSync, writeFileSync, readFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join, resolve } from 'node:path';
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import { computeValidation, type ValidationReport } from '../../tools/docs/validation.js';
-import { readTolerance } from '../../tools/docs/tolerances.js';
-import { passes, renderValidationSections, renderValidationSummary } from '../../tools/docs/renderValidation.js';
+import { TOLERANCE_GROUPS } from '../../tools/docs/tolerances.js';
+import { formatError, passes, renderValidationSections, renderValidationSummary } from '../../tools/docs/renderValidation.js';
 
 const root = resolve(import.meta.dirname, '../..');
 let report: ValidationReport;
@@ -33,14 +33,16 @@ describe('validation report', () => {
     for (const p of bem.plots) expect(Array.from(p.series[0]!.y).every(Number.isFinite)).toBe(true);
   });
 
-  it('reads every tolerance from its test and stays within it', () => {
+  it('takes every tolerance from the module its test asserts it from, and stays within it', () => {
     for (const s of report.sections) {
       for (const c of s.comparisons) {
-        expect(c.tolerance.value, `${c.name}: no tolerance found in ${c.tolerance.file}`).toBeGreaterThan(0);
-        expect(c.tolerance.line).toBeGreaterThan(0);
-        // The assertion text is really at that line of the test file.
-        const lines = readFileSync(resolve(root, c.tolerance.file), 'utf8').split('\n');
-        expect(lines.slice(c.tolerance.line - 1, c.tolerance.line + 2).join('\n')).toContain(c.tolerance.assertion.split('\n')[0]!.trim().slice(0, 30));
+        const [group, key] = c.tolerance.name.split('.') as [keyof typeof TOLERANCE_GROUPS, string];
+        expect(c.tolerance.value, `${c.name}: ${c.tolerance.name}`).toBe((TOLERANCE_GROUPS[group].values as Record<string, number>)[key]);
+        expect(c.tolerance.value).toBeGreaterThan(0);
+        // The test imports that module and bounds a comparison by that very name.
+        const test = readFileSync(resolve(root, c.tolerance.test), 'utf8');
+        expect(test, `${c.tolerance.test} imports ${c.tolerance.module}`).toMatch(/from '\.\/tolerances\.js'/);
+        expect(test, `${c.tolerance.test} asserts ${c.tolerance.name}`).toContain(`toBeLessThan(${c.tolerance.name}`);
         expect(c.worst, `${c.name}: worst ${c.worst} at ${c.where}`).toBeLessThan(c.tolerance.value);
         expect(c.worst).toBeGreaterThanOrEqual(0);
         expect(c.count).toBeGreaterThan(0);
@@ -74,21 +76,14 @@ describe('validation report', () => {
   });
 });
 
-describe('readTolerance', () => {
-  const dir = mkdtempSync(join(tmpdir(), 'vh-tolerance-'));
-  mkdirSync(join(dir, 'tests'));
-  writeFileSync(join(dir, 'tests/x.test.ts'), "a\nexpect(err).toBeLessThan(2.5e-3);\nexpect(r).toBeCloseTo(1, 4);\n");
-  it('reads toBeLessThan bounds and toBeCloseTo digits (|x − v| < 10^−d / 2) with their line', () => {
-    const a = readTolerance(dir, { file: 'tests/x.test.ts', pattern: /expect\(err\)\.toBeLessThan\(([^)]+)\)/, kind: 'lessThan' });
-    expect(a).toMatchObject({ value: 2.5e-3, line: 2 });
-    const b = readTolerance(dir, { file: 'tests/x.test.ts', pattern: /toBeCloseTo\(1, (\d+)\)/, kind: 'closeTo' });
-    expect(b.value).toBeCloseTo(5e-5, 15);
-    expect(b.line).toBe(3);
-  });
-  it('gives NaN when the assertion or the file is gone (the page then says so)', () => {
-    expect(readTolerance(dir, { file: 'tests/x.test.ts', pattern: /toBeLessThan\((9)\)/, kind: 'lessThan' }).value).toBeNaN();
-    expect(readTolerance(dir, { file: 'tests/none.test.ts', pattern: /(1)/, kind: 'lessThan' }).value).toBeNaN();
-    rmSync(dir, { recursive: true, force: true });
+describe('tolerance modules', () => {
+  it('every tolerance group is a module of tests/ next to the test that asserts each of its values', () => {
+    for (const [group, g] of Object.entries(TOLERANCE_GROUPS)) {
+      expect(g.module, group).toMatch(/^tests\/[a-z]+\/tolerances\.ts$/);
+      expect(g.test.startsWith(g.module.replace('tolerances.ts', '')), `${group}: ${g.test}`).toBe(true);
+      const test = readFileSync(resolve(root, g.test), 'utf8');
+      for (const key of Object.keys(g.values)) expect(test, `${g.test} asserts ${group}.${key}`).toContain(`${group}.${key}`);
+    }
   });
 });
 
@@ -98,6 +93,10 @@ describe('rendered validation page', () => {
     const count = report.sections.reduce((n, s) => n + s.comparisons.length, 0);
     expect(html.match(/class="pass"/g)?.length).toBe(2 * count); // summary + section tables
     expect(html).not.toMatch(/FAIL/);
+    // Each tolerance is on the page as the tests assert it, with its name and the asserting test.
+    for (const s of report.sections) {
+      for (const c of s.comparisons) expect(html).toContain(`${formatError(c.tolerance.value, c.unit)} <span class="source">(${c.tolerance.name}, asserted by ${c.tolerance.test})</span>`);
+    }
     expect(html.match(/<svg /g)!.length).toBeGreaterThan(40);
     const broken: ValidationReport = structuredClone(report);
     broken.sections[0]!.comparisons[0]!.worst = 1;

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { PM_TP_OVER_T1, PM_TP_OVER_TZ, SpectrumError, bretschneider, bretschneiderSpectrum, cos2sSpreading, discretiseSpreading, jonswap, jonswapSpectrum, spectralMoments, tabulatedSpectrum, type HydroWarning } from '../../src/index.js';
 import { jonswapNormalisation } from '../../src/environment/spectra.js';
+import { SPECTRA } from './tolerances.js';
 
 // Independent reference values (Abramowitz & Stegun table 6.1).
 const GAMMA_3_4 = 1.2254167024651776;
@@ -26,7 +27,7 @@ describe('jonswap', () => {
     const tp = 9.3;
     const wp = (2 * Math.PI) / tp;
     const m0 = trapezoid((w) => jonswap(w, { hs, tp, gamma }), 0.2 * wp, 60 * wp, 30_000);
-    expect(4 * Math.sqrt(m0) / hs).toBeCloseTo(1, 5);
+    expect(Math.abs(4 * Math.sqrt(m0) / hs - 1)).toBeLessThan(SPECTRA.normalisation);
   });
 
   it('equals the Pierson–Moskowitz formula for γ = 1 and the peak-enhanced form otherwise', () => {
@@ -67,8 +68,8 @@ describe('jonswap', () => {
       const t1 = (2 * Math.PI * m.m0) / m.m1;
       const tzFit = tp * (0.6673 + 0.05037 * gamma - 0.00623 * gamma ** 2 + 0.0003341 * gamma ** 3);
       const t1Fit = tp * (0.7303 + 0.04936 * gamma - 0.006556 * gamma ** 2 + 0.000361 * gamma ** 3);
-      expect(Math.abs(tz / tzFit - 1)).toBeLessThan(0.01);
-      expect(Math.abs(t1 / t1Fit - 1)).toBeLessThan(0.01);
+      expect(Math.abs(tz / tzFit - 1)).toBeLessThan(SPECTRA.dnvPeriodFits);
+      expect(Math.abs(t1 / t1Fit - 1)).toBeLessThan(SPECTRA.dnvPeriodFits);
     }
   });
 
@@ -110,9 +111,9 @@ describe('Pierson–Moskowitz / Bretschneider moments', () => {
 
   it('match m_n = Hs²/16 · ωpⁿ (5/4)^{n/4} Γ(1 − n/4) for n = 0, 1, 2', () => {
     const m0 = (hs * hs) / 16;
-    expect(m.m0 / m0).toBeCloseTo(1, 5);
-    expect(m.m1 / (m0 * wp * 1.25 ** 0.25 * GAMMA_3_4)).toBeCloseTo(1, 5);
-    expect(m.m2 / (m0 * wp * wp * Math.sqrt(1.25) * SQRT_PI)).toBeCloseTo(1, 4);
+    expect(Math.abs(m.m0 / m0 - 1)).toBeLessThan(SPECTRA.moment01);
+    expect(Math.abs(m.m1 / (m0 * wp * 1.25 ** 0.25 * GAMMA_3_4) - 1)).toBeLessThan(SPECTRA.moment01);
+    expect(Math.abs(m.m2 / (m0 * wp * wp * Math.sqrt(1.25) * SQRT_PI) - 1)).toBeLessThan(SPECTRA.moment2);
   });
 
   it('has m4 growing like ln(ωmax), as the ω⁻⁵ tail requires', () => {

@@ -14,6 +14,7 @@ import { describe, it, expect, beforeAll } from 'vitest';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { meshFromHull, meshHydrostatics, parseShipSpec, Ship, weightRestoring, writeGdf, type PanelMesh } from '../../src/index.js';
+import { BEM_SPEC_HULL } from './tolerances.js';
 import { matrixError, offsetsRestoring, planarPanels, restoringError, solveSpecHull, transferError, type SpecHullCase } from '../helpers/bemReference.js';
 
 const root = resolve(import.meta.dirname, '../..');
@@ -93,25 +94,25 @@ describe('panel method on the PSV of specs/ against Capytaine on the same panels
 
   it('added mass within 3 % of the diagonal scale', () => {
     const addedMass = matrixError('A', (ip) => c.db.addedMass(ip), c.ref.added_mass, c.ref.periods);
-    expect(addedMass.worst, addedMass.where).toBeLessThan(0.03);
+    expect(addedMass.worst, addedMass.where).toBeLessThan(BEM_SPEC_HULL.addedMass);
   });
 
   // Against Capytaine's default one-point quadrature this was 5.7 % (B44 at 8 s); see the fixture README.
   it('radiation damping within 3 % of the diagonal scale', () => {
     const damping = matrixError('B', (ip) => c.db.damping(ip), c.ref.radiation_damping, c.ref.periods);
-    expect(damping.worst, damping.where).toBeLessThan(0.03);
+    expect(damping.worst, damping.where).toBeLessThan(BEM_SPEC_HULL.damping);
   });
 
   it('exciting forces within 3 % of each DOF peak and 4° where they matter', () => {
     const x = transferError('X', (ip, ih, k) => c.db.excitation(ip, ih)[k]!, c.ref.excitation_re, c.ref.excitation_im, c.ref.periods, c.ref.headings);
-    expect(x.amplitude.worst, x.amplitude.where).toBeLessThan(0.03);
-    expect(x.phaseDeg.worst, x.phaseDeg.where).toBeLessThan(4);
+    expect(x.amplitude.worst, x.amplitude.where).toBeLessThan(BEM_SPEC_HULL.excitation);
+    expect(x.phaseDeg.worst, x.phaseDeg.where).toBeLessThan(BEM_SPEC_HULL.excitationPhaseDeg);
   });
 
   // Undamped (no viscous roll damping), so the roll RAO near its resonance (about 9.4 s) is the sharpest check.
   it('RAOs within 3 % of each DOF peak', () => {
     const rao = transferError('ξ', (ip, ih, k) => c.raos.value(ip, ih, k), c.ref.rao_re, c.ref.rao_im, c.ref.periods, c.ref.headings);
-    expect(rao.amplitude.worst, rao.amplitude.where).toBeLessThan(0.03);
+    expect(rao.amplitude.worst, rao.amplitude.where).toBeLessThan(BEM_SPEC_HULL.rao);
   });
 
   it('restoring within 1 % of the diagonal scale', () => {
@@ -120,7 +121,7 @@ describe('panel method on the PSV of specs/ against Capytaine on the same panels
     const fc = ship.floatingCondition();
     const offsets = offsetsRestoring(ship, fc.draft, fc.kg, fresh.mass, fresh.rotation_center, fresh.center_of_gravity, RHO, G);
     const restoring = restoringError(c.db.restoring, offsets);
-    expect(restoring.worst, restoring.where).toBeLessThan(0.01);
+    expect(restoring.worst, restoring.where).toBeLessThan(BEM_SPEC_HULL.restoring);
     // Surge, sway and yaw have no restoring.
     const scale = Math.abs(offsets[2]![2]!);
     for (const i of [0, 1, 5]) for (let j = 0; j < 6; j++) expect(Math.abs(c.db.restoring[i]![j]!)).toBeLessThan(1e-6 * scale);

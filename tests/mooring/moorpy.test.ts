@@ -1,6 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { solveCatenary, type CatenaryInput, type CatenaryProfile } from '../../src/mooring/catenary.js';
+import { MOORPY } from './tolerances.js';
 
 interface Fixture {
   input: CatenaryInput;
@@ -50,19 +51,19 @@ describe('solveCatenary against MoorPy (tests/fixtures/moorpy, tools/moorpy/gene
         // MoorPy sets H = 0 on a (nearly) vertical line; ours keeps the first-order lateral pull H = (∂H/∂x)·x.
         expect(moorpy.fairleadHorizontal).toBe(0);
         expect(sol.fairleadHorizontal).toBeLessThanOrEqual(1.01 * sol.stiffness[0][0] * input.horizontalSpan + 1e-12);
-        expect(errV, `V ${JSON.stringify(input)}`).toBeLessThan(1e-3);
+        expect(errV, `V ${JSON.stringify(input)}`).toBeLessThan(MOORPY.tension);
         continue;
       }
       worstH = Math.max(worstH, errH);
       worstV = Math.max(worstV, errV);
-      expect(errH, `H ${JSON.stringify(input)}`).toBeLessThan(1e-3);
-      expect(errV, `V ${JSON.stringify(input)}`).toBeLessThan(1e-3);
+      expect(errH, `H ${JSON.stringify(input)}`).toBeLessThan(MOORPY.tension);
+      expect(errV, `V ${JSON.stringify(input)}`).toBeLessThan(MOORPY.tension);
       expect(Math.abs(sol.anchorHorizontal - moorpy.anchorHorizontal)).toBeLessThan(1e-3 * scale);
       expect(Math.abs(sol.anchorVertical - moorpy.anchorVertical)).toBeLessThan(1e-3 * scale);
       expect(Math.abs(sol.lengthOnSeabed - moorpy.lengthOnSeabed)).toBeLessThan(1e-3 * input.length);
     }
-    expect(worstH).toBeLessThan(1e-3);
-    expect(worstV).toBeLessThan(1e-3);
+    expect(worstH).toBeLessThan(MOORPY.tension);
+    expect(worstV).toBeLessThan(MOORPY.tension);
   });
 
   it('fairlead stiffness within 1 % where both codes solve the same equations', () => {
@@ -73,7 +74,7 @@ describe('solveCatenary against MoorPy (tests/fixtures/moorpy, tools/moorpy/gene
       const m = moorpy.stiffness;
       const scale = Math.max(Math.abs(m[0]![0]!), Math.abs(m[1]![1]!));
       const close = (ours: number, theirs: number, what: string) =>
-        expect(Math.abs(ours - theirs), `${what} ${ours} vs ${theirs}, ${JSON.stringify(input)}`).toBeLessThan(0.01 * Math.max(Math.abs(theirs), 1e-3 * scale));
+        expect(Math.abs(ours - theirs), `${what} ${ours} vs ${theirs}, ${JSON.stringify(input)}`).toBeLessThan(MOORPY.stiffness * Math.max(Math.abs(theirs), 1e-3 * scale));
       switch (moorpy.profileCode) {
         case 1:
         case 2:

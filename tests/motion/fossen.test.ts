@@ -3,6 +3,7 @@ import { FossenModel, FossenModelError, eulerRateMatrixZyx } from '../../src/mot
 import { rotationMatrixZyx } from '../../src/math/rotation.js';
 import { bargeCoefficients } from '../../src/motion/bargeCoefficients.js';
 import { add6, effectiveInertia, peakMagnitudes, upCrossings } from './fossenHelpers.js';
+import { FREE_DECAY } from './tolerances.js';
 
 const zeros = (): number[][] => Array.from({ length: 6 }, () => [0, 0, 0, 0, 0, 0]);
 const diag = (d: number[]): number[][] => d.map((v, i) => d.map((_, j) => (i === j ? v : 0)));
@@ -87,7 +88,7 @@ describe('FossenModel free decay of a box barge (acceptance: period 1 %, log dec
       expect(crossings.length).toBeGreaterThan(4);
       const periods = crossings.slice(1).map((t, i) => t - crossings[i]!);
       const measuredPeriod = periods.reduce((s, v) => s + v, 0) / periods.length;
-      expect(Math.abs(measuredPeriod / dampedPeriod - 1)).toBeLessThan(1e-4);
+      expect(Math.abs(measuredPeriod / dampedPeriod - 1)).toBeLessThan(FREE_DECAY.period);
       expect(Math.abs(measuredPeriod / diagonalPeriod - 1)).toBeLessThan(0.01);
 
       const peaks = peakMagnitudes(samples).filter((p) => p > 1e-3 * initial);
@@ -96,8 +97,7 @@ describe('FossenModel free decay of a box barge (acceptance: period 1 %, log dec
       // Peaks alternate in sign every half period: two steps apart = one full period.
       const decrements = peaks.slice(2, 10).map((p, k) => Math.log(peaks[k]! / p));
       const measuredDecrement = decrements.reduce((s, v) => s + v, 0) / decrements.length;
-      expect(Math.abs(measuredDecrement / logDecrement - 1)).toBeLessThan(0.02);
-      expect(Math.abs(measuredDecrement / logDecrement - 1)).toBeLessThan(1e-4);
+      expect(Math.abs(measuredDecrement / logDecrement - 1)).toBeLessThan(FREE_DECAY.decrement);
     });
   }
 

@@ -14,6 +14,8 @@ import {
   solveRaos,
   type RaoTable,
 } from '../../src/index.js';
+import { compareRaos } from './raoComparison.js';
+import { RAO_VS_BEM } from './tolerances.js';
 
 interface CaseBody { name: string; mass: number; zG: number; radii_of_gyration: [number, number, number]; origin: [number, number, number]; mass_matrix: number[][]; length: number; beam: number }
 interface CaseJson { bodies: CaseBody[]; rho: number; g: number }
@@ -28,28 +30,7 @@ const load = (name: string) => {
   return { json, db, mass, reference };
 };
 
-/** Largest relative amplitude error and phase error [deg] over entries above 1 % of each DOF's maximum. */
-function compare(solved: RaoTable, reference: RaoTable): { amplitude: number; phaseDeg: number; checked: number } {
-  let amplitude = 0;
-  let phaseDeg = 0;
-  let checked = 0;
-  for (let dof = 0; dof < reference.dofCount; dof++) {
-    let max = 0;
-    for (let ip = 0; ip < reference.periods.length; ip++) for (let ih = 0; ih < reference.headings.length; ih++) max = Math.max(max, cabs(reference.value(ip, ih, dof)));
-    for (let ip = 0; ip < reference.periods.length; ip++) {
-      for (let ih = 0; ih < reference.headings.length; ih++) {
-        const r = reference.value(ip, ih, dof);
-        if (cabs(r) <= 0.01 * max) continue;
-        const s = solved.value(ip, ih, dof);
-        checked++;
-        amplitude = Math.max(amplitude, Math.abs(cabs(s) - cabs(r)) / cabs(r));
-        const d = ((carg(s) - carg(r)) * 180) / Math.PI;
-        phaseDeg = Math.max(phaseDeg, Math.abs(((d + 540) % 360) - 180));
-      }
-    }
-  }
-  return { amplitude, phaseDeg, checked };
-}
+const compare = compareRaos;
 
 describe('solveRaos reproduces the BEM reference .4 files (Capytaine, data/)', () => {
   for (const name of CASES) {
@@ -60,8 +41,8 @@ describe('solveRaos reproduces the BEM reference .4 files (Capytaine, data/)', (
       expect(Array.from(solved.headings)).toEqual(Array.from(reference.headings));
       const { amplitude, phaseDeg, checked } = compare(solved, reference);
       expect(checked).toBeGreaterThan(reference.periods.length * reference.headings.length); // the filter keeps most entries
-      expect(amplitude).toBeLessThan(0.005);
-      expect(phaseDeg).toBeLessThan(2);
+      expect(amplitude).toBeLessThan(RAO_VS_BEM.amplitude);
+      expect(phaseDeg).toBeLessThan(RAO_VS_BEM.phaseDeg);
     });
   }
 });
@@ -136,7 +117,7 @@ describe('hydrodynamic coupling between bodies (shadow effect, seed paper Sect. 
     });
     expect(largest).toBeGreaterThan(0.1);
     // The coupled solution is the one the BEM reference holds.
-    expect(compare(coupled, reference).amplitude).toBeLessThan(0.005);
+    expect(compare(coupled, reference).amplitude).toBeLessThan(RAO_VS_BEM.amplitude);
     expect(compare(decoupled, reference).amplitude).toBeGreaterThan(0.1);
   });
 });

@@ -3,32 +3,13 @@ import { Hull } from '../../src/ship/Hull.js';
 import { draftAtMass, hullHydrostatics, HydrostaticsError } from '../../src/ship/hydrostatics.js';
 import { Environment } from '../../src/environment/environment.js';
 import type { HullSpec } from '../../src/ship/spec.js';
+import { boxHull, prismHull, wigleyHull } from './analyticHulls.js';
+import { HYDROSTATICS } from './tolerances.js';
 import { VesselHydroError } from '../../src/errors.js';
 
 /** Relative error helper: |a − b| / |b|. */
 function rel(a: number, b: number): number {
   return Math.abs(a - b) / Math.abs(b);
-}
-
-function boxHull(L: number, B: number, D: number): HullSpec {
-  return {
-    attributes: { LOA: L, BOA: B, Depth: D, APP: 0 },
-    halfBreadths: { waterlines: [0, 1], stations: [0, 1], table: [[1, 1], [1, 1]] },
-  };
-}
-
-/** Wigley hull y = (B/2)(1 − (2x/L)²)(1 − (z'/T)²), z' depth below the design waterline, table to the waterline. */
-function wigleyHull(L: number, B: number, T: number, nWl: number, nSt: number): HullSpec {
-  const waterlines = Array.from({ length: nWl }, (_, i) => i / (nWl - 1));
-  const stations = Array.from({ length: nSt }, (_, j) => j / (nSt - 1));
-  const table = waterlines.map((w) =>
-    stations.map((s) => {
-      const xi = 2 * s - 1; // 2x/L with x from midship
-      const zeta = 1 - w; // depth below the waterline / T
-      return (1 - xi * xi) * (1 - zeta * zeta);
-    }),
-  );
-  return { attributes: { LOA: L, BOA: B, Depth: T }, halfBreadths: { waterlines, stations, table } };
 }
 
 describe('hullHydrostatics: box', () => {
@@ -39,19 +20,19 @@ describe('hullHydrostatics: box', () => {
   for (const T of [0.5, 2, 3.7, 4]) {
     it(`matches V = LBT, KB = T/2, BMt = B²/12T, BMl = L²/12T at T = ${T} m`, () => {
       const h = hullHydrostatics(hull, T);
-      expect(rel(h.volume, L * B * T)).toBeLessThan(1e-12);
-      expect(rel(h.displacement, 1025 * L * B * T)).toBeLessThan(1e-12);
-      expect(rel(h.kb, T / 2)).toBeLessThan(1e-12);
-      expect(rel(h.bmt, (B * B) / (12 * T))).toBeLessThan(1e-12);
-      expect(rel(h.bml, (L * L) / (12 * T))).toBeLessThan(1e-12);
-      expect(rel(h.lcb, L / 2)).toBeLessThan(1e-12);
-      expect(rel(h.lcf, L / 2)).toBeLessThan(1e-12);
+      expect(rel(h.volume, L * B * T)).toBeLessThan(HYDROSTATICS.exactTable);
+      expect(rel(h.displacement, 1025 * L * B * T)).toBeLessThan(HYDROSTATICS.exactTable);
+      expect(rel(h.kb, T / 2)).toBeLessThan(HYDROSTATICS.exactTable);
+      expect(rel(h.bmt, (B * B) / (12 * T))).toBeLessThan(HYDROSTATICS.exactTable);
+      expect(rel(h.bml, (L * L) / (12 * T))).toBeLessThan(HYDROSTATICS.exactTable);
+      expect(rel(h.lcb, L / 2)).toBeLessThan(HYDROSTATICS.exactTable);
+      expect(rel(h.lcf, L / 2)).toBeLessThan(HYDROSTATICS.exactTable);
       expect(h.tcb).toBe(0);
-      expect(rel(h.waterplaneArea, L * B)).toBeLessThan(1e-12);
+      expect(rel(h.waterplaneArea, L * B)).toBeLessThan(HYDROSTATICS.exactTable);
       expect(h.lwl).toBeCloseTo(L, 12);
       expect(h.bwl).toBeCloseTo(B, 12);
       for (const c of [h.cb, h.cp, h.cm, h.cwp]) expect(c).toBeCloseTo(1, 12);
-      expect(rel(h.wettedArea, L * B + 2 * (L + B) * T)).toBeLessThan(1e-12);
+      expect(rel(h.wettedArea, L * B + 2 * (L + B) * T)).toBeLessThan(HYDROSTATICS.exactTable);
     });
   }
   it('gives documented defaults for optional attributes', () => {
@@ -75,25 +56,22 @@ describe('hullHydrostatics: triangular prism (V section)', () => {
   const L = 20;
   const B = 10;
   const D = 4;
-  const hull = new Hull({
-    attributes: { LOA: L, BOA: B, Depth: D },
-    halfBreadths: { waterlines: [0, 1], stations: [0, 1], table: [[0, 0], [1, 1]] },
-  });
+  const hull = new Hull(prismHull(L, B, D));
   for (const T of [1, 2.5, 3.3]) {
     it(`matches the analytic prism at T = ${T} m`, () => {
       const w = (B / 2) * (T / D); // half-breadth at the waterline
       const h = hullHydrostatics(hull, T);
-      expect(rel(h.volume, L * w * T)).toBeLessThan(1e-12);
-      expect(rel(h.kb, (2 * T) / 3)).toBeLessThan(1e-12);
-      expect(rel(h.bmt, ((2 / 3) * w * w) / T)).toBeLessThan(1e-12);
-      expect(rel(h.bml, (L * L * L * 2 * w) / 12 / (L * w * T))).toBeLessThan(1e-12);
-      expect(rel(h.bwl, 2 * w)).toBeLessThan(1e-12);
+      expect(rel(h.volume, L * w * T)).toBeLessThan(HYDROSTATICS.exactTable);
+      expect(rel(h.kb, (2 * T) / 3)).toBeLessThan(HYDROSTATICS.exactTable);
+      expect(rel(h.bmt, ((2 / 3) * w * w) / T)).toBeLessThan(HYDROSTATICS.exactTable);
+      expect(rel(h.bml, (L * L * L * 2 * w) / 12 / (L * w * T))).toBeLessThan(HYDROSTATICS.exactTable);
+      expect(rel(h.bwl, 2 * w)).toBeLessThan(HYDROSTATICS.exactTable);
       expect(h.cb).toBeCloseTo(0.5, 12);
       expect(h.cm).toBeCloseTo(0.5, 12);
       expect(h.cp).toBeCloseTo(1, 12);
       expect(h.cwp).toBeCloseTo(1, 12);
       // Two slanted sides of length sqrt(T² + w²) each, two triangular ends of area w·T.
-      expect(rel(h.wettedArea, 2 * L * Math.hypot(T, w) + 2 * w * T)).toBeLessThan(1e-12);
+      expect(rel(h.wettedArea, 2 * L * Math.hypot(T, w) + 2 * w * T)).toBeLessThan(HYDROSTATICS.exactTable);
     });
   }
 });
@@ -111,18 +89,18 @@ describe('hullHydrostatics: wedge in plan (asymmetric waterplane)', () => {
   const h = hullHydrostatics(hull, T);
   it('has LCB = LCF = 2L/3, KB = T/2 and the analytic waterplane inertias', () => {
     const V = (L * B * T) / 2;
-    expect(rel(h.volume, V)).toBeLessThan(1e-12);
-    expect(rel(h.lcb, (2 * L) / 3)).toBeLessThan(1e-12);
-    expect(rel(h.lcf, (2 * L) / 3)).toBeLessThan(1e-12);
-    expect(rel(h.kb, T / 2)).toBeLessThan(1e-12);
+    expect(rel(h.volume, V)).toBeLessThan(HYDROSTATICS.exactTable);
+    expect(rel(h.lcb, (2 * L) / 3)).toBeLessThan(HYDROSTATICS.exactTable);
+    expect(rel(h.lcf, (2 * L) / 3)).toBeLessThan(HYDROSTATICS.exactTable);
+    expect(rel(h.kb, T / 2)).toBeLessThan(HYDROSTATICS.exactTable);
     // It = (2/3)∫b³dx = (2/3)(B/2)³L/4; Il = ∫x²·2b dx − A·LCF² = BL³/4 − (BL/2)(2L/3)² = BL³/36.
-    expect(rel(h.bmt, ((2 / 3) * (B / 2) ** 3 * (L / 4)) / V)).toBeLessThan(1e-12);
-    expect(rel(h.bml, (B * L ** 3) / 36 / V)).toBeLessThan(1e-12);
-    expect(rel(h.cwp, 0.5)).toBeLessThan(1e-12);
+    expect(rel(h.bmt, ((2 / 3) * (B / 2) ** 3 * (L / 4)) / V)).toBeLessThan(HYDROSTATICS.exactTable);
+    expect(rel(h.bml, (B * L ** 3) / 36 / V)).toBeLessThan(HYDROSTATICS.exactTable);
+    expect(rel(h.cwp, 0.5)).toBeLessThan(HYDROSTATICS.exactTable);
   });
   it('has the wetted area of two slanted sides, the bottom and the bow end', () => {
     const sides = 2 * Math.hypot(L, B / 2) * T;
-    expect(rel(h.wettedArea, sides + (L * B) / 2 + B * T)).toBeLessThan(1e-12);
+    expect(rel(h.wettedArea, sides + (L * B) / 2 + B * T)).toBeLessThan(HYDROSTATICS.exactTable);
   });
 });
 
@@ -134,16 +112,16 @@ describe('hullHydrostatics: Wigley hull on a fine table', () => {
   const h = hullHydrostatics(hull, T);
   const V = (4 / 9) * L * B * T;
   it('has Cb = 4/9, Cwp = 2/3, Cm = Cp = 2/3 within 0.5 %', () => {
-    expect(rel(h.cb, 4 / 9)).toBeLessThan(0.005);
-    expect(rel(h.cwp, 2 / 3)).toBeLessThan(0.005);
-    expect(rel(h.cm, 2 / 3)).toBeLessThan(0.005);
-    expect(rel(h.cp, 2 / 3)).toBeLessThan(0.005);
-    expect(rel(h.volume, V)).toBeLessThan(0.005);
+    expect(rel(h.cb, 4 / 9)).toBeLessThan(HYDROSTATICS.wigley);
+    expect(rel(h.cwp, 2 / 3)).toBeLessThan(HYDROSTATICS.wigley);
+    expect(rel(h.cm, 2 / 3)).toBeLessThan(HYDROSTATICS.wigley);
+    expect(rel(h.cp, 2 / 3)).toBeLessThan(HYDROSTATICS.wigley);
+    expect(rel(h.volume, V)).toBeLessThan(HYDROSTATICS.wigley);
   });
   it('has KB = 5T/8, BMt = 3B²/(35T), BMl = 3L²/(40T), LCB = LCF = L/2 within 0.5 %', () => {
-    expect(rel(h.kb, (5 * T) / 8)).toBeLessThan(0.005);
-    expect(rel(h.bmt, (3 * B * B) / (35 * T))).toBeLessThan(0.005);
-    expect(rel(h.bml, (3 * L * L) / (40 * T))).toBeLessThan(0.005);
+    expect(rel(h.kb, (5 * T) / 8)).toBeLessThan(HYDROSTATICS.wigley);
+    expect(rel(h.bmt, (3 * B * B) / (35 * T))).toBeLessThan(HYDROSTATICS.wigley);
+    expect(rel(h.bml, (3 * L * L) / (40 * T))).toBeLessThan(HYDROSTATICS.wigley);
     expect(rel(h.lcb, L / 2)).toBeLessThan(1e-9);
     expect(rel(h.lcf, L / 2)).toBeLessThan(1e-9);
     expect(h.lwl).toBeCloseTo(L, 9);

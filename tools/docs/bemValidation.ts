@@ -1,22 +1,18 @@
 /**
  * The panel-method (BEM) section of the validation page: the PSV of specs/ panelled by meshFromHull and solved by
  * solveBem, against Capytaine on the same panels (tests/fixtures/bem/psv-hull/), with the measures and the
- * tolerances of tests/hydro/bemSpecHull.test.ts (read from the test's source).
+ * tolerances of tests/hydro/bemSpecHull.test.ts (imported from tests/hydro/tolerances.ts, which that test asserts).
  */
 import { cabs, carg } from '../../src/math/complex.js';
 import { matrixError, restoringError, solveSpecHull, specHullOffsetsRestoring, transferError, type Worst } from '../../tests/helpers/bemReference.js';
-import { readTolerance, type Tolerance } from './tolerances.js';
+import { tolerance, type Tolerance } from './tolerances.js';
 import type { Comparison, ValidationSection } from './validation.js';
 import type { PlotSpec } from './svgPlot.js';
 
-const FILE = 'tests/hydro/bemSpecHull.test.ts';
 const DEG = 180 / Math.PI;
 const OURS = '#1f77b4';
 const THEIRS = '#d62728';
 
-function tol(root: string, pattern: RegExp): Tolerance {
-  return readTolerance(root, { file: FILE, pattern, kind: 'lessThan' });
-}
 
 function comparison(name: string, w: Worst, unit: 'relative' | 'deg', tolerance: Tolerance): Comparison {
   return { name, worst: w.worst, unit, where: w.where, count: w.count, tolerance };
@@ -33,12 +29,12 @@ export function bemSection(root: string): ValidationSection {
   const offsets = specHullOffsetsRestoring(root, ref);
   const cr = restoringError(db.restoring, offsets);
   const comparisons: Comparison[] = [
-    comparison('PSV added mass A(ω), all 36 entries', a, 'relative', tol(root, /expect\(addedMass\.worst, addedMass\.where\)\.toBeLessThan\(([^)]+)\)/)),
-    comparison('PSV radiation damping B(ω), all 36 entries', b, 'relative', tol(root, /expect\(damping\.worst, damping\.where\)\.toBeLessThan\(([^)]+)\)/)),
-    comparison('PSV exciting force X(ω, β) (Froude–Krylov + diffraction)', x.amplitude, 'relative', tol(root, /expect\(x\.amplitude\.worst, x\.amplitude\.where\)\.toBeLessThan\(([^)]+)\)/)),
-    comparison('PSV exciting force phase, where |X| ≥ 10 % of the DOF peak', x.phaseDeg, 'deg', tol(root, /expect\(x\.phaseDeg\.worst, x\.phaseDeg\.where\)\.toBeLessThan\(([^)]+)\)/)),
-    comparison('PSV RAOs ξ(ω, β), no external damping', xi.amplitude, 'relative', tol(root, /expect\(rao\.amplitude\.worst, rao\.amplitude\.where\)\.toBeLessThan\(([^)]+)\)/)),
-    comparison('PSV restoring C (heave, roll, pitch; weight included) vs the spec’s offsets hydrostatics', cr, 'relative', tol(root, /expect\(restoring\.worst, restoring\.where\)\.toBeLessThan\(([^)]+)\)/)),
+    comparison('PSV added mass A(ω), all 36 entries', a, 'relative', tolerance('BEM_SPEC_HULL', 'addedMass')),
+    comparison('PSV radiation damping B(ω), all 36 entries', b, 'relative', tolerance('BEM_SPEC_HULL', 'damping')),
+    comparison('PSV exciting force X(ω, β) (Froude–Krylov + diffraction)', x.amplitude, 'relative', tolerance('BEM_SPEC_HULL', 'excitation')),
+    comparison('PSV exciting force phase, where |X| ≥ 10 % of the DOF peak', x.phaseDeg, 'deg', tolerance('BEM_SPEC_HULL', 'excitationPhaseDeg')),
+    comparison('PSV RAOs ξ(ω, β), no external damping', xi.amplitude, 'relative', tolerance('BEM_SPEC_HULL', 'rao')),
+    comparison('PSV restoring C (heave, roll, pitch; weight included) vs the spec’s offsets hydrostatics', cr, 'relative', tolerance('BEM_SPEC_HULL', 'restoring')),
   ];
   const periods = ref.periods;
   const ih = ref.headings.findIndex((h) => Math.abs(h * DEG - 180) < 1e-6);

@@ -23,8 +23,8 @@ function comparisonRows(comparisons: readonly Comparison[]): string[][] {
     tag('strong', {}, text(formatError(c.worst, c.unit))),
     text(c.where),
     Number.isFinite(c.tolerance.value)
-      ? `${text(formatError(c.tolerance.value, c.unit))} ${tag('span', { class: 'source' }, text(`(${c.tolerance.file}:${c.tolerance.line})`))}`
-      : tag('span', { class: 'fail' }, text(`assertion not found in ${c.tolerance.file}`)),
+      ? `${text(formatError(c.tolerance.value, c.unit))} ${tag('span', { class: 'source' }, text(`(${c.tolerance.name}, asserted by ${c.tolerance.test})`))}`
+      : tag('span', { class: 'fail' }, text(`${c.tolerance.name} is not a number in ${c.tolerance.module}`)),
     passes(c) ? tag('span', { class: 'pass' }, 'pass') : tag('span', { class: 'fail' }, 'FAIL'),
   ]);
 }

@@ -1,44 +1,39 @@
 /**
- * Reads the tolerance a test enforces straight from the test's source, so the validation page states the
- * number the test suite actually checks (and a changed test changes the page).
+ * The tolerances the validation page states, imported from the modules the tests assert them from
+ * (tests/<area>/tolerances.ts): the page shows the number a test checks, and rewording a test changes nothing here.
  */
-import { readFileSync } from 'node:fs';
-import { resolve } from 'node:path';
+import { FREE_DECAY, RAO_VS_BEM } from '../../tests/motion/tolerances.js';
+import { MOORPY } from '../../tests/mooring/tolerances.js';
+import { HYDROSTATICS } from '../../tests/ship/tolerances.js';
+import { SPECTRA } from '../../tests/environment/tolerances.js';
+import { BEM_SPEC_HULL } from '../../tests/hydro/tolerances.js';
 
-/** Where a tolerance lives: a test file and a pattern whose first group is the number. */
-export interface ToleranceSource {
-  /** Test file relative to the repository root, e.g. `tests/motion/frequency.test.ts`. */
-  file: string;
-  /** Pattern of the assertion; group 1 is the bound (`toBeLessThan(x)`) or the digits of `toBeCloseTo(v, d)`. */
-  pattern: RegExp;
-  /** `lessThan`: the bound is a numeric literal; `closeTo`: digits d mean |error| < 10^−d / 2 (vitest's rule). */
-  kind: 'lessThan' | 'closeTo';
-}
+/** Each group of tolerances with the module that holds it and the test that asserts it (paths from the repository root). */
+export const TOLERANCE_GROUPS = {
+  RAO_VS_BEM: { values: RAO_VS_BEM, module: 'tests/motion/tolerances.ts', test: 'tests/motion/frequency.test.ts' },
+  FREE_DECAY: { values: FREE_DECAY, module: 'tests/motion/tolerances.ts', test: 'tests/motion/fossen.test.ts' },
+  MOORPY: { values: MOORPY, module: 'tests/mooring/tolerances.ts', test: 'tests/mooring/moorpy.test.ts' },
+  HYDROSTATICS: { values: HYDROSTATICS, module: 'tests/ship/tolerances.ts', test: 'tests/ship/hydrostatics.test.ts' },
+  SPECTRA: { values: SPECTRA, module: 'tests/environment/tolerances.ts', test: 'tests/environment/spectra.test.ts' },
+  BEM_SPEC_HULL: { values: BEM_SPEC_HULL, module: 'tests/hydro/tolerances.ts', test: 'tests/hydro/bemSpecHull.test.ts' },
+} as const;
 
-/** A tolerance with where it came from; `value` is NaN when the assertion was not found. */
+type Groups = typeof TOLERANCE_GROUPS;
+
+/** A tolerance with where it comes from. */
 export interface Tolerance {
+  /** The bound (relative, or degrees for a phase). */
   value: number;
-  file: string;
-  /** 1-based line of the assertion in `file` (0 when not found). */
-  line: number;
-  /** The matched assertion text. */
-  assertion: string;
+  /** Its name in the test's module, e.g. `RAO_VS_BEM.amplitude`. */
+  name: string;
+  /** The module that exports it, e.g. `tests/motion/tolerances.ts`. */
+  module: string;
+  /** The test that asserts it, e.g. `tests/motion/frequency.test.ts`. */
+  test: string;
 }
 
-/** Finds the assertion in the test file and returns its bound. */
-export function readTolerance(root: string, source: ToleranceSource): Tolerance {
-  let text = '';
-  try {
-    text = readFileSync(resolve(root, source.file), 'utf8');
-  } catch {
-    return { value: NaN, file: source.file, line: 0, assertion: '' };
-  }
-  const match = source.pattern.exec(text);
-  if (!match || match[1] === undefined) return { value: NaN, file: source.file, line: 0, assertion: '' };
-  const line = text.slice(0, match.index).split('\n').length;
-  const literal = match[1].trim();
-  if (!/^[0-9.eE+-]+$/.test(literal)) return { value: NaN, file: source.file, line, assertion: match[0] };
-  const number = Number(literal);
-  const value = source.kind === 'closeTo' ? 10 ** -number / 2 : number;
-  return { value, file: source.file, line, assertion: match[0] };
+/** The tolerance `group.key` as the tests assert it. */
+export function tolerance<G extends keyof Groups>(group: G, key: keyof Groups[G]['values'] & string): Tolerance {
+  const g = TOLERANCE_GROUPS[group];
+  return { value: (g.values as Record<string, number>)[key]!, name: `${group}.${key}`, module: g.module, test: g.test };
 }

@@ -2,12 +2,12 @@
  * The validation page's numbers, computed at build time with the library (src/) on the same data and by the
  * same procedures the tests use: BEM `.4` files of data/, the MoorPy fixtures of tests/fixtures/moorpy/, the
  * analytic hulls of tests/ship/hydrostatics.test.ts, the free decay of tests/motion/fossen.test.ts and the
- * spectral moments of tests/environment/spectra.test.ts. Each comparison carries the tolerance read from the
- * test that enforces it (see tolerances.ts).
+ * spectral moments of tests/environment/spectra.test.ts. Each comparison carries the tolerance the test asserts,
+ * imported from the test's tolerances module (see tolerances.ts); the procedures shared with a test are imported
+ * from tests/ too (tests/motion/raoComparison.ts, tests/ship/analyticHulls.ts, tests/motion/fossenHelpers.ts).
  */
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { cabs, carg } from '../../src/math/complex.js';
 import { parseWamit4, readWamit } from '../../src/io/wamit.js';
 import { raoTableFromWamit4, type RaoTable } from '../../src/hydro/raoTable.js';
 import { solveRaos } from '../../src/hydro/frequency.js';
@@ -15,12 +15,14 @@ import { blockDiagonal } from '../../src/hydro/massMatrix.js';
 import { solveCatenary, type CatenaryInput } from '../../src/mooring/catenary.js';
 import { Hull } from '../../src/ship/Hull.js';
 import { hullHydrostatics, type Hydrostatics } from '../../src/ship/hydrostatics.js';
-import type { HullSpec } from '../../src/ship/spec.js';
 import { FossenModel } from '../../src/motion/fossen.js';
 import { bargeCoefficients } from '../../src/motion/bargeCoefficients.js';
 import { bretschneiderSpectrum, jonswap, jonswapSpectrum, spectralMoments } from '../../src/environment/spectra.js';
 import { add6, effectiveInertia, peakMagnitudes, upCrossings } from '../../tests/motion/fossenHelpers.js';
-import { readTolerance, type Tolerance, type ToleranceSource } from './tolerances.js';
+import { compareRaos } from '../../tests/motion/raoComparison.js';
+import { boxHull, prismHull, wigleyHull } from '../../tests/ship/analyticHulls.js';
+import { tolerance, type Tolerance } from './tolerances.js';
+import { cabs, carg } from '../../src/math/complex.js';
 import type { PlotSpec } from './svgPlot.js';
 import { bemSection } from './bemValidation.js';
 
@@ -60,57 +62,11 @@ const DEG = 180 / Math.PI;
 const DOF_NAMES = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'];
 const COLORS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#8c564b'];
 
-function tol(root: string, file: string, pattern: RegExp, kind: ToleranceSource['kind'] = 'lessThan'): Tolerance {
-  return readTolerance(root, { file, pattern, kind });
-}
 
 // ------------------------------------------------------------------------------------------------------------
 // Coupled RAOs against the BEM .4 files
 
 interface CaseJson { bodies: { name: string; mass_matrix: number[][] }[]; rho: number; g: number }
-
-/**
- * The comparison of tests/motion/frequency.test.ts: largest relative |ξ| error and phase error [deg] over the
- * entries above 1 % of each DOF's maximum (smaller entries are numerical noise of the BEM run).
- */
-export function compareRaos(solved: RaoTable, reference: RaoTable, headingFilter?: (heading: number) => boolean): { amplitude: number; phaseDeg: number; checked: number; whereAmplitude: string; wherePhase: string } {
-  let amplitude = 0;
-  let phaseDeg = 0;
-  let checked = 0;
-  let whereAmplitude = '';
-  let wherePhase = '';
-  for (let dof = 0; dof < reference.dofCount; dof++) {
-    let max = 0;
-    for (let ip = 0; ip < reference.periods.length; ip++) for (let ih = 0; ih < reference.headings.length; ih++) max = Math.max(max, cabs(reference.value(ip, ih, dof)));
-    for (let ip = 0; ip < reference.periods.length; ip++) {
-      for (let ih = 0; ih < reference.headings.length; ih++) {
-        if (headingFilter && !headingFilter(reference.headings[ih]!)) continue;
-        const r = reference.value(ip, ih, dof);
-        if (cabs(r) <= 0.01 * max) continue;
-        const s = solved.value(ip, ih, dof);
-        checked++;
-        const where = `T = ${reference.periods[ip]} s, β = ${(reference.headings[ih]! * DEG).toFixed(0)}°, ${dofLabel(dof, reference.dofCount)}`;
-        const a = Math.abs(cabs(s) - cabs(r)) / cabs(r);
-        if (a > amplitude) {
-          amplitude = a;
-          whereAmplitude = where;
-        }
-        const d = (carg(s) - carg(r)) * DEG;
-        const p = Math.abs(((d + 540) % 360) - 180);
-        if (p > phaseDeg) {
-          phaseDeg = p;
-          wherePhase = where;
-        }
-      }
-    }
-  }
-  return { amplitude, phaseDeg, checked, whereAmplitude, wherePhase };
-}
-
-function dofLabel(dof: number, dofCount: number): string {
-  const name = DOF_NAMES[dof % 6]!;
-  return dofCount > 6 ? `${name} ${Math.floor(dof / 6) + 1}` : name;
-}
 
 function raoSection(root: string): ValidationSection {
   const cases = [
@@ -118,9 +74,8 @@ function raoSection(root: string): ValidationSection {
     { name: 'suezmax', title: 'Suezmax alone' },
     { name: 'side-by-side', title: 'FPSO + Suezmax side by side (12 DOF)' },
   ];
-  const file = 'tests/motion/frequency.test.ts';
-  const ampTol = tol(root, file, /expect\(amplitude\)\.toBeLessThan\(([^)]+)\)/);
-  const phaseTol = tol(root, file, /expect\(phaseDeg\)\.toBeLessThan\(([^)]+)\)/);
+  const ampTol = tolerance('RAO_VS_BEM', 'amplitude');
+  const phaseTol = tolerance('RAO_VS_BEM', 'phaseDeg');
   const comparisons: Comparison[] = [];
   const plotGroups: { heading: string; plots: PlotSpec[] }[] = [];
   const rows: string[][] = [];
@@ -210,9 +165,8 @@ const MOORPY_PROFILES: Record<number, string> = {
 
 function catenarySection(root: string): ValidationSection {
   const doc = JSON.parse(readFileSync(resolve(root, 'tests/fixtures/moorpy/catenary.json'), 'utf8')) as { cases: MoorPyFixture[]; moorpy_version?: string; generator?: string };
-  const file = 'tests/mooring/moorpy.test.ts';
-  const tensionTol = tol(root, file, /expect\(worstH\)\.toBeLessThan\(([^)]+)\)/);
-  const stiffnessTol = tol(root, file, /toBeLessThan\(([0-9.e-]+) \* Math\.max\(Math\.abs\(theirs\)/);
+  const tensionTol = tolerance('MOORPY', 'tension');
+  const stiffnessTol = tolerance('MOORPY', 'stiffness');
   let worstH = 0, worstV = 0, worstK = 0;
   let whereH = '', whereV = '', whereK = '';
   let countT = 0, countK = 0;
@@ -277,7 +231,7 @@ function catenarySection(root: string): ValidationSection {
     ],
     comparisons: [
       { name: 'Fairlead horizontal tension H', worst: worstH, unit: 'relative', where: whereH, count: countT, tolerance: tensionTol },
-      { name: 'Fairlead vertical tension V', worst: worstV, unit: 'relative', where: whereV, count: doc.cases.length, tolerance: tol(root, file, /expect\(worstV\)\.toBeLessThan\(([^)]+)\)/) },
+      { name: 'Fairlead vertical tension V', worst: worstV, unit: 'relative', where: whereV, count: doc.cases.length, tolerance: tensionTol },
       { name: 'Fairlead stiffness entries', worst: worstK, unit: 'relative', where: whereK, count: countK, tolerance: stiffnessTol },
     ],
     plots: [
@@ -292,27 +246,10 @@ function catenarySection(root: string): ValidationSection {
 // ------------------------------------------------------------------------------------------------------------
 // Hydrostatics of analytic hulls (the hulls of tests/ship/hydrostatics.test.ts)
 
-function boxHull(L: number, B: number, D: number): HullSpec {
-  return { attributes: { LOA: L, BOA: B, Depth: D, APP: 0 }, halfBreadths: { waterlines: [0, 1], stations: [0, 1], table: [[1, 1], [1, 1]] } };
-}
-
-function prismHull(L: number, B: number, D: number): HullSpec {
-  return { attributes: { LOA: L, BOA: B, Depth: D }, halfBreadths: { waterlines: [0, 1], stations: [0, 1], table: [[0, 0], [1, 1]] } };
-}
-
-/** Wigley hull y = (B/2)(1 − (2x/L)²)(1 − (z'/T)²), tabulated on nWl × nSt offsets up to the waterline. */
-function wigleyHull(L: number, B: number, T: number, nWl: number, nSt: number): HullSpec {
-  const waterlines = Array.from({ length: nWl }, (_, i) => i / (nWl - 1));
-  const stations = Array.from({ length: nSt }, (_, j) => j / (nSt - 1));
-  const table = waterlines.map((w) => stations.map((s) => (1 - (2 * s - 1) ** 2) * (1 - (1 - w) ** 2)));
-  return { attributes: { LOA: L, BOA: B, Depth: T }, halfBreadths: { waterlines, stations, table } };
-}
-
-function hydrostaticsSection(root: string): ValidationSection {
-  const file = 'tests/ship/hydrostatics.test.ts';
-  const boxTol = tol(root, file, /expect\(rel\(h\.volume, L \* B \* T\)\)\.toBeLessThan\(([^)]+)\)/);
-  const prismTol = tol(root, file, /expect\(rel\(h\.volume, L \* w \* T\)\)\.toBeLessThan\(([^)]+)\)/);
-  const wigleyTol = tol(root, file, /expect\(rel\(h\.cb, 4 \/ 9\)\)\.toBeLessThan\(([^)]+)\)/);
+function hydrostaticsSection(): ValidationSection {
+  const boxTol = tolerance('HYDROSTATICS', 'exactTable');
+  const prismTol = boxTol;
+  const wigleyTol = tolerance('HYDROSTATICS', 'wigley');
   type Row = [keyof Hydrostatics, string, number];
   const hulls: { name: string; formula: string; hull: Hull; draft: number; rows: Row[]; tolerance: Tolerance }[] = [];
   {
@@ -379,10 +316,9 @@ function hydrostaticsSection(root: string): ValidationSection {
 // ------------------------------------------------------------------------------------------------------------
 // Free decay against the analytic damped oscillator
 
-function decaySection(root: string): ValidationSection {
-  const file = 'tests/motion/fossen.test.ts';
-  const periodTol = readTightest(root, file, /Math\.abs\(measuredPeriod \/ dampedPeriod - 1\)\)\.toBeLessThan\(([^)]+)\)/g);
-  const decrementTol = readTightest(root, file, /Math\.abs\(measuredDecrement \/ logDecrement - 1\)\)\.toBeLessThan\(([^)]+)\)/g);
+function decaySection(): ValidationSection {
+  const periodTol = tolerance('FREE_DECAY', 'period');
+  const decrementTol = tolerance('FREE_DECAY', 'decrement');
   const zeta = 0.05;
   const coefficients = bargeCoefficients({ length: 100, beam: 20, draft: 5, kg: 6, radiiOfGyration: [7, 26, 27], dampingRatios: [0, 0, zeta, zeta, zeta, 0] });
   const total = add6(coefficients.mass, coefficients.addedMass);
@@ -450,22 +386,6 @@ function decaySection(root: string): ValidationSection {
   };
 }
 
-/** The smallest of several `toBeLessThan` bounds on the same quantity (the test asserts all of them). */
-function readTightest(root: string, file: string, pattern: RegExp): Tolerance {
-  let text = '';
-  try {
-    text = readFileSync(resolve(root, file), 'utf8');
-  } catch {
-    return { value: NaN, file, line: 0, assertion: '' };
-  }
-  let best: Tolerance = { value: NaN, file, line: 0, assertion: '' };
-  for (const match of text.matchAll(pattern)) {
-    const value = Number(match[1]);
-    if (Number.isFinite(value) && !(value >= best.value)) best = { value, file, line: text.slice(0, match.index).split('\n').length, assertion: match[0] };
-  }
-  return best;
-}
-
 // ------------------------------------------------------------------------------------------------------------
 // Spectral moments
 
@@ -478,8 +398,7 @@ function trapezoid(f: (x: number) => number, a: number, b: number, n: number): n
   return s * h;
 }
 
-function spectraSection(root: string): ValidationSection {
-  const file = 'tests/environment/spectra.test.ts';
+function spectraSection(): ValidationSection {
   const comparisons: Comparison[] = [];
   const rows: string[][] = [];
   // Pierson–Moskowitz moments against m_n = Hs²/16 · ωpⁿ (5/4)^{n/4} Γ(1 − n/4).
@@ -488,10 +407,10 @@ function spectraSection(root: string): ValidationSection {
   const m0 = (hs * hs) / 16;
   const exact = [m0, m0 * wp * 1.25 ** 0.25 * GAMMA_3_4, m0 * wp * wp * Math.sqrt(1.25) * Math.sqrt(Math.PI)];
   const got = [m.m0, m.m1, m.m2];
-  const patterns = [/expect\(m\.m0 \/ m0\)\.toBeCloseTo\(1, (\d+)\)/, /expect\(m\.m1 \/ \(m0 \* wp \* 1\.25 \*\* 0\.25 \* GAMMA_3_4\)\)\.toBeCloseTo\(1, (\d+)\)/, /expect\(m\.m2 \/ \(m0 \* wp \* wp \* Math\.sqrt\(1\.25\) \* SQRT_PI\)\)\.toBeCloseTo\(1, (\d+)\)/];
+  const bounds = [tolerance('SPECTRA', 'moment01'), tolerance('SPECTRA', 'moment01'), tolerance('SPECTRA', 'moment2')];
   ['m₀ = Hs²/16', 'm₁ = m₀ωp(5/4)^{1/4}Γ(3/4)', 'm₂ = m₀ωp²(5/4)^{1/2}√π'].forEach((label, n) => {
     const e = Math.abs(got[n]! / exact[n]! - 1);
-    comparisons.push({ name: `Pierson–Moskowitz (Hs ${hs} m, Tp ${tp} s) ${label}`, worst: e, unit: 'relative', where: `ω from 0.3ωp to 400ωp`, count: 1, tolerance: tol(root, file, patterns[n]!, 'closeTo') });
+    comparisons.push({ name: `Pierson–Moskowitz (Hs ${hs} m, Tp ${tp} s) ${label}`, worst: e, unit: 'relative', where: `ω from 0.3ωp to 400ωp`, count: 1, tolerance: bounds[n]! });
     rows.push([`PM ${label}`, got[n]!.toPrecision(8), exact[n]!.toPrecision(8), e.toExponential(1)]);
   });
   // JONSWAP normalisation: 4√m0 = Hs for every γ.
@@ -504,7 +423,7 @@ function spectraSection(root: string): ValidationSection {
     rows.push([`JONSWAP γ = ${gamma}: 4√m₀ / Hs`, ((4 * Math.sqrt(mm)) / h).toPrecision(8), '1', e.toExponential(1)]);
     if (e > worstHs) { worstHs = e; whereHs = `γ = ${gamma}`; }
   }
-  comparisons.push({ name: 'JONSWAP normalisation 4√m₀ = Hs', worst: worstHs, unit: 'relative', where: whereHs, count: gammas.length, tolerance: tol(root, file, /expect\(4 \* Math\.sqrt\(m0\) \/ hs\)\.toBeCloseTo\(1, (\d+)\)/, 'closeTo') });
+  comparisons.push({ name: 'JONSWAP normalisation 4√m₀ = Hs', worst: worstHs, unit: 'relative', where: whereHs, count: gammas.length, tolerance: tolerance('SPECTRA', 'normalisation') });
   // Mean and zero-crossing periods against the DNV-RP-C205 fits.
   let worstT = 0, whereT = '';
   for (const gamma of [1, 2, 3.3, 5, 7]) {
@@ -521,13 +440,13 @@ function spectraSection(root: string): ValidationSection {
       if (e > worstT) { worstT = e; whereT = `${label}, γ = ${gamma}`; }
     }
   }
-  comparisons.push({ name: 'JONSWAP Tz and T1 against DNV-RP-C205 eq. 3.5.5.8 fits', worst: worstT, unit: 'relative', where: whereT, count: 10, tolerance: tol(root, file, /expect\(Math\.abs\(tz \/ tzFit - 1\)\)\.toBeLessThan\(([^)]+)\)/) });
+  comparisons.push({ name: 'JONSWAP Tz and T1 against DNV-RP-C205 eq. 3.5.5.8 fits', worst: worstT, unit: 'relative', where: whereT, count: 10, tolerance: tolerance('SPECTRA', 'dnvPeriodFits') });
   const omegas = Array.from({ length: 240 }, (_, i) => 0.2 + (i * 1.8) / 239);
   return {
     id: 'spectra',
     title: 'Wave spectra and their moments',
     intro: [
-      'spectralMoments integrates a spectrum by the composite Simpson rule. The Pierson–Moskowitz moments have closed forms; JONSWAP is normalised so that 4√m₀ = Hs for any γ (checked here with an independent trapezoidal rule on the raw jonswap function), and its mean and zero-crossing periods follow DNV-RP-C205’s polynomial fits to within their stated accuracy. These are the checks of tests/environment/spectra.test.ts. A `toBeCloseTo(1, d)` assertion means |ratio − 1| < 10^−d/2.',
+      'spectralMoments integrates a spectrum by the composite Simpson rule. The Pierson–Moskowitz moments have closed forms; JONSWAP is normalised so that 4√m₀ = Hs for any γ (checked here with an independent trapezoidal rule on the raw jonswap function), and its mean and zero-crossing periods follow DNV-RP-C205’s polynomial fits to within their stated accuracy. These are the checks of tests/environment/spectra.test.ts.',
     ],
     comparisons,
     plots: [{
@@ -540,5 +459,5 @@ function spectraSection(root: string): ValidationSection {
 
 /** Computes every section (a few seconds: it solves the three BEM cases, integrates three decays and runs the panel method on the PSV). */
 export function computeValidation(root: string): ValidationReport {
-  return { sections: [raoSection(root), catenarySection(root), hydrostaticsSection(root), decaySection(root), spectraSection(root), bemSection(root)] };
+  return { sections: [raoSection(root), catenarySection(root), hydrostaticsSection(), decaySection(), spectraSection(), bemSection(root)] };
 }
