@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { FossenModel, FossenModelError, eulerRateMatrixZyx } from '../../src/motion/fossen.js';
 import { rotationMatrixZyx } from '../../src/math/rotation.js';
 import { bargeCoefficients } from '../../src/motion/bargeCoefficients.js';
-import { add6, effectiveInertia, peakMagnitudes, upCrossings } from './fossenHelpers.js';
+import { add6, freeDecay, peakMagnitudes } from './fossenHelpers.js';
 import { FREE_DECAY } from './tolerances.js';
 
 const zeros = (): number[][] => Array.from({ length: 6 }, () => [0, 0, 0, 0, 0, 0]);
@@ -55,7 +55,6 @@ describe('FossenModel free decay of a box barge (acceptance: period 1 %, log dec
     radiiOfGyration: [7, 26, 27],
     dampingRatios: [0, 0, zeta, zeta, zeta, 0],
   });
-  const total = add6(coefficients.mass, coefficients.addedMass);
   const cases = [
     { dof: 2, name: 'heave', initial: 0.5 },
     { dof: 3, name: 'roll', initial: 0.05 },
@@ -63,40 +62,13 @@ describe('FossenModel free decay of a box barge (acceptance: period 1 %, log dec
   ];
   for (const { dof, name, initial } of cases) {
     it(`${name}: period, logarithmic decrement and decaying peaks`, () => {
-      const model = new FossenModel(coefficients);
-      const pose = [0, 0, 0, 0, 0, 0];
-      pose[dof] = initial;
-      model.setState({ pose, velocity: [0, 0, 0, 0, 0, 0] });
-      const dt = 0.02;
-      const samples: number[] = [model.pose[dof]!];
-      for (let k = 0; k < 3000; k++) {
-        model.advance(dt);
-        samples.push(model.pose[dof]!);
-      }
-      // Single-mode reference: the unrestrained, undamped DOFs (surge, sway, yaw) keep zero momentum.
-      const m = effectiveInertia(total, dof, [0, 1, 5]);
-      const c = coefficients.restoring[dof]![dof]!;
-      const b = coefficients.damping[dof]![dof]!;
-      const naturalPeriod = 2 * Math.PI * Math.sqrt(m / c);
-      const z = b / (2 * Math.sqrt(c * m));
-      const dampedPeriod = naturalPeriod / Math.sqrt(1 - z * z);
-      const logDecrement = (2 * Math.PI * z) / Math.sqrt(1 - z * z);
-      // The issue's formula with the DOF's own diagonal inertia:
-      const diagonalPeriod = 2 * Math.PI * Math.sqrt(total[dof]![dof]! / c);
-
-      const crossings = upCrossings(samples, dt);
-      expect(crossings.length).toBeGreaterThan(4);
-      const periods = crossings.slice(1).map((t, i) => t - crossings[i]!);
-      const measuredPeriod = periods.reduce((s, v) => s + v, 0) / periods.length;
+      const { periods, measuredPeriod, dampedPeriod, diagonalPeriod, peaks, measuredDecrement, logDecrement } = freeDecay(coefficients, dof, initial);
+      expect(periods.length).toBeGreaterThan(3);
       expect(Math.abs(measuredPeriod / dampedPeriod - 1)).toBeLessThan(FREE_DECAY.period);
+      // The issue's formula with the DOF's own diagonal inertia:
       expect(Math.abs(measuredPeriod / diagonalPeriod - 1)).toBeLessThan(0.01);
-
-      const peaks = peakMagnitudes(samples).filter((p) => p > 1e-3 * initial);
       expect(peaks.length).toBeGreaterThan(6);
       for (let k = 1; k < peaks.length; k++) expect(peaks[k]!).toBeLessThan(peaks[k - 1]!);
-      // Peaks alternate in sign every half period: two steps apart = one full period.
-      const decrements = peaks.slice(2, 10).map((p, k) => Math.log(peaks[k]! / p));
-      const measuredDecrement = decrements.reduce((s, v) => s + v, 0) / decrements.length;
       expect(Math.abs(measuredDecrement / logDecrement - 1)).toBeLessThan(FREE_DECAY.decrement);
     });
   }

@@ -1,7 +1,10 @@
 /**
  * Shared measurement helpers for the Fossen tests: zero up-crossings and peaks of a sampled signal, and the
- * exact single-mode reference (effective inertia with the unrestrained DOFs eliminated).
+ * exact single-mode reference (effective inertia with the unrestrained DOFs eliminated), and the free-decay
+ * measurement shared by tests/motion/fossen.test.ts and the validation page (tools/docs/validation.ts).
  */
+import { FossenModel } from '../../src/motion/fossen.js';
+import type { BargeCoefficients } from '../../src/motion/bargeCoefficients.js';
 
 /** Times of zero up-crossings of samples `x` taken every `dt` from t = 0 (linear interpolation). */
 export function upCrossings(x: ArrayLike<number>, dt: number): number[] {
@@ -57,4 +60,68 @@ export function effectiveInertia(m: number[][], i: number, free: number[]): numb
 /** Elementwise sum of two 6×6 matrices. */
 export function add6(a: number[][], b: number[][]): number[][] {
   return a.map((row, i) => row.map((v, j) => v + b[i]![j]!));
+}
+
+/** A free decay of one DOF by FossenModel and its single-mode reference (see {@link freeDecay}). */
+export interface FreeDecay {
+  /** Sample interval [s] and the 3001 samples of the DOF from t = 0 [m or rad]. */
+  dt: number;
+  samples: number[];
+  /** Analytic damped period 2π/ω_d [s] and logarithmic decrement 2πζ/√(1 − ζ²) of the single mode. */
+  dampedPeriod: number;
+  logDecrement: number;
+  /** The period 2π√((M + A)_ii / C_ii) with the DOF's own diagonal inertia [s]. */
+  diagonalPeriod: number;
+  /** Periods between zero up-crossings [s] and their mean. */
+  periods: number[];
+  measuredPeriod: number;
+  /** Peak magnitudes above 10⁻³ of the release, and the decrements ln(pₖ/pₖ₊₂) of peaks 2 … 9, with their mean. */
+  peaks: number[];
+  decrements: number[];
+  measuredDecrement: number;
+  /** The analytic decay x₀e^{−ζωₙt}(cos ω_d t + ζ/√(1−ζ²) sin ω_d t) released from rest at x₀. */
+  exact: (t: number) => number;
+}
+
+/**
+ * Releases `dof` from rest at `initial` (every other DOF at zero) in a FossenModel of `coefficients` and measures its
+ * period and decrement against the single mode whose inertia is M + A with surge, sway and yaw eliminated (they have
+ * no restoring and keep zero momentum): the procedure of tests/motion/fossen.test.ts and of the validation page.
+ */
+export function freeDecay(coefficients: BargeCoefficients, dof: number, initial: number): FreeDecay {
+  const model = new FossenModel(coefficients);
+  const pose = [0, 0, 0, 0, 0, 0];
+  pose[dof] = initial;
+  model.setState({ pose, velocity: [0, 0, 0, 0, 0, 0] });
+  const dt = 0.02;
+  const samples: number[] = [model.pose[dof]!];
+  for (let k = 0; k < 3000; k++) {
+    model.advance(dt);
+    samples.push(model.pose[dof]!);
+  }
+  const total = add6(coefficients.mass, coefficients.addedMass);
+  const m = effectiveInertia(total, dof, [0, 1, 5]);
+  const c = coefficients.restoring[dof]![dof]!;
+  const b = coefficients.damping[dof]![dof]!;
+  const wn = Math.sqrt(c / m);
+  const z = b / (2 * Math.sqrt(c * m));
+  const wd = wn * Math.sqrt(1 - z * z);
+  const crossings = upCrossings(samples, dt);
+  const periods = crossings.slice(1).map((t, i) => t - crossings[i]!);
+  const peaks = peakMagnitudes(samples).filter((p) => p > 1e-3 * initial);
+  // Peaks alternate in sign every half period: two steps apart = one full period.
+  const decrements = peaks.slice(2, 10).map((p, k) => Math.log(peaks[k]! / p));
+  return {
+    dt,
+    samples,
+    dampedPeriod: (2 * Math.PI) / wd,
+    logDecrement: (2 * Math.PI * z) / Math.sqrt(1 - z * z),
+    diagonalPeriod: 2 * Math.PI * Math.sqrt(total[dof]![dof]! / c),
+    periods,
+    measuredPeriod: periods.reduce((s, v) => s + v, 0) / periods.length,
+    peaks,
+    decrements,
+    measuredDecrement: decrements.reduce((s, v) => s + v, 0) / decrements.length,
+    exact: (t) => initial * Math.exp(-z * wn * t) * (Math.cos(wd * t) + (z / Math.sqrt(1 - z * z)) * Math.sin(wd * t)),
+  };
 }

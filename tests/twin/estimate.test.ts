@@ -1,11 +1,12 @@
 // estimateSeaState beyond the synthetic-truth table: the non-parametric (Bayesian) directional estimate, heave-only
-// data (the 180° ambiguity it cannot resolve is reported), the standard errors against the scatter over seeds,
+// data (the 180° ambiguity it cannot resolve is reported), the standard errors against the scatter over 16 seeds,
 // and bad input with its exact messages.
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { estimateSeaState } from '../../src/twin/estimate.js';
 import { synthesizeMeasurements } from '../../src/twin/synthesize.js';
 import { TwinError } from '../../src/twin/spectral.js';
 import { thrown } from '../helpers/thrown.js';
+import { report } from '../helpers/report.js';
 import { psvTable } from './vessels.js';
 
 const DEG = Math.PI / 180;
@@ -67,33 +68,44 @@ describe('heave alone', () => {
 });
 
 describe('standard errors', () => {
-  it('the reported σ(Hs), σ(Tp), σ(β₀) match the scatter of the estimates over independent seas (within a factor 3)', () => {
-    const seeds = [11, 22, 33, 44, 55, 66];
-    const hs: number[] = [];
-    const tp: number[] = [];
-    const heading: number[] = [];
-    const se = { hs: 0, tp: 0, heading: 0 };
+  // 16 independent 20-minute records of one sea: the sample standard deviation of 16 estimates scatters by
+  // 1/√(2·15) ≈ 18 % about the true one, so a factor 1.6 either way (2.6 of those) is a bound a factor-2 error fails.
+  const seeds = Array.from({ length: 16 }, (_, i) => 11 * (i + 1));
+  const FACTOR = 1.6;
+  let ratios: Record<'hs' | 'tp' | 'heading', { ratio: number; scatter: number; reported: number }>;
+  beforeAll(() => {
+    const values = { hs: [] as number[], tp: [] as number[], heading: [] as number[] };
+    const reported = { hs: 0, tp: 0, heading: 0 };
     for (const seed of seeds) {
       const record = synthesizeMeasurements(table, { hs: 3, tp: 11, heading: 150 * DEG, spreading: 5, seed });
       const { heave, roll, pitch } = record.channels;
       const e = estimateSeaState({ time: record.time, channels: { heave, roll, pitch } }, table, { directional: false });
-      hs.push(e.hs);
-      tp.push(e.tp);
-      heading.push(e.heading);
-      se.hs += e.uncertainty.hs / seeds.length;
-      se.tp += e.uncertainty.tp / seeds.length;
-      se.heading += e.uncertainty.heading / seeds.length;
+      values.hs.push(e.hs);
+      values.tp.push(e.tp);
+      values.heading.push(e.heading);
+      for (const k of ['hs', 'tp', 'heading'] as const) reported[k] += e.uncertainty[k] / seeds.length;
     }
     const scatter = (x: number[]): number => {
       const m = x.reduce((a, b) => a + b, 0) / x.length;
       return Math.sqrt(x.reduce((a, b) => a + (b - m) ** 2, 0) / (x.length - 1));
     };
-    for (const [name, x, s] of [['hs', hs, se.hs], ['tp', tp, se.tp], ['heading', heading, se.heading]] as const) {
-      const ratio = scatter(x) / s;
-      expect(ratio, `${name}: scatter ${scatter(x)} vs reported ${s}`).toBeGreaterThan(1 / 3);
-      expect(ratio, `${name}: scatter ${scatter(x)} vs reported ${s}`).toBeLessThan(3);
-    }
-  }, 120_000);
+    const entry = (k: 'hs' | 'tp' | 'heading') => ({ ratio: scatter(values[k]) / reported[k], scatter: scatter(values[k]), reported: reported[k] });
+    ratios = { hs: entry('hs'), tp: entry('tp'), heading: entry('heading') };
+    report(`scatter / reported σ over ${seeds.length} seeds: Hs ${ratios.hs.ratio.toFixed(2)}, Tp ${ratios.tp.ratio.toFixed(2)}, β₀ ${ratios.heading.ratio.toFixed(2)}`);
+  }, 300_000);
+  const within = (name: 'hs' | 'tp' | 'heading'): void => {
+    const { ratio, scatter, reported } = ratios[name];
+    expect(ratio, `${name}: scatter ${scatter} vs reported ${reported}`).toBeGreaterThan(1 / FACTOR);
+    expect(ratio, `${name}: scatter ${scatter} vs reported ${reported}`).toBeLessThan(FACTOR);
+  };
+  it('the reported σ(β₀) matches the scatter of the heading estimates over 16 independent seas within a factor 1.6', () => within('heading'));
+  // Known defect of estimateSeaState (src/twin/estimate.ts): σ(Hs) and σ(Tp) are 1.9 and 3.2 times smaller than the
+  // scatter of the estimates (24 seeds; 16: the same within the bound). Marked as failing so that the suite states
+  // it; when the standard errors are fixed this turns red: drop `.fails`.
+  it.fails('the reported σ(Hs) and σ(Tp) match the scatter of the estimates over 16 independent seas within a factor 1.6 (known defect: 2–3× too small)', () => {
+    within('hs');
+    within('tp');
+  });
 });
 
 describe('bad input', () => {

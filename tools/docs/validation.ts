@@ -15,10 +15,9 @@ import { blockDiagonal } from '../../src/hydro/massMatrix.js';
 import { solveCatenary, type CatenaryInput } from '../../src/mooring/catenary.js';
 import { Hull } from '../../src/ship/Hull.js';
 import { hullHydrostatics, type Hydrostatics } from '../../src/ship/hydrostatics.js';
-import { FossenModel } from '../../src/motion/fossen.js';
 import { bargeCoefficients } from '../../src/motion/bargeCoefficients.js';
 import { bretschneiderSpectrum, jonswap, jonswapSpectrum, spectralMoments } from '../../src/environment/spectra.js';
-import { add6, effectiveInertia, peakMagnitudes, upCrossings } from '../../tests/motion/fossenHelpers.js';
+import { freeDecay } from '../../tests/motion/fossenHelpers.js';
 import { compareRaos } from '../../tests/motion/raoComparison.js';
 import { boxHull, prismHull, wigleyHull } from '../../tests/ship/analyticHulls.js';
 import { tolerance, type Tolerance } from './tolerances.js';
@@ -321,38 +320,11 @@ function decaySection(): ValidationSection {
   const decrementTol = tolerance('FREE_DECAY', 'decrement');
   const zeta = 0.05;
   const coefficients = bargeCoefficients({ length: 100, beam: 20, draft: 5, kg: 6, radiiOfGyration: [7, 26, 27], dampingRatios: [0, 0, zeta, zeta, zeta, 0] });
-  const total = add6(coefficients.mass, coefficients.addedMass);
   const comparisons: Comparison[] = [];
   const plots: PlotSpec[] = [];
   const rows: string[][] = [];
   for (const { dof, name, initial } of [{ dof: 2, name: 'heave', initial: 0.5 }, { dof: 3, name: 'roll', initial: 0.05 }, { dof: 4, name: 'pitch', initial: 0.01 }]) {
-    const model = new FossenModel(coefficients);
-    const pose = [0, 0, 0, 0, 0, 0];
-    pose[dof] = initial;
-    model.setState({ pose, velocity: [0, 0, 0, 0, 0, 0] });
-    const dt = 0.02;
-    const samples: number[] = [model.pose[dof]!];
-    for (let k = 0; k < 3000; k++) {
-      model.advance(dt);
-      samples.push(model.pose[dof]!);
-    }
-    // Single-mode oscillator: surge, sway and yaw have no restoring and keep zero momentum.
-    const m = effectiveInertia(total, dof, [0, 1, 5]);
-    const c = coefficients.restoring[dof]![dof]!;
-    const b = coefficients.damping[dof]![dof]!;
-    const wn = Math.sqrt(c / m);
-    const z = b / (2 * Math.sqrt(c * m));
-    const wd = wn * Math.sqrt(1 - z * z);
-    const dampedPeriod = (2 * Math.PI) / wd;
-    const logDecrement = (2 * Math.PI * z) / Math.sqrt(1 - z * z);
-    // x(t) = x0 e^{−ζωn t} (cos ωd t + ζ/√(1−ζ²) sin ωd t): released from rest at x0.
-    const exact = (t: number): number => initial * Math.exp(-z * wn * t) * (Math.cos(wd * t) + (z / Math.sqrt(1 - z * z)) * Math.sin(wd * t));
-    const crossings = upCrossings(samples, dt);
-    const periods = crossings.slice(1).map((t, i) => t - crossings[i]!);
-    const measuredPeriod = periods.reduce((s, v) => s + v, 0) / periods.length;
-    const peaks = peakMagnitudes(samples).filter((p) => p > 1e-3 * initial);
-    const decrements = peaks.slice(2, 10).map((p, k) => Math.log(peaks[k]! / p));
-    const measuredDecrement = decrements.reduce((s, v) => s + v, 0) / decrements.length;
+    const { dt, samples, dampedPeriod, logDecrement, periods, measuredPeriod, decrements, measuredDecrement, exact } = freeDecay(coefficients, dof, initial);
     let curve = 0;
     samples.forEach((x, i) => { curve = Math.max(curve, Math.abs(x - exact(i * dt))); });
     const ePeriod = Math.abs(measuredPeriod / dampedPeriod - 1);
