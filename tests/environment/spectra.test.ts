@@ -3,17 +3,9 @@ import { PM_TP_OVER_T1, PM_TP_OVER_TZ, SpectrumError, bretschneider, bretschneid
 import { jonswapNormalisation } from '../../src/environment/spectra.js';
 import { SPECTRA } from './tolerances.js';
 
-// Independent reference values (Abramowitz & Stegun table 6.1).
-const GAMMA_3_4 = 1.2254167024651776;
-const SQRT_PI = Math.sqrt(Math.PI);
+import { DNV_GAMMAS, dnvPeriods, GAMMA_3_4, jonswapHsRatio, NORMALISATION_GAMMAS, pmMoments, trapezoid } from './spectraChecks.js';
 
-/** Plain trapezoidal ∫ f on a fine uniform grid: an integrator independent of the library's Simpson/Gauss code. */
-function trapezoid(f: (x: number) => number, a: number, b: number, n = 400_000): number {
-  const h = (b - a) / n;
-  let s = 0.5 * (f(a) + f(b));
-  for (let i = 1; i < n; i++) s += f(a + i * h);
-  return s * h;
-}
+const SQRT_PI = Math.sqrt(Math.PI);
 
 /** The Pierson–Moskowitz formula written out here, not taken from the library. */
 function pm(omega: number, hs: number, tp: number): number {
@@ -22,12 +14,8 @@ function pm(omega: number, hs: number, tp: number): number {
 }
 
 describe('jonswap', () => {
-  it.each([1, 1.5, 2, 3.3, 5, 7, 10])('is normalised so that 4√m0 = Hs for γ = %s', (gamma) => {
-    const hs = 3.7;
-    const tp = 9.3;
-    const wp = (2 * Math.PI) / tp;
-    const m0 = trapezoid((w) => jonswap(w, { hs, tp, gamma }), 0.2 * wp, 60 * wp, 30_000);
-    expect(Math.abs(4 * Math.sqrt(m0) / hs - 1)).toBeLessThan(SPECTRA.normalisation);
+  it.each(NORMALISATION_GAMMAS)('is normalised so that 4√m0 = Hs for γ = %s', (gamma) => {
+    expect(Math.abs(jonswapHsRatio(gamma) - 1)).toBeLessThan(SPECTRA.normalisation);
   });
 
   it('equals the Pierson–Moskowitz formula for γ = 1 and the peak-enhanced form otherwise', () => {
@@ -60,14 +48,8 @@ describe('jonswap', () => {
   });
 
   it('has mean and zero-crossing periods matching DNV-RP-C205 eq. 3.5.5.8 fits within 1 %', () => {
-    for (const gamma of [1, 2, 3.3, 5, 7]) {
-      const tp = 10;
-      const s = jonswapSpectrum({ hs: 2, tp, gamma });
-      const m = spectralMoments(s, { omegaMin: 0.1 * s.omegaMin, omegaMax: 40 * (2 * Math.PI) / tp, intervals: 200_000 });
-      const tz = 2 * Math.PI * Math.sqrt(m.m0 / m.m2);
-      const t1 = (2 * Math.PI * m.m0) / m.m1;
-      const tzFit = tp * (0.6673 + 0.05037 * gamma - 0.00623 * gamma ** 2 + 0.0003341 * gamma ** 3);
-      const t1Fit = tp * (0.7303 + 0.04936 * gamma - 0.006556 * gamma ** 2 + 0.000361 * gamma ** 3);
+    for (const gamma of DNV_GAMMAS) {
+      const { tz, tzFit, t1, t1Fit } = dnvPeriods(gamma);
       expect(Math.abs(tz / tzFit - 1)).toBeLessThan(SPECTRA.dnvPeriodFits);
       expect(Math.abs(t1 / t1Fit - 1)).toBeLessThan(SPECTRA.dnvPeriodFits);
     }
@@ -107,13 +89,12 @@ describe('Pierson–Moskowitz / Bretschneider moments', () => {
   const tp = 9;
   const wp = (2 * Math.PI) / tp;
   const s = bretschneiderSpectrum({ hs, tp });
-  const m = spectralMoments(s, { omegaMin: 0.3 * wp, omegaMax: 400 * wp, intervals: 400_000 });
 
   it('match m_n = Hs²/16 · ωpⁿ (5/4)^{n/4} Γ(1 − n/4) for n = 0, 1, 2', () => {
-    const m0 = (hs * hs) / 16;
-    expect(Math.abs(m.m0 / m0 - 1)).toBeLessThan(SPECTRA.moment01);
-    expect(Math.abs(m.m1 / (m0 * wp * 1.25 ** 0.25 * GAMMA_3_4) - 1)).toBeLessThan(SPECTRA.moment01);
-    expect(Math.abs(m.m2 / (m0 * wp * wp * Math.sqrt(1.25) * SQRT_PI) - 1)).toBeLessThan(SPECTRA.moment2);
+    const { computed, exact } = pmMoments();
+    expect(Math.abs(computed[0] / exact[0] - 1)).toBeLessThan(SPECTRA.moment01);
+    expect(Math.abs(computed[1] / exact[1] - 1)).toBeLessThan(SPECTRA.moment01);
+    expect(Math.abs(computed[2] / exact[2] - 1)).toBeLessThan(SPECTRA.moment2);
   });
 
   it('has m4 growing like ln(ωmax), as the ω⁻⁵ tail requires', () => {

@@ -1,22 +1,10 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { solveCatenary, type CatenaryInput, type CatenaryProfile } from '../../src/mooring/catenary.js';
+import { solveCatenary, type CatenaryProfile } from '../../src/mooring/catenary.js';
 import { MOORPY } from './tolerances.js';
+import { comparedStiffnessEntries, stiffnessError, tensionErrors, type MoorPyFixture } from './moorpyComparison.js';
 
-interface Fixture {
-  input: CatenaryInput;
-  moorpy: {
-    profileCode: number;
-    fairleadHorizontal: number;
-    fairleadVertical: number;
-    anchorHorizontal: number;
-    anchorVertical: number;
-    lengthOnSeabed: number;
-    stiffness: number[][];
-  };
-}
-
-const doc = JSON.parse(readFileSync(new URL('../fixtures/moorpy/catenary.json', import.meta.url), 'utf8')) as { cases: Fixture[] };
+const doc = JSON.parse(readFileSync(new URL('../fixtures/moorpy/catenary.json', import.meta.url), 'utf8')) as { cases: MoorPyFixture[] };
 
 /** MoorPy ProfileType → our profile names (its 1 covers our suspended and taut; 4 and 0-slack are our slack). */
 const PROFILE: Record<number, CatenaryProfile[]> = {
@@ -41,12 +29,12 @@ describe('solveCatenary against MoorPy (tests/fixtures/moorpy, tools/moorpy/gene
   it('fairlead H and V within 0.1 %, anchor tensions and seabed length agree, same profile', () => {
     let worstH = 0;
     let worstV = 0;
-    for (const { input, moorpy } of doc.cases) {
+    for (const fixture of doc.cases) {
+      const { input, moorpy } = fixture;
       const sol = solveCatenary(input);
       expect(PROFILE[moorpy.profileCode], JSON.stringify(input)).toContain(sol.profileType);
       const scale = Math.hypot(moorpy.fairleadHorizontal, moorpy.fairleadVertical) + 1e-9 * input.weight * input.length;
-      const errH = Math.abs(sol.fairleadHorizontal - moorpy.fairleadHorizontal) / Math.max(Math.abs(moorpy.fairleadHorizontal), 1e-3 * scale);
-      const errV = Math.abs(sol.fairleadVertical - moorpy.fairleadVertical) / Math.max(Math.abs(moorpy.fairleadVertical), 1e-3 * scale);
+      const { h: errH, v: errV } = tensionErrors(sol, fixture);
       if (moorpy.profileCode === 6) {
         // MoorPy sets H = 0 on a (nearly) vertical line; ours keeps the first-order lateral pull H = (∂H/∂x)·x.
         expect(moorpy.fairleadHorizontal).toBe(0);
@@ -68,34 +56,14 @@ describe('solveCatenary against MoorPy (tests/fixtures/moorpy, tools/moorpy/gene
 
   it('fairlead stiffness within 1 % where both codes solve the same equations', () => {
     let compared = 0;
-    for (const { input, moorpy } of doc.cases) {
+    for (const fixture of doc.cases) {
+      const { input, moorpy } = fixture;
       const sol = solveCatenary(input);
-      const k = sol.stiffness;
-      const m = moorpy.stiffness;
-      const scale = Math.max(Math.abs(m[0]![0]!), Math.abs(m[1]![1]!));
-      const close = (ours: number, theirs: number, what: string) =>
-        expect(Math.abs(ours - theirs), `${what} ${ours} vs ${theirs}, ${JSON.stringify(input)}`).toBeLessThan(MOORPY.stiffness * Math.max(Math.abs(theirs), 1e-3 * scale));
-      switch (moorpy.profileCode) {
-        case 1:
-        case 2:
-        case 3:
-          // Inverse of the same Jacobian: every entry.
-          for (let i = 0; i < 2; i++) for (let j = 0; j < 2; j++) close(k[i]![j]!, m[i]![j]!, `K[${i}][${j}]`);
-          break;
-        case 4:
-          // MoorPy puts a small artificial 0.01·w in dH/dx of a slack line to keep its system solver moving; ours is 0.
-          close(k[1]![1]!, m[1]![1]!, 'dV/dz');
-          expect(k[0]![0]).toBe(0);
-          break;
-        case 6:
-          // Vertical: both use EA/L for dV/dz; MoorPy approximates dH/dx by V/z, we take the exact h → 0 limit.
-          close(k[1]![1]!, m[1]![1]!, 'dV/dz');
-          break;
-        case 0:
-          // On the seabed without friction both use EA/L; MoorPy keeps EA/L when friction stops the tension early.
-          if (input.seabedFriction === 0 && moorpy.fairleadHorizontal > 0) close(k[0]![0]!, m[0]![0]!, 'dH/dx');
-          break;
+      for (const [i, j] of comparedStiffnessEntries(fixture)) {
+        expect(stiffnessError(sol, fixture, i, j), `K[${i}][${j}] ${sol.stiffness[i]![j]} vs ${moorpy.stiffness[i]![j]}, ${JSON.stringify(input)}`).toBeLessThan(MOORPY.stiffness);
       }
+      // MoorPy puts a small artificial 0.01·w in dH/dx of a slack line to keep its system solver moving; ours is 0.
+      if (moorpy.profileCode === 4) expect(sol.stiffness[0]![0]).toBe(0);
       compared++;
     }
     expect(compared).toBe(doc.cases.length);

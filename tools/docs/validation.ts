@@ -12,14 +12,16 @@ import { parseWamit4, readWamit } from '../../src/io/wamit.js';
 import { raoTableFromWamit4, type RaoTable } from '../../src/hydro/raoTable.js';
 import { solveRaos } from '../../src/hydro/frequency.js';
 import { blockDiagonal } from '../../src/hydro/massMatrix.js';
-import { solveCatenary, type CatenaryInput } from '../../src/mooring/catenary.js';
+import { solveCatenary } from '../../src/mooring/catenary.js';
 import { Hull } from '../../src/ship/Hull.js';
 import { hullHydrostatics, type Hydrostatics } from '../../src/ship/hydrostatics.js';
 import { bargeCoefficients } from '../../src/motion/bargeCoefficients.js';
-import { bretschneiderSpectrum, jonswap, jonswapSpectrum, spectralMoments } from '../../src/environment/spectra.js';
+import { jonswap } from '../../src/environment/spectra.js';
 import { freeDecay } from '../../tests/motion/fossenHelpers.js';
 import { compareRaos } from '../../tests/motion/raoComparison.js';
+import { comparedStiffnessEntries, stiffnessError, tensionErrors, type MoorPyFixture } from '../../tests/mooring/moorpyComparison.js';
 import { boxHull, prismHull, wigleyHull } from '../../tests/ship/analyticHulls.js';
+import { DNV_GAMMAS, dnvPeriods, jonswapHsRatio, NORMALISATION_GAMMAS, PM_CASE, pmMoments } from '../../tests/environment/spectraChecks.js';
 import { tolerance, type Tolerance } from './tolerances.js';
 import { cabs, carg } from '../../src/math/complex.js';
 import type { PlotSpec } from './svgPlot.js';
@@ -148,10 +150,6 @@ function pct(v: number): string {
 // ------------------------------------------------------------------------------------------------------------
 // Catenary against MoorPy
 
-interface MoorPyFixture {
-  input: CatenaryInput;
-  moorpy: { profileCode: number; fairleadHorizontal: number; fairleadVertical: number; anchorHorizontal: number; anchorVertical: number; lengthOnSeabed: number; stiffness: number[][] };
-}
 
 const MOORPY_PROFILES: Record<number, string> = {
   0: 'on the seabed / slack (0)',
@@ -173,9 +171,7 @@ function catenarySection(root: string): ValidationSection {
   const parity = { hm: [] as number[], ho: [] as number[], vm: [] as number[], vo: [] as number[], km: [] as number[], ko: [] as number[] };
   doc.cases.forEach(({ input, moorpy }, index) => {
     const sol = solveCatenary(input);
-    const scale = Math.hypot(moorpy.fairleadHorizontal, moorpy.fairleadVertical) + 1e-9 * input.weight * input.length;
-    const errH = Math.abs(sol.fairleadHorizontal - moorpy.fairleadHorizontal) / Math.max(Math.abs(moorpy.fairleadHorizontal), 1e-3 * scale);
-    const errV = Math.abs(sol.fairleadVertical - moorpy.fairleadVertical) / Math.max(Math.abs(moorpy.fairleadVertical), 1e-3 * scale);
+    const { h: errH, v: errV } = tensionErrors(sol, { input, moorpy });
     const p = byProfile.get(moorpy.profileCode) ?? { n: 0, h: 0, v: 0, k: 0 };
     p.n++;
     const where = `case ${index} (${MOORPY_PROFILES[moorpy.profileCode] ?? moorpy.profileCode})`;
@@ -195,17 +191,11 @@ function catenarySection(root: string): ValidationSection {
       parity.vm.push(moorpy.fairleadVertical);
       parity.vo.push(sol.fairleadVertical);
     }
-    // Stiffness entries compared as in the test: all four where both codes solve the same equations.
+    // Stiffness entries compared as in the test: where both codes solve the same equations.
     const k = sol.stiffness;
     const m = moorpy.stiffness;
-    const kScale = Math.max(Math.abs(m[0]![0]!), Math.abs(m[1]![1]!));
-    const entries: [number, number][] = [];
-    if ([1, 2, 3].includes(moorpy.profileCode)) for (let i = 0; i < 2; i++) for (let j = 0; j < 2; j++) entries.push([i, j]);
-    else if (moorpy.profileCode === 4 || moorpy.profileCode === 6) entries.push([1, 1]);
-    else if (moorpy.profileCode === 0 && input.seabedFriction === 0 && moorpy.fairleadHorizontal > 0) entries.push([0, 0]);
-    for (const [i, j] of entries) {
-      const theirs = m[i]![j]!;
-      const e = Math.abs(k[i]![j]! - theirs) / Math.max(Math.abs(theirs), 1e-3 * kScale);
+    for (const [i, j] of comparedStiffnessEntries({ input, moorpy })) {
+      const e = stiffnessError(sol, { input, moorpy }, i, j);
       countK++;
       if (e > worstK) { worstK = e; whereK = `${where}, K[${i}][${j}]`; }
       p.k = Math.max(p.k, e);
@@ -361,24 +351,12 @@ function decaySection(): ValidationSection {
 // ------------------------------------------------------------------------------------------------------------
 // Spectral moments
 
-const GAMMA_3_4 = 1.2254167024651776; // Γ(3/4), Abramowitz & Stegun table 6.1
-
-function trapezoid(f: (x: number) => number, a: number, b: number, n: number): number {
-  const h = (b - a) / n;
-  let s = 0.5 * (f(a) + f(b));
-  for (let i = 1; i < n; i++) s += f(a + i * h);
-  return s * h;
-}
-
 function spectraSection(): ValidationSection {
   const comparisons: Comparison[] = [];
   const rows: string[][] = [];
   // Pierson–Moskowitz moments against m_n = Hs²/16 · ωpⁿ (5/4)^{n/4} Γ(1 − n/4).
-  const hs = 2.5, tp = 9, wp = (2 * Math.PI) / tp;
-  const m = spectralMoments(bretschneiderSpectrum({ hs, tp }), { omegaMin: 0.3 * wp, omegaMax: 400 * wp, intervals: 400_000 });
-  const m0 = (hs * hs) / 16;
-  const exact = [m0, m0 * wp * 1.25 ** 0.25 * GAMMA_3_4, m0 * wp * wp * Math.sqrt(1.25) * Math.sqrt(Math.PI)];
-  const got = [m.m0, m.m1, m.m2];
+  const { hs, tp } = PM_CASE;
+  const { computed: got, exact } = pmMoments();
   const bounds = [tolerance('SPECTRA', 'moment01'), tolerance('SPECTRA', 'moment01'), tolerance('SPECTRA', 'moment2')];
   ['m₀ = Hs²/16', 'm₁ = m₀ωp(5/4)^{1/4}Γ(3/4)', 'm₂ = m₀ωp²(5/4)^{1/2}√π'].forEach((label, n) => {
     const e = Math.abs(got[n]! / exact[n]! - 1);
@@ -387,32 +365,24 @@ function spectraSection(): ValidationSection {
   });
   // JONSWAP normalisation: 4√m0 = Hs for every γ.
   let worstHs = 0, whereHs = '';
-  const gammas = [1, 1.5, 2, 3.3, 5, 7, 10];
-  for (const gamma of gammas) {
-    const h = 3.7, t = 9.3, w = (2 * Math.PI) / t;
-    const mm = trapezoid((x) => jonswap(x, { hs: h, tp: t, gamma }), 0.2 * w, 60 * w, 30_000);
-    const e = Math.abs((4 * Math.sqrt(mm)) / h - 1);
-    rows.push([`JONSWAP γ = ${gamma}: 4√m₀ / Hs`, ((4 * Math.sqrt(mm)) / h).toPrecision(8), '1', e.toExponential(1)]);
+  for (const gamma of NORMALISATION_GAMMAS) {
+    const ratio = jonswapHsRatio(gamma);
+    const e = Math.abs(ratio - 1);
+    rows.push([`JONSWAP γ = ${gamma}: 4√m₀ / Hs`, ratio.toPrecision(8), '1', e.toExponential(1)]);
     if (e > worstHs) { worstHs = e; whereHs = `γ = ${gamma}`; }
   }
-  comparisons.push({ name: 'JONSWAP normalisation 4√m₀ = Hs', worst: worstHs, unit: 'relative', where: whereHs, count: gammas.length, tolerance: tolerance('SPECTRA', 'normalisation') });
+  comparisons.push({ name: 'JONSWAP normalisation 4√m₀ = Hs', worst: worstHs, unit: 'relative', where: whereHs, count: NORMALISATION_GAMMAS.length, tolerance: tolerance('SPECTRA', 'normalisation') });
   // Mean and zero-crossing periods against the DNV-RP-C205 fits.
   let worstT = 0, whereT = '';
-  for (const gamma of [1, 2, 3.3, 5, 7]) {
-    const t = 10;
-    const s = jonswapSpectrum({ hs: 2, tp: t, gamma });
-    const mm = spectralMoments(s, { omegaMin: 0.1 * s.omegaMin, omegaMax: (40 * (2 * Math.PI)) / t, intervals: 200_000 });
-    const tz = 2 * Math.PI * Math.sqrt(mm.m0 / mm.m2);
-    const t1 = (2 * Math.PI * mm.m0) / mm.m1;
-    const tzFit = t * (0.6673 + 0.05037 * gamma - 0.00623 * gamma ** 2 + 0.0003341 * gamma ** 3);
-    const t1Fit = t * (0.7303 + 0.04936 * gamma - 0.006556 * gamma ** 2 + 0.000361 * gamma ** 3);
+  for (const gamma of DNV_GAMMAS) {
+    const { tz, tzFit, t1, t1Fit } = dnvPeriods(gamma);
     for (const [label, a, b] of [['Tz', tz, tzFit], ['T1', t1, t1Fit]] as const) {
       const e = Math.abs(a / b - 1);
       rows.push([`JONSWAP γ = ${gamma}, Tp 10 s: ${label} vs DNV-RP-C205 fit`, `${a.toFixed(4)} s`, `${b.toFixed(4)} s`, e.toExponential(1)]);
       if (e > worstT) { worstT = e; whereT = `${label}, γ = ${gamma}`; }
     }
   }
-  comparisons.push({ name: 'JONSWAP Tz and T1 against DNV-RP-C205 eq. 3.5.5.8 fits', worst: worstT, unit: 'relative', where: whereT, count: 10, tolerance: tolerance('SPECTRA', 'dnvPeriodFits') });
+  comparisons.push({ name: 'JONSWAP Tz and T1 against DNV-RP-C205 eq. 3.5.5.8 fits', worst: worstT, unit: 'relative', where: whereT, count: 2 * DNV_GAMMAS.length, tolerance: tolerance('SPECTRA', 'dnvPeriodFits') });
   const omegas = Array.from({ length: 240 }, (_, i) => 0.2 + (i * 1.8) / 239);
   return {
     id: 'spectra',
