@@ -3,7 +3,7 @@ import { Hull } from '../../src/ship/Hull.js';
 import { draftAtMass, hullHydrostatics, HydrostaticsError } from '../../src/ship/hydrostatics.js';
 import { Environment } from '../../src/environment/environment.js';
 import type { HullSpec } from '../../src/ship/spec.js';
-import { boxHull, prismHull, wigleyHull } from './analyticHulls.js';
+import { boxClosedForms, boxHull, prismClosedForms, prismHull, wigleyClosedForms, wigleyHull } from './analyticHulls.js';
 import { HYDROSTATICS } from './tolerances.js';
 import { VesselHydroError } from '../../src/errors.js';
 
@@ -20,19 +20,13 @@ describe('hullHydrostatics: box', () => {
   for (const T of [0.5, 2, 3.7, 4]) {
     it(`matches V = LBT, KB = T/2, BMt = B²/12T, BMl = L²/12T at T = ${T} m`, () => {
       const h = hullHydrostatics(hull, T);
-      expect(rel(h.volume, L * B * T)).toBeLessThan(HYDROSTATICS.exactTable);
+      // V, KB, BMt, BMl, Awp, LCB, LCF, wetted area, Cb (the closed forms the validation page shows too)
+      for (const [key, formula, exact] of boxClosedForms(L, B, T)) expect(rel(h[key], exact), `${key} = ${formula}`).toBeLessThan(HYDROSTATICS.exactTable);
       expect(rel(h.displacement, 1025 * L * B * T)).toBeLessThan(HYDROSTATICS.exactTable);
-      expect(rel(h.kb, T / 2)).toBeLessThan(HYDROSTATICS.exactTable);
-      expect(rel(h.bmt, (B * B) / (12 * T))).toBeLessThan(HYDROSTATICS.exactTable);
-      expect(rel(h.bml, (L * L) / (12 * T))).toBeLessThan(HYDROSTATICS.exactTable);
-      expect(rel(h.lcb, L / 2)).toBeLessThan(HYDROSTATICS.exactTable);
-      expect(rel(h.lcf, L / 2)).toBeLessThan(HYDROSTATICS.exactTable);
       expect(h.tcb).toBe(0);
-      expect(rel(h.waterplaneArea, L * B)).toBeLessThan(HYDROSTATICS.exactTable);
       expect(h.lwl).toBeCloseTo(L, 12);
       expect(h.bwl).toBeCloseTo(B, 12);
       for (const c of [h.cb, h.cp, h.cm, h.cwp]) expect(c).toBeCloseTo(1, 12);
-      expect(rel(h.wettedArea, L * B + 2 * (L + B) * T)).toBeLessThan(HYDROSTATICS.exactTable);
     });
   }
   it('gives documented defaults for optional attributes', () => {
@@ -59,19 +53,13 @@ describe('hullHydrostatics: triangular prism (V section)', () => {
   const hull = new Hull(prismHull(L, B, D));
   for (const T of [1, 2.5, 3.3]) {
     it(`matches the analytic prism at T = ${T} m`, () => {
-      const w = (B / 2) * (T / D); // half-breadth at the waterline
       const h = hullHydrostatics(hull, T);
-      expect(rel(h.volume, L * w * T)).toBeLessThan(HYDROSTATICS.exactTable);
-      expect(rel(h.kb, (2 * T) / 3)).toBeLessThan(HYDROSTATICS.exactTable);
-      expect(rel(h.bmt, ((2 / 3) * w * w) / T)).toBeLessThan(HYDROSTATICS.exactTable);
-      expect(rel(h.bml, (L * L * L * 2 * w) / 12 / (L * w * T))).toBeLessThan(HYDROSTATICS.exactTable);
-      expect(rel(h.bwl, 2 * w)).toBeLessThan(HYDROSTATICS.exactTable);
+      // V, KB, BMt, BMl, Bwl, Cb, Cm and the wetted area: two slanted sides of length √(T² + w²), two triangular ends w·T
+      for (const [key, formula, exact] of prismClosedForms(L, B, D, T)) expect(rel(h[key], exact), `${key} = ${formula}`).toBeLessThan(HYDROSTATICS.exactTable);
       expect(h.cb).toBeCloseTo(0.5, 12);
       expect(h.cm).toBeCloseTo(0.5, 12);
       expect(h.cp).toBeCloseTo(1, 12);
       expect(h.cwp).toBeCloseTo(1, 12);
-      // Two slanted sides of length sqrt(T² + w²) each, two triangular ends of area w·T.
-      expect(rel(h.wettedArea, 2 * L * Math.hypot(T, w) + 2 * w * T)).toBeLessThan(HYDROSTATICS.exactTable);
     });
   }
 });
@@ -110,18 +98,15 @@ describe('hullHydrostatics: Wigley hull on a fine table', () => {
   const T = 6.25;
   const hull = new Hull(wigleyHull(L, B, T, 41, 81));
   const h = hullHydrostatics(hull, T);
-  const V = (4 / 9) * L * B * T;
   it('has Cb = 4/9, Cwp = 2/3, Cm = Cp = 2/3 within 0.5 %', () => {
-    expect(rel(h.cb, 4 / 9)).toBeLessThan(HYDROSTATICS.wigley);
-    expect(rel(h.cwp, 2 / 3)).toBeLessThan(HYDROSTATICS.wigley);
-    expect(rel(h.cm, 2 / 3)).toBeLessThan(HYDROSTATICS.wigley);
-    expect(rel(h.cp, 2 / 3)).toBeLessThan(HYDROSTATICS.wigley);
-    expect(rel(h.volume, V)).toBeLessThan(HYDROSTATICS.wigley);
+    for (const [key, formula, exact] of wigleyClosedForms(L, B, T).filter(([k]) => ['volume', 'cb', 'cwp', 'cm', 'cp'].includes(k))) {
+      expect(rel(h[key], exact), `${key} = ${formula}`).toBeLessThan(HYDROSTATICS.wigley);
+    }
   });
   it('has KB = 5T/8, BMt = 3B²/(35T), BMl = 3L²/(40T), LCB = LCF = L/2 within 0.5 %', () => {
-    expect(rel(h.kb, (5 * T) / 8)).toBeLessThan(HYDROSTATICS.wigley);
-    expect(rel(h.bmt, (3 * B * B) / (35 * T))).toBeLessThan(HYDROSTATICS.wigley);
-    expect(rel(h.bml, (3 * L * L) / (40 * T))).toBeLessThan(HYDROSTATICS.wigley);
+    for (const [key, formula, exact] of wigleyClosedForms(L, B, T).filter(([k]) => ['kb', 'bmt', 'bml'].includes(k))) {
+      expect(rel(h[key], exact), `${key} = ${formula}`).toBeLessThan(HYDROSTATICS.wigley);
+    }
     expect(rel(h.lcb, L / 2)).toBeLessThan(1e-9);
     expect(rel(h.lcf, L / 2)).toBeLessThan(1e-9);
     expect(h.lwl).toBeCloseTo(L, 9);

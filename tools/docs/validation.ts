@@ -14,13 +14,13 @@ import { solveRaos } from '../../src/hydro/frequency.js';
 import { blockDiagonal } from '../../src/hydro/massMatrix.js';
 import { solveCatenary } from '../../src/mooring/catenary.js';
 import { Hull } from '../../src/ship/Hull.js';
-import { hullHydrostatics, type Hydrostatics } from '../../src/ship/hydrostatics.js';
+import { hullHydrostatics } from '../../src/ship/hydrostatics.js';
 import { bargeCoefficients } from '../../src/motion/bargeCoefficients.js';
 import { jonswap } from '../../src/environment/spectra.js';
 import { freeDecay } from '../../tests/motion/fossenHelpers.js';
 import { compareRaos } from '../../tests/motion/raoComparison.js';
 import { comparedStiffnessEntries, stiffnessError, tensionErrors, type MoorPyFixture } from '../../tests/mooring/moorpyComparison.js';
-import { boxHull, prismHull, wigleyHull } from '../../tests/ship/analyticHulls.js';
+import { boxClosedForms, boxHull, prismClosedForms, prismHull, wigleyClosedForms, wigleyHull, type ClosedForm } from '../../tests/ship/analyticHulls.js';
 import { DNV_GAMMAS, dnvPeriods, jonswapHsRatio, NORMALISATION_GAMMAS, PM_CASE, pmMoments } from '../../tests/environment/spectraChecks.js';
 import { tolerance, type Tolerance } from './tolerances.js';
 import { cabs, carg } from '../../src/math/complex.js';
@@ -239,28 +239,26 @@ function hydrostaticsSection(): ValidationSection {
   const boxTol = tolerance('HYDROSTATICS', 'exactTable');
   const prismTol = boxTol;
   const wigleyTol = tolerance('HYDROSTATICS', 'wigley');
-  type Row = [keyof Hydrostatics, string, number];
-  const hulls: { name: string; formula: string; hull: Hull; draft: number; rows: Row[]; tolerance: Tolerance }[] = [];
+  const hulls: { name: string; formula: string; hull: Hull; draft: number; rows: ClosedForm[]; tolerance: Tolerance }[] = [];
   {
     const L = 42, B = 8, D = 4, T = 2;
     hulls.push({
       name: 'Box 42 × 8 × 4 m', formula: 'V = LBT, KB = T/2, BMt = B²/12T, BMl = L²/12T', hull: new Hull(boxHull(L, B, D)), draft: T, tolerance: boxTol,
-      rows: [['volume', 'LBT', L * B * T], ['kb', 'T/2', T / 2], ['bmt', 'B²/(12T)', (B * B) / (12 * T)], ['bml', 'L²/(12T)', (L * L) / (12 * T)], ['waterplaneArea', 'LB', L * B], ['lcb', 'L/2', L / 2], ['wettedArea', 'LB + 2(L + B)T', L * B + 2 * (L + B) * T], ['cb', '1', 1]],
+      rows: boxClosedForms(L, B, T),
     });
   }
   {
     const L = 20, B = 10, D = 4, T = 2.5;
-    const w = (B / 2) * (T / D);
     hulls.push({
       name: 'Triangular prism 20 × 10 × 4 m (V section)', formula: 'half-breadth b(z) = (B/2) z/D', hull: new Hull(prismHull(L, B, D)), draft: T, tolerance: prismTol,
-      rows: [['volume', 'L·w·T, w = (B/2)T/D', L * w * T], ['kb', '2T/3', (2 * T) / 3], ['bmt', '(2/3)w²/T', ((2 / 3) * w * w) / T], ['bml', 'L²/(12T)', (L ** 3 * 2 * w) / 12 / (L * w * T)], ['cb', '1/2', 0.5], ['cm', '1/2', 0.5], ['wettedArea', '2L√(T² + w²) + 2wT', 2 * L * Math.hypot(T, w) + 2 * w * T]],
+      rows: prismClosedForms(L, B, D, T),
     });
   }
   {
     const L = 100, B = 10, T = 6.25;
     hulls.push({
       name: 'Wigley hull 100 × 10 × 6.25 m, 41 × 81 offsets', formula: 'y = (B/2)(1 − (2x/L)²)(1 − (z′/T)²)', hull: new Hull(wigleyHull(L, B, T, 41, 81)), draft: T, tolerance: wigleyTol,
-      rows: [['volume', '(4/9)LBT', (4 / 9) * L * B * T], ['cb', '4/9', 4 / 9], ['cwp', '2/3', 2 / 3], ['cm', '2/3', 2 / 3], ['cp', '2/3', 2 / 3], ['kb', '5T/8', (5 * T) / 8], ['bmt', '3B²/(35T)', (3 * B * B) / (35 * T)], ['bml', '3L²/(40T)', (3 * L * L) / (40 * T)]],
+      rows: wigleyClosedForms(L, B, T),
     });
   }
   const comparisons: Comparison[] = [];
