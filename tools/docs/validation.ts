@@ -2,26 +2,28 @@
  * The validation page's numbers, computed at build time with the library (src/) on the same data and by the
  * same procedures the tests use: BEM `.4` files of data/, the MoorPy fixtures of tests/fixtures/moorpy/, the
  * analytic hulls of tests/ship/hydrostatics.test.ts, the free decay of tests/motion/fossen.test.ts and the
- * spectral moments of tests/environment/spectra.test.ts. Each comparison carries the tolerance read from the
- * test that enforces it (see tolerances.ts).
+ * spectral moments of tests/environment/spectra.test.ts. Each comparison carries the tolerance the test asserts,
+ * imported from the test's tolerances module (see tolerances.ts); the procedures shared with a test are imported
+ * from tests/ too (tests/motion/raoComparison.ts, tests/ship/analyticHulls.ts, tests/motion/fossenHelpers.ts).
  */
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { cabs, carg } from '../../src/math/complex.js';
 import { parseWamit4, readWamit } from '../../src/io/wamit.js';
 import { raoTableFromWamit4, type RaoTable } from '../../src/hydro/raoTable.js';
 import { solveRaos } from '../../src/hydro/frequency.js';
 import { blockDiagonal } from '../../src/hydro/massMatrix.js';
 import { solveCatenary } from '../../src/mooring/catenary/solution.js';
-import type { CatenaryInput } from '../../src/mooring/catenary/input.js';
 import { Hull } from '../../src/ship/Hull.js';
-import { hullHydrostatics, type Hydrostatics } from '../../src/ship/hydrostatics.js';
-import type { HullSpec } from '../../src/ship/spec.js';
-import { FossenModel } from '../../src/motion/fossen.js';
+import { hullHydrostatics } from '../../src/ship/hydrostatics.js';
 import { bargeCoefficients } from '../../src/motion/bargeCoefficients.js';
-import { bretschneiderSpectrum, jonswap, jonswapSpectrum, spectralMoments } from '../../src/environment/spectra.js';
-import { add6, effectiveInertia, peakMagnitudes, upCrossings } from '../../tests/motion/fossenHelpers.js';
-import { readTolerance, type Tolerance, type ToleranceSource } from './tolerances.js';
+import { jonswap } from '../../src/environment/spectra.js';
+import { freeDecay } from '../../tests/motion/fossenHelpers.js';
+import { compareRaos } from '../../tests/motion/raoComparison.js';
+import { comparedStiffnessEntries, stiffnessError, tensionErrors, type MoorPyFixture } from '../../tests/mooring/moorpyComparison.js';
+import { boxClosedForms, boxHull, prismClosedForms, prismHull, wigleyClosedForms, wigleyHull, type ClosedForm } from '../../tests/ship/analyticHulls.js';
+import { DNV_GAMMAS, dnvPeriods, jonswapHsRatio, NORMALISATION_GAMMAS, PM_CASE, pmMoments } from '../../tests/environment/spectraChecks.js';
+import { tolerance, type Tolerance } from './tolerances.js';
+import { cabs, carg } from '../../src/math/complex.js';
 import type { PlotSpec } from './svgPlot.js';
 import { bemSection } from './bemValidation.js';
 
@@ -61,57 +63,11 @@ const DEG = 180 / Math.PI;
 const DOF_NAMES = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'];
 const COLORS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#8c564b'];
 
-function tol(root: string, file: string, pattern: RegExp, kind: ToleranceSource['kind'] = 'lessThan'): Tolerance {
-  return readTolerance(root, { file, pattern, kind });
-}
 
 // ------------------------------------------------------------------------------------------------------------
 // Coupled RAOs against the BEM .4 files
 
 interface CaseJson { bodies: { name: string; mass_matrix: number[][] }[]; rho: number; g: number }
-
-/**
- * The comparison of tests/motion/frequency.test.ts: largest relative |ξ| error and phase error [deg] over the
- * entries above 1 % of each DOF's maximum (smaller entries are numerical noise of the BEM run).
- */
-export function compareRaos(solved: RaoTable, reference: RaoTable, headingFilter?: (heading: number) => boolean): { amplitude: number; phaseDeg: number; checked: number; whereAmplitude: string; wherePhase: string } {
-  let amplitude = 0;
-  let phaseDeg = 0;
-  let checked = 0;
-  let whereAmplitude = '';
-  let wherePhase = '';
-  for (let dof = 0; dof < reference.dofCount; dof++) {
-    let max = 0;
-    for (let ip = 0; ip < reference.periods.length; ip++) for (let ih = 0; ih < reference.headings.length; ih++) max = Math.max(max, cabs(reference.value(ip, ih, dof)));
-    for (let ip = 0; ip < reference.periods.length; ip++) {
-      for (let ih = 0; ih < reference.headings.length; ih++) {
-        if (headingFilter && !headingFilter(reference.headings[ih]!)) continue;
-        const r = reference.value(ip, ih, dof);
-        if (cabs(r) <= 0.01 * max) continue;
-        const s = solved.value(ip, ih, dof);
-        checked++;
-        const where = `T = ${reference.periods[ip]} s, β = ${(reference.headings[ih]! * DEG).toFixed(0)}°, ${dofLabel(dof, reference.dofCount)}`;
-        const a = Math.abs(cabs(s) - cabs(r)) / cabs(r);
-        if (a > amplitude) {
-          amplitude = a;
-          whereAmplitude = where;
-        }
-        const d = (carg(s) - carg(r)) * DEG;
-        const p = Math.abs(((d + 540) % 360) - 180);
-        if (p > phaseDeg) {
-          phaseDeg = p;
-          wherePhase = where;
-        }
-      }
-    }
-  }
-  return { amplitude, phaseDeg, checked, whereAmplitude, wherePhase };
-}
-
-function dofLabel(dof: number, dofCount: number): string {
-  const name = DOF_NAMES[dof % 6]!;
-  return dofCount > 6 ? `${name} ${Math.floor(dof / 6) + 1}` : name;
-}
 
 function raoSection(root: string): ValidationSection {
   const cases = [
@@ -119,9 +75,8 @@ function raoSection(root: string): ValidationSection {
     { name: 'suezmax', title: 'Suezmax alone' },
     { name: 'side-by-side', title: 'FPSO + Suezmax side by side (12 DOF)' },
   ];
-  const file = 'tests/motion/frequency.test.ts';
-  const ampTol = tol(root, file, /expect\(amplitude\)\.toBeLessThan\(([^)]+)\)/);
-  const phaseTol = tol(root, file, /expect\(phaseDeg\)\.toBeLessThan\(([^)]+)\)/);
+  const ampTol = tolerance('RAO_VS_BEM', 'amplitude');
+  const phaseTol = tolerance('RAO_VS_BEM', 'phaseDeg');
   const comparisons: Comparison[] = [];
   const plotGroups: { heading: string; plots: PlotSpec[] }[] = [];
   const rows: string[][] = [];
@@ -195,10 +150,6 @@ function pct(v: number): string {
 // ------------------------------------------------------------------------------------------------------------
 // Catenary against MoorPy
 
-interface MoorPyFixture {
-  input: CatenaryInput;
-  moorpy: { profileCode: number; fairleadHorizontal: number; fairleadVertical: number; anchorHorizontal: number; anchorVertical: number; lengthOnSeabed: number; stiffness: number[][] };
-}
 
 const MOORPY_PROFILES: Record<number, string> = {
   0: 'on the seabed / slack (0)',
@@ -211,9 +162,8 @@ const MOORPY_PROFILES: Record<number, string> = {
 
 function catenarySection(root: string): ValidationSection {
   const doc = JSON.parse(readFileSync(resolve(root, 'tests/fixtures/moorpy/catenary.json'), 'utf8')) as { cases: MoorPyFixture[]; moorpy_version?: string; generator?: string };
-  const file = 'tests/mooring/moorpy.test.ts';
-  const tensionTol = tol(root, file, /expect\(worstH\)\.toBeLessThan\(([^)]+)\)/);
-  const stiffnessTol = tol(root, file, /toBeLessThan\(([0-9.e-]+) \* Math\.max\(Math\.abs\(theirs\)/);
+  const tensionTol = tolerance('MOORPY', 'tension');
+  const stiffnessTol = tolerance('MOORPY', 'stiffness');
   let worstH = 0, worstV = 0, worstK = 0;
   let whereH = '', whereV = '', whereK = '';
   let countT = 0, countK = 0;
@@ -221,9 +171,7 @@ function catenarySection(root: string): ValidationSection {
   const parity = { hm: [] as number[], ho: [] as number[], vm: [] as number[], vo: [] as number[], km: [] as number[], ko: [] as number[] };
   doc.cases.forEach(({ input, moorpy }, index) => {
     const sol = solveCatenary(input);
-    const scale = Math.hypot(moorpy.fairleadHorizontal, moorpy.fairleadVertical) + 1e-9 * input.weight * input.length;
-    const errH = Math.abs(sol.fairleadHorizontal - moorpy.fairleadHorizontal) / Math.max(Math.abs(moorpy.fairleadHorizontal), 1e-3 * scale);
-    const errV = Math.abs(sol.fairleadVertical - moorpy.fairleadVertical) / Math.max(Math.abs(moorpy.fairleadVertical), 1e-3 * scale);
+    const { h: errH, v: errV } = tensionErrors(sol, { input, moorpy });
     const p = byProfile.get(moorpy.profileCode) ?? { n: 0, h: 0, v: 0, k: 0 };
     p.n++;
     const where = `case ${index} (${MOORPY_PROFILES[moorpy.profileCode] ?? moorpy.profileCode})`;
@@ -243,17 +191,11 @@ function catenarySection(root: string): ValidationSection {
       parity.vm.push(moorpy.fairleadVertical);
       parity.vo.push(sol.fairleadVertical);
     }
-    // Stiffness entries compared as in the test: all four where both codes solve the same equations.
+    // Stiffness entries compared as in the test: where both codes solve the same equations.
     const k = sol.stiffness;
     const m = moorpy.stiffness;
-    const kScale = Math.max(Math.abs(m[0]![0]!), Math.abs(m[1]![1]!));
-    const entries: [number, number][] = [];
-    if ([1, 2, 3].includes(moorpy.profileCode)) for (let i = 0; i < 2; i++) for (let j = 0; j < 2; j++) entries.push([i, j]);
-    else if (moorpy.profileCode === 4 || moorpy.profileCode === 6) entries.push([1, 1]);
-    else if (moorpy.profileCode === 0 && input.seabedFriction === 0 && moorpy.fairleadHorizontal > 0) entries.push([0, 0]);
-    for (const [i, j] of entries) {
-      const theirs = m[i]![j]!;
-      const e = Math.abs(k[i]![j]! - theirs) / Math.max(Math.abs(theirs), 1e-3 * kScale);
+    for (const [i, j] of comparedStiffnessEntries({ input, moorpy })) {
+      const e = stiffnessError(sol, { input, moorpy }, i, j);
       countK++;
       if (e > worstK) { worstK = e; whereK = `${where}, K[${i}][${j}]`; }
       p.k = Math.max(p.k, e);
@@ -278,7 +220,7 @@ function catenarySection(root: string): ValidationSection {
     ],
     comparisons: [
       { name: 'Fairlead horizontal tension H', worst: worstH, unit: 'relative', where: whereH, count: countT, tolerance: tensionTol },
-      { name: 'Fairlead vertical tension V', worst: worstV, unit: 'relative', where: whereV, count: doc.cases.length, tolerance: tol(root, file, /expect\(worstV\)\.toBeLessThan\(([^)]+)\)/) },
+      { name: 'Fairlead vertical tension V', worst: worstV, unit: 'relative', where: whereV, count: doc.cases.length, tolerance: tensionTol },
       { name: 'Fairlead stiffness entries', worst: worstK, unit: 'relative', where: whereK, count: countK, tolerance: stiffnessTol },
     ],
     plots: [
@@ -293,49 +235,30 @@ function catenarySection(root: string): ValidationSection {
 // ------------------------------------------------------------------------------------------------------------
 // Hydrostatics of analytic hulls (the hulls of tests/ship/hydrostatics.test.ts)
 
-function boxHull(L: number, B: number, D: number): HullSpec {
-  return { attributes: { LOA: L, BOA: B, Depth: D, APP: 0 }, halfBreadths: { waterlines: [0, 1], stations: [0, 1], table: [[1, 1], [1, 1]] } };
-}
-
-function prismHull(L: number, B: number, D: number): HullSpec {
-  return { attributes: { LOA: L, BOA: B, Depth: D }, halfBreadths: { waterlines: [0, 1], stations: [0, 1], table: [[0, 0], [1, 1]] } };
-}
-
-/** Wigley hull y = (B/2)(1 − (2x/L)²)(1 − (z'/T)²), tabulated on nWl × nSt offsets up to the waterline. */
-function wigleyHull(L: number, B: number, T: number, nWl: number, nSt: number): HullSpec {
-  const waterlines = Array.from({ length: nWl }, (_, i) => i / (nWl - 1));
-  const stations = Array.from({ length: nSt }, (_, j) => j / (nSt - 1));
-  const table = waterlines.map((w) => stations.map((s) => (1 - (2 * s - 1) ** 2) * (1 - (1 - w) ** 2)));
-  return { attributes: { LOA: L, BOA: B, Depth: T }, halfBreadths: { waterlines, stations, table } };
-}
-
-function hydrostaticsSection(root: string): ValidationSection {
-  const file = 'tests/ship/hydrostatics.test.ts';
-  const boxTol = tol(root, file, /expect\(rel\(h\.volume, L \* B \* T\)\)\.toBeLessThan\(([^)]+)\)/);
-  const prismTol = tol(root, file, /expect\(rel\(h\.volume, L \* w \* T\)\)\.toBeLessThan\(([^)]+)\)/);
-  const wigleyTol = tol(root, file, /expect\(rel\(h\.cb, 4 \/ 9\)\)\.toBeLessThan\(([^)]+)\)/);
-  type Row = [keyof Hydrostatics, string, number];
-  const hulls: { name: string; formula: string; hull: Hull; draft: number; rows: Row[]; tolerance: Tolerance }[] = [];
+function hydrostaticsSection(): ValidationSection {
+  const boxTol = tolerance('HYDROSTATICS', 'exactTable');
+  const prismTol = boxTol;
+  const wigleyTol = tolerance('HYDROSTATICS', 'wigley');
+  const hulls: { name: string; formula: string; hull: Hull; draft: number; rows: ClosedForm[]; tolerance: Tolerance }[] = [];
   {
     const L = 42, B = 8, D = 4, T = 2;
     hulls.push({
       name: 'Box 42 × 8 × 4 m', formula: 'V = LBT, KB = T/2, BMt = B²/12T, BMl = L²/12T', hull: new Hull(boxHull(L, B, D)), draft: T, tolerance: boxTol,
-      rows: [['volume', 'LBT', L * B * T], ['kb', 'T/2', T / 2], ['bmt', 'B²/(12T)', (B * B) / (12 * T)], ['bml', 'L²/(12T)', (L * L) / (12 * T)], ['waterplaneArea', 'LB', L * B], ['lcb', 'L/2', L / 2], ['wettedArea', 'LB + 2(L + B)T', L * B + 2 * (L + B) * T], ['cb', '1', 1]],
+      rows: boxClosedForms(L, B, T),
     });
   }
   {
     const L = 20, B = 10, D = 4, T = 2.5;
-    const w = (B / 2) * (T / D);
     hulls.push({
       name: 'Triangular prism 20 × 10 × 4 m (V section)', formula: 'half-breadth b(z) = (B/2) z/D', hull: new Hull(prismHull(L, B, D)), draft: T, tolerance: prismTol,
-      rows: [['volume', 'L·w·T, w = (B/2)T/D', L * w * T], ['kb', '2T/3', (2 * T) / 3], ['bmt', '(2/3)w²/T', ((2 / 3) * w * w) / T], ['bml', 'L²/(12T)', (L ** 3 * 2 * w) / 12 / (L * w * T)], ['cb', '1/2', 0.5], ['cm', '1/2', 0.5], ['wettedArea', '2L√(T² + w²) + 2wT', 2 * L * Math.hypot(T, w) + 2 * w * T]],
+      rows: prismClosedForms(L, B, D, T),
     });
   }
   {
     const L = 100, B = 10, T = 6.25;
     hulls.push({
       name: 'Wigley hull 100 × 10 × 6.25 m, 41 × 81 offsets', formula: 'y = (B/2)(1 − (2x/L)²)(1 − (z′/T)²)', hull: new Hull(wigleyHull(L, B, T, 41, 81)), draft: T, tolerance: wigleyTol,
-      rows: [['volume', '(4/9)LBT', (4 / 9) * L * B * T], ['cb', '4/9', 4 / 9], ['cwp', '2/3', 2 / 3], ['cm', '2/3', 2 / 3], ['cp', '2/3', 2 / 3], ['kb', '5T/8', (5 * T) / 8], ['bmt', '3B²/(35T)', (3 * B * B) / (35 * T)], ['bml', '3L²/(40T)', (3 * L * L) / (40 * T)]],
+      rows: wigleyClosedForms(L, B, T),
     });
   }
   const comparisons: Comparison[] = [];
@@ -380,44 +303,16 @@ function hydrostaticsSection(root: string): ValidationSection {
 // ------------------------------------------------------------------------------------------------------------
 // Free decay against the analytic damped oscillator
 
-function decaySection(root: string): ValidationSection {
-  const file = 'tests/motion/fossen.test.ts';
-  const periodTol = readTightest(root, file, /Math\.abs\(measuredPeriod \/ dampedPeriod - 1\)\)\.toBeLessThan\(([^)]+)\)/g);
-  const decrementTol = readTightest(root, file, /Math\.abs\(measuredDecrement \/ logDecrement - 1\)\)\.toBeLessThan\(([^)]+)\)/g);
+function decaySection(): ValidationSection {
+  const periodTol = tolerance('FREE_DECAY', 'period');
+  const decrementTol = tolerance('FREE_DECAY', 'decrement');
   const zeta = 0.05;
   const coefficients = bargeCoefficients({ length: 100, beam: 20, draft: 5, kg: 6, radiiOfGyration: [7, 26, 27], dampingRatios: [0, 0, zeta, zeta, zeta, 0] });
-  const total = add6(coefficients.mass, coefficients.addedMass);
   const comparisons: Comparison[] = [];
   const plots: PlotSpec[] = [];
   const rows: string[][] = [];
   for (const { dof, name, initial } of [{ dof: 2, name: 'heave', initial: 0.5 }, { dof: 3, name: 'roll', initial: 0.05 }, { dof: 4, name: 'pitch', initial: 0.01 }]) {
-    const model = new FossenModel(coefficients);
-    const pose = [0, 0, 0, 0, 0, 0];
-    pose[dof] = initial;
-    model.setState({ pose, velocity: [0, 0, 0, 0, 0, 0] });
-    const dt = 0.02;
-    const samples: number[] = [model.pose[dof]!];
-    for (let k = 0; k < 3000; k++) {
-      model.advance(dt);
-      samples.push(model.pose[dof]!);
-    }
-    // Single-mode oscillator: surge, sway and yaw have no restoring and keep zero momentum.
-    const m = effectiveInertia(total, dof, [0, 1, 5]);
-    const c = coefficients.restoring[dof]![dof]!;
-    const b = coefficients.damping[dof]![dof]!;
-    const wn = Math.sqrt(c / m);
-    const z = b / (2 * Math.sqrt(c * m));
-    const wd = wn * Math.sqrt(1 - z * z);
-    const dampedPeriod = (2 * Math.PI) / wd;
-    const logDecrement = (2 * Math.PI * z) / Math.sqrt(1 - z * z);
-    // x(t) = x0 e^{−ζωn t} (cos ωd t + ζ/√(1−ζ²) sin ωd t): released from rest at x0.
-    const exact = (t: number): number => initial * Math.exp(-z * wn * t) * (Math.cos(wd * t) + (z / Math.sqrt(1 - z * z)) * Math.sin(wd * t));
-    const crossings = upCrossings(samples, dt);
-    const periods = crossings.slice(1).map((t, i) => t - crossings[i]!);
-    const measuredPeriod = periods.reduce((s, v) => s + v, 0) / periods.length;
-    const peaks = peakMagnitudes(samples).filter((p) => p > 1e-3 * initial);
-    const decrements = peaks.slice(2, 10).map((p, k) => Math.log(peaks[k]! / p));
-    const measuredDecrement = decrements.reduce((s, v) => s + v, 0) / decrements.length;
+    const { dt, samples, dampedPeriod, logDecrement, periods, measuredPeriod, decrements, measuredDecrement, exact } = freeDecay(coefficients, dof, initial);
     let curve = 0;
     samples.forEach((x, i) => { curve = Math.max(curve, Math.abs(x - exact(i * dt))); });
     const ePeriod = Math.abs(measuredPeriod / dampedPeriod - 1);
@@ -451,84 +346,47 @@ function decaySection(root: string): ValidationSection {
   };
 }
 
-/** The smallest of several `toBeLessThan` bounds on the same quantity (the test asserts all of them). */
-function readTightest(root: string, file: string, pattern: RegExp): Tolerance {
-  let text = '';
-  try {
-    text = readFileSync(resolve(root, file), 'utf8');
-  } catch {
-    return { value: NaN, file, line: 0, assertion: '' };
-  }
-  let best: Tolerance = { value: NaN, file, line: 0, assertion: '' };
-  for (const match of text.matchAll(pattern)) {
-    const value = Number(match[1]);
-    if (Number.isFinite(value) && !(value >= best.value)) best = { value, file, line: text.slice(0, match.index).split('\n').length, assertion: match[0] };
-  }
-  return best;
-}
-
 // ------------------------------------------------------------------------------------------------------------
 // Spectral moments
 
-const GAMMA_3_4 = 1.2254167024651776; // Γ(3/4), Abramowitz & Stegun table 6.1
-
-function trapezoid(f: (x: number) => number, a: number, b: number, n: number): number {
-  const h = (b - a) / n;
-  let s = 0.5 * (f(a) + f(b));
-  for (let i = 1; i < n; i++) s += f(a + i * h);
-  return s * h;
-}
-
-function spectraSection(root: string): ValidationSection {
-  const file = 'tests/environment/spectra.test.ts';
+function spectraSection(): ValidationSection {
   const comparisons: Comparison[] = [];
   const rows: string[][] = [];
   // Pierson–Moskowitz moments against m_n = Hs²/16 · ωpⁿ (5/4)^{n/4} Γ(1 − n/4).
-  const hs = 2.5, tp = 9, wp = (2 * Math.PI) / tp;
-  const m = spectralMoments(bretschneiderSpectrum({ hs, tp }), { omegaMin: 0.3 * wp, omegaMax: 400 * wp, intervals: 400_000 });
-  const m0 = (hs * hs) / 16;
-  const exact = [m0, m0 * wp * 1.25 ** 0.25 * GAMMA_3_4, m0 * wp * wp * Math.sqrt(1.25) * Math.sqrt(Math.PI)];
-  const got = [m.m0, m.m1, m.m2];
-  const patterns = [/expect\(m\.m0 \/ m0\)\.toBeCloseTo\(1, (\d+)\)/, /expect\(m\.m1 \/ \(m0 \* wp \* 1\.25 \*\* 0\.25 \* GAMMA_3_4\)\)\.toBeCloseTo\(1, (\d+)\)/, /expect\(m\.m2 \/ \(m0 \* wp \* wp \* Math\.sqrt\(1\.25\) \* SQRT_PI\)\)\.toBeCloseTo\(1, (\d+)\)/];
+  const { hs, tp } = PM_CASE;
+  const { computed: got, exact } = pmMoments();
+  const bounds = [tolerance('SPECTRA', 'moment01'), tolerance('SPECTRA', 'moment01'), tolerance('SPECTRA', 'moment2')];
   ['m₀ = Hs²/16', 'm₁ = m₀ωp(5/4)^{1/4}Γ(3/4)', 'm₂ = m₀ωp²(5/4)^{1/2}√π'].forEach((label, n) => {
     const e = Math.abs(got[n]! / exact[n]! - 1);
-    comparisons.push({ name: `Pierson–Moskowitz (Hs ${hs} m, Tp ${tp} s) ${label}`, worst: e, unit: 'relative', where: `ω from 0.3ωp to 400ωp`, count: 1, tolerance: tol(root, file, patterns[n]!, 'closeTo') });
+    comparisons.push({ name: `Pierson–Moskowitz (Hs ${hs} m, Tp ${tp} s) ${label}`, worst: e, unit: 'relative', where: `ω from 0.3ωp to 400ωp`, count: 1, tolerance: bounds[n]! });
     rows.push([`PM ${label}`, got[n]!.toPrecision(8), exact[n]!.toPrecision(8), e.toExponential(1)]);
   });
   // JONSWAP normalisation: 4√m0 = Hs for every γ.
   let worstHs = 0, whereHs = '';
-  const gammas = [1, 1.5, 2, 3.3, 5, 7, 10];
-  for (const gamma of gammas) {
-    const h = 3.7, t = 9.3, w = (2 * Math.PI) / t;
-    const mm = trapezoid((x) => jonswap(x, { hs: h, tp: t, gamma }), 0.2 * w, 60 * w, 30_000);
-    const e = Math.abs((4 * Math.sqrt(mm)) / h - 1);
-    rows.push([`JONSWAP γ = ${gamma}: 4√m₀ / Hs`, ((4 * Math.sqrt(mm)) / h).toPrecision(8), '1', e.toExponential(1)]);
+  for (const gamma of NORMALISATION_GAMMAS) {
+    const ratio = jonswapHsRatio(gamma);
+    const e = Math.abs(ratio - 1);
+    rows.push([`JONSWAP γ = ${gamma}: 4√m₀ / Hs`, ratio.toPrecision(8), '1', e.toExponential(1)]);
     if (e > worstHs) { worstHs = e; whereHs = `γ = ${gamma}`; }
   }
-  comparisons.push({ name: 'JONSWAP normalisation 4√m₀ = Hs', worst: worstHs, unit: 'relative', where: whereHs, count: gammas.length, tolerance: tol(root, file, /expect\(4 \* Math\.sqrt\(m0\) \/ hs\)\.toBeCloseTo\(1, (\d+)\)/, 'closeTo') });
+  comparisons.push({ name: 'JONSWAP normalisation 4√m₀ = Hs', worst: worstHs, unit: 'relative', where: whereHs, count: NORMALISATION_GAMMAS.length, tolerance: tolerance('SPECTRA', 'normalisation') });
   // Mean and zero-crossing periods against the DNV-RP-C205 fits.
   let worstT = 0, whereT = '';
-  for (const gamma of [1, 2, 3.3, 5, 7]) {
-    const t = 10;
-    const s = jonswapSpectrum({ hs: 2, tp: t, gamma });
-    const mm = spectralMoments(s, { omegaMin: 0.1 * s.omegaMin, omegaMax: (40 * (2 * Math.PI)) / t, intervals: 200_000 });
-    const tz = 2 * Math.PI * Math.sqrt(mm.m0 / mm.m2);
-    const t1 = (2 * Math.PI * mm.m0) / mm.m1;
-    const tzFit = t * (0.6673 + 0.05037 * gamma - 0.00623 * gamma ** 2 + 0.0003341 * gamma ** 3);
-    const t1Fit = t * (0.7303 + 0.04936 * gamma - 0.006556 * gamma ** 2 + 0.000361 * gamma ** 3);
+  for (const gamma of DNV_GAMMAS) {
+    const { tz, tzFit, t1, t1Fit } = dnvPeriods(gamma);
     for (const [label, a, b] of [['Tz', tz, tzFit], ['T1', t1, t1Fit]] as const) {
       const e = Math.abs(a / b - 1);
       rows.push([`JONSWAP γ = ${gamma}, Tp 10 s: ${label} vs DNV-RP-C205 fit`, `${a.toFixed(4)} s`, `${b.toFixed(4)} s`, e.toExponential(1)]);
       if (e > worstT) { worstT = e; whereT = `${label}, γ = ${gamma}`; }
     }
   }
-  comparisons.push({ name: 'JONSWAP Tz and T1 against DNV-RP-C205 eq. 3.5.5.8 fits', worst: worstT, unit: 'relative', where: whereT, count: 10, tolerance: tol(root, file, /expect\(Math\.abs\(tz \/ tzFit - 1\)\)\.toBeLessThan\(([^)]+)\)/) });
+  comparisons.push({ name: 'JONSWAP Tz and T1 against DNV-RP-C205 eq. 3.5.5.8 fits', worst: worstT, unit: 'relative', where: whereT, count: 2 * DNV_GAMMAS.length, tolerance: tolerance('SPECTRA', 'dnvPeriodFits') });
   const omegas = Array.from({ length: 240 }, (_, i) => 0.2 + (i * 1.8) / 239);
   return {
     id: 'spectra',
     title: 'Wave spectra and their moments',
     intro: [
-      'spectralMoments integrates a spectrum by the composite Simpson rule. The Pierson–Moskowitz moments have closed forms; JONSWAP is normalised so that 4√m₀ = Hs for any γ (checked here with an independent trapezoidal rule on the raw jonswap function), and its mean and zero-crossing periods follow DNV-RP-C205’s polynomial fits to within their stated accuracy. These are the checks of tests/environment/spectra.test.ts. A `toBeCloseTo(1, d)` assertion means |ratio − 1| < 10^−d/2.',
+      'spectralMoments integrates a spectrum by the composite Simpson rule. The Pierson–Moskowitz moments have closed forms; JONSWAP is normalised so that 4√m₀ = Hs for any γ (checked here with an independent trapezoidal rule on the raw jonswap function), and its mean and zero-crossing periods follow DNV-RP-C205’s polynomial fits to within their stated accuracy. These are the checks of tests/environment/spectra.test.ts.',
     ],
     comparisons,
     plots: [{
@@ -541,5 +399,5 @@ function spectraSection(root: string): ValidationSection {
 
 /** Computes every section (a few seconds: it solves the three BEM cases, integrates three decays and runs the panel method on the PSV). */
 export function computeValidation(root: string): ValidationReport {
-  return { sections: [raoSection(root), catenarySection(root), hydrostaticsSection(root), decaySection(root), spectraSection(root), bemSection(root)] };
+  return { sections: [raoSection(root), catenarySection(root), hydrostaticsSection(), decaySection(), spectraSection(), bemSection(root)] };
 }
