@@ -393,7 +393,6 @@ export {
   CHANNEL_FORMS,
   ChannelProblem,
   classifyChannel,
-  splitHeaderCell,
   unitFactor,
   unitsOf,
   type ChannelKind,
@@ -406,7 +405,6 @@ export {
   findSegments,
   MeasurementBuffer,
   MeasurementRecord,
-  medianStep,
   type MeasuredBody,
   type MeasuredSeries,
   type MeasurementRecordData,
@@ -414,7 +412,7 @@ export {
   type SeaStateInput,
   type SeaStateInputOptions,
 } from './twin/record.js';
-export { readMeasurementCsv, splitCsvLine, type CsvCell, type MeasurementCsvOptions } from './twin/csv.js';
+export { readMeasurementCsv, type CsvCell, type MeasurementCsvOptions } from './twin/csv.js';
 export {
   MeasurementStream,
   type MeasurementStreamOptions,
@@ -426,18 +424,8 @@ export {
 } from './twin/stream.js';
 
 // --- twin: sea-state estimation ---
-export {
-  detrend,
-  fft,
-  nextPowerOfTwo,
-  spectralWindow,
-  TwinError,
-  welchCrossSpectra,
-  type CrossSpectra,
-  type DetrendKind,
-  type WelchOptions,
-  type WindowKind,
-} from './twin/spectral.js';
+export { detrend, spectralWindow, type CrossSpectra, type DetrendKind, type WelchOptions, type WindowKind } from './math/welch.js';
+export { TwinError, welchCrossSpectra } from './twin/spectral.js';
 export {
   estimateSeaState,
   type DirectionalEstimate,

@@ -11,7 +11,7 @@
 import { encounterFrequency } from '../environment/waves.js';
 import type { Environment } from '../environment/environment.js';
 import type { RaoTable } from '../hydro/raoTable.js';
-import { spectralWindow, type WindowKind } from './spectral.js';
+import { spectralWindow, type WindowKind } from '../math/welch.js';
 
 /** Histogram refinement relative to the Welch resolution. */
 const REFINE = 4;

@@ -10,9 +10,9 @@ import {
   WamitParseError,
   jensenMotions,
   readMeasurementCsv,
-  splitCsvLine,
   type HydroWarning,
 } from '../../src/index.js';
+import { splitCsvLine } from '../../src/twin/csv.js';
 import { thrown } from '../helpers/thrown.js';
 
 const DEG = Math.PI / 180;

@@ -2,7 +2,8 @@
 // missing values, the conversion to estimateSeaState's { time, channels } shape (one segment, optional last
 // window, measured DOFs only), and the live ring buffer (wrap-around, snapshot of the last seconds).
 import { describe, expect, it } from 'vitest';
-import { classifyChannel, findSegments, MeasurementBuffer, MeasurementRecord, medianStep, VesselHydroError, type MeasurementChannel } from '../../src/index.js';
+import { classifyChannel, findSegments, MeasurementBuffer, MeasurementRecord, VesselHydroError, type MeasurementChannel } from '../../src/index.js';
+import { medianStep } from '../../src/twin/record.js';
 import { thrown } from '../helpers/thrown.js';
 
 function channel(name: string, unit: string): MeasurementChannel {

@@ -3,7 +3,7 @@
  * row scaled by a weight (first 1/√(max Φᵢᵢ · max Φⱼⱼ) of the measured autospectra, then the reweighting of the
  * iteratively reweighted least squares).
  */
-import type { CrossSpectra } from '../spectral.js';
+import type { CrossSpectra } from '../../math/welch.js';
 
 /** Component q of a bin: channels i, j and the part of Φᵢⱼ (as `ResponseModel.pairs`). */
 export type ComponentPair = readonly [number, number, 'auto' | 're' | 'im'];
