@@ -425,7 +425,8 @@ export {
 
 // --- twin: sea-state estimation ---
 export { detrend, spectralWindow, type CrossSpectra, type DetrendKind, type WelchOptions, type WindowKind } from './math/welch.js';
-export { TwinError, welchCrossSpectra } from './twin/spectral.js';
+export { TwinError } from './twin/errors.js';
+export { welchCrossSpectra } from './twin/spectral.js';
 export {
   estimateSeaState,
   type DirectionalEstimate,

@@ -5,7 +5,8 @@
  * `statisticsFromMoments` — the same numbers `responseStatistics` gives for a modelled sea state.
  */
 import { momentsOfTable, statisticsFromMoments, type ResponseStatistics } from '../motion/response.js';
-import { TwinError, welchCrossSpectra } from './spectral.js';
+import { TwinError } from './errors.js';
+import { welchCrossSpectra } from './spectral.js';
 
 function sampleInterval(where: string, time: ArrayLike<number>): number {
   const n = time.length;

@@ -4,7 +4,7 @@
  * library's own export reads back — then one row per sample. Lines starting with `#` (before or between rows)
  * are comments; blank lines are skipped. Values are converted to SI once, here (deg → rad, mm → m, kN → N …).
  *
- * What is an error (the file is refused with a {@link WamitParseError} naming file, line and column) and what is a
+ * What is an error (the file is refused with a {@link TwinError} naming file, line and column) and what is a
  * warning (reported through `onWarning`, the record keeps what it can, nothing is invented):
  * - errors: no header, a first column that is not the time, an unknown or wrong unit, an unknown or repeated
  *   channel name, a row with the wrong number of cells, a cell that is not a number, a time that is missing,
@@ -14,10 +14,11 @@
  *   record is split into segments there — never interpolated across), and, with `unknownChannels: 'ignore'`, each
  *   skipped column.
  */
-import { WamitParseError, isNumberToken, parseFortranNumber } from '../io/text.js';
+import { isNumberToken, parseFortranNumber } from '../io/text.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
 import { ChannelProblem, classifyChannel, splitHeaderCell, unitFactor, unitsOf, type MeasurementChannel } from './channels.js';
 import { DEFAULT_GAP_TOLERANCE, MeasurementRecord, medianStep } from './record.js';
+import { TwinError } from './errors.js';
 
 /** Options of {@link readMeasurementCsv}. */
 export interface MeasurementCsvOptions {
@@ -83,11 +84,11 @@ export function splitCsvLine(line: string): CsvCell[] | undefined {
 }
 
 /** The time column's header: `time` or `t` with a time unit. */
-function timeFactor(cell: CsvCell, fail: (code: string, reason: string, column: number) => never): number {
+function timeFactor(cell: CsvCell, fail: (what: string, reason: string, column: number) => never): number {
   const { name, unit } = splitHeaderCell(cell.text);
-  if (!/^(?:time|t)$/i.test(name)) fail('twin.csv-header', `column 1 is '${cell.text}'; the first column must be the sample time, e.g. 'time [s]'.`, cell.column);
+  if (!/^(?:time|t)$/i.test(name)) fail('csv-header', `column 1 is '${cell.text}'; the first column must be the sample time, e.g. 'time [s]'.`, cell.column);
   const known = unit === undefined ? undefined : unitFactor(unit);
-  if (!known || known.quantity !== 'time') fail('twin.unknown-unit', `the time column's unit is '${unit ?? ''}'; use one of ${unitsOf('time').join(', ')} ('time [s]').`, cell.column);
+  if (!known || known.quantity !== 'time') fail('unknown-unit', `the time column's unit is '${unit ?? ''}'; use one of ${unitsOf('time').join(', ')} ('time [s]').`, cell.column);
   return known!.factor;
 }
 
@@ -109,7 +110,7 @@ class WarningLimiter {
 
 /**
  * Reads a measurement record from CSV text (see the module comment for the format, the errors and the warnings).
- * @throws WamitParseError with code `twin.csv-empty`, `twin.csv-header`, `twin.unknown-unit`, `twin.wrong-unit`,
+ * @throws TwinError with code `twin.csv-empty`, `twin.csv-header`, `twin.unknown-unit`, `twin.wrong-unit`,
  *   `twin.missing-unit`, `twin.unknown-channel`, `twin.duplicate-channel`, `twin.csv-quote`, `twin.csv-columns`,
  *   `twin.csv-number`, `twin.csv-order` or `twin.csv-duplicate`, naming the file, the line and the column
  */
@@ -118,8 +119,9 @@ export function readMeasurementCsv(text: string, options: MeasurementCsvOptions 
   const warnings = new WarningLimiter(options.onWarning ?? ignoreWarnings, options.maxWarningsPerKind ?? 10, fileName);
   const gapTolerance = options.gapTolerance ?? DEFAULT_GAP_TOLERANCE;
   let lineNumber = 0;
-  const fail = (code: string, reason: string, column?: number): never => {
-    throw new WamitParseError(fileName, lineNumber, reason, { code, ...(column !== undefined && { column }) });
+  /** Refuses the file at the current line with `twin.<what>`. */
+  const fail = (what: string, reason: string, column?: number): never => {
+    throw TwinError.inFile(what, fileName, lineNumber, reason, column);
   };
   const lines = text.split(/\r\n|\n|\r/);
   if (lines.length > 0 && lines[0]!.charCodeAt(0) === 0xfeff) lines[0] = lines[0]!.slice(1);
@@ -139,7 +141,7 @@ export function readMeasurementCsv(text: string, options: MeasurementCsvOptions 
     const trimmed = raw.trim();
     if (trimmed === '' || trimmed.startsWith('#')) continue;
     const cells = splitCsvLine(raw);
-    if (!cells) fail('twin.csv-quote', 'a quoted cell is not closed; close the quote (write "" for a quote inside a quoted cell).', raw.indexOf('"') + 1);
+    if (!cells) fail('csv-quote', 'a quoted cell is not closed; close the quote (write "" for a quote inside a quoted cell).', raw.indexOf('"') + 1);
     if (!header) {
       header = cells!;
       headerLine = lineNumber;
@@ -149,7 +151,7 @@ export function readMeasurementCsv(text: string, options: MeasurementCsvOptions 
         const cell = header[k]!;
         const { name, unit } = splitHeaderCell(cell.text);
         const previous = seen.get(name);
-        if (previous !== undefined) fail('twin.duplicate-channel', `channel '${name}' appears twice (columns ${previous} and ${k + 1}); each channel may appear once.`, cell.column);
+        if (previous !== undefined) fail('duplicate-channel', `channel '${name}' appears twice (columns ${previous} and ${k + 1}); each channel may appear once.`, cell.column);
         seen.set(name, k + 1);
         const channel = classifyChannel(name, unit);
         if (channel instanceof ChannelProblem) {
@@ -157,7 +159,7 @@ export function readMeasurementCsv(text: string, options: MeasurementCsvOptions 
             warnings.warn('twin.unknown-channel', `${fileName}, line ${lineNumber}, column ${cell.column}: ${channel.reason} The column is skipped.`);
             continue;
           }
-          fail(channel.code, `column ${k + 1}: ${channel.reason}`, cell.column);
+          fail(channel.code.slice('twin.'.length), `column ${k + 1}: ${channel.reason}`, cell.column); // ChannelProblem codes are `twin.<what>`
         }
         channels.push(channel as MeasurementChannel);
         keep.push(k);
@@ -169,7 +171,7 @@ export function readMeasurementCsv(text: string, options: MeasurementCsvOptions 
     if (row.length !== header.length) {
       const isLast = lines.slice(index + 1).every((l) => l.trim() === '' || l.trim().startsWith('#'));
       const truncated = isLast && row.length < header.length ? ' The file looks truncated; export it again or delete the incomplete row.' : ' Check the separator (a comma) and that no row is split or merged.';
-      fail('twin.csv-columns', `found ${row.length} cells, expected ${header.length} as in the header on line ${headerLine}.${truncated}`);
+      fail('csv-columns', `found ${row.length} cells, expected ${header.length} as in the header on line ${headerLine}.${truncated}`);
     }
     const value = (k: number, what: string): number => {
       const cell = row[k]!;
@@ -178,21 +180,21 @@ export function readMeasurementCsv(text: string, options: MeasurementCsvOptions 
         warnings.warn('twin.missing-value', `${fileName}, line ${lineNumber}, column ${cell.column} (${what}): ${t === '' ? 'empty cell' : `'${t}'`}, kept as a missing value; the record is split into segments around it, nothing is interpolated.`);
         return NaN;
       }
-      if (!isNumberToken(t)) fail('twin.csv-number', `column ${k + 1} (${what}) is '${t}', not a number.`, cell.column);
+      if (!isNumberToken(t)) fail('csv-number', `column ${k + 1} (${what}) is '${t}', not a number.`, cell.column);
       return parseFortranNumber(t);
     };
     const t = row[0]!.text;
-    if (!isNumberToken(t)) fail('twin.csv-number', `the time (column 1) is '${t}', not a number; every sample needs its time.`, row[0]!.column);
+    if (!isNumberToken(t)) fail('csv-number', `the time (column 1) is '${t}', not a number; every sample needs its time.`, row[0]!.column);
     const sampleTime = parseFortranNumber(t) * timeScale;
     const values = keep.map((k, c) => value(k, channels[c]!.name) * channels[c]!.factor);
     const last = time.length - 1;
     if (last >= 0 && sampleTime <= time[last]!) {
       const here = `${fmtTime(sampleTime)}`;
       if (sampleTime < time[last]!) {
-        fail('twin.csv-order', `time ${here} s is earlier than ${fmtTime(time[last]!)} s on line ${rowLines[last]}; samples must be in time order (sort the file, or split a file merged from several recordings).`, row[0]!.column);
+        fail('csv-order', `time ${here} s is earlier than ${fmtTime(time[last]!)} s on line ${rowLines[last]}; samples must be in time order (sort the file, or split a file merged from several recordings).`, row[0]!.column);
       }
       const same = values.every((v, c) => Object.is(v, columns[c]![last]) || v === columns[c]![last]);
-      if (!same) fail('twin.csv-duplicate', `a second sample at ${here} s (the first is on line ${rowLines[last]}) with different values; remove one of them.`, row[0]!.column);
+      if (!same) fail('csv-duplicate', `a second sample at ${here} s (the first is on line ${rowLines[last]}) with different values; remove one of them.`, row[0]!.column);
       warnings.warn('twin.duplicate-sample', `${fileName}, line ${lineNumber}: repeats the sample at ${here} s of line ${rowLines[last]}; the copy is dropped.`);
       continue;
     }
@@ -201,8 +203,8 @@ export function readMeasurementCsv(text: string, options: MeasurementCsvOptions 
     values.forEach((v, c) => columns[c]!.push(v));
   }
   lineNumber = 0;
-  if (!header) fail('twin.csv-empty', "no header line; the first line must name the columns, e.g. 'time [s],psv.heave [m],psv.roll [deg]'.");
-  if (time.length === 0) fail('twin.csv-empty', `the header (line ${headerLine}) is followed by no sample row.`);
+  if (!header) fail('csv-empty', "no header line; the first line must name the columns, e.g. 'time [s],psv.heave [m],psv.roll [deg]'.");
+  if (time.length === 0) fail('csv-empty', `the header (line ${headerLine}) is followed by no sample row.`);
   const nominalStep = options.nominalStep ?? medianStep(time);
   for (let i = 1; i < time.length; i++) {
     const dt = time[i]! - time[i - 1]!;

@@ -2,17 +2,8 @@
  * The twin's spectral analysis of measured records: Welch's cross-spectral density matrix (src/math/welch.ts)
  * behind the checks a measured record needs, each refusal a `TwinError` (`twin.invalid-input`) naming the field.
  */
-import { VesselHydroError } from '../errors.js';
 import { defaultSegmentLength, welchCrossSpectralDensity, type CrossSpectra, type WelchOptions } from '../math/welch.js';
-
-/** Thrown for invalid input to the twin's spectral analysis and estimation (code `twin.<what>`); the message says what to fix. */
-export class TwinError extends VesselHydroError {
-  /** Creates the error with code `twin.<what>`, its message and the offending field. */
-  constructor(what: string, message: string, field?: string) {
-    super(`twin.${what}`, message, field === undefined ? {} : { field });
-    this.name = 'TwinError';
-  }
-}
+import { TwinError } from './errors.js';
 
 /** Throws `twin.invalid-input` for no channels, unequal lengths or a non-finite sample. */
 function checkChannels(channels: readonly ArrayLike<number>[]): void {

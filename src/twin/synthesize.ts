@@ -12,7 +12,7 @@ import { defaultEnvironment, type Environment } from '../environment/environment
 import { IrregularResponse, transferFromRaoTable } from '../motion/response.js';
 import type { RaoTable } from '../hydro/raoTable.js';
 import { DOF_NAMES, type DofName } from '../hydro/dofs.js';
-import { TwinError } from './spectral.js';
+import { TwinError } from './errors.js';
 
 /** The sea, the ship's speed, the sampling and the sensors of {@link synthesizeMeasurements}. */
 export interface MeasurementSynthesisOptions {

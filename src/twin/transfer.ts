@@ -7,7 +7,7 @@
  */
 import { RaoTable } from '../hydro/raoTable.js';
 import { jensenResponseInto, prepareJensenHull, type JensenHullParams, type JensenOptions } from '../motion/jensen.js';
-import { TwinError } from './spectral.js';
+import { TwinError } from './errors.js';
 
 /** Grid of {@link raoTableFromJensen}. */
 export interface JensenTableOptions extends JensenOptions {

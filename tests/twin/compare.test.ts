@@ -5,7 +5,7 @@ import { describe, expect, it } from 'vitest';
 import { dofChannel, mostProbableMaximum, seaResponseStatistics, transferFromRaoTable } from '../../src/index.js';
 import { compareChannels, evaluateAlarms, recordStatistics } from '../../src/twin/compare.js';
 import { synthesizeMeasurements } from '../../src/twin/synthesize.js';
-import { TwinError } from '../../src/twin/spectral.js';
+import { TwinError } from '../../src/twin/errors.js';
 import { thrown } from '../helpers/thrown.js';
 import { psvTable } from './vessels.js';
 

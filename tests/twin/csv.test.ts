@@ -7,7 +7,8 @@ import {
   ProcessRecorder,
   RegularWave,
   Scenario,
-  WamitParseError,
+  TwinError,
+  VesselHydroError,
   jensenMotions,
   readMeasurementCsv,
   type HydroWarning,
@@ -23,8 +24,18 @@ function read(text: string, options: Parameters<typeof readMeasurementCsv>[1] = 
   return { record, warnings };
 }
 
-function refused(text: string, options: Parameters<typeof readMeasurementCsv>[1] = {}): WamitParseError {
-  return thrown(() => readMeasurementCsv(text, { fileName: 'ship.csv', ...options }), WamitParseError);
+/** The error of a refused file: a TwinError (so a VesselHydroError) named TwinError. */
+function refused(text: string, options: Parameters<typeof readMeasurementCsv>[1] = {}): TwinError {
+  const e = thrown(() => readMeasurementCsv(text, { fileName: 'ship.csv', ...options }), TwinError);
+  expect(e).toBeInstanceOf(VesselHydroError);
+  expect(e.name).toBe('TwinError');
+  return e;
+}
+
+/** Code and message of a refused file. */
+function refusal(text: string): [string, string] {
+  const e = refused(text);
+  return [e.code, e.message];
 }
 
 describe('readMeasurementCsv: round trip of the library export', () => {
@@ -111,6 +122,7 @@ describe('readMeasurementCsv: units at the boundary', () => {
     expect(e.code).toBe('twin.missing-unit');
     expect(e.message).toBe("ship.csv, line 1: column 2: channel 'ship.heave' has no unit; write the header cell as 'ship.heave [unit]' (e.g. 'ship.heave [m]').");
     e = refused('time [h],ship.heave [m]\n0,1\n');
+    expect(e.code).toBe('twin.unknown-unit');
     expect(e.message).toBe("ship.csv, line 1: the time column's unit is 'h'; use one of s, ms, min ('time [s]').");
     expect(e.column).toBe(1);
   });
@@ -130,10 +142,10 @@ describe('readMeasurementCsv: channels and structure', () => {
   });
 
   it('refuses a repeated channel, a first column that is not the time, an empty file and a header without rows', () => {
-    expect(refused('time [s],a.heave [m],a.heave [m]\n0,1,1\n').message).toBe("ship.csv, line 1: channel 'a.heave' appears twice (columns 2 and 3); each channel may appear once.");
-    expect(refused('a.heave [m],time [s]\n0,1\n').message).toBe("ship.csv, line 1: column 1 is 'a.heave [m]'; the first column must be the sample time, e.g. 'time [s]'.");
-    expect(refused('\n# only a comment\n').message).toBe("ship.csv: no header line; the first line must name the columns, e.g. 'time [s],psv.heave [m],psv.roll [deg]'.");
-    expect(refused('time [s],a.heave [m]\n').message).toBe('ship.csv: the header (line 1) is followed by no sample row.');
+    expect(refusal('time [s],a.heave [m],a.heave [m]\n0,1,1\n')).toEqual(['twin.duplicate-channel', "ship.csv, line 1: channel 'a.heave' appears twice (columns 2 and 3); each channel may appear once."]);
+    expect(refusal('a.heave [m],time [s]\n0,1\n')).toEqual(['twin.csv-header', "ship.csv, line 1: column 1 is 'a.heave [m]'; the first column must be the sample time, e.g. 'time [s]'."]);
+    expect(refusal('\n# only a comment\n')).toEqual(['twin.csv-empty', "ship.csv: no header line; the first line must name the columns, e.g. 'time [s],psv.heave [m],psv.roll [deg]'."]);
+    expect(refusal('time [s],a.heave [m]\n')).toEqual(['twin.csv-empty', 'ship.csv: the header (line 1) is followed by no sample row.']);
   });
 
   it('refuses a row with the wrong number of cells (and says when the file looks truncated)', () => {
@@ -141,6 +153,7 @@ describe('readMeasurementCsv: channels and structure', () => {
     expect(e.code).toBe('twin.csv-columns');
     expect(e.message).toBe('ship.csv, line 3: found 4 cells, expected 3 as in the header on line 1. Check the separator (a comma) and that no row is split or merged.');
     e = refused('time [s],a.heave [m],a.roll [rad]\n0,1,2\n0.5,1\n');
+    expect(e.code).toBe('twin.csv-columns');
     expect(e.message).toBe('ship.csv, line 3: found 2 cells, expected 3 as in the header on line 1. The file looks truncated; export it again or delete the incomplete row.');
   });
 
@@ -150,6 +163,7 @@ describe('readMeasurementCsv: channels and structure', () => {
     expect(e.message).toBe("ship.csv, line 3: column 3 (a.roll) is 'x2', not a number.");
     expect(e.column).toBe(7);
     e = refused('time [s],a.heave [m]\n0,1\n,2\n');
+    expect(e.code).toBe('twin.csv-number');
     expect(e.message).toBe("ship.csv, line 3: the time (column 1) is '', not a number; every sample needs its time.");
     expect(refused('time [s],"a.heave [m]\n0,1\n').code).toBe('twin.csv-quote');
   });

@@ -4,7 +4,8 @@
 import { describe, expect, it } from 'vitest';
 import { estimateSeaState } from '../../src/twin/estimate.js';
 import { synthesizeMeasurements } from '../../src/twin/synthesize.js';
-import { TwinError } from '../../src/twin/spectral.js';
+import { VesselHydroError } from '../../src/errors.js';
+import { TwinError } from '../../src/twin/errors.js';
 import { thrown } from '../helpers/thrown.js';
 import { psvTable } from './vessels.js';
 
@@ -100,38 +101,43 @@ describe('bad input', () => {
   const n = 1200;
   const time = Array.from({ length: n }, (_, i) => i * 0.5);
   const wave = time.map((t) => Math.sin(0.6 * t));
-  const message = (record: Parameters<typeof estimateSeaState>[0], options = {}): string => thrown(() => estimateSeaState(record, table, options), TwinError).message;
+  /** Code and message of a refused estimate (a TwinError, so a VesselHydroError). */
+  const refusal = (record: Parameters<typeof estimateSeaState>[0], options = {}): [string, string] => {
+    const e = thrown(() => estimateSeaState(record, table, options), TwinError);
+    expect(e).toBeInstanceOf(VesselHydroError);
+    return [e.code, e.message];
+  };
   it('too short a window', () => {
     const short = time.slice(0, 200);
-    expect(message({ time: short, channels: { heave: wave.slice(0, 200) } })).toBe('estimateSeaState: the record spans 99.5 s (200 samples); at least 300 s and 64 samples are needed for a spectral estimate (options.minimumDuration).');
+    expect(refusal({ time: short, channels: { heave: wave.slice(0, 200) } })).toEqual(['twin.window-too-short', 'estimateSeaState: the record spans 99.5 s (200 samples); at least 300 s and 64 samples are needed for a spectral estimate (options.minimumDuration).']);
   });
   it('a NaN sample', () => {
     const bad = [...wave];
     bad[17] = NaN;
-    expect(message({ time, channels: { heave: bad } })).toBe('estimateSeaState: channel heave sample 17 (t = 8.5 s) is NaN; repair or cut out non-finite samples before estimating.');
+    expect(refusal({ time, channels: { heave: bad } })).toEqual(['twin.invalid-sample', 'estimateSeaState: channel heave sample 17 (t = 8.5 s) is NaN; repair or cut out non-finite samples before estimating.']);
   });
   it('unsorted and duplicate times', () => {
     const swapped = [...time];
     swapped[5] = time[6]!;
     swapped[6] = time[5]!;
-    expect(message({ time: swapped, channels: { heave: wave } })).toBe('estimateSeaState: time[6] = 2.5 s is not after time[5] = 3 s; sort the samples and remove duplicates.');
+    expect(refusal({ time: swapped, channels: { heave: wave } })).toEqual(['twin.unsorted-time', 'estimateSeaState: time[6] = 2.5 s is not after time[5] = 3 s; sort the samples and remove duplicates.']);
     const duplicate = [...time];
     duplicate[9] = duplicate[8]!;
-    expect(message({ time: duplicate, channels: { heave: wave } })).toBe('estimateSeaState: time[9] = 4 s is not after time[8] = 4 s; sort the samples and remove duplicates.');
+    expect(refusal({ time: duplicate, channels: { heave: wave } })).toEqual(['twin.unsorted-time', 'estimateSeaState: time[9] = 4 s is not after time[8] = 4 s; sort the samples and remove duplicates.']);
   });
   it('uneven time steps (a gap)', () => {
     const gap = time.map((t, i) => (i >= 600 ? t + 3 : t));
-    expect(message({ time: gap, channels: { heave: wave } })).toBe('estimateSeaState: the time step between samples 599 and 600 is 3.5 s but the mean step is 0.502502 s; the spectral analysis needs evenly spaced samples (resample or split the record at the gap).');
+    expect(refusal({ time: gap, channels: { heave: wave } })).toEqual(['twin.uneven-time', 'estimateSeaState: the time step between samples 599 and 600 is 3.5 s but the mean step is 0.502502 s; the spectral analysis needs evenly spaced samples (resample or split the record at the gap).']);
   });
   it('no channels, an unknown channel', () => {
-    expect(message({ time, channels: {} })).toBe('estimateSeaState: the record has no channels; give at least one of surge, sway, heave, roll, pitch, yaw (m, rad).');
-    expect(message({ time, channels: { heel: wave } as never })).toBe("estimateSeaState: unknown channel 'heel'; the channels are surge, sway, heave, roll, pitch, yaw (m, rad).");
+    expect(refusal({ time, channels: {} })).toEqual(['twin.no-channels', 'estimateSeaState: the record has no channels; give at least one of surge, sway, heave, roll, pitch, yaw (m, rad).']);
+    expect(refusal({ time, channels: { heel: wave } as never })).toEqual(['twin.unknown-channel', "estimateSeaState: unknown channel 'heel'; the channels are surge, sway, heave, roll, pitch, yaw (m, rad)."]);
   });
   it('a transfer table without the needed DOF, a body it does not have', () => {
     const e = thrown(() => estimateSeaState({ time, channels: { heave: wave, yaw: wave } }, table), TwinError);
     expect(e.message).toBe('estimateSeaState: the transfer table has no yaw response (all zero) for body 0; drop the yaw channel or use RAOs that include it.');
     expect(e.code).toBe('twin.missing-dof');
     expect(e.field).toBe('channels.yaw');
-    expect(message({ time, channels: { heave: wave } }, { body: 1 })).toBe('estimateSeaState: body 1 is not in the transfer table, which has 1 body.');
+    expect(refusal({ time, channels: { heave: wave } }, { body: 1 })).toEqual(['twin.invalid-option', 'estimateSeaState: body 1 is not in the transfer table, which has 1 body.']);
   });
 });

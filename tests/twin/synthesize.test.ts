@@ -5,7 +5,7 @@ import { describe, expect, it } from 'vitest';
 import { cos2sSpreading, dofChannel, irregularSea, jensenMotions, jonswapSpectrum, seaResponseStatistics, transferFromRaoTable } from '../../src/index.js';
 import { raoTableFromJensen } from '../../src/twin/transfer.js';
 import { synthesizeMeasurements } from '../../src/twin/synthesize.js';
-import { TwinError } from '../../src/twin/spectral.js';
+import { TwinError } from '../../src/twin/errors.js';
 import { thrown } from '../helpers/thrown.js';
 import { hsSamplingSpread } from './vessels.js';
 
@@ -76,9 +76,13 @@ describe('synthesizeMeasurements', () => {
     expect(noisy.truth.noiseStd.roll / Math.sqrt(x.reduce((a, b) => a + (b - m) ** 2, 0) / x.length)).toBeCloseTo(0.05, 6);
     expect(noisy.truth.noiseStd.yaw).toBe(0);
   });
-  it('bad input: exact messages', () => {
-    expect(thrown(() => synthesizeMeasurements(table, { hs: 2, tp: 8, heading: 0, duration: 0 }), TwinError).message).toBe('synthesizeMeasurements: duration must be a positive time in s, got 0.');
-    expect(thrown(() => synthesizeMeasurements(table, { hs: 2, tp: 8, heading: 0, body: 1 }), TwinError).message).toBe('synthesizeMeasurements: body 1 is not in the 1-body transfer table.');
+  it('bad input: twin.invalid-input with the field and the exact message', () => {
+    const refusal = (run: () => unknown): [string, string | undefined, string] => {
+      const e = thrown(run, TwinError);
+      return [e.code, e.field, e.message];
+    };
+    expect(refusal(() => synthesizeMeasurements(table, { hs: 2, tp: 8, heading: 0, duration: 0 }))).toEqual(['twin.invalid-input', 'duration', 'synthesizeMeasurements: duration must be a positive time in s, got 0.']);
+    expect(refusal(() => synthesizeMeasurements(table, { hs: 2, tp: 8, heading: 0, body: 1 }))).toEqual(['twin.invalid-input', 'body', 'synthesizeMeasurements: body 1 is not in the 1-body transfer table.']);
   });
 });
 

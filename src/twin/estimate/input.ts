@@ -5,7 +5,7 @@
 import { defaultEnvironment, type Environment } from '../../environment/environment.js';
 import type { RaoTable } from '../../hydro/raoTable.js';
 import { DOF_NAMES, type DofName } from '../../hydro/dofs.js';
-import { TwinError } from '../spectral.js';
+import { TwinError } from '../errors.js';
 import type { MotionRecord, SeaStateEstimateOptions } from '../estimate.js';
 
 const WHERE = 'estimateSeaState';
