@@ -2,7 +2,7 @@
  * Sea-state estimation from measured ship motions — "the ship as a wave buoy" (Iseki & Ohtsu 2000, J. Mar. Sci.
  * Technol. 5; Nielsen 2006, Mar. Struct. 19): the cross-spectra of a window of measured responses (Welch) are
  * compared with the cross-spectra the RAOs give for a directional wave spectrum, in encounter frequency
- * (src/twin/responseModel.ts). Two estimates:
+ * (src/twin/estimate/crossSpectrumModel.ts). Two estimates:
  * - parametric: JONSWAP(Hs, Tp, γ) × cos^{2s}(β − β₀) fitted by Levenberg–Marquardt least squares on the normalised
  *   cross-spectra (Hs² solved in closed form at every step: variable projection), from a grid of starting headings and
  *   periods, with standard errors from the Jacobian and the residuals;
@@ -16,7 +16,7 @@ import type { Environment } from '../environment/environment.js';
 import { jonswapNormalisation } from '../environment/spectra.js';
 import type { RaoTable } from '../hydro/raoTable.js';
 import type { DofName } from '../hydro/dofs.js';
-import { ResponseModel } from './responseModel.js';
+import { CrossSpectrumModel } from './estimate/crossSpectrumModel.js';
 import type { CrossSpectra } from '../math/welch.js';
 import { welchCrossSpectra } from './spectral.js';
 import { directionalEstimate } from './estimate/directional.js';
@@ -147,12 +147,12 @@ export interface SeaStateDiagnostics {
 
 const TWO_PI = 2 * Math.PI;
 
-/** The response model of the record's Welch analysis and the bins of the fit: 1 … min(encounterMax, Nyquist). */
-function responseModelOf(transfer: RaoTable, dofs: readonly number[], measured: CrossSpectra, dt: number, settings: EstimateSettings, options: SeaStateEstimateOptions): { model: ResponseModel; firstBin: number; lastBin: number } {
+/** The cross-spectrum model of the record's Welch analysis and the bins of the fit: 1 … min(encounterMax, Nyquist). */
+function crossSpectrumModelOf(transfer: RaoTable, dofs: readonly number[], measured: CrossSpectra, dt: number, settings: EstimateSettings, options: SeaStateEstimateOptions): { model: CrossSpectrumModel; firstBin: number; lastBin: number } {
   const eMax = Math.min(options.encounterMax ?? 3.5, Math.PI / dt);
   const lastBin = Math.min(measured.omega.length - 1, Math.floor(eMax / measured.resolution));
   const { speed, environment, omegaMin, omegaMax } = settings;
-  const model = new ResponseModel({
+  const model = new CrossSpectrumModel({
     transfer,
     dofs,
     speed,
@@ -192,7 +192,7 @@ export function estimateSeaState(record: MotionRecord, transfer: RaoTable, optio
   const { names, series, dt, dofs } = checkRecord(record, transfer, options);
   const settings = checkSettings(transfer, options);
   const measured = welchCrossSpectra(series, dt, { segmentLength: options.segmentLength, window: 'hann', overlap: 0.5, detrend: 'linear' });
-  const { model, firstBin, lastBin } = responseModelOf(transfer, dofs, measured, dt, settings, options);
+  const { model, firstBin, lastBin } = crossSpectrumModelOf(transfer, dofs, measured, dt, settings, options);
   const spectra = new NormalisedSpectra(measured, model.pairs, firstBin, lastBin);
   const fit = new ShapeFit(model, spectra, settings);
   const { best, alternatives } = searchShape(fit);

@@ -8,7 +8,7 @@
  */
 import { choleskyFactor, choleskySolve } from '../../math/cholesky.js';
 import type { DirectionalEstimate } from '../estimate.js';
-import type { ResponseModel } from '../responseModel.js';
+import type { CrossSpectrumModel } from './crossSpectrumModel.js';
 import type { NormalisedSpectra } from './normalisedSpectra.js';
 import { wrapAngle } from './shapeFit.js';
 
@@ -40,7 +40,7 @@ interface Column {
 }
 
 /** The columns of A, one per cell (f·DIRECTION_CELLS + d), each the model of the cell's energy spread evenly over its fine cells. */
-function cellColumns(model: ResponseModel, spectra: NormalisedSpectra, grid: CellGrid): Column[] {
+function cellColumns(model: CrossSpectrumModel, spectra: NormalisedSpectra, grid: CellGrid): Column[] {
   const Q = model.components;
   const K = model.omega.length;
   const M = model.beta.length;
@@ -217,7 +217,7 @@ function posteriorUncertainty(H: Float64Array, x: Float64Array, headings: Float6
  * The Bayesian directional estimate (see the module comment) from the weighted rows of the fit, scaled by the
  * parametric fit's Hs² [m²] and centred on its Tp [s] within the band `omegaMin` … `omegaMax` [rad/s].
  */
-export function directionalEstimate(model: ResponseModel, spectra: NormalisedSpectra, hs2: number, tp: number, omegaMin: number, omegaMax: number): DirectionalEstimate {
+export function directionalEstimate(model: CrossSpectrumModel, spectra: NormalisedSpectra, hs2: number, tp: number, omegaMin: number, omegaMax: number): DirectionalEstimate {
   const n = CELLS;
   const nF = FREQUENCY_CELLS;
   const nD = DIRECTION_CELLS;

@@ -5,7 +5,7 @@
  */
 import type { CrossSpectra } from '../../math/welch.js';
 
-/** Component q of a bin: channels i, j and the part of Φᵢⱼ (as `ResponseModel.pairs`). */
+/** Component q of a bin: channels i, j and the part of Φᵢⱼ (as `CrossSpectrumModel.pairs`). */
 export type ComponentPair = readonly [number, number, 'auto' | 're' | 'im'];
 
 /** Weighted measured components at row (bin − firstBin)·Q + q. */

@@ -1,11 +1,11 @@
 /**
  * The parametric model of the estimate and its Levenberg–Marquardt refinement: JONSWAP(Hs, Tp, γ) × cos^{2s}(β − β₀)
- * through the response model, in the weighted rows of {@link NormalisedSpectra}; Hs² is solved in closed form at
+ * through the cross-spectrum model, in the weighted rows of {@link NormalisedSpectra}; Hs² is solved in closed form at
  * every evaluation (variable projection), so the iteration moves only the shape (ln Tp, ln γ, β₀, ln s).
  */
 import { jonswapNormalisation } from '../../environment/spectra.js';
 import { realLuFactor, realLuSolve, SingularMatrixError } from '../../math/linear.js';
-import type { ResponseModel } from '../responseModel.js';
+import type { CrossSpectrumModel } from './crossSpectrumModel.js';
 import type { NormalisedSpectra } from './normalisedSpectra.js';
 
 /** Parameters of the shape: ln Tp, ln γ, β₀, ln s. */
@@ -58,7 +58,7 @@ export class ShapeFit {
   private readonly pivots = new Int32Array(4);
 
   constructor(
-    readonly model: ResponseModel,
+    readonly model: CrossSpectrumModel,
     readonly spectra: NormalisedSpectra,
     readonly bounds: ShapeBounds,
   ) {

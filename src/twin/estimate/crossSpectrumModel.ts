@@ -8,17 +8,18 @@
  * histogram four times finer than the Welch resolution, which is then convolved with the window's kernel
  * K(ν) = Δt |W(ν)|²/(2π Σw²) and read at the Welch frequencies.
  */
-import { encounterFrequency } from '../environment/waves.js';
-import type { Environment } from '../environment/environment.js';
-import type { RaoTable } from '../hydro/raoTable.js';
-import { spectralWindow, type WindowKind } from '../math/welch.js';
+import { encounterFrequency } from '../../environment/waves.js';
+import type { Environment } from '../../environment/environment.js';
+import type { RaoTable } from '../../hydro/raoTable.js';
+import { spectralWindow, type WindowKind } from '../../math/welch.js';
 
 /** Histogram refinement relative to the Welch resolution. */
 const REFINE = 4;
 /** Kernel half-width in Welch bins. */
 const KERNEL_BINS = 4;
 
-export interface ResponseModelSetup {
+/** What a {@link CrossSpectrumModel} is built from: the RAOs of the channels, the speed, the cell grid and the Welch analysis. */
+export interface CrossSpectrumModelSetup {
   transfer: RaoTable;
   /** DOF index of each channel in the table. */
   dofs: readonly number[];
@@ -39,9 +40,10 @@ export interface ResponseModelSetup {
 }
 
 /**
- * Precomputed transfer products and deposits. Real components per bin: Q = C² (C autos, then Re and Im of each pair i < j).
+ * The cross-spectra a directional wave spectrum gives at the Welch bins (see the module comment), from precomputed
+ * transfer products and deposits. Real components per bin: Q = C² (C autos, then Re and Im of each pair i < j).
  */
-export class ResponseModel {
+export class CrossSpectrumModel {
   readonly channelCount: number;
   readonly components: number;
   readonly omega: Float64Array;
@@ -64,7 +66,7 @@ export class ResponseModel {
   /** Pair (i, j) of each component q (i = j for autos). */
   readonly pairs: readonly [number, number, 'auto' | 're' | 'im'][];
 
-  constructor(setup: ResponseModelSetup) {
+  constructor(setup: CrossSpectrumModelSetup) {
     const C = setup.dofs.length;
     this.channelCount = C;
     const pairs: [number, number, 'auto' | 're' | 'im'][] = [];
@@ -102,30 +104,7 @@ export class ResponseModel {
           // Hᵢ Hⱼ* = (ar + i ai)(br − i bi)
           this.products[cell * Q + q] = part === 'im' ? ai * br - ar * bi : ar * br + ai * bi;
         });
-        const lo = this.omega[k]! - 0.5 * this.dOmega;
-        const hi = lo + this.dOmega;
-        const eLo = encounterFrequency(lo, this.beta[m]!, setup.speed, setup.environment);
-        const eHi = encounterFrequency(hi, this.beta[m]!, setup.speed, setup.environment);
-        const eMid = encounterFrequency(this.omega[k]!, this.beta[m]!, setup.speed, setup.environment);
-        const span = Math.max(Math.abs(eHi - eLo), Math.abs(eMid - eLo), Math.abs(eHi - eMid));
-        const sub = Math.max(2, Math.ceil((2 * span) / delta));
-        // Merge the sub-samples into one footprint per fine bin: weight, and weight × sign for imaginary parts.
-        const footprint = new Map<number, [number, number]>();
-        for (let s = 0; s < sub; s++) {
-          const w = lo + ((s + 0.5) / sub) * this.dOmega;
-          const we = encounterFrequency(w, this.beta[m]!, setup.speed, setup.environment);
-          const x = Math.abs(we) / delta;
-          const f0 = Math.floor(x);
-          const t = x - f0;
-          if (f0 + 1 >= this.fineCount) continue;
-          const sg = we < 0 ? -1 : 1;
-          for (const [f, wt] of [[f0, (1 - t) / sub], [f0 + 1, t / sub]] as const) {
-            const entry = footprint.get(f) ?? [0, 0];
-            entry[0] += wt;
-            entry[1] += sg * wt;
-            footprint.set(f, entry);
-          }
-        }
+        const footprint = this.footprint(k, m, setup, delta);
         for (const [f, [wt, ws]] of footprint) {
           fine.push(f);
           weight.push(wt);
@@ -138,24 +117,38 @@ export class ResponseModel {
     this.fine = Int32Array.from(fine);
     this.weight = Float64Array.from(weight);
     this.signedWeight = Float64Array.from(sign);
-    // Kernel of the window at offsets j·δ, j = −J … J, normalised to Σ K δ = 1 [s/rad].
-    const J = REFINE * KERNEL_BINS;
-    const L = setup.segmentLength;
-    const win = spectralWindow(setup.window, L);
-    this.kernel = new Float64Array(2 * J + 1);
-    let total = 0;
-    for (let j = -J; j <= J; j++) {
-      const nu = j * delta * setup.sampleInterval;
-      let re = 0;
-      let im = 0;
-      for (let n = 0; n < L; n++) {
-        re += win[n]! * Math.cos(nu * n);
-        im -= win[n]! * Math.sin(nu * n);
+    this.kernel = windowKernel(spectralWindow(setup.window, setup.segmentLength), delta, setup.sampleInterval);
+  }
+
+  /**
+   * The footprint of cell (k, m) on the fine histogram: fine bin → [weight, weight × sign of ω_e], from sub-samples
+   * of the cell's ω range mapped to |ω_e| (enough of them that the ω_e image is integrated, not sampled).
+   */
+  private footprint(k: number, m: number, setup: CrossSpectrumModelSetup, delta: number): Map<number, [number, number]> {
+    const lo = this.omega[k]! - 0.5 * this.dOmega;
+    const hi = lo + this.dOmega;
+    const eLo = encounterFrequency(lo, this.beta[m]!, setup.speed, setup.environment);
+    const eHi = encounterFrequency(hi, this.beta[m]!, setup.speed, setup.environment);
+    const eMid = encounterFrequency(this.omega[k]!, this.beta[m]!, setup.speed, setup.environment);
+    const span = Math.max(Math.abs(eHi - eLo), Math.abs(eMid - eLo), Math.abs(eHi - eMid));
+    const sub = Math.max(2, Math.ceil((2 * span) / delta));
+    const footprint = new Map<number, [number, number]>();
+    for (let s = 0; s < sub; s++) {
+      const w = lo + ((s + 0.5) / sub) * this.dOmega;
+      const we = encounterFrequency(w, this.beta[m]!, setup.speed, setup.environment);
+      const x = Math.abs(we) / delta;
+      const f0 = Math.floor(x);
+      const t = x - f0;
+      if (f0 + 1 >= this.fineCount) continue;
+      const sg = we < 0 ? -1 : 1;
+      for (const [f, wt] of [[f0, (1 - t) / sub], [f0 + 1, t / sub]] as const) {
+        const entry = footprint.get(f) ?? [0, 0];
+        entry[0] += wt;
+        entry[1] += sg * wt;
+        footprint.set(f, entry);
       }
-      this.kernel[j + J] = re * re + im * im;
-      total += this.kernel[j + J]! * delta;
     }
-    for (let j = 0; j <= 2 * J; j++) this.kernel[j] = this.kernel[j]! / total;
+    return footprint;
   }
 
   /**
@@ -203,4 +196,28 @@ export class ResponseModel {
       }
     }
   }
+}
+
+/**
+ * The window's spectral kernel K(jδ) = |W(jδ)|², j = −J … J (J = REFINE·KERNEL_BINS), normalised to Σ K δ = 1
+ * [s/rad], for fine steps δ [rad/s] and the sample interval Δt [s].
+ */
+function windowKernel(win: Float64Array, delta: number, sampleInterval: number): Float64Array {
+  const J = REFINE * KERNEL_BINS;
+  const L = win.length;
+  const kernel = new Float64Array(2 * J + 1);
+  let total = 0;
+  for (let j = -J; j <= J; j++) {
+    const nu = j * delta * sampleInterval;
+    let re = 0;
+    let im = 0;
+    for (let n = 0; n < L; n++) {
+      re += win[n]! * Math.cos(nu * n);
+      im -= win[n]! * Math.sin(nu * n);
+    }
+    kernel[j + J] = re * re + im * im;
+    total += kernel[j + J]! * delta;
+  }
+  for (let j = 0; j <= 2 * J; j++) kernel[j] = kernel[j]! / total;
+  return kernel;
 }
