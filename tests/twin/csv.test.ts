@@ -115,12 +115,8 @@ describe('readMeasurementCsv: units at the boundary', () => {
     expect(e.code).toBe('twin.unknown-unit');
     expect(e.message).toBe("ship.csv, line 1: column 2: channel 'ship.roll' has the unknown unit 'grad'; use one of s, ms, min, m, cm, mm, ft, rad, deg, °, mrad, N, kN, MN, m/s^2, m/s², m/s2, mm/s^2, mm/s², g.");
     expect([e.fileName, e.line, e.column]).toEqual(['ship.csv', 1, 10]);
-    e = refused('time [s],ship.roll [m]\n0,1\n');
-    expect(e.code).toBe('twin.wrong-unit');
-    expect(e.message).toBe("ship.csv, line 1: column 2: channel 'ship.roll' is a roll motion but its unit 'm' is a length; use one of rad, deg, °, mrad.");
-    e = refused('time [s],ship.heave\n0,1\n');
-    expect(e.code).toBe('twin.missing-unit');
-    expect(e.message).toBe("ship.csv, line 1: column 2: channel 'ship.heave' has no unit; write the header cell as 'ship.heave [unit]' (e.g. 'ship.heave [m]').");
+    expect(refusal('time [s],ship.roll [m]\n0,1\n')).toEqual(['twin.wrong-unit', "ship.csv, line 1: column 2: channel 'ship.roll' is a roll motion but its unit 'm' is a length; use one of rad, deg, °, mrad."]);
+    expect(refusal('time [s],ship.heave\n0,1\n')).toEqual(['twin.missing-unit', "ship.csv, line 1: column 2: channel 'ship.heave' has no unit; write the header cell as 'ship.heave [unit]' (e.g. 'ship.heave [m]')."]);
     e = refused('time [h],ship.heave [m]\n0,1\n');
     expect(e.code).toBe('twin.unknown-unit');
     expect(e.message).toBe("ship.csv, line 1: the time column's unit is 'h'; use one of s, ms, min ('time [s]').");
@@ -149,34 +145,24 @@ describe('readMeasurementCsv: channels and structure', () => {
   });
 
   it('refuses a row with the wrong number of cells (and says when the file looks truncated)', () => {
-    let e = refused('time [s],a.heave [m],a.roll [rad]\n0,1,2\n0.5,1,2,3\n1,1,2\n');
-    expect(e.code).toBe('twin.csv-columns');
-    expect(e.message).toBe('ship.csv, line 3: found 4 cells, expected 3 as in the header on line 1. Check the separator (a comma) and that no row is split or merged.');
-    e = refused('time [s],a.heave [m],a.roll [rad]\n0,1,2\n0.5,1\n');
-    expect(e.code).toBe('twin.csv-columns');
-    expect(e.message).toBe('ship.csv, line 3: found 2 cells, expected 3 as in the header on line 1. The file looks truncated; export it again or delete the incomplete row.');
+    expect(refusal('time [s],a.heave [m],a.roll [rad]\n0,1,2\n0.5,1,2,3\n1,1,2\n')).toEqual(['twin.csv-columns', 'ship.csv, line 3: found 4 cells, expected 3 as in the header on line 1. Check the separator (a comma) and that no row is split or merged.']);
+    expect(refusal('time [s],a.heave [m],a.roll [rad]\n0,1,2\n0.5,1\n')).toEqual(['twin.csv-columns', 'ship.csv, line 3: found 2 cells, expected 3 as in the header on line 1. The file looks truncated; export it again or delete the incomplete row.']);
   });
 
   it('refuses a cell that is not a number and a missing time, naming the column', () => {
-    let e = refused('time [s],a.heave [m],a.roll [rad]\n0,1,2\n0.5,1,x2\n');
+    const e = refused('time [s],a.heave [m],a.roll [rad]\n0,1,2\n0.5,1,x2\n');
     expect(e.code).toBe('twin.csv-number');
     expect(e.message).toBe("ship.csv, line 3: column 3 (a.roll) is 'x2', not a number.");
     expect(e.column).toBe(7);
-    e = refused('time [s],a.heave [m]\n0,1\n,2\n');
-    expect(e.code).toBe('twin.csv-number');
-    expect(e.message).toBe("ship.csv, line 3: the time (column 1) is '', not a number; every sample needs its time.");
+    expect(refusal('time [s],a.heave [m]\n0,1\n,2\n')).toEqual(['twin.csv-number', "ship.csv, line 3: the time (column 1) is '', not a number; every sample needs its time."]);
     expect(refused('time [s],"a.heave [m]\n0,1\n').code).toBe('twin.csv-quote');
   });
 });
 
 describe('readMeasurementCsv: time order, repeats, gaps and missing values', () => {
   it('refuses samples out of order and a repeated time with different values; drops an exact repeat with a warning', () => {
-    let e = refused('time [s],a.heave [m]\n0,1\n0.5,2\n0.25,3\n');
-    expect(e.code).toBe('twin.csv-order');
-    expect(e.message).toBe('ship.csv, line 4: time 0.25 s is earlier than 0.5 s on line 3; samples must be in time order (sort the file, or split a file merged from several recordings).');
-    e = refused('time [s],a.heave [m]\n0,1\n0.5,2\n0.5,3\n');
-    expect(e.code).toBe('twin.csv-duplicate');
-    expect(e.message).toBe('ship.csv, line 4: a second sample at 0.5 s (the first is on line 3) with different values; remove one of them.');
+    expect(refusal('time [s],a.heave [m]\n0,1\n0.5,2\n0.25,3\n')).toEqual(['twin.csv-order', 'ship.csv, line 4: time 0.25 s is earlier than 0.5 s on line 3; samples must be in time order (sort the file, or split a file merged from several recordings).']);
+    expect(refusal('time [s],a.heave [m]\n0,1\n0.5,2\n0.5,3\n')).toEqual(['twin.csv-duplicate', 'ship.csv, line 4: a second sample at 0.5 s (the first is on line 3) with different values; remove one of them.']);
     const { record, warnings } = read('time [s],a.heave [m]\n0,1\n0.5,2\n0.5,2\n1,3\n');
     expect(Array.from(record.time)).toEqual([0, 0.5, 1]);
     expect(warnings).toEqual([{ code: 'twin.duplicate-sample', message: 'ship.csv, line 4: repeats the sample at 0.5 s of line 3; the copy is dropped.' }]);

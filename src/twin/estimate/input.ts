@@ -7,6 +7,7 @@ import type { RaoTable } from '../../hydro/raoTable.js';
 import { DOF_NAMES, type DofName } from '../../hydro/dofs.js';
 import { TwinError } from '../errors.js';
 import type { MotionRecord, SeaStateEstimateOptions } from '../estimate.js';
+import type { ShapeBounds } from './shapeFit.js';
 
 const WHERE = 'estimateSeaState';
 
@@ -19,17 +20,12 @@ export interface CheckedRecord {
 }
 
 /** The options of the estimate with their defaults applied and checked (angles rad, frequencies rad/s, periods s). */
-export interface EstimateSettings {
+export interface EstimateSettings extends ShapeBounds {
   speed: number;
   environment: Environment;
   /** Wave-frequency band [rad/s], its upper end cut at the table's highest frequency. */
   omegaMin: number;
   omegaMax: number;
-  tpRange: readonly [number, number];
-  gammaRange: readonly [number, number];
-  spreadingRange: readonly [number, number];
-  /** Log-normal prior on γ, or null for none. */
-  gammaPrior: { mean: number; sigmaLn: number } | null;
 }
 
 /** Checks the sample times: finite, ascending, evenly spaced, long enough; returns the mean step Δt [s]. */
