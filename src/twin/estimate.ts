@@ -17,12 +17,13 @@ import { jonswapNormalisation } from '../environment/spectra.js';
 import type { RaoTable } from '../hydro/raoTable.js';
 import type { DofName } from '../hydro/dofs.js';
 import { CrossSpectrumModel } from './estimate/crossSpectrumModel.js';
+import { wrapAngle } from '../math/angle.js';
 import type { CrossSpectra } from '../math/welch.js';
 import { welchCrossSpectra } from './spectral.js';
 import { directionalEstimate } from './estimate/directional.js';
 import { checkRecord, checkSettings, type EstimateSettings } from './estimate/input.js';
 import { NormalisedSpectra } from './estimate/normalisedSpectra.js';
-import { ShapeFit, wrapAngle } from './estimate/shapeFit.js';
+import { ShapeFit } from './estimate/shapeFit.js';
 import { searchShape } from './estimate/shapeSearch.js';
 import { standardErrors } from './estimate/standardErrors.js';
 

@@ -6,11 +6,12 @@
  * − ln det R (R = DᵀD + εI); non-negativity by projected Gauss–Seidel; posterior covariance σ̂²(AᵀA + u²R)⁻¹ on the
  * free cells, σ̂² = S(u)/N.
  */
+import { wrapAngle } from '../../math/angle.js';
 import { choleskyFactor, choleskySolve } from '../../math/cholesky.js';
 import type { DirectionalEstimate } from '../estimate.js';
 import type { CrossSpectrumModel } from './crossSpectrumModel.js';
 import type { NormalisedSpectra } from './normalisedSpectra.js';
-import { wrapAngle } from './shapeFit.js';
+
 
 const TWO_PI = 2 * Math.PI;
 /** Coarse cells of the Bayesian estimate. */

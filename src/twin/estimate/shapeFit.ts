@@ -4,6 +4,7 @@
  * every evaluation (variable projection), so the iteration moves only the shape (ln Tp, ln γ, β₀, ln s).
  */
 import { jonswapNormalisation } from '../../environment/spectra.js';
+import { wrapSignedAngle } from '../../math/angle.js';
 import { realLuFactor, realLuSolve, SingularMatrixError } from '../../math/linear.js';
 import type { CrossSpectrumModel } from './crossSpectrumModel.js';
 import type { NormalisedSpectra } from './normalisedSpectra.js';
@@ -27,13 +28,6 @@ export interface ShapeBounds {
 }
 
 const TWO_PI = 2 * Math.PI;
-/** Angle wrapped into [0, 2π) [rad]. */
-export const wrapAngle = (a: number): number => ((a % TWO_PI) + TWO_PI) % TWO_PI;
-/** Angle wrapped into (−π, π] [rad]. */
-export function wrapSigned(a: number): number {
-  const w = wrapAngle(a);
-  return w > Math.PI ? w - TWO_PI : w;
-}
 
 /** Forward-difference step of the shape parameters in the Jacobian. */
 const STEP = 1e-3;
@@ -99,8 +93,7 @@ export class ShapeFit {
     const norm = jonswapNormalisation(gamma);
     let total = 0;
     for (let m = 0; m < M; m++) {
-      let d = wrapAngle(model.beta[m]! - x[2]);
-      if (d > Math.PI) d -= TWO_PI;
+      const d = wrapSignedAngle(model.beta[m]! - x[2]);
       const c = Math.cos(d);
       spread[m] = Math.abs(d) < Math.PI / 2 ? Math.pow(c, 2 * s) : 0;
       total += spread[m]!;

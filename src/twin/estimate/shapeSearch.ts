@@ -3,7 +3,8 @@
  * starts, two passes of iteratively reweighted least squares, and the mirrored headings that heave alone cannot tell
  * apart (tried as starts, then held fixed for the ambiguity diagnostic).
  */
-import { wrapAngle, wrapSigned, type Shape, type ShapeFit, type ShapeFitResult } from './shapeFit.js';
+import { wrapAngle, wrapSignedAngle } from '../../math/angle.js';
+import type { Shape, ShapeFit, ShapeFitResult } from './shapeFit.js';
 
 /** The best fit and the fits held at its distinct mirrored headings, with their cost relative to it (≥ 1). */
 export interface ShapeSearchResult {
@@ -34,7 +35,7 @@ function coarseStarts(fit: ShapeFit): Shape[] {
   const chosen: Shape[] = [];
   for (const s of starts) {
     if (chosen.length >= 3) break;
-    if (chosen.every((c) => Math.abs(wrapSigned(c[2] - s.x[2])) > 0.6 || Math.abs(c[0] - s.x[0]) > 0.3)) chosen.push(s.x);
+    if (chosen.every((c) => Math.abs(wrapSignedAngle(c[2] - s.x[2])) > 0.6 || Math.abs(c[0] - s.x[0]) > 0.3)) chosen.push(s.x);
   }
   return chosen;
 }
@@ -72,7 +73,7 @@ export function searchShape(fit: ShapeFit): ShapeSearchResult {
   }
   // Mirrors that coincide with the estimate (β₀ = 0 or π has −β₀ = β₀; β₀ = ±π/2 has π − β₀ = β₀) are no alternative.
   const b0 = best.x[2];
-  const distinct = mirrors(b0).filter((h) => Math.abs(wrapSigned(h - b0)) > (20 * Math.PI) / 180);
+  const distinct = mirrors(b0).filter((h) => Math.abs(wrapSignedAngle(h - b0)) > (20 * Math.PI) / 180);
   const alternatives = distinct.map((heading) => {
     const held = fit.refine([best.x[0], best.x[1], heading, best.x[3]], 6, true);
     return { heading: wrapAngle(heading), costRatio: Math.max(1, held.cost / best.cost) };
