@@ -19,6 +19,7 @@ import type { DofName } from '../hydro/dofs.js';
 import { CrossSpectrumModel } from './estimate/crossSpectrumModel.js';
 import { wrapAngle } from '../math/angle.js';
 import type { CrossSpectra } from '../math/welch.js';
+import { TwinError } from './errors.js';
 import { welchCrossSpectra } from './spectral.js';
 import { directionalEstimate } from './estimate/directional.js';
 import { checkRecord, checkSettings, type EstimateSettings } from './estimate/input.js';
@@ -187,7 +188,8 @@ function fittedSpectrum(omega: Float64Array, hs2: number, tp: number, gamma: num
  * @param transfer RAO table (ξ per metre of wave amplitude, e^{+iωt}) at the record's forward speed: from
  *   `raoTableFromJensen`, `solveRaos`, `raoTableFromWamit4` or a plain RAO table file
  * @throws TwinError `twin.window-too-short`, `twin.invalid-sample`, `twin.invalid-time`, `twin.unsorted-time`,
- *   `twin.uneven-time`, `twin.no-channels`, `twin.unknown-channel`, `twin.missing-dof`, `twin.invalid-option`
+ *   `twin.uneven-time`, `twin.no-channels`, `twin.unknown-channel`, `twin.missing-dof`, `twin.invalid-option`,
+ *   `twin.flat-channel` (a channel whose spectrum is zero in the band of the fit: a dead sensor)
  */
 export function estimateSeaState(record: MotionRecord, transfer: RaoTable, options: SeaStateEstimateOptions = {}): SeaStateEstimate {
   const { names, series, dt, dofs } = checkRecord(record, transfer, options);
@@ -195,6 +197,8 @@ export function estimateSeaState(record: MotionRecord, transfer: RaoTable, optio
   const measured = welchCrossSpectra(series, dt, { segmentLength: options.segmentLength, window: 'hann', overlap: 0.5, detrend: 'linear' });
   const { model, firstBin, lastBin } = crossSpectrumModelOf(transfer, dofs, measured, dt, settings, options);
   const spectra = new NormalisedSpectra(measured, model.pairs, firstBin, lastBin);
+  const flat = names.findIndex((_, i) => !(spectra.peak[i]! > 0));
+  if (flat >= 0) throw new TwinError('flat-channel', `estimateSeaState: channel ${names[flat]} does not vary in the wave band (its spectrum is zero up to ${measured.omega[lastBin]!.toFixed(2)} rad/s encounter frequency); drop the channel or check its sensor.`, `channels.${names[flat]}`);
   const fit = new ShapeFit(model, spectra, settings);
   const { best, alternatives } = searchShape(fit);
   fit.respond(best.x);

@@ -133,6 +133,9 @@ describe('bad input', () => {
     expect(refusal({ time, channels: {} })).toEqual(['twin.no-channels', 'estimateSeaState: the record has no channels; give at least one of surge, sway, heave, roll, pitch, yaw (m, rad).']);
     expect(refusal({ time, channels: { heel: wave } as never })).toEqual(['twin.unknown-channel', "estimateSeaState: unknown channel 'heel'; the channels are surge, sway, heave, roll, pitch, yaw (m, rad)."]);
   });
+  it('a channel that does not vary in the band (a dead sensor)', () => {
+    expect(refusal({ time, channels: { heave: wave, roll: time.map(() => 0) } })).toEqual(['twin.flat-channel', 'estimateSeaState: channel roll does not vary in the wave band (its spectrum is zero up to 3.49 rad/s encounter frequency); drop the channel or check its sensor.']);
+  });
   it('a transfer table without the needed DOF, a body it does not have', () => {
     const e = thrown(() => estimateSeaState({ time, channels: { heave: wave, yaw: wave } }, table), TwinError);
     expect(e.message).toBe('estimateSeaState: the transfer table has no yaw response (all zero) for body 0; drop the yaw channel or use RAOs that include it.');

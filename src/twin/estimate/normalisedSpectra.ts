@@ -21,6 +21,8 @@ export class NormalisedSpectra {
   readonly rowWeight: Float64Array;
   /** Σ data² of the current weights. */
   dataNorm = 0;
+  /** Largest measured autospectrum Φᵢᵢ of each channel over the bins of the fit [unit_i²·s/rad]. */
+  readonly peak: Float64Array;
 
   /** Rows of bins `firstBin` … `lastBin` of `measured`, weighted by the measured autospectra's peaks. */
   constructor(
@@ -34,6 +36,7 @@ export class NormalisedSpectra {
     this.channelCount = C;
     this.components = Q;
     const peak = new Float64Array(C);
+    this.peak = peak;
     for (let b = firstBin; b <= lastBin; b++) for (let i = 0; i < C; i++) peak[i] = Math.max(peak[i]!, measured.re[(b * C + i) * C + i]!);
     const weight = Float64Array.from(pairs, ([i, j]) => 1 / Math.sqrt(peak[i]! * peak[j]!));
     this.rows = (lastBin - firstBin + 1) * Q;
