@@ -123,8 +123,8 @@ export class ShapeFit {
     for (let b = firstBin; b <= lastBin; b++) for (let q = 0; q < Q; q++) unit[(b - firstBin) * Q + q] = rowWeight[(b - firstBin) * Q + q]! * raw[b * Q + q]!;
   }
 
-  /** The best Hs² for the current {@link unit} and, into `out` when given, the residual rows; returns [hs² [m²], cost]. */
-  project(out?: Float64Array): [number, number] {
+  /** The best Hs² for the current {@link unit} and its cost; writes the residual rows into `residual` when given. Returns [hs² [m²], cost]. */
+  project(residual?: Float64Array): [number, number] {
     const { unit } = this;
     const { data, rows } = this.spectra;
     let num = 0;
@@ -137,7 +137,7 @@ export class ShapeFit {
     let cost = 0;
     for (let r = 0; r < rows; r++) {
       const e = hs2 * unit[r]! - data[r]!;
-      if (out) out[r] = e;
+      if (residual) residual[r] = e;
       cost += e * e;
     }
     return [hs2, cost];
