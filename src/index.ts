@@ -382,7 +382,6 @@ export {
   CHANNEL_FORMS,
   ChannelProblem,
   classifyChannel,
-  splitHeaderCell,
   unitFactor,
   unitsOf,
   type ChannelKind,
@@ -395,7 +394,6 @@ export {
   findSegments,
   MeasurementBuffer,
   MeasurementRecord,
-  medianStep,
   type MeasuredBody,
   type MeasuredSeries,
   type MeasurementRecordData,
@@ -403,7 +401,7 @@ export {
   type SeaStateInput,
   type SeaStateInputOptions,
 } from './twin/record.js';
-export { readMeasurementCsv, splitCsvLine, type CsvCell, type MeasurementCsvOptions } from './twin/csv.js';
+export { readMeasurementCsv, type CsvCell, type MeasurementCsvOptions } from './twin/csv.js';
 export {
   MeasurementStream,
   type MeasurementStreamOptions,
@@ -415,18 +413,9 @@ export {
 } from './twin/stream.js';
 
 // --- twin: sea-state estimation ---
-export {
-  detrend,
-  fft,
-  nextPowerOfTwo,
-  spectralWindow,
-  TwinError,
-  welchCrossSpectra,
-  type CrossSpectra,
-  type DetrendKind,
-  type WelchOptions,
-  type WindowKind,
-} from './twin/spectral.js';
+export { detrend, spectralWindow, type CrossSpectra, type DetrendKind, type WelchOptions, type WindowKind } from './math/welch.js';
+export { TwinError } from './twin/errors.js';
+export { welchCrossSpectra } from './twin/spectral.js';
 export {
   estimateSeaState,
   type DirectionalEstimate,

@@ -2,7 +2,7 @@
  * Sea-state estimation from measured ship motions — "the ship as a wave buoy" (Iseki & Ohtsu 2000, J. Mar. Sci.
  * Technol. 5; Nielsen 2006, Mar. Struct. 19): the cross-spectra of a window of measured responses (Welch) are
  * compared with the cross-spectra the RAOs give for a directional wave spectrum, in encounter frequency
- * (src/twin/responseModel.ts). Two estimates:
+ * (src/twin/estimate/crossSpectrumModel.ts). Two estimates:
  * - parametric: JONSWAP(Hs, Tp, γ) × cos^{2s}(β − β₀) fitted by Levenberg–Marquardt least squares on the normalised
  *   cross-spectra (Hs² solved in closed form at every step: variable projection), from a grid of starting headings and
  *   periods, with standard errors from the Jacobian and the residuals;
@@ -16,12 +16,15 @@ import type { Environment } from '../environment/environment.js';
 import { jonswapNormalisation } from '../environment/spectra.js';
 import type { RaoTable } from '../hydro/raoTable.js';
 import type { DofName } from '../hydro/dofs.js';
-import { ResponseModel } from './responseModel.js';
-import { welchCrossSpectra, type CrossSpectra } from './spectral.js';
+import { CrossSpectrumModel } from './estimate/crossSpectrumModel.js';
+import { wrapAngle } from '../math/angle.js';
+import type { CrossSpectra } from '../math/welch.js';
+import { TwinError } from './errors.js';
+import { welchCrossSpectra } from './spectral.js';
 import { directionalEstimate } from './estimate/directional.js';
 import { checkRecord, checkSettings, type EstimateSettings } from './estimate/input.js';
 import { NormalisedSpectra } from './estimate/normalisedSpectra.js';
-import { ShapeFit, wrapAngle } from './estimate/shapeFit.js';
+import { ShapeFit } from './estimate/shapeFit.js';
 import { searchShape } from './estimate/shapeSearch.js';
 import { standardErrors } from './estimate/standardErrors.js';
 
@@ -146,12 +149,12 @@ export interface SeaStateDiagnostics {
 
 const TWO_PI = 2 * Math.PI;
 
-/** The response model of the record's Welch analysis and the bins of the fit: 1 … min(encounterMax, Nyquist). */
-function responseModelOf(transfer: RaoTable, dofs: readonly number[], measured: CrossSpectra, dt: number, settings: EstimateSettings, options: SeaStateEstimateOptions): { model: ResponseModel; firstBin: number; lastBin: number } {
+/** The cross-spectrum model of the record's Welch analysis and the bins of the fit: 1 … min(encounterMax, Nyquist). */
+function crossSpectrumModelOf(transfer: RaoTable, dofs: readonly number[], measured: CrossSpectra, dt: number, settings: EstimateSettings, options: SeaStateEstimateOptions): { model: CrossSpectrumModel; firstBin: number; lastBin: number } {
   const eMax = Math.min(options.encounterMax ?? 3.5, Math.PI / dt);
   const lastBin = Math.min(measured.omega.length - 1, Math.floor(eMax / measured.resolution));
   const { speed, environment, omegaMin, omegaMax } = settings;
-  const model = new ResponseModel({
+  const model = new CrossSpectrumModel({
     transfer,
     dofs,
     speed,
@@ -185,14 +188,17 @@ function fittedSpectrum(omega: Float64Array, hs2: number, tp: number, gamma: num
  * @param transfer RAO table (ξ per metre of wave amplitude, e^{+iωt}) at the record's forward speed: from
  *   `raoTableFromJensen`, `solveRaos`, `raoTableFromWamit4` or a plain RAO table file
  * @throws TwinError `twin.window-too-short`, `twin.invalid-sample`, `twin.invalid-time`, `twin.unsorted-time`,
- *   `twin.uneven-time`, `twin.no-channels`, `twin.unknown-channel`, `twin.missing-dof`, `twin.invalid-option`
+ *   `twin.uneven-time`, `twin.no-channels`, `twin.unknown-channel`, `twin.missing-dof`, `twin.invalid-option`,
+ *   `twin.flat-channel` (a channel whose spectrum is zero in the band of the fit: a dead sensor)
  */
 export function estimateSeaState(record: MotionRecord, transfer: RaoTable, options: SeaStateEstimateOptions = {}): SeaStateEstimate {
   const { names, series, dt, dofs } = checkRecord(record, transfer, options);
   const settings = checkSettings(transfer, options);
   const measured = welchCrossSpectra(series, dt, { segmentLength: options.segmentLength, window: 'hann', overlap: 0.5, detrend: 'linear' });
-  const { model, firstBin, lastBin } = responseModelOf(transfer, dofs, measured, dt, settings, options);
+  const { model, firstBin, lastBin } = crossSpectrumModelOf(transfer, dofs, measured, dt, settings, options);
   const spectra = new NormalisedSpectra(measured, model.pairs, firstBin, lastBin);
+  const flat = names.findIndex((_, i) => !(spectra.peak[i]! > 0));
+  if (flat >= 0) throw new TwinError('flat-channel', `estimateSeaState: channel ${names[flat]} does not vary in the wave band (its spectrum is zero up to ${measured.omega[lastBin]!.toFixed(2)} rad/s encounter frequency); drop the channel or check its sensor.`, `channels.${names[flat]}`);
   const fit = new ShapeFit(model, spectra, settings);
   const { best, alternatives } = searchShape(fit);
   fit.respond(best.x);

@@ -13,7 +13,7 @@ import { IrregularResponse } from '../motion/irregular/irregularResponse.js';
 import { transferFromRaoTable } from '../motion/irregular/transferFunction.js';
 import type { RaoTable } from '../hydro/raoTable.js';
 import { DOF_NAMES, type DofName } from '../hydro/dofs.js';
-import { TwinError } from './spectral.js';
+import { TwinError } from './errors.js';
 
 /** The sea, the ship's speed, the sampling and the sensors of {@link synthesizeMeasurements}. */
 export interface MeasurementSynthesisOptions {

@@ -8,7 +8,7 @@
 import { RaoTable } from '../hydro/raoTable.js';
 import { prepareJensenHull, type JensenHullParams, type JensenOptions } from '../motion/jensen/hull.js';
 import { jensenResponseInto } from '../motion/jensen/motions.js';
-import { TwinError } from './spectral.js';
+import { TwinError } from './errors.js';
 
 /** Grid of {@link raoTableFromJensen}. */
 export interface JensenTableOptions extends JensenOptions {

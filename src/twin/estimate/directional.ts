@@ -6,11 +6,12 @@
  * − ln det R (R = DᵀD + εI); non-negativity by projected Gauss–Seidel; posterior covariance σ̂²(AᵀA + u²R)⁻¹ on the
  * free cells, σ̂² = S(u)/N.
  */
+import { wrapAngle } from '../../math/angle.js';
 import { choleskyFactor, choleskySolve } from '../../math/cholesky.js';
 import type { DirectionalEstimate } from '../estimate.js';
-import type { ResponseModel } from '../responseModel.js';
+import type { CrossSpectrumModel } from './crossSpectrumModel.js';
 import type { NormalisedSpectra } from './normalisedSpectra.js';
-import { wrapAngle } from './shapeFit.js';
+
 
 const TWO_PI = 2 * Math.PI;
 /** Coarse cells of the Bayesian estimate. */
@@ -40,7 +41,7 @@ interface Column {
 }
 
 /** The columns of A, one per cell (f·DIRECTION_CELLS + d), each the model of the cell's energy spread evenly over its fine cells. */
-function cellColumns(model: ResponseModel, spectra: NormalisedSpectra, grid: CellGrid): Column[] {
+function cellColumns(model: CrossSpectrumModel, spectra: NormalisedSpectra, grid: CellGrid): Column[] {
   const Q = model.components;
   const K = model.omega.length;
   const M = model.beta.length;
@@ -217,7 +218,7 @@ function posteriorUncertainty(H: Float64Array, x: Float64Array, headings: Float6
  * The Bayesian directional estimate (see the module comment) from the weighted rows of the fit, scaled by the
  * parametric fit's Hs² [m²] and centred on its Tp [s] within the band `omegaMin` … `omegaMax` [rad/s].
  */
-export function directionalEstimate(model: ResponseModel, spectra: NormalisedSpectra, hs2: number, tp: number, omegaMin: number, omegaMax: number): DirectionalEstimate {
+export function directionalEstimate(model: CrossSpectrumModel, spectra: NormalisedSpectra, hs2: number, tp: number, omegaMin: number, omegaMax: number): DirectionalEstimate {
   const n = CELLS;
   const nF = FREQUENCY_CELLS;
   const nD = DIRECTION_CELLS;

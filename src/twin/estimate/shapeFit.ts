@@ -1,11 +1,12 @@
 /**
  * The parametric model of the estimate and its Levenberg–Marquardt refinement: JONSWAP(Hs, Tp, γ) × cos^{2s}(β − β₀)
- * through the response model, in the weighted rows of {@link NormalisedSpectra}; Hs² is solved in closed form at
+ * through the cross-spectrum model, in the weighted rows of {@link NormalisedSpectra}; Hs² is solved in closed form at
  * every evaluation (variable projection), so the iteration moves only the shape (ln Tp, ln γ, β₀, ln s).
  */
 import { jonswapNormalisation } from '../../environment/spectra.js';
+import { wrapSignedAngle } from '../../math/angle.js';
 import { realLuFactor, realLuSolve, SingularMatrixError } from '../../math/linear.js';
-import type { ResponseModel } from '../responseModel.js';
+import type { CrossSpectrumModel } from './crossSpectrumModel.js';
 import type { NormalisedSpectra } from './normalisedSpectra.js';
 
 /** Parameters of the shape: ln Tp, ln γ, β₀, ln s. */
@@ -27,13 +28,6 @@ export interface ShapeBounds {
 }
 
 const TWO_PI = 2 * Math.PI;
-/** Angle wrapped into [0, 2π) [rad]. */
-export const wrapAngle = (a: number): number => ((a % TWO_PI) + TWO_PI) % TWO_PI;
-/** Angle wrapped into (−π, π] [rad]. */
-export function wrapSigned(a: number): number {
-  const w = wrapAngle(a);
-  return w > Math.PI ? w - TWO_PI : w;
-}
 
 /** Forward-difference step of the shape parameters in the Jacobian. */
 const STEP = 1e-3;
@@ -58,7 +52,7 @@ export class ShapeFit {
   private readonly pivots = new Int32Array(4);
 
   constructor(
-    readonly model: ResponseModel,
+    readonly model: CrossSpectrumModel,
     readonly spectra: NormalisedSpectra,
     readonly bounds: ShapeBounds,
   ) {
@@ -99,8 +93,7 @@ export class ShapeFit {
     const norm = jonswapNormalisation(gamma);
     let total = 0;
     for (let m = 0; m < M; m++) {
-      let d = wrapAngle(model.beta[m]! - x[2]);
-      if (d > Math.PI) d -= TWO_PI;
+      const d = wrapSignedAngle(model.beta[m]! - x[2]);
       const c = Math.cos(d);
       spread[m] = Math.abs(d) < Math.PI / 2 ? Math.pow(c, 2 * s) : 0;
       total += spread[m]!;
@@ -130,8 +123,8 @@ export class ShapeFit {
     for (let b = firstBin; b <= lastBin; b++) for (let q = 0; q < Q; q++) unit[(b - firstBin) * Q + q] = rowWeight[(b - firstBin) * Q + q]! * raw[b * Q + q]!;
   }
 
-  /** The best Hs² for the current {@link unit} and, into `out` when given, the residual rows; returns [hs² [m²], cost]. */
-  project(out?: Float64Array): [number, number] {
+  /** The best Hs² for the current {@link unit} and its cost; writes the residual rows into `residual` when given. Returns [hs² [m²], cost]. */
+  project(residual?: Float64Array): [number, number] {
     const { unit } = this;
     const { data, rows } = this.spectra;
     let num = 0;
@@ -144,7 +137,7 @@ export class ShapeFit {
     let cost = 0;
     for (let r = 0; r < rows; r++) {
       const e = hs2 * unit[r]! - data[r]!;
-      if (out) out[r] = e;
+      if (residual) residual[r] = e;
       cost += e * e;
     }
     return [hs2, cost];
