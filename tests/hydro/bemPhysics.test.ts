@@ -6,7 +6,9 @@
  * convergence of the cylinder coefficients under 2× refinement twice.
  */
 import { describe, expect, it } from 'vitest';
-import { dampingNearAndFar, solveBem, usesMirrorSymmetry, type BemBody } from '../../src/hydro/bem/solver.js';
+import { dampingNearAndFar } from '../../src/hydro/bem/farFieldDamping.js';
+import { usesMirrorSymmetry } from '../../src/hydro/bem/panels.js';
+import { solveBem, type BemBody } from '../../src/hydro/bem/solver.js';
 import { createPanelMesh, type PanelMesh } from '../../src/hydro/mesh/panelMesh.js';
 import { loadCase, caseBodies } from './bemHelpers.js';
 import { readFileSync } from 'node:fs';

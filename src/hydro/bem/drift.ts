@@ -18,32 +18,18 @@ const N_THETA = 360;
 
 /** Mean drift (F_x, F_y [N/m²], M_z [N·m/m²] about the earth origin) of the total sources `sigma` (interleaved). */
 export function farFieldDrift(set: PanelSet, sigma: Float64Array, k: number, omega: number, beta: number, rho: number, g: number): { fx: number; fy: number; mz: number } {
-  const n = set.count;
   // S = c H with c = (iω/g) 2πik √(2/(πk)) e^{−iπ/4} = −(2πωk/g) √(2/(πk)) e^{−iπ/4}
   const cMod = -((2 * Math.PI * omega * k) / g) * Math.sqrt(2 / (Math.PI * k));
   const cRe = cMod * Math.cos(-Math.PI / 4);
   const cIm = cMod * Math.sin(-Math.PI / 4);
+  const h = new Float64Array(4);
+  // S and S′ = c H and c H′ into out
   const kochin = (theta: number, out: Float64Array): void => {
-    const ct = Math.cos(theta), st = Math.sin(theta);
-    let hr = 0, hi = 0, dr = 0, di = 0;
-    for (let p = 0; p < n; p++) {
-      const x = set.centroids[3 * p]!, y = set.centroids[3 * p + 1]!;
-      const w = set.areas[p]! * Math.exp(k * set.centroids[3 * p + 2]!);
-      const ph = -k * (x * ct + y * st);
-      const er = Math.cos(ph), ei = Math.sin(ph);
-      const sr = w * (sigma[2 * p]! * er - sigma[2 * p + 1]! * ei);
-      const si = w * (sigma[2 * p]! * ei + sigma[2 * p + 1]! * er);
-      hr += sr;
-      hi += si;
-      // dH/dθ: factor −ik(−x sin θ + y cos θ)
-      const f = -k * (-x * st + y * ct);
-      dr -= f * si;
-      di += f * sr;
-    }
-    out[0] = cRe * hr - cIm * hi;
-    out[1] = cRe * hi + cIm * hr;
-    out[2] = cRe * dr - cIm * di;
-    out[3] = cRe * di + cIm * dr;
+    kochinInto(set, sigma, k, theta, h);
+    out[0] = cRe * h[0]! - cIm * h[1]!;
+    out[1] = cRe * h[1]! + cIm * h[0]!;
+    out[2] = cRe * h[2]! - cIm * h[3]!;
+    out[3] = cRe * h[3]! + cIm * h[2]!;
   };
   const s = new Float64Array(4);
   let ix = 0, iy = 0, iz = 0;
@@ -70,4 +56,34 @@ export function farFieldDrift(set: PanelSet, sigma: Float64Array, k: number, ome
   const fy = -(rho * g / 4) * iy - (rho * g / 2) * root * Math.sin(beta) * reS;
   const mz = -(rho * g / (4 * k)) * iz - (rho * g / (2 * k)) * root * imSp;
   return { fx, fy, mz };
+}
+
+/**
+ * Kochin function H(θ) = Σ_p σ_p A_p e^{k z_p} e^{−ik(x_p cos θ + y_p sin θ)} of the sources `sigma` (interleaved, all
+ * panels of `set`) at direction `theta` [rad] and its derivative dH/dθ, deep water, wavenumber `k` [1/m], into `out`
+ * as (Re H, Im H, Re H′, Im H′); returns `out`.
+ */
+export function kochinInto(set: PanelSet, sigma: Float64Array, k: number, theta: number, out: Float64Array): Float64Array {
+  const n = set.count;
+  const ct = Math.cos(theta), st = Math.sin(theta);
+  let hr = 0, hi = 0, dr = 0, di = 0;
+  for (let p = 0; p < n; p++) {
+    const x = set.centroids[3 * p]!, y = set.centroids[3 * p + 1]!;
+    const w = set.areas[p]! * Math.exp(k * set.centroids[3 * p + 2]!);
+    const ph = -k * (x * ct + y * st);
+    const er = Math.cos(ph), ei = Math.sin(ph);
+    const sr = w * (sigma[2 * p]! * er - sigma[2 * p + 1]! * ei);
+    const si = w * (sigma[2 * p]! * ei + sigma[2 * p + 1]! * er);
+    hr += sr;
+    hi += si;
+    // dH/dθ: factor −ik(−x sin θ + y cos θ)
+    const f = -k * (-x * st + y * ct);
+    dr -= f * si;
+    di += f * sr;
+  }
+  out[0] = hr;
+  out[1] = hi;
+  out[2] = dr;
+  out[3] = di;
+  return out;
 }

@@ -1,0 +1,128 @@
+/**
+ * The panels of a `solveBem` run: the bodies' hulls followed by their interior lids (irregular-frequency
+ * removal), lid normals turned down, and the generalized normals of the 6N rigid-body modes on the hull panels.
+ * @internal
+ */
+import { VesselHydroError } from '../../errors.js';
+import type { PanelMesh } from '../mesh/panelMesh.js';
+import { waterplaneLid } from '../mesh/lid.js';
+import { panelSet, type PanelSet } from './rankine.js';
+import { mirrorPairs } from './symmetry.js';
+
+/** What the panels of a run need of a body (a subset of `BemBody`). */
+export interface BemPanelsBody {
+  readonly mesh: PanelMesh;
+  readonly rotationCenter: readonly number[];
+  readonly lid?: PanelMesh;
+}
+
+/** The panels of a run: hulls first (body by body), then the lids. */
+export interface BemPanels {
+  readonly set: PanelSet;
+  /** Number of hull panels (the first ones of `set`). */
+  readonly hullCount: number;
+  /** Body of each hull panel. */
+  readonly bodyOf: Int32Array;
+}
+
+/** The panel set of `bodies`, with their lids when `irregularFrequencyRemoval` (lid normals down, lids on z = 0 lowered). */
+export function bemPanels(bodies: readonly BemPanelsBody[], irregularFrequencyRemoval: boolean): BemPanels {
+  const hulls = bodies.map((b) => b.mesh);
+  const lids = irregularFrequencyRemoval ? lidsOf(bodies) : [];
+  const set = panelSet([...hulls, ...lids]);
+  let hullCount = 0;
+  for (const h of hulls) hullCount += h.panelCount;
+  orientLidDown(set, hullCount);
+  const bodyOf = new Int32Array(hullCount);
+  let p = 0;
+  bodies.forEach((b, ib) => {
+    for (let q = 0; q < b.mesh.panelCount; q++) bodyOf[p++] = ib;
+  });
+  return { set, hullCount, bodyOf };
+}
+
+/**
+ * Generalized normals of the 6N rigid modes (surge … yaw of each body about its rotation centre) on the hull
+ * panels, zero on other bodies and the lids: row j of the returned 6N × n row-major array is n_j on every panel.
+ */
+export function rigidModes(panels: BemPanels, bodies: readonly BemPanelsBody[]): Float64Array {
+  const { set, hullCount, bodyOf } = panels;
+  const n = set.count;
+  const modes = new Float64Array(6 * bodies.length * n);
+  for (let p = 0; p < hullCount; p++) {
+    const b = bodyOf[p]!;
+    const c = bodies[b]!.rotationCenter;
+    const nx = set.normals[3 * p]!, ny = set.normals[3 * p + 1]!, nz = set.normals[3 * p + 2]!;
+    const rx = set.centroids[3 * p]! - c[0]!, ry = set.centroids[3 * p + 1]! - c[1]!, rz = set.centroids[3 * p + 2]! - c[2]!;
+    const row = 6 * b;
+    modes[(row + 0) * n + p] = nx;
+    modes[(row + 1) * n + p] = ny;
+    modes[(row + 2) * n + p] = nz;
+    modes[(row + 3) * n + p] = ry * nz - rz * ny;
+    modes[(row + 4) * n + p] = rz * nx - rx * nz;
+    modes[(row + 5) * n + p] = rx * ny - ry * nx;
+  }
+  return modes;
+}
+
+/**
+ * Whether `solveBem` would use the y = 0 mirror symmetry for these bodies (every hull and lid panel has a mirror image).
+ * @internal
+ */
+export function usesMirrorSymmetry(bodies: readonly BemPanelsBody[], irregularFrequencyRemoval = true): boolean {
+  return mirrorPairs(bemPanels(bodies, irregularFrequencyRemoval).set) !== null;
+}
+
+/**
+ * The default interior lid of a body: the mesh module's {@link waterplaneLid} with cells of the hull's mean panel
+ * size, 1 % of that below z = 0; none for a body that does not pierce the free surface.
+ */
+function defaultLid(mesh: PanelMesh): PanelMesh | null {
+  let area = 0;
+  for (let p = 0; p < mesh.panelCount; p++) area += mesh.areas[p]!;
+  const size = Math.sqrt(area / Math.max(1, mesh.panelCount));
+  try {
+    return waterplaneLid(mesh, { panelSize: size, z: -0.01 * size });
+  } catch (error) {
+    if (error instanceof VesselHydroError && error.code === 'mesh.no-waterline') return null;
+    throw error;
+  }
+}
+
+/** The lid of each body that has one: its own `lid`, else its mesh's, else {@link defaultLid}. */
+function lidsOf(bodies: readonly BemPanelsBody[]): PanelMesh[] {
+  const lids: PanelMesh[] = [];
+  for (const b of bodies) {
+    const lid = b.lid ?? b.mesh.lid ?? defaultLid(b.mesh);
+    if (lid && lid.panelCount > 0) lids.push(lid);
+  }
+  return lids;
+}
+
+/**
+ * Lid normals point down, into the body's interior (the side where the extended boundary condition ∂φ/∂n = 0 is
+ * imposed, as Capytaine's lid_mesh); corners are reversed with the normal so they stay counter-clockwise about it.
+ * A lid panel on z = 0 is lowered by 1 % of its radius (its source would otherwise sit on its own image).
+ */
+function orientLidDown(set: PanelSet, hullCount: number): void {
+  for (let p = hullCount; p < set.count; p++) {
+    // a lid exactly on z = 0 (e.g. read from a .gdf) would put each source on its own image: lower it by 1 % of its size
+    if (set.centroids[3 * p + 2]! > -1e-3 * set.radii[p]!) {
+      const shift = -0.01 * set.radii[p]! - set.centroids[3 * p + 2]!;
+      set.centroids[3 * p + 2] = set.centroids[3 * p + 2]! + shift;
+      for (let v = 0; v < 4; v++) set.corners[12 * p + 3 * v + 2] = set.corners[12 * p + 3 * v + 2]! + shift;
+    }
+    if (set.normals[3 * p + 2]! <= 0) continue;
+    for (let i = 0; i < 3; i++) set.normals[3 * p + i] = -set.normals[3 * p + i]!;
+    const sides = set.sides[p]!;
+    const c = set.corners;
+    for (let a = 0, b = sides - 1; a < b; a++, b--) {
+      for (let i = 0; i < 3; i++) {
+        const t = c[12 * p + 3 * a + i]!;
+        c[12 * p + 3 * a + i] = c[12 * p + 3 * b + i]!;
+        c[12 * p + 3 * b + i] = t;
+      }
+    }
+  }
+}
+
