@@ -27,7 +27,7 @@ export {
   type Complex,
 } from './math/complex.js';
 export { addBlock, addMatrix, zeroMatrix, type Matrix, type ReadonlyMatrix } from './math/matrix.js';
-export { SingularMatrixError } from './math/linear.js';
+export { SingularMatrixError } from './math/lu.js';
 export { rotationMatrixZyx } from './math/rotation.js';
 export { OdeError } from './math/ode.js';
 

@@ -6,7 +6,7 @@
  */
 import type { Matrix, ReadonlyMatrix } from '../math/matrix.js';
 import { VesselHydroError } from '../errors.js';
-import { complexLuFactor, complexLuSolve } from '../math/linear.js';
+import { complexLuFactor, complexLuSolve } from '../math/lu.js';
 import type { HydroDatabase } from './database.js';
 import type { WarningHandler } from '../warnings.js';
 import { RaoTable } from './raoTable.js';

@@ -16,7 +16,7 @@
  */
 import { VesselHydroError } from '../errors.js';
 import type { ReadonlyMatrix } from '../math/matrix.js';
-import { realLuFactor, realLuSolve } from '../math/linear.js';
+import { realLuFactor, realLuSolve } from '../math/lu.js';
 import type { HydroDatabase } from '../hydro/database.js';
 import { dofName } from '../hydro/dofs.js';
 import { RegularWave } from '../environment/waves.js';

@@ -10,8 +10,7 @@
  * answer.
  * @internal
  */
-import { complexLuSolve } from '../../math/linear.js';
-import { blockedComplexLu } from './lu.js';
+import { complexLuFactor, complexLuSolve, SingularMatrixError } from '../../math/lu.js';
 import { influenceGeometry, influenceMatricesInto, type InfluenceGeometry, type InfluenceMatrices } from './influence.js';
 import type { PanelSet } from './rankine.js';
 import { mirrorPairs } from './symmetry.js';
@@ -74,14 +73,14 @@ export class InfluenceSystem {
   factor(k: number, k0 = k): void {
     influenceMatricesInto(this.geometry, k, k0, this.assembled);
     if (!this.mirror) {
-      blockedComplexLu(this.assembled.k, this.count, this.blocks[0]!.pivots);
+      factorInfluence(this.assembled.k, this.count, this.blocks[0]!.pivots);
       return;
     }
     this.splitBySymmetry(this.mirror);
     const plus = this.blocks[0]!;
     const minus = this.blocks[1]!;
-    blockedComplexLu(plus.k, plus.pivots.length, plus.pivots);
-    if (this.pairCount > 0) blockedComplexLu(minus.k, this.pairCount, minus.pivots);
+    factorInfluence(plus.k, plus.pivots.length, plus.pivots);
+    if (this.pairCount > 0) factorInfluence(minus.k, this.pairCount, minus.pivots);
   }
 
   /** The symmetric (K_HH + K_HM) and antisymmetric (K_HH − K_HM) half systems from the assembled rows. */
@@ -186,6 +185,16 @@ export class InfluenceSystem {
         out[2 * g + 1] = (sign === 0 ? 0 : out[2 * g + 1]!) + f * part[2 * a + 1]!;
       }
     }
+  }
+}
+
+/** {@link complexLuFactor} of an influence matrix; a singular one is named as such in the error. */
+function factorInfluence(a: Float64Array, n: number, pivots: Int32Array): void {
+  try {
+    complexLuFactor(a, n, pivots);
+  } catch (error) {
+    if (error instanceof SingularMatrixError) throw new SingularMatrixError(error.column, 'Panel-method influence matrix');
+    throw error;
   }
 }
 

@@ -1,6 +1,12 @@
+// src/math/lu.ts: real and complex LU with partial pivoting, the 6N×6N solves of solveRaos and CumminsModel and the
+// dense panel-method systems of solveBem. The complex factor is blocked; against the unblocked algorithm
+// (tests/math/luOracle.ts) it gives the same pivots and, since every element receives its updates one at a time in
+// increasing k in both, the same factors bit for bit, for sizes that exercise the partial blocks and the 4/2/1-column
+// passes of the trailing update (not multiples of 48 or 4, and larger than one 384-column tile).
 import { describe, expect, it } from 'vitest';
 import { SingularMatrixError } from '../../src/index.js';
-import { complexLuFactor, complexLuSolve, realLuFactor, realLuSolve, solveRealSystem } from '../../src/math/linear.js';
+import { complexLuFactor, complexLuSolve, realLuFactor, realLuSolve, solveRealSystem } from '../../src/math/lu.js';
+import { unblockedComplexLuFactor } from './luOracle.js';
 
 /** Deterministic pseudo-random numbers in [−1, 1). */
 function random(seed: number): () => number {
@@ -62,4 +68,34 @@ describe('dense LU with partial pivoting (the 6N×6N solver of solveRaos)', () =
     expect(() => complexLuFactor(Float64Array.from([1, 0, 2, 0, 2, 0, 4, 0]), 2, new Int32Array(2))).toThrow('Complex matrix is singular: no non-zero pivot in column 1 (0-based). Check that every DOF has mass/inertia and that the matrix is not all zeros in that row.');
     expect(() => solveRealSystem([[1, 2], [2, 4]], [1, 2])).toThrow('Real matrix is singular: no non-zero pivot in column 1 (0-based).');
   });
+});
+
+describe('complexLuFactor: blocked, the unblocked algorithm bit for bit', () => {
+  for (const n of [1, 5, 47, 50, 203, 437]) {
+    it(`n = ${n}: the factors and pivots of the unblocked LU, bit for bit; they solve A x = b`, () => {
+      const next = random(7 + n);
+      const a = Float64Array.from({ length: 2 * n * n }, next);
+      const blocked = a.slice();
+      const plain = a.slice();
+      const pb = new Int32Array(n);
+      const pp = new Int32Array(n);
+      complexLuFactor(blocked, n, pb);
+      unblockedComplexLuFactor(plain, n, pp);
+      expect(Array.from(pb)).toEqual(Array.from(pp));
+      expect(blocked.every((v, i) => v === plain[i])).toBe(true);
+      // residual of A x = b with b = A·1
+      const b = new Float64Array(2 * n);
+      for (let i = 0; i < n; i++) {
+        for (let j = 0; j < n; j++) {
+          b[2 * i] = b[2 * i]! + a[2 * (i * n + j)]!;
+          b[2 * i + 1] = b[2 * i + 1]! + a[2 * (i * n + j) + 1]!;
+        }
+      }
+      const x = complexLuSolve(blocked, n, pb, b, new Float64Array(2 * n));
+      for (let i = 0; i < n; i++) {
+        expect(x[2 * i]).toBeCloseTo(1, 8);
+        expect(x[2 * i + 1]).toBeCloseTo(0, 8);
+      }
+    });
+  }
 });
