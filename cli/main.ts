@@ -80,9 +80,13 @@ function meshFromArrays(m: MeshArrays): PanelMesh {
   return m.lid ? { ...mesh, lid: createPanelMesh(m.lid.vertices, m.lid.panels, `${m.name} lid`) } : mesh;
 }
 
-/** The solver's body from the arguments (mass properties about the rotation centre when given). */
-function bodyOf(mesh: PanelMesh, args: BemArguments): Parameters<typeof solveBem>[0][number] {
-  const body: Parameters<typeof solveBem>[0][number] = { mesh, rotationCenter: args.rotationCenter };
+/**
+ * The solver's body from the arguments: named after the mesh file (without extension), mass properties about the
+ * rotation centre when given.
+ * @internal exported for tests
+ */
+export function bodyOf(mesh: PanelMesh, args: BemArguments): Parameters<typeof solveBem>[0][number] {
+  const body: Parameters<typeof solveBem>[0][number] = { mesh, rotationCenter: args.rotationCenter, name: basename(args.mesh, extname(args.mesh)) };
   if (args.mass !== undefined && args.cg) {
     body.mass = args.mass;
     body.centerOfGravity = args.cg;

@@ -7,7 +7,7 @@
  * Inside, the solver works with e^{−iωt} (the Green function's textbook form); the results are conjugated into
  * the library's e^{+iωt} (CONVENTIONS.md) before they go into the {@link HydroDatabase}.
  */
-import { HydroDatabase } from '../database.js';
+import { HydroDatabase, type HydroBodyInput } from '../database.js';
 import { solveRaos } from '../frequency.js';
 import { blockDiagonal } from '../massMatrix.js';
 import type { RaoTable } from '../raoTable.js';
@@ -21,6 +21,8 @@ import { sortedDistinct, validateBemInput } from './validate.js';
 
 /** One body of a {@link solveBem} run. */
 export interface BemBody {
+  /** Name of the body in the result's `bodies` (unique among the bodies), e.g. the mesh file name without extension; default `body 1`, `body 2` … */
+  name?: string;
   /** Wetted-surface mesh in the earth frame [m], normals into the fluid; panels above z = 0 are an error. */
   mesh: PanelMesh;
   /** Point about which rotations and moments are taken (the body's DOF origin) [m], earth frame. */
@@ -69,7 +71,8 @@ export interface BemOptions {
  * period and heading and returns the {@link HydroDatabase} (dimensional SI, e^{+iωt}, phases relative to the
  * incident wave crest at the earth origin): added mass A(ω) [kg, kg·m, kg·m²] and damping B(ω) [kg/s …] for all 6N
  * DOFs about each body's rotation centre, exciting force X = Froude–Krylov + diffraction [N/m, N·m/m], and the
- * restoring matrix (hydrostatics of the mesh + weight of `mass` at `centerOfGravity`).
+ * restoring matrix (hydrostatics of the mesh + weight of `mass` at `centerOfGravity`). Its `bodies` name each body
+ * (`name`, default `body 1` …), give its rotation centre as DOF origin and its `massMatrix` (null without one).
  * @throws VesselHydroError `bem.no-bodies`, `bem.no-periods`, `bem.invalid-period`, `bem.invalid-heading`,
  *   `bem.no-wetted-panels`, `bem.panel-above-waterline`, `bem.below-seabed`, `bem.overlapping-bodies`, `bem.invalid-input` (depth ≤ 0), `bem.unsupported` (mean drift at finite depth)
  */
@@ -117,7 +120,17 @@ export function solveBem(bodies: readonly BemBody[], options: BemOptions): Hydro
     excitation,
     restoring,
     ...(drift && { meanDrift: { values: drift, method: 'far-field' as const, bodyOrigins: bodies.map(() => [0, 0, 0]) } }),
+    bodies: bodies.map(hydroBody),
   });
+}
+
+/** The database's record of a body: its name, its rotation centre as DOF origin, its mass matrix when given (mass and centre of gravity alone leave the inertia open). */
+function hydroBody(body: BemBody): HydroBodyInput {
+  return {
+    ...(body.name !== undefined && { name: body.name }),
+    origin: [...body.rotationCenter],
+    massMatrix: body.massMatrix ? body.massMatrix.map((row) => [...row]) : null,
+  };
 }
 
 /** Restoring 6N×6N (row-major) of the bodies: each body's hydrostatics and weight on its diagonal block. */

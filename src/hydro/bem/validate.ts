@@ -17,6 +17,13 @@ export function validateBemInput(bodies: readonly BemBody[], options: BemOptions
     });
   }
   bodies.forEach((body, ib) => validateBody(body, ib, depth));
+  const names = new Set<string>();
+  bodies.forEach((body, ib) => {
+    // the database's default for a body without a name
+    const name = body.name ?? `body ${ib + 1}`;
+    if (typeof name !== 'string' || name === '' || names.has(name)) throw new VesselHydroError('bem.invalid-input', `solveBem: bodies[${ib}].name is ${JSON.stringify(name)}; give each body its own non-empty name (without one it is "body ${ib + 1}").`, { field: `bodies[${ib}].name` });
+    names.add(name);
+  });
   for (let a = 0; a < bodies.length; a++) {
     for (let b = a + 1; b < bodies.length; b++) {
       if (meshBodiesOverlap(bodies[a]!.mesh, bodies[b]!.mesh)) throw new VesselHydroError('bem.overlapping-bodies', `solveBem: bodies ${a} (${bodies[a]!.mesh.name ?? 'unnamed'}) and ${b} (${bodies[b]!.mesh.name ?? 'unnamed'}) overlap (a panel centre of one lies inside the other); move them apart.`, { field: 'bodies' });
