@@ -19,15 +19,12 @@
  * asymptotic form F ≈ −π e^{−Y} Y0(X) − Σₘ m! Pₘ(Y/d)/d^{m+1} (expanding 1/(t−1) = −Σ tᵐ) replaces the table.
  * @internal
  */
+import { GAUSS_LEGENDRE_8_NODES, GAUSS_LEGENDRE_8_WEIGHTS } from '../../math/gaussLegendre.js';
 import { besselAll, besselJ, struve01, EULER, type BesselValues } from './special.js';
 
 const STEP = 0.1;
 const SIZE = 241; // grid 0 … 24 in X and Y
 const FAR = 20;
-
-/** Gauss–Legendre 8-point nodes and weights on [−1, 1]. */
-const GL_X = [-0.9602898564975363, -0.7966664774136267, -0.525532409916329, -0.1834346424956498, 0.1834346424956498, 0.525532409916329, 0.7966664774136267, 0.9602898564975363];
-const GL_W = [0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.362683783378362, 0.362683783378362, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763];
 
 /** Output of {@link DeepGreenTable.evaluate}: F (real part of W/2k) and its X derivative, regular and singular parts combined. */
 export interface DeepGreenValues {
@@ -214,7 +211,7 @@ function gauss(f: (t: number) => number, a: number, b: number, pieces: number): 
   let sum = 0;
   for (let p = 0; p < pieces; p++) {
     const mid = a + (p + 0.5) * h;
-    for (let k = 0; k < 8; k++) sum += GL_W[k]! * f(mid + 0.5 * h * GL_X[k]!);
+    for (let k = 0; k < 8; k++) sum += GAUSS_LEGENDRE_8_WEIGHTS[k]! * f(mid + 0.5 * h * GAUSS_LEGENDRE_8_NODES[k]!);
   }
   return 0.5 * h * sum;
 }

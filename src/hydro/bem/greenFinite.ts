@@ -25,10 +25,8 @@
  * @internal
  */
 import type { DeepGreenTable, DeepGreenValues } from './greenDeep.js';
-import { besselAll, besselJ, type BesselValues } from './special.js';
-
-const GL_X = [-0.9602898564975363, -0.7966664774136267, -0.525532409916329, -0.1834346424956498, 0.1834346424956498, 0.525532409916329, 0.7966664774136267, 0.9602898564975363];
-const GL_W = [0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.362683783378362, 0.362683783378362, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763];
+import { GAUSS_LEGENDRE_8_NODES, GAUSS_LEGENDRE_8_WEIGHTS } from '../../math/gaussLegendre.js';
+import { besselAll, besselJ, EULER, type BesselValues } from './special.js';
 
 /** Correction E and its derivatives with respect to R and the field point's z. */
 export interface FiniteDepthValues {
@@ -39,8 +37,6 @@ export interface FiniteDepthValues {
   reZ: number;
   imZ: number;
 }
-
-const EULER = 0.5772156649015329;
 
 /** K0(x), K1(x) for x > 0 (series below 2, Abramowitz & Stegun 9.8.6/9.8.8 polynomials above; ~1e-7 relative). */
 export function besselK01(x: number): [number, number] {
@@ -133,8 +129,8 @@ export class FiniteDepthGreen {
     const w = top / pieces;
     for (let p = 0; p < pieces; p++) {
       for (let q = 0; q < 8; q++) {
-        this.mu[8 * p + q] = (p + 0.5) * w + 0.5 * w * GL_X[q]!;
-        this.wmu[8 * p + q] = 0.5 * w * GL_W[q]!;
+        this.mu[8 * p + q] = (p + 0.5) * w + 0.5 * w * GAUSS_LEGENDRE_8_NODES[q]!;
+        this.wmu[8 * p + q] = 0.5 * w * GAUSS_LEGENDRE_8_WEIGHTS[q]!;
       }
     }
   }

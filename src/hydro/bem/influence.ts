@@ -6,6 +6,7 @@
  * panel), plus the finite-depth correction E and the seabed image when the water is not deep.
  * @internal
  */
+import { GAUSS_LEGENDRE_4_UNIT_NODES, GAUSS_LEGENDRE_4_UNIT_WEIGHTS } from '../../math/gaussLegendre.js';
 import { DeepGreenTable, type DeepGreenValues } from './greenDeep.js';
 import { FiniteDepthGreen, type FiniteDepthValues } from './greenFinite.js';
 import { rankinePanel, type PanelSet } from './rankine.js';
@@ -14,8 +15,8 @@ import { rankinePanel, type PanelSet } from './rankine.js';
 const NEAR_FACTOR = 3;
 
 /** 4×4 Gauss points on [0, 1]. */
-const G4 = [0.06943184420297371, 0.33000947820757187, 0.6699905217924281, 0.9305681557970262];
-const W4 = [0.17392742256872692, 0.3260725774312731, 0.3260725774312731, 0.17392742256872692];
+const G4 = GAUSS_LEGENDRE_4_UNIT_NODES;
+const W4 = GAUSS_LEGENDRE_4_UNIT_WEIGHTS;
 
 /** The frequency-independent parts of S and K for the assembled rows (row-major rows × n), computed once per run. */
 export interface RankineMatrices {
