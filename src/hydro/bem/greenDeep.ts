@@ -208,10 +208,12 @@ function integrals(x: number, y: number): [number, number] {
 
 function gauss(f: (t: number) => number, a: number, b: number, pieces: number): number {
   const h = (b - a) / pieces;
+  const nodes = GAUSS_LEGENDRE_8_NODES;
+  const weights = GAUSS_LEGENDRE_8_WEIGHTS;
   let sum = 0;
   for (let p = 0; p < pieces; p++) {
     const mid = a + (p + 0.5) * h;
-    for (let k = 0; k < 8; k++) sum += GAUSS_LEGENDRE_8_WEIGHTS[k]! * f(mid + 0.5 * h * GAUSS_LEGENDRE_8_NODES[k]!);
+    for (let k = 0; k < 8; k++) sum += weights[k]! * f(mid + 0.5 * h * nodes[k]!);
   }
   return 0.5 * h * sum;
 }
