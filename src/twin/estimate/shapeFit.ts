@@ -5,7 +5,7 @@
  */
 import { jonswapNormalisation } from '../../environment/spectra.js';
 import { wrapSignedAngle } from '../../math/angle.js';
-import { realLuFactor, realLuSolve, SingularMatrixError } from '../../math/linear.js';
+import { realLuFactor, realLuSolve, SingularMatrixError } from '../../math/lu.js';
 import type { CrossSpectrumModel } from './crossSpectrumModel.js';
 import type { NormalisedSpectra } from './normalisedSpectra.js';
 

@@ -2,7 +2,7 @@
  * Standard errors of the parametric estimate: the Jacobian of the residual in (Hs, ln Tp, ln γ, β₀, ln s) at the
  * fit, cov = σ̂²(JᵀJ + prior)⁻¹, with σ̂² the residual variance per independent datum.
  */
-import { realLuFactor, realLuSolve, SingularMatrixError } from '../../math/linear.js';
+import { realLuFactor, realLuSolve, SingularMatrixError } from '../../math/lu.js';
 import type { SeaStateUncertainty } from '../estimate.js';
 import type { Shape, ShapeFit } from './shapeFit.js';
 
