@@ -14,7 +14,7 @@ const layerZones = [
     message: `Layer rule: src/${layer}/ may import only from ${LAYERS.slice(0, i + 1).join(', ')} (and src/errors.ts, src/warnings.ts); see docs/ARCHITECTURE.md.`,
   })),
   {
-    target: ['./src/errors.ts', './src/warnings.ts'],
+    target: ['./src/errors.ts', './src/warnings.ts', './src/channel.ts'],
     from: LAYERS.map((layer) => `./src/${layer}`),
     message: 'Layer rule: src/errors.ts and src/warnings.ts are the base of every layer and import none of them.',
   },

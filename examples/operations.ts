@@ -6,14 +6,15 @@
  * statistics table next to the linear frequency-domain prediction of the same quantities; an operability study
  * on time-domain statistics in Web Workers. The physics time per frame is measured and shown.
  */
-import { mostProbableMaximum, Scenario, TimeDomainRun, type ProcessChannel } from 'vessel-hydro';
+import { mostProbableMaximum, StreamingStatistics, type Scenario } from 'vessel-hydro';
 import { createCasePage, commonParams, type CasePageContext } from './shared/casePage.js';
 import { everySeconds } from './bem/bemCasePage.js';
 import { WATER_DEPTH } from './bem/design.js';
 import { BODY_NAMES, buildOperation, TRANSIENT, type Operation, type OperationCase, type OperationSettings } from './operations/case.js';
 import { loadOperationCase } from './operations/caseData.js';
 import { linearPrediction, linearRaos, type LinearPrediction } from './operations/linear.js';
-import { LiveRun } from './operations/liveRun.js';
+import { PhysicsTimer } from './operations/physicsTiming.js';
+import { operationScenario } from './operations/scenario.js';
 import { OperabilityPanel } from './operations/operabilityPanel.js';
 import { OperationsScene } from './operations/scene.js';
 import { StatisticsPanel } from './operations/statisticsPanel.js';
@@ -54,7 +55,9 @@ const BUDGET_MS = 4;
 let opCase: OperationCase | undefined;
 let scene: OperationsScene | undefined;
 let operation: Operation | undefined;
-let live: LiveRun | undefined;
+let statistics: StreamingStatistics | undefined;
+const timer = new PhysicsTimer();
+let stepsShown = 0;
 let prediction: LinearPrediction | undefined;
 let settings: OperationSettings | undefined;
 const table = new StatisticsPanel();
@@ -82,34 +85,33 @@ function settingsOf(p: Values): OperationSettings {
   };
 }
 
-/** Channels recorded for the plots and the CSV (every measured channel, SI units). */
-function recordOptions(op: Operation): NonNullable<ConstructorParameters<typeof Scenario>[0]['record']> {
-  const extraChannels: ProcessChannel[] = op.channels.info.map((c) => ({ name: c.name, unit: c.unit }));
-  const values = live!.run.values;
-  return { interval: 0.1, capacity: 1500, motions: false, extraChannels, sample: (_sc, out) => out.set(values) };
-}
-
 /** Time-domain statistics of the live run, by channel. */
 function timeDomainStatistics(): (ChannelStatistics | undefined)[] {
-  if (!live || !operation) return [];
-  const s = live.run.statistics;
+  const s = statistics;
+  if (!s || !operation) return [];
   return operation.channels.info.map((_, i) => (s.count > 0 ? { mean: s.mean(i), std: s.std(i), max: s.max(i) } : undefined));
+}
+
+/** Simulated time in the statistics [s]: one step per sample. */
+function recordedTime(): number {
+  return statistics && settings ? statistics.count * settings.timeStep : 0;
 }
 
 /** The prediction for the recorded duration: mean, std and mean + most probable largest amplitude in that time. */
 function predictionNow(): Map<string, ChannelStatistics> {
   const out = new Map<string, ChannelStatistics>();
-  if (!prediction || !live) return out;
-  const seconds = Math.max(live.run.recordedTime, 1);
+  if (!prediction) return out;
+  const recorded = recordedTime();
+  const seconds = Math.max(recorded, 1);
   // No record yet: no largest value to predict.
-  for (const [name, p] of prediction) out.set(name, { mean: p.mean, std: p.statistics.rms, max: live.run.recordedTime > 0 ? p.mean + mostProbableMaximum(p.statistics.m0, p.statistics.m2, seconds) : NaN });
+  for (const [name, p] of prediction) out.set(name, { mean: p.mean, std: p.statistics.rms, max: recorded > 0 ? p.mean + mostProbableMaximum(p.statistics.m0, p.statistics.m2, seconds) : NaN });
   return out;
 }
 
-function refreshTable(): void {
-  if (!live) return;
-  const seconds = live.run.recordedTime;
-  const text = live.run.time < TRANSIENT ? `Ramp-up and start transient: statistics start at t = ${TRANSIENT} s.` : '';
+function refreshTable(sc: Scenario | undefined): void {
+  if (!sc) return;
+  const seconds = recordedTime();
+  const text = sc.time < TRANSIENT ? `Ramp-up and start transient: statistics start at t = ${TRANSIENT} s.` : '';
   table.show(timeDomainStatistics(), predictionNow(), seconds, text);
 }
 
@@ -126,12 +128,15 @@ async function build(changed: readonly (keyof Params)[], p: Values, ctx: Ctx): P
   const op = buildOperation(opCase, next);
   const raos = linearRaos(opCase.bemCase, op.links, op.externalDamping);
   const predicted = linearPrediction(raos, op.links, BODY_NAMES, op.sea);
-  const run = new TimeDomainRun({ model: op.model, channelCount: op.channels.info.length, sample: (model, out) => op.channels.sample(model.pose, out), step: next.timeStep, transient: TRANSIENT });
-  op.channels.sample(op.model.pose, run.values); // the first recorded sample is the start state
+  const stats = new StreamingStatistics({ channelCount: op.channels.info.length, from: TRANSIENT });
+  const clock = { maxSubSteps: Math.ceil(2 / next.timeStep), timeScale: p.timeScale, paused: p.paused };
+  const scenario = operationScenario(op, { step: next.timeStep, clock, sinks: [stats], stopOnError: true });
   operation = op;
   settings = next;
   prediction = predicted;
-  live = new LiveRun(run);
+  statistics = stats;
+  timer.clear();
+  stepsShown = 0;
   scene!.setSea(op.sea);
   scene!.setLayout(op.links.lines, op.links.fenderLayouts.map((f) => f.pointA));
   table.setChannels(op.channels.info);
@@ -139,19 +144,16 @@ async function build(changed: readonly (keyof Params)[], p: Values, ctx: Ctx): P
   const parts = [p.mooring ? '16 mooring lines' : 'no mooring', p.hawsers ? '4 hawsers' : 'no hawsers', p.fenders ? '4 fenders' : 'no fenders'];
   status!.case(`${p.memory} memory, ${parts.join(', ')}, drift ${p.drift && opCase.ships ? 'on' : 'off'}; Δt = ${next.timeStep} s.`);
   status!.run('');
-  return new Scenario({
-    bodies: BODY_NAMES.map((name) => ({ name })),
-    model: live,
-    clock: { fixedStep: next.timeStep, maxSubSteps: Math.ceil(2 / next.timeStep), timeScale: p.timeScale, paused: p.paused },
-    record: recordOptions(op),
-  });
+  return scenario;
 }
 
 function frame(sc: Scenario, dt: number): void {
-  if (!live || !operation || !scene) return;
-  const timing = live.endFrame();
+  if (!operation || !scene || !settings) return;
+  if (sc.steps < stepsShown) stepsShown = 0; // reset
+  const timing = timer.frame(sc.physicsMs, (sc.steps - stepsShown) * settings.timeStep);
+  stepsShown = sc.steps;
   const c = operation.links.coupling;
-  c.update(live.pose);
+  c.update(sc.poses);
   for (let i = 0; i < hawserDraw.length; i++) {
     const h = c.hawsers[i];
     if (!h) continue;
@@ -159,12 +161,12 @@ function frame(sc: Scenario, dt: number): void {
     hawserDraw[i]!.positionB.set(h.positionB);
     hawserDraw[i]!.ratio = h.tension / operation.links.hawserLayouts[i]!.breakingLoad;
   }
-  scene.update(sc.time, live.pose, c.hawsers.length > 0 ? hawserDraw : []);
+  scene.update(sc.time, sc.poses, c.hawsers.length > 0 ? hawserDraw : []);
   if (statusDue(dt)) {
     status!.physics(`Physics ${timing.per60HzFrame.toFixed(2)} ms per 60 Hz frame (budget ${BUDGET_MS} ms); here ${timing.mean.toFixed(2)} ms per frame, max ${timing.max.toFixed(1)} ms (last ${timing.frames} frames).`);
-    status!.run(live.failure ? `Stopped: ${live.failure} Showing the last good state (t = ${live.time.toFixed(2)} s); change a setting or reset to run again.` : scene.lineError);
+    status!.run(sc.failure ? `Stopped: ${sc.failure} Showing the last good state (t = ${sc.time.toFixed(2)} s); change a setting or reset to run again.` : scene.lineError);
   }
-  if (tableDue(dt)) refreshTable();
+  if (tableDue(dt)) refreshTable(sc);
 }
 
 void createCasePage<Params>({
@@ -204,22 +206,24 @@ void createCasePage<Params>({
   },
   build,
   frame,
-  onReset: () => {
-    refreshTable();
+  onReset: (sc) => {
+    timer.clear();
+    stepsShown = 0;
+    refreshTable(sc);
   },
-  hook: () => ({
+  hook: (ctx) => ({
     /** The live run: time, steps, statistics (SI, by channel), the prediction, the physics timing and the failure. */
     operation: () => {
       const stats = timeDomainStatistics();
       const fd = predictionNow();
       return {
-        time: live?.time ?? 0,
-        steps: live?.run.steps ?? 0,
-        recordedTime: live?.run.recordedTime ?? 0,
+        time: ctx.scenario?.time ?? 0,
+        steps: ctx.scenario?.steps ?? 0,
+        recordedTime: recordedTime(),
         settings,
         channels: operation?.channels.info.map((c, i) => ({ name: c.name, unit: c.unit, timeDomain: stats[i] ?? null, prediction: fd.get(c.name) ?? null })) ?? [],
-        physics: live?.physics ?? null,
-        failure: live?.failure ?? '',
+        physics: ctx.scenario ? timer.physics : null,
+        failure: ctx.scenario?.failure ?? '',
       };
     },
     /** The statistics table as shown (header and cell texts). */

@@ -5,7 +5,7 @@
  * solved by the library from the BEM coefficients, never pre-baked. Live plots of both vessels' motions and of
  * the line and hawser tensions; the catenaries and hawsers follow the moving fairleads.
  */
-import { type ProcessChannel, type RaoTable, type Scenario, type ScenarioOptions, VesselHydroError } from 'vessel-hydro';
+import { type Channel, type RaoTable, type Scenario, type ScenarioOptions, VesselHydroError } from 'vessel-hydro';
 import { type ShipObject, CatenaryLineObject, HawserObject, MarkerObject, SeabedObject } from 'vessel-hydro/three';
 import type { PlotSeries } from './shared/plot.js';
 import { clockParams, createBemCasePage, fpsoHull, mooringParams, type BemCasePageContext, type BemHull, suezmaxHull, waveParams, everySeconds } from './bem/bemCasePage.js';
@@ -105,7 +105,7 @@ function rebuildStructure(p: Values, ctx: Ctx): void {
 
 /** Recording of a new scenario: motions, and the tensions as changes from the pretension (the wave part shows). */
 function record(p: Values): NonNullable<ScenarioOptions['record']> {
-  const extraChannels: ProcessChannel[] = tensionChannels().map((name) => ({ name, unit: 'kN' }));
+  const extraChannels: Channel[] = tensionChannels().map((name) => ({ name, unit: 'kN' }));
   if (extraChannels.length === 0) return { interval: 1 / 10, capacity: 1200 };
   const perCluster = state.lines.length / 4;
   const pretension = p.pretensionKN * 1e3;

@@ -340,17 +340,12 @@ export {
   type ScenarioOptions,
   type ScenarioRecordOptions,
 } from './simulation/scenario.js';
-export { ProcessRecorder, type ProcessChannel, type ProcessRecorderOptions } from './simulation/process.js';
-// --- issue 15, operations page and operability study: statistics of time-domain runs ---
-export {
-  RunningStatistics,
-  runTimeDomain,
-  TimeDomainRun,
-  type ChannelSummary,
-  type RunTimeDomainOptions,
-  type TimeDomainRunOptions,
-  type TimeDomainRunResult,
-} from './simulation/timeDomainRun.js';
+export type { Channel } from './channel.js';
+export type { Sink, SinkOptions } from './simulation/sink.js';
+export { ProcessRecorder, type ProcessRecorderOptions } from './simulation/process.js';
+export { StreamingStatistics, type ChannelSummary, type StreamingStatisticsOptions } from './simulation/streamingStatistics.js';
+// --- issue 15, operations page and operability study: one cell of a time-domain study ---
+export { runTimeDomain, type RunTimeDomainOptions, type TimeDomainRunResult } from './simulation/runTimeDomain.js';
 
 // --- issue 15: couplings, drift, statistics ---
 export {

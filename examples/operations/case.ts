@@ -27,6 +27,7 @@ import { buildSpreadMooring, type SpreadMooring } from '../bem/spreadMooring.js'
 import { OperationChannels } from './channels.js';
 import { buildLinks, linearisedStiffness, REST_POSES, type OperationLinks } from './links.js';
 import { COMPONENTS, GAMMA, RAMP, TRANSIENT, BODY_NAMES, type OperationSettings } from './settings.js';
+import { operationScenario } from './scenario.js';
 
 export { BODY_NAMES, DEFAULT_SETTINGS, STEP, TRANSIENT, type OperationSettings } from './settings.js';
 
@@ -178,16 +179,12 @@ export interface CellOptions {
 
 /** One cell of the operability study: the run of `s` for `duration` after {@link TRANSIENT}, and its channel names. */
 export function runOperationCell(c: OperationCase, s: OperationSettings, options: CellOptions = {}): TimeDomainRunResult & { names: string[] } {
-  const op = buildOperation(c, s);
-  const result = runTimeDomain({
-    model: op.model,
-    channelCount: op.channels.info.length,
-    sample: (model, out) => op.channels.sample(model.pose, out),
-    step: s.timeStep,
+  const scenario = operationScenario(buildOperation(c, s), { step: s.timeStep, record: { interval: 1, capacity: 2 } });
+  const result = runTimeDomain(scenario, {
     transient: TRANSIENT,
     duration: options.duration ?? 10800,
     ...(options.onProgress ? { onProgress: options.onProgress } : {}),
     ...(options.shouldStop ? { shouldStop: options.shouldStop } : {}),
   });
-  return { ...result, names: op.channels.info.map((i) => i.name) };
+  return { ...result, names: scenario.channels.map((i) => i.name) };
 }

@@ -109,7 +109,8 @@ export class SimulationClock {
 
   /**
    * Feeds `wallSeconds` of wall-clock time. Calls `step(fixedStep, timeAfterStep)` once per whole fixed
-   * step now due and returns how many were taken. Time only advances here and in {@link advanceBy}.
+   * step now due and returns how many were taken. Time only advances here and in {@link advanceBy}; a `step` that
+   * throws leaves the time at the last step it completed and the error propagates.
    */
   tick(wallSeconds: number, step?: (dt: number, time: number) => void): number {
     if (this._paused || !(wallSeconds > 0)) return 0;
@@ -128,9 +129,8 @@ export class SimulationClock {
         break;
       }
       this._accumulator -= this.fixedStep;
-      this.advanceOne();
+      this.stepOnce(step);
       taken++;
-      step?.(this.fixedStep, this._time);
     }
     if (this._accumulator < 0) this._accumulator = 0;
     return taken;
@@ -142,17 +142,26 @@ export class SimulationClock {
    */
   advanceBy(simSeconds: number, step?: (dt: number, time: number) => void): number {
     const n = Math.round(simSeconds / this.fixedStep);
-    for (let i = 0; i < n; i++) {
-      this.advanceOne();
-      step?.(this.fixedStep, this._time);
-    }
+    for (let i = 0; i < n; i++) this.stepOnce(step);
     return n;
   }
 
-  private advanceOne(): void {
-    this._steps++;
+  /** One fixed step: time advances, then `step` runs; a `step` that throws undoes the step (time stays at the last completed one). */
+  private stepOnce(step: ((dt: number, time: number) => void) | undefined): void {
+    this.setSteps(this._steps + 1);
+    if (!step) return;
+    try {
+      step(this.fixedStep, this._time);
+    } catch (error) {
+      this.setSteps(this._steps - 1);
+      throw error;
+    }
+  }
+
+  private setSteps(steps: number): void {
+    this._steps = steps;
     // Time from the step count, so it does not drift by summed round-off.
-    this._time = this._start + this._steps * this.fixedStep;
+    this._time = this._start + steps * this.fixedStep;
   }
 }
 

@@ -1,17 +1,11 @@
 import { VesselHydroError } from '../errors.js';
-
-/** One recorded quantity of a process: a name and its unit, used as CSV header and plot axis label. */
-export interface ProcessChannel {
-  /** Name, e.g. `barge.heave` or `line 1 tension`. */
-  name: string;
-  /** Unit as printed, e.g. `m`, `rad`, `deg`, `N`. */
-  unit: string;
-}
+import type { Channel } from '../channel.js';
+import type { Sink } from './sink.js';
 
 /** Options of a {@link ProcessRecorder}. */
 export interface ProcessRecorderOptions {
   /** The recorded quantities, in the order of the `values` given to {@link ProcessRecorder.record}. */
-  channels: readonly ProcessChannel[];
+  channels: readonly Channel[];
   /** Number of samples kept; older samples are overwritten (ring buffer). Default 2000. */
   capacity?: number;
 }
@@ -21,9 +15,9 @@ export interface ProcessRecorderOptions {
  * samples (time + one value per channel) in preallocated typed arrays. Plots read it; {@link toCSV} exports it.
  * Recording allocates nothing.
  */
-export class ProcessRecorder {
+export class ProcessRecorder implements Sink {
   /** The recorded channels. */
-  readonly channels: readonly ProcessChannel[];
+  readonly channels: readonly Channel[];
   /** Maximum number of samples kept. */
   readonly capacity: number;
   private readonly times: Float64Array;

@@ -1,8 +1,10 @@
 import type { WarningHandler } from '../warnings.js';
 import { VesselHydroError } from '../errors.js';
+import type { Channel } from '../channel.js';
 import type { MotionModel } from '../motion/model.js';
 import { SimulationClock, type SimulationClockOptions } from './clock.js';
-import { ProcessRecorder, type ProcessChannel } from './process.js';
+import { ProcessRecorder } from './process.js';
+import type { Sink, SinkOptions } from './sink.js';
 import { DOF_NAMES, DOF_UNITS } from '../hydro/dofs.js';
 
 /**
@@ -14,21 +16,21 @@ export interface ScenarioBody {
   name: string;
 }
 
-/** What a scenario records into its process. */
+/** The channels a scenario samples, and how often its own recorder (the process) keeps them. */
 export interface ScenarioRecordOptions {
-  /** Simulated seconds between samples; default 1/20 s (rounded to whole clock steps). */
+  /** Simulated seconds between samples of the process; default 1/20 s (rounded to whole clock steps). */
   interval?: number;
-  /** Samples kept (ring buffer); default 2000. */
+  /** Samples the process keeps (ring buffer); default 2000. */
   capacity?: number;
   /**
-   * Record the 6 pose values of every body (channels `<name>.surge` … `<name>.yaw`: the earth-frame x, y, z [m],
+   * Sample the 6 pose values of every body (channels `<name>.surge` … `<name>.yaw`: the earth-frame x, y, z [m],
    * roll, pitch, yaw [rad] of its origin, placement included — the surge … yaw motions of a body placed at the
    * earth origin at heading 0); default true.
    */
   motions?: boolean;
   /** Further channels, e.g. line tensions, filled by {@link sample}. */
-  extraChannels?: readonly ProcessChannel[];
-  /** Writes the extra channels' values into `out` (length = extraChannels.length) at each sample time. */
+  extraChannels?: readonly Channel[];
+  /** Writes the extra channels' values into `out` (length = extraChannels.length) at each sample time; should not allocate. */
   sample?: (scenario: Scenario, out: Float64Array) => void;
 }
 
@@ -40,52 +42,71 @@ export interface ScenarioOptions {
   model: MotionModel;
   /** A clock, or options for a new one. */
   clock?: SimulationClock | SimulationClockOptions;
-  /** Recording options. */
+  /** The sampled channels and the process recorder's interval and capacity. */
   record?: ScenarioRecordOptions;
+  /** Further receivers of the samples (streaming statistics, …), each at its interval (default every step). */
+  sinks?: readonly (Sink | SinkOptions)[];
   /**
    * Simulation time to start at [s] (default 0), e.g. to carry the time over when a case is rebuilt.
    * `reset()` still returns to 0.
    */
   startTime?: number;
+  /**
+   * When the model throws or its pose stops being finite: false (default) lets the error propagate; true stops
+   * the scenario instead — it keeps the last good poses and time, {@link Scenario.failure} holds the message, and
+   * it takes no more steps until {@link Scenario.reset} or {@link Scenario.setModel} (a live page).
+   */
+  stopOnError?: boolean;
   /** Receives clock warnings. */
   onWarning?: WarningHandler;
   /** Called by {@link Scenario.reset} after the clock and the model were reset (e.g. to repair broken lines). */
   onReset?: (scenario: Scenario) => void;
 }
 
+/** A sink, the clock steps between its samples and the steps to go. */
+interface SinkEntry {
+  sink: Sink;
+  steps: number;
+  due: number;
+}
 
 /**
  * A case under chosen parameters (seed paper Sect. 4): its bodies, one motion model, one clock and the
  * recorded process. Pages and tests drive it the same way — `update(wallSeconds)` once per frame, or
- * `advance(simSeconds)` in scripts — and read `poses` (earth frame). The clock is the one owner of time: at
- * each fixed step it calls `model.advance(fixedStep)`, then the scenario copies `model.pose`. Runs in Node;
- * allocates nothing per update once built.
+ * `advance(simSeconds)` headless in scripts and studies — and read `poses` (earth frame). The clock is the one
+ * owner of time: at each fixed step it calls `model.advance(fixedStep)`, the scenario copies `model.pose` and
+ * feeds the samples of its {@link channels} to the sinks that are due (the process recorder, streaming
+ * statistics, …). Runs in Node; allocates nothing per update once built.
  */
 export class Scenario {
   /** The simulation clock. */
   readonly clock: SimulationClock;
-  /** The recorded process (history of states). */
+  /** The recorded process (history of states): the scenario's own sink. */
   readonly process: ProcessRecorder;
   /** The bodies, in model order. */
   readonly bodyList: readonly ScenarioBody[];
+  /** The sampled channels, in the order of the values every sink receives. */
+  readonly channels: readonly Channel[];
   /**
    * Earth-frame poses, 6N: x, y, z [m] of each body origin and roll, pitch, yaw [rad] (placement included; z-y-x
-   * Euler angles, yaw applied last): a copy of the model's `pose` at the clock time.
+   * Euler angles, yaw applied last): a copy of the model's `pose` after the last good step.
    */
   readonly poses: Float64Array;
   private _model: MotionModel;
+  private _failure = '';
+  private _physicsMs = 0;
+  private readonly stopOnError: boolean;
   private readonly onReset: ((scenario: Scenario) => void) | undefined;
   private readonly recordMotions: boolean;
-  private readonly extra: Float64Array;
   private readonly sampleValues: Float64Array;
+  private readonly extra: Float64Array;
   private readonly sampleExtra: ((scenario: Scenario, out: Float64Array) => void) | undefined;
-  private readonly recordSteps: number;
-  private stepsSinceRecord = 0;
+  private readonly sinks: SinkEntry[] = [];
 
   /**
    * Builds the case at `startTime` (default: the clock's time, 0 for a new clock) from its bodies, model and clock,
-   * and resets the model to that time; throws VesselHydroError `scenario.invalid` for no body or
-   * `scenario.invalid-model` for a model whose body count differs.
+   * resets the model to that time and gives every sink the initial state; throws VesselHydroError
+   * `scenario.invalid` for no body or no channel, `scenario.invalid-model` for a model whose body count differs.
    */
   constructor(options: ScenarioOptions) {
     const { bodies, model } = options;
@@ -93,33 +114,25 @@ export class Scenario {
     checkModel(model, bodies.length);
     this._model = model;
     this.onReset = options.onReset;
+    this.stopOnError = options.stopOnError ?? false;
     this.bodyList = bodies.map((b) => ({ name: b.name }));
     this.clock = options.clock instanceof SimulationClock
       ? options.clock
       : new SimulationClock({ ...options.clock, ...(options.onWarning ? { onWarning: options.onWarning } : {}) });
-    const n = bodies.length;
-    this.poses = new Float64Array(6 * n);
+    this.poses = new Float64Array(6 * bodies.length);
     const rec = options.record ?? {};
     this.recordMotions = rec.motions ?? true;
-    const channels: ProcessChannel[] = [];
-    if (this.recordMotions) {
-      for (const b of this.bodyList) for (let d = 0; d < 6; d++) channels.push({ name: `${b.name}.${DOF_NAMES[d]}`, unit: DOF_UNITS[d]! });
-    }
-    const extraChannels = rec.extraChannels ?? [];
-    channels.push(...extraChannels);
-    if (channels.length === 0) throw new VesselHydroError('scenario.invalid', 'Scenario: recording needs motions or extraChannels', { field: 'record' });
-    if (extraChannels.length > 0 && !rec.sample) throw new VesselHydroError('scenario.invalid', 'Scenario: record.extraChannels needs record.sample to fill them', { field: 'record.sample' });
-    this.process = new ProcessRecorder({ channels, capacity: rec.capacity ?? 2000 });
-    this.extra = new Float64Array(extraChannels.length);
-    this.sampleValues = new Float64Array(channels.length);
+    this.channels = scenarioChannels(this.bodyList, rec);
+    this.sampleValues = new Float64Array(this.channels.length);
+    this.extra = this.sampleValues.subarray(this.recordMotions ? this.poses.length : 0);
     this.sampleExtra = rec.sample;
-    const interval = rec.interval ?? 1 / 20;
-    if (!(interval > 0)) throw new VesselHydroError('scenario.invalid', `Scenario: record.interval must be positive [s], got ${interval}`, { field: 'record.interval' });
-    this.recordSteps = Math.max(1, Math.round(interval / this.clock.fixedStep));
+    this.process = new ProcessRecorder({ channels: this.channels, capacity: rec.capacity ?? 2000 });
+    this.addSink({ sink: this.process, interval: rec.interval ?? 1 / 20 });
+    for (const sink of options.sinks ?? []) this.addSink(sink);
     if (options.startTime !== undefined) this.clock.reset(options.startTime);
     model.reset(this.clock.time);
-    this.refresh();
-    this.recordSample();
+    this.poses.set(model.pose);
+    this.recordInitial();
   }
 
   /** The motion model. */
@@ -127,9 +140,14 @@ export class Scenario {
     return this._model;
   }
 
-  /** Simulation time [s]. */
+  /** Simulation time [s]: that of the last completed step. */
   get time(): number {
     return this.clock.time;
+  }
+
+  /** Fixed steps taken since the start or the last reset. */
+  get steps(): number {
+    return this.clock.steps;
   }
 
   /** Number of bodies. */
@@ -137,40 +155,70 @@ export class Scenario {
     return this.bodyList.length;
   }
 
+  /** With `stopOnError`: the message of the error that stopped the scenario, or '' while it runs. */
+  get failure(): string {
+    return this._failure;
+  }
+
+  /** Wall-clock time the last {@link update} or {@link advance} spent stepping (model and sinks) [ms]. */
+  get physicsMs(): number {
+    return this._physicsMs;
+  }
+
+  /**
+   * Adds a sink fed from the next step on, every `interval` simulated seconds (rounded to whole clock steps;
+   * default every step); throws VesselHydroError `scenario.invalid` for an interval that is not positive.
+   */
+  addSink(sink: Sink | SinkOptions): void {
+    const options: SinkOptions = 'sink' in sink ? sink : { sink };
+    const interval = options.interval ?? this.clock.fixedStep;
+    if (!(interval > 0)) throw new VesselHydroError('scenario.invalid', `Scenario: a sink's interval must be positive [s], got ${interval}`, { field: 'interval' });
+    const steps = Math.max(1, Math.round(interval / this.clock.fixedStep));
+    this.sinks.push({ sink: options.sink, steps, due: steps });
+  }
+
+  /** Stops feeding `sink` (no-op if it is not fed). */
+  removeSink(sink: Sink): void {
+    const i = this.sinks.findIndex((e) => e.sink === sink);
+    if (i >= 0) this.sinks.splice(i, 1);
+  }
+
   /**
    * Switches the motion model (same number of bodies) without touching the scene; time goes on: the new model is
-   * `reset(clock.time)`, so it takes over at the current time from its initial state.
+   * `reset(clock.time)`, so it takes over at the current time from its initial state. Clears a failure.
    */
   setModel(model: MotionModel): void {
     checkModel(model, this.bodyList.length);
     model.reset(this.clock.time);
     this._model = model;
-    this.refresh();
+    this._failure = '';
+    this.poses.set(model.pose);
   }
 
   /** Feeds one frame's wall-clock interval [s]; steps the model for every fixed step due. Returns steps taken. */
   update(wallSeconds: number): number {
-    const n = this.clock.tick(wallSeconds, this.onStep);
-    if (n > 0) this.refresh();
-    return n;
+    if (this._failure) return (this._physicsMs = 0);
+    return this.run(() => this.clock.tick(wallSeconds, this.onStep));
   }
 
-  /** Advances by `simSeconds` of simulation time whether paused or not (scripts, tests). Returns steps taken. */
+  /** Advances by `simSeconds` of simulation time whether paused or not (scripts, studies, tests). Returns steps taken. */
   advance(simSeconds: number): number {
-    const n = this.clock.advanceBy(simSeconds, this.onStep);
-    this.refresh();
-    return n;
+    if (this._failure) return (this._physicsMs = 0);
+    return this.run(() => this.clock.advanceBy(simSeconds, this.onStep));
   }
 
-  /** Back to time 0: resets the clock, the model (`model.reset(0)`), calls `onReset` and clears the process; records the initial state. */
+  /** Back to time 0: resets the clock, the model (`model.reset(0)`), calls `onReset`, clears every sink and the failure; gives the sinks the initial state. */
   reset(): void {
     this.clock.reset(0);
     this._model.reset(0);
-    this.refresh();
+    this._failure = '';
+    this.poses.set(this._model.pose);
     this.onReset?.(this);
-    this.process.clear();
-    this.stepsSinceRecord = 0;
-    this.recordSample();
+    for (const e of this.sinks) {
+      e.sink.clear();
+      e.due = e.steps;
+    }
+    this.recordInitial();
   }
 
   /** Earth-frame pose of body `i` copied into `out` (length 6) and returned. */
@@ -189,32 +237,66 @@ export class Scenario {
     return this.process.toCSV();
   }
 
-  private readonly onStep = (dt: number): void => {
-    this._model.advance(dt);
-    this.stepsSinceRecord++;
-    if (this.stepsSinceRecord >= this.recordSteps) {
-      this.stepsSinceRecord = 0;
-      this.refresh();
-      this.recordSample();
+  /** Runs `steps` (a clock call) timed, and with `stopOnError` turns its error into {@link failure}. */
+  private run(steps: () => number): number {
+    const started = performance.now();
+    const before = this.clock.steps;
+    try {
+      return steps();
+    } catch (error) {
+      if (!this.stopOnError) throw error;
+      this._failure = error instanceof Error ? error.message : String(error);
+      return this.clock.steps - before;
+    } finally {
+      this._physicsMs = performance.now() - started;
+    }
+  }
+
+  private readonly onStep = (dt: number, time: number): void => {
+    const model = this._model;
+    model.advance(dt);
+    const pose = model.pose;
+    for (let i = 0; i < pose.length; i++) {
+      if (!Number.isFinite(pose[i]!)) {
+        throw new VesselHydroError('scenario.diverged', `Scenario: the model diverged at t = ${time.toFixed(2)} s: pose[${i}] (body ${Math.floor(i / 6)}, ${DOF_NAMES[i % 6]}) is not finite.`, { field: `pose[${i}]` });
+      }
+    }
+    this.poses.set(pose);
+    let sampled = false;
+    for (const e of this.sinks) {
+      if (--e.due > 0) continue;
+      e.due = e.steps;
+      if (!sampled) this.sample();
+      sampled = true;
+      e.sink.record(time, this.sampleValues);
     }
   };
 
-  /** Copies the model's earth-frame pose. */
-  private refresh(): void {
-    this.poses.set(this._model.pose);
+  /** Writes the channels' values at the current state into `sampleValues`. */
+  private sample(): void {
+    if (this.recordMotions) this.sampleValues.set(this.poses);
+    this.sampleExtra?.(this, this.extra);
   }
 
-  private recordSample(): void {
-    let k = 0;
-    if (this.recordMotions) {
-      for (let i = 0; i < this.poses.length; i++) this.sampleValues[k++] = this.poses[i]!;
-    }
-    if (this.sampleExtra) {
-      this.sampleExtra(this, this.extra);
-      for (let i = 0; i < this.extra.length; i++) this.sampleValues[k++] = this.extra[i]!;
-    }
-    this.process.record(this.clock.time, this.sampleValues);
+  private recordInitial(): void {
+    this.sample();
+    for (const e of this.sinks) e.sink.record(this.clock.time, this.sampleValues);
   }
+}
+
+/** The channels of a scenario: each body's motions (if recorded), then the extra channels. */
+function scenarioChannels(bodies: readonly ScenarioBody[], rec: ScenarioRecordOptions): Channel[] {
+  const channels: Channel[] = [];
+  if (rec.motions ?? true) {
+    for (const b of bodies) for (let d = 0; d < 6; d++) channels.push({ name: `${b.name}.${DOF_NAMES[d]}`, unit: DOF_UNITS[d]! });
+  }
+  const extraChannels = rec.extraChannels ?? [];
+  channels.push(...extraChannels.map((c) => ({ name: c.name, unit: c.unit })));
+  if (channels.length === 0) throw new VesselHydroError('scenario.invalid', 'Scenario: recording needs motions or extraChannels', { field: 'record' });
+  if (extraChannels.length > 0 && !rec.sample) throw new VesselHydroError('scenario.invalid', 'Scenario: record.extraChannels needs record.sample to fill them', { field: 'record.sample' });
+  const interval = rec.interval ?? 1 / 20;
+  if (!(interval > 0)) throw new VesselHydroError('scenario.invalid', `Scenario: record.interval must be positive [s], got ${interval}`, { field: 'record.interval' });
+  return channels;
 }
 
 function checkModel(model: MotionModel, bodyCount: number): void {

@@ -11,8 +11,9 @@ import { findChromium, launchChromium, INSTALL_HINT, builtSite, watchPageProblem
 import { serveStatic, SITE_CSP, type StaticServer } from './server.js';
 import { pixelStats, thumbnail } from './images.js';
 import type {} from '../../examples/shared/hook.js';
-import { TimeDomainRun } from '../../src/index.js';
+import { StreamingStatistics } from '../../src/index.js';
 import { buildOperation, operationCase, type OperationCase } from '../../examples/operations/case.js';
+import { operationScenario } from '../../examples/operations/scenario.js';
 import { operationTexts } from '../examples/helpers.js';
 import { STEP, TRANSIENT, type OperationSettings } from '../../examples/operations/settings.js';
 import { formatStat } from '../../examples/operations/statisticsPanel.js';
@@ -107,23 +108,25 @@ describe('operations.html in Chromium', () => {
     const state = await hook(page);
     const table = await page.evaluate(() => (window.vesselHydro as unknown as OperationsHook).statisticsTable());
     expect(state.settings.seed).toBe(7);
-    // The same run in Node: the page's case and settings, the library's TimeDomainRun, as many steps.
+    // The same run in Node: the page's case and settings, the library's Scenario with streaming statistics, as many steps.
     const op = buildOperation(opCase, state.settings);
-    const run = new TimeDomainRun({ model: op.model, channelCount: op.channels.info.length, sample: (m, out) => op.channels.sample(m.pose, out), step: state.settings.timeStep, transient: TRANSIENT });
-    for (let k = 0; k < state.steps; k++) run.step();
-    expect(run.time).toBeCloseTo(state.time, 9);
-    expect(run.statistics.count).toBeGreaterThan(300);
+    const statistics = new StreamingStatistics({ channelCount: op.channels.info.length, from: TRANSIENT });
+    const scenario = operationScenario(op, { step: state.settings.timeStep, sinks: [statistics] });
+    scenario.advance(state.steps * state.settings.timeStep);
+    expect(scenario.steps).toBe(state.steps);
+    expect(scenario.time).toBeCloseTo(state.time, 9);
+    expect(statistics.count).toBeGreaterThan(300);
     expect(state.channels.map((c) => c.name)).toEqual(op.channels.info.map((c) => c.name));
     state.channels.forEach((c, i) => {
       const td = c.timeDomain!;
-      const scale = Math.max(Math.abs(run.statistics.mean(i)), run.statistics.std(i), 1e-12);
-      expect(Math.abs(td.mean - run.statistics.mean(i)) / scale, `${c.name} mean`).toBeLessThan(1e-9);
-      expect(Math.abs(td.std - run.statistics.std(i)) / scale, `${c.name} std`).toBeLessThan(1e-9);
-      expect(Math.abs(td.max - run.statistics.max(i)) / scale, `${c.name} max`).toBeLessThan(1e-9);
+      const scale = Math.max(Math.abs(statistics.mean(i)), statistics.std(i), 1e-12);
+      expect(Math.abs(td.mean - statistics.mean(i)) / scale, `${c.name} mean`).toBeLessThan(1e-9);
+      expect(Math.abs(td.std - statistics.std(i)) / scale, `${c.name} std`).toBeLessThan(1e-9);
+      expect(Math.abs(td.max - statistics.max(i)) / scale, `${c.name} max`).toBeLessThan(1e-9);
       // The table shows these numbers, in its units.
       const row = table.find((r) => r[0] === c.name)!;
       const shown = op.channels.info[i]!.shownScale;
-      expect(row.slice(2, 5)).toEqual([formatStat(run.statistics.mean(i) * shown), formatStat(run.statistics.std(i) * shown), formatStat(run.statistics.max(i) * shown)]);
+      expect(row.slice(2, 5)).toEqual([formatStat(statistics.mean(i) * shown), formatStat(statistics.std(i) * shown), formatStat(statistics.max(i) * shown)]);
     });
     // Next to it the linear prediction: the hawser's rest tension, and a dynamic part of the same order.
     const fwd = state.channels.find((c) => c.name === 'hawser fwd breast')!;

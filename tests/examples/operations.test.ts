@@ -2,13 +2,13 @@
 // built from it (balanced at rest, loads as laid out), the channels read from the poses, the linearisation the
 // frequency-domain prediction uses, and the operability study's grid bookkeeping.
 import { describe, expect, it } from 'vitest';
-import { HullGap, ROPE_CURVES, TimeDomainRun, VesselHydroError, type MotionModel } from '../../src/index.js';
+import { HullGap, ROPE_CURVES } from '../../src/index.js';
 import { COUPLINGS } from '../../examples/bem/design.js';
 import { HAWSER_BREAKING_LOAD } from '../../examples/bem/offloadingState.js';
 import { buildSpreadMooring } from '../../examples/bem/spreadMooring.js';
 import { DEFAULT_MOORING } from '../../examples/bem/design.js';
 import { OperationChannels } from '../../examples/operations/channels.js';
-import { LiveRun } from '../../examples/operations/liveRun.js';
+import { PhysicsTimer, TIMING_FRAMES } from '../../examples/operations/physicsTiming.js';
 import { deflectionAt, fenderLayouts, hawserLayouts, ORIGINS } from '../../examples/operations/layout.js';
 import { buildLinks, linearisedStiffness, REST_POSES } from '../../examples/operations/links.js';
 import { formatStat } from '../../examples/operations/statisticsPanel.js';
@@ -143,51 +143,17 @@ describe('operability study bookkeeping', () => {
   });
 });
 
-describe('LiveRun', () => {
-  /** A one-body model whose heave grows tenfold each step (overflows to Infinity), or throws at a given time. */
-  class Runaway implements MotionModel {
-    readonly bodyCount = 1;
-    readonly pose = new Float64Array(6);
-    time = 0;
-    constructor(private readonly throwAt = Infinity) {}
-    advance(dt: number): void {
-      this.time += dt;
-      if (this.time > this.throwAt) throw new VesselHydroError('motion.diverged', `diverged at t = ${this.time.toFixed(2)} s in DOF 2 (heave)`, { field: 'pose[2]' });
-      this.pose[2] = this.pose[2] === 0 ? 1 : this.pose[2]! * 1e60;
-    }
-    reset(): void {
-      this.time = 0;
-      this.pose.fill(0);
-    }
-  }
-  const sample = (m: MotionModel, out: Float64Array): void => {
-    out[0] = m.pose[2]!;
-  };
-
-  it('stops at the first non-finite pose, keeps the last good one and names the time and DOF', () => {
-    const live = new LiveRun(new TimeDomainRun({ model: new Runaway(), channelCount: 1, sample, step: 0.5 }));
-    for (let k = 0; k < 10; k++) live.advance(0.5);
-    expect(live.failure).toMatch(/^The run diverged at t = 3\.50 s: DOF 2 is not finite\.$/);
-    expect(live.time).toBe(3);
-    expect(live.pose[2]! / 1e300).toBeCloseTo(1, 12);
-    live.advance(0.5);
-    expect(live.time).toBe(3);
-    live.reset();
-    expect(live.failure).toBe('');
-    expect(live.time).toBe(0);
-    expect(live.run.statistics.count).toBe(0);
-  });
-
-  it('keeps the model’s own error message and the state before it', () => {
-    const live = new LiveRun(new TimeDomainRun({ model: new Runaway(1.2), channelCount: 1, sample, step: 0.5 }));
-    for (let k = 0; k < 4; k++) live.advance(0.5);
-    expect(live.failure).toBe('diverged at t = 1.50 s in DOF 2 (heave)');
-    expect(live.time).toBe(1);
-    expect(live.run.statistics.count).toBe(2);
-    const timing = live.endFrame();
-    expect(timing.frames).toBe(1);
-    expect(timing.last).toBeGreaterThanOrEqual(0);
-    // Two good steps of 0.5 s were simulated in this frame.
-    expect(timing.per60HzFrame).toBeCloseTo(timing.last / 1 / 60, 12);
+describe('PhysicsTimer', () => {
+  it('averages the physics time over its window of frames and scales it to a 60 Hz frame of real time', () => {
+    const timer = new PhysicsTimer();
+    timer.frame(2, 0.05);
+    const t = timer.frame(4, 0.1);
+    expect(t).toMatchObject({ last: 4, mean: 3, max: 4, frames: 2 });
+    expect(t.per60HzFrame).toBeCloseTo(6 / 0.15 / 60, 12);
+    for (let k = 0; k < TIMING_FRAMES; k++) timer.frame(1, 0.05);
+    expect(timer.physics).toMatchObject({ last: 1, mean: 1, max: 1, frames: TIMING_FRAMES });
+    expect(timer.physics.per60HzFrame).toBeCloseTo(1 / 0.05 / 60, 12);
+    timer.clear();
+    expect(timer.physics.frames).toBe(0);
   });
 });

@@ -2,6 +2,40 @@ import { describe, it, expect } from 'vitest';
 import { Scenario } from '../../src/simulation/scenario.js';
 import { ClosedFormModel, placeMotionInto, resolvePlacements, type MotionModel } from '../../src/motion/model.js';
 import { StillModel } from '../../src/motion/still.js';
+import { StreamingStatistics } from '../../src/simulation/streamingStatistics.js';
+import type { Sink } from '../../src/simulation/sink.js';
+import { VesselHydroError } from '../../src/errors.js';
+import { thrown } from '../helpers/thrown.js';
+
+/** A one-body model whose heave grows tenfold each step (overflows to Infinity), or throws at a given time. */
+class Runaway implements MotionModel {
+  readonly bodyCount = 1;
+  readonly pose = new Float64Array(6);
+  time = 0;
+  constructor(private readonly throwAt = Infinity) {}
+  advance(dt: number): void {
+    this.time += dt;
+    if (this.time > this.throwAt) throw new VesselHydroError('motion.diverged', `diverged at t = ${this.time.toFixed(2)} s in DOF 2 (heave)`, { field: 'pose[2]' });
+    this.pose[2] = this.pose[2] === 0 ? 1 : this.pose[2]! * 1e60;
+  }
+  reset(): void {
+    this.time = 0;
+    this.pose.fill(0);
+  }
+}
+
+/** A sink that keeps what it was given. */
+class Collect implements Sink {
+  readonly samples: number[][] = [];
+  clears = 0;
+  record(time: number, values: ArrayLike<number>): void {
+    this.samples.push([time, ...Array.from(values)]);
+  }
+  clear(): void {
+    this.clears++;
+    this.samples.length = 0;
+  }
+}
 
 /** Regular heave and roll: heave = A cos(ωt), roll = B sin(ωt). */
 class Harmonic extends ClosedFormModel {
@@ -152,5 +186,65 @@ describe('Scenario', () => {
     sc.advance(1);
     sc.reset();
     expect(seen).toEqual([0, 0.8]);
+  });
+
+  it('feeds every sink its samples at its own interval, the initial state first, and clears them on reset', () => {
+    const every = new Collect();
+    const sparse = new Collect();
+    const sc = new Scenario({ bodies: [{ name: 'a' }], model: harmonic(1, 1, 2, 0), clock: { fixedStep: 0.5 }, record: { interval: 1 }, sinks: [every, { sink: sparse, interval: 1.5 }] });
+    sc.advance(3);
+    expect(every.samples.map((s) => s[0])).toEqual([0, 0.5, 1, 1.5, 2, 2.5, 3]);
+    expect(sparse.samples.map((s) => s[0])).toEqual([0, 1.5, 3]);
+    expect(sparse.samples[1]![3]).toBeCloseTo(2 * Math.cos(1.5), 12); // a.heave
+    expect(sc.process.length).toBe(4); // 0, 1, 2, 3 s
+    expect(sc.channels.map((c) => c.name)).toEqual(['a.surge', 'a.sway', 'a.heave', 'a.roll', 'a.pitch', 'a.yaw']);
+    sc.removeSink(every);
+    sc.advance(1);
+    expect(every.samples).toHaveLength(7);
+    sc.reset();
+    expect([every.clears, sparse.clears]).toEqual([0, 1]);
+    expect(sparse.samples).toEqual([[0, 0, 0, 2, 0, 0, 0]]);
+    expect(thrown(() => sc.addSink({ sink: every, interval: 0 })).field).toBe('interval');
+  });
+
+  it('feeds streaming statistics as a sink: the steps after `from` only', () => {
+    const stats = new StreamingStatistics({ channelCount: 6, from: 1 });
+    const sc = new Scenario({ bodies: [{ name: 'a' }], model: harmonic(1, 1, 2, 0), clock: { fixedStep: 0.25 }, sinks: [stats] });
+    sc.advance(3);
+    expect(stats.count).toBe(8);
+    expect(stats.max(2)).toBeCloseTo(2 * Math.cos(1.25), 12);
+  });
+
+  it('throws at the first non-finite pose, naming the time and DOF, and keeps the time of the last good step', () => {
+    const sc = new Scenario({ bodies: [{ name: 'a' }], model: new Runaway(), clock: { fixedStep: 0.5 } });
+    const e = thrown(() => sc.advance(10));
+    expect(e.message).toBe('Scenario: the model diverged at t = 3.50 s: pose[2] (body 0, heave) is not finite.');
+    expect(e.code).toBe('scenario.diverged');
+    expect(sc.time).toBe(3);
+  });
+
+  it('with stopOnError stops at a non-finite pose, keeps the last good state until reset', () => {
+    const sc = new Scenario({ bodies: [{ name: 'a' }], model: new Runaway(), clock: { fixedStep: 0.5, maxWallStep: 1 }, stopOnError: true });
+    for (let k = 0; k < 10; k++) sc.update(0.5);
+    expect(sc.failure).toBe('Scenario: the model diverged at t = 3.50 s: pose[2] (body 0, heave) is not finite.');
+    expect(sc.time).toBe(3);
+    expect(sc.poses[2]! / 1e300).toBeCloseTo(1, 12);
+    expect(sc.update(0.5)).toBe(0);
+    expect(sc.advance(1)).toBe(0);
+    expect(sc.time).toBe(3);
+    sc.reset();
+    expect(sc.failure).toBe('');
+    expect(sc.time).toBe(0);
+    expect(sc.update(0.5)).toBe(1);
+  });
+
+  it('with stopOnError keeps the model’s own error message and the state before it', () => {
+    const stats = new StreamingStatistics(6);
+    const sc = new Scenario({ bodies: [{ name: 'a' }], model: new Runaway(1.2), clock: { fixedStep: 0.5 }, sinks: [stats], stopOnError: true });
+    expect(sc.advance(2)).toBe(2);
+    expect(sc.failure).toBe('diverged at t = 1.50 s in DOF 2 (heave)');
+    expect(sc.time).toBe(1);
+    expect(stats.count).toBe(3); // the initial state and two good steps
+    expect(sc.physicsMs).toBeGreaterThanOrEqual(0);
   });
 });
