@@ -48,7 +48,7 @@ const VIEWS: Record<string, { position: [number, number, number]; target: [numbe
 };
 const COLORS = ['#1f5fbf', '#c62828', '#2e7d32', '#8e24aa'];
 const HAWSER_NAMES = ['fwd breast', 'fwd spring', 'aft spring', 'aft breast'];
-const FENDER_NAMES = ['fender 1', 'fender 2', 'fender 3', 'fender 4'];
+const FENDER_NAMES = ['1', '2', '3', '4'];
 /** Physics budget per frame [ms]. */
 const BUDGET_MS = 4;
 
@@ -89,7 +89,7 @@ function settingsOf(p: Values): OperationSettings {
 function timeDomainStatistics(): (ChannelStatistics | undefined)[] {
   const s = statistics;
   if (!s || !operation) return [];
-  return operation.channels.info.map((_, i) => (s.count > 0 ? { mean: s.mean(i), std: s.std(i), max: s.max(i) } : undefined));
+  return operation.channels.info.map((_, i) => s.channel(i) ?? undefined);
 }
 
 /** Simulated time in the statistics [s]: one step per sample. */
@@ -97,14 +97,17 @@ function recordedTime(): number {
   return statistics && settings ? statistics.count * settings.timeStep : 0;
 }
 
-/** The prediction for the recorded duration: mean, std and mean + most probable largest amplitude in that time. */
+/** The prediction for the recorded duration: mean, std and mean ∓ most probable largest amplitude in that time. */
 function predictionNow(): Map<string, ChannelStatistics> {
   const out = new Map<string, ChannelStatistics>();
   if (!prediction) return out;
   const recorded = recordedTime();
   const seconds = Math.max(recorded, 1);
   // No record yet: no largest value to predict.
-  for (const [name, p] of prediction) out.set(name, { mean: p.mean, std: p.statistics.rms, max: recorded > 0 ? p.mean + mostProbableMaximum(p.statistics.m0, p.statistics.m2, seconds) : NaN });
+  for (const [name, p] of prediction) {
+    const amplitude = recorded > 0 ? mostProbableMaximum(p.statistics.m0, p.statistics.m2, seconds) : NaN;
+    out.set(name, { mean: p.mean, std: p.statistics.rms, min: p.mean - amplitude, max: p.mean + amplitude });
+  }
   return out;
 }
 
@@ -189,10 +192,10 @@ void createCasePage<Params>({
       windowSeconds: 120,
       height: 140,
     },
-    { title: 'Hawser tensions', series: HAWSER_NAMES.map((n, i) => ({ channel: `hawser ${n}`, label: n, unit: 'kN', scale: 1e-3, color: COLORS[i]! })), windowSeconds: 120, height: 140, range: 'positive', testId: 'plot-hawsers', shown: () => (operation?.links.hawsers.length ?? 0) > 0 },
+    { title: 'Hawser tensions', series: HAWSER_NAMES.map((n, i) => ({ channel: `hawser ${n} tension`, label: n, unit: 'kN', scale: 1e-3, color: COLORS[i]! })), windowSeconds: 120, height: 140, range: 'positive', testId: 'plot-hawsers', shown: () => (operation?.links.hawsers.length ?? 0) > 0 },
     {
-      title: 'Fender loads and the hulls’ gap',
-      series: [...FENDER_NAMES.map((n, i) => ({ channel: `fender ${n}`, label: n, unit: 'kN', scale: 1e-3, color: COLORS[i]! })), { channel: 'hull gap', label: 'gap', unit: 'm', color: '#555555' }],
+      title: 'Fender compression (minus the load) and the hulls’ gap',
+      series: [...FENDER_NAMES.map((n, i) => ({ channel: `fender ${n} load`, label: `fender ${n}`, unit: 'kN', scale: -1e-3, color: COLORS[i]! })), { channel: 'hull gap', label: 'gap', unit: 'm', color: '#555555' }],
       windowSeconds: 120,
       height: 140,
       range: 'positive',

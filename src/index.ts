@@ -358,7 +358,7 @@ export {
   type NormalisedFenderCurve,
   type NormalisedRopeCurve,
 } from './mooring/linkTables.js';
-export { CouplingLoads, couplingLoads, type BodyMooring, type CouplingChannel, type CouplingLoadsOptions } from './mooring/couplings.js';
+export { CouplingLoads, couplingLoads, type BodyMooring, type CouplingLoadsOptions } from './mooring/couplings.js';
 export { HullGap, waterlineOutline } from './mooring/gap.js';
 export { parseWamitDrift, type WamitDriftData } from './io/wamit.js';
 export {

@@ -7,6 +7,7 @@
  * values: first-order theory has no mean offset.
  */
 import {
+  DOF_NAMES,
   dofChannel,
   relativeMotionChannel,
   seaResponseStatistics,
@@ -44,26 +45,31 @@ function unit(a: ArrayLike<number>, b: ArrayLike<number>): [number, number, numb
 }
 
 /**
- * The channels of the prediction, named as the time-domain channels (`channels.ts`): body DOFs, `hawser <name>`
- * (tension [N]), `fender <name>` (compression [N]), `gap <name>` (distance of a fender's two points [m]).
+ * The channels of the prediction, named and signed as the time-domain channels (`channels.ts`, the library's
+ * `CouplingLoads.channels()`): body DOFs, each hawser's tension [N], each fender's load [N] (≤ 0: minus the
+ * compression) and gap (distance of its two points − contact length [m]).
  */
 function predictedChannels(links: OperationLinks, bodyNames: readonly string[]): PredictedChannel[] {
   const out: PredictedChannel[] = [];
-  const dofs = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'];
-  bodyNames.forEach((body, b) => dofs.forEach((d, i) => out.push({ name: `${body}.${d}`, mean: 0, channel: dofChannel(6 * b + i, 12, `${body}.${d}`) })));
-  for (let i = 0; i < links.hawsers.length; i++) {
+  const names = links.coupling.channels().map((c) => c.name);
+  const hawserCount = links.hawsers.length;
+  const fenderCount = links.fenders.length;
+  bodyNames.forEach((body, b) => DOF_NAMES.forEach((d, i) => out.push({ name: `${body}.${d}`, mean: 0, channel: dofChannel(6 * b + i, 12, `${body}.${d}`) })));
+  for (let i = 0; i < hawserCount; i++) {
     const h = links.hawsers[i]!.update(REST_POSES);
-    const name = `hawser ${links.hawserLayouts[i]!.name}`;
+    const name = names[i]!;
     out.push({ name, mean: h.tension, channel: relativeMotionChannel({ dofCount: 12, a: { body: 0, point: links.hawserLayouts[i]!.pointA }, b: { body: 1, point: links.hawserLayouts[i]!.pointB }, direction: unit(h.positionA, h.positionB), scale: h.slope, name }) });
   }
-  for (let i = 0; i < links.fenders.length; i++) {
+  for (let i = 0; i < fenderCount; i++) {
     const f = links.fenders[i]!.update(REST_POSES);
     const layout = links.fenderLayouts[i]!;
     const direction = unit(f.positionA, f.positionB);
     const a = { body: 0, point: layout.pointA } as const;
     const b = { body: 1, point: layout.pointB } as const;
-    out.push({ name: `fender ${layout.name}`, mean: f.compressionForce, channel: relativeMotionChannel({ dofCount: 12, a, b, direction, scale: -f.slope, name: `fender ${layout.name}` }) });
-    out.push({ name: `gap ${layout.name}`, mean: f.distance, channel: relativeMotionChannel({ dofCount: 12, a, b, direction, name: `gap ${layout.name}` }) });
+    const load = names[hawserCount + i]!;
+    const gap = names[hawserCount + fenderCount + i]!;
+    out.push({ name: load, mean: f.tension, channel: relativeMotionChannel({ dofCount: 12, a, b, direction, scale: f.slope, name: load }) });
+    out.push({ name: gap, mean: f.distance - f.freeLength, channel: relativeMotionChannel({ dofCount: 12, a, b, direction, name: gap }) });
   }
   return out;
 }

@@ -46,7 +46,14 @@ export function buildLinks(lines: readonly MooringLineSpec[], toggles: CouplingT
     fenders: fenderLinks,
     hawserLayouts: hawsers,
     fenderLayouts: fenders,
-    coupling: new CouplingLoads({ bodyCount: 2, links: [...hawserLinks, ...fenderLinks], ...(mooring ? { mooring } : {}) }),
+    coupling: new CouplingLoads({
+      bodyCount: 2,
+      links: [...hawserLinks, ...fenderLinks],
+      ...(mooring ? { mooring } : {}),
+      // Channels `hawser fwd breast tension`, `fender 1 load`, `fender 1 gap`, `largest line tension`.
+      linkNames: [...hawsers.map((h) => h.name), ...fenders.map((f) => f.name.replace(/^fender /, ''))],
+      lineChannels: 'largest',
+    }),
   };
 }
 

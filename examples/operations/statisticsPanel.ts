@@ -1,13 +1,14 @@
 /**
  * The running statistics table of the operations page (`data-testid="operations-statistics"`): for every
- * measured channel the time-domain mean, standard deviation and largest value so far, next to the linear
- * frequency-domain prediction of the same quantity (rest value, standard deviation, most probable largest value
- * in the same duration), in the units the page shows. Cells are created once and updated in place.
+ * measured channel the time-domain mean, standard deviation, smallest and largest value so far, next to the linear
+ * frequency-domain prediction of the same quantity (rest value, standard deviation, most probable smallest and
+ * largest value in the same duration), in the units the page shows. Cells are created once and updated in place.
  */
 import { createPanel, type Panel } from '../shared/panels.js';
-import type { ChannelInfo, ChannelStatistics } from './channels.js';
+import type { ChannelStatistics, ShownChannel } from './channels.js';
 
-const HEADERS = ['quantity', 'unit', 'TD mean', 'TD std', 'TD max', 'FD mean', 'FD std', 'FD max'];
+const HEADERS = ['quantity', 'unit', 'TD mean', 'TD std', 'TD min', 'TD max', 'FD mean', 'FD std', 'FD min', 'FD max'];
+const FIELDS = ['mean', 'std', 'min', 'max'] as const;
 
 /** Formats a value with about four significant digits (— for none). */
 export function formatStat(value: number | undefined): string {
@@ -23,7 +24,7 @@ export class StatisticsPanel {
   private readonly table: HTMLTableElement;
   private readonly note: HTMLDivElement;
   private cells: HTMLTableCellElement[][] = [];
-  private channels: readonly ChannelInfo[] = [];
+  private channels: readonly ShownChannel[] = [];
 
   constructor() {
     this.panel = createPanel('Statistics: time domain (TD) vs linear frequency domain (FD)');
@@ -44,7 +45,7 @@ export class StatisticsPanel {
   }
 
   /** Rows for `channels` (a new run layout). */
-  setChannels(channels: readonly ChannelInfo[]): void {
+  setChannels(channels: readonly ShownChannel[]): void {
     this.channels = channels;
     const body = this.table.tBodies[0]!;
     body.replaceChildren();
@@ -60,18 +61,16 @@ export class StatisticsPanel {
 
   /** Shows time-domain statistics (by channel index) and the prediction (by channel name) after `seconds` of record. */
   show(timeDomain: readonly (ChannelStatistics | undefined)[], prediction: ReadonlyMap<string, ChannelStatistics>, seconds: number, text: string): void {
-    this.note.textContent = text || `Statistics over ${seconds.toFixed(0)} s after the ramp; FD max = most probable largest value in the same time.`;
+    this.note.textContent = text || `Statistics over ${seconds.toFixed(0)} s after the ramp; FD min, max = most probable extremes in the same time.`;
     this.channels.forEach((c, i) => {
       const td = timeDomain[i];
       const fd = prediction.get(c.name);
       const row = this.cells[i]!;
       const s = c.shownScale;
-      row[2]!.textContent = formatStat(td && td.mean * s);
-      row[3]!.textContent = formatStat(td && td.std * s);
-      row[4]!.textContent = formatStat(td && td.max * s);
-      row[5]!.textContent = formatStat(fd && fd.mean * s);
-      row[6]!.textContent = formatStat(fd && fd.std * s);
-      row[7]!.textContent = formatStat(fd && fd.max * s);
+      FIELDS.forEach((field, k) => {
+        row[2 + k]!.textContent = formatStat(td && td[field] * s);
+        row[6 + k]!.textContent = formatStat(fd && fd[field] * s);
+      });
     });
   }
 }

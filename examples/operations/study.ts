@@ -26,7 +26,7 @@ export interface StudyRequest {
   duration: number;
 }
 
-/** What a cell gives: the largest tension of any hawser [N], and the largest fender load [N]. */
+/** What a cell gives: the largest tension of any hawser [N], and the largest compression of any fender [N]. */
 export interface CellResult {
   index: number;
   maxHawserTension: number;
@@ -55,11 +55,15 @@ export function cellSettings(request: Pick<StudyRequest, 'base'>, cell: StudyCel
   return { ...request.base, hs: cell.hs, tp: cell.tp, headingDeg: cell.headingDeg };
 }
 
-/** Largest value of the channels whose names start with `prefix` in a run's statistics (−∞ when there are none). */
-export function largestOf(names: readonly string[], statistics: readonly { max: number }[], prefix: string): number {
-  let most = -Infinity;
+/**
+ * Most extreme value of the channels whose names start with `prefix` and end with `suffix` in a run's
+ * statistics: the largest `max`, or with `'min'` the smallest `min` (±∞ when there are none).
+ */
+export function extremeOf(names: readonly string[], statistics: readonly { min: number; max: number }[], prefix: string, suffix: string, which: 'min' | 'max' = 'max'): number {
+  let most = which === 'max' ? -Infinity : Infinity;
   names.forEach((name, i) => {
-    if (name.startsWith(prefix)) most = Math.max(most, statistics[i]!.max);
+    if (!name.startsWith(prefix) || !name.endsWith(suffix)) return;
+    most = which === 'max' ? Math.max(most, statistics[i]!.max) : Math.min(most, statistics[i]!.min);
   });
   return most;
 }

@@ -5,15 +5,16 @@
  */
 import { runOperationCell, type CellOptions, type OperationCase } from './case.js';
 import { TRANSIENT } from './settings.js';
-import { cellSettings, largestOf, type CellResult, type StudyCell, type StudyRequest } from './study.js';
+import { cellSettings, extremeOf, type CellResult, type StudyCell, type StudyRequest } from './study.js';
 
 /** Runs cell `cell` of `request` on case `c`. */
 export function runStudyCell(c: OperationCase, request: StudyRequest, cell: StudyCell, options: Omit<CellOptions, 'duration'> = {}): CellResult & { speedUp: number } {
   const result = runOperationCell(c, cellSettings(request, cell), { ...options, duration: request.duration });
   return {
     index: cell.index,
-    maxHawserTension: largestOf(result.names, result.statistics, 'hawser '),
-    maxFenderLoad: largestOf(result.names, result.statistics, 'fender '),
+    maxHawserTension: extremeOf(result.names, result.statistics, 'hawser ', ' tension'),
+    // The library's fender load is minus the compression: the largest compression is minus the smallest load.
+    maxFenderLoad: -extremeOf(result.names, result.statistics, 'fender ', ' load', 'min'),
     elapsedMs: result.elapsedMs,
     speedUp: ((request.duration + TRANSIENT) * 1000) / Math.max(result.elapsedMs, 1e-3),
   };

@@ -3,8 +3,10 @@
  * (or a body and the earth) and each body's quasi-static catenary mooring, evaluated at the current 6N poses
  * inside the equations of motion. {@link CouplingLoads.loads} has the shape of a time-domain `loads` callback
  * (`CumminsModel`), adds earth-axis forces and moments about each body origin, and allocates nothing; the current
- * tensions, fender loads and broken-line flags stay readable for recording ({@link CouplingLoads.sample}).
+ * tensions, fender loads and broken-line flags stay readable for recording ({@link CouplingLoads.channels},
+ * {@link CouplingLoads.sample}).
  */
+import type { Channel } from '../channel.js';
 import { MooringError } from './errors.js';
 import { formatNumber as fmt } from './format.js';
 import { Fender, Hawser } from './hawser.js';
@@ -29,14 +31,16 @@ export interface CouplingLoadsOptions {
   links?: readonly (Hawser | Fender)[];
   /** Catenary moorings: one {@link BodyMooring} per moored body, or a single system on body 0. Default none. */
   mooring?: readonly BodyMooring[] | MooringSystem;
-}
-
-/** One recorded quantity of {@link CouplingLoads.channels}: name and unit, as a `ProcessRecorder` channel. */
-export interface CouplingChannel {
-  /** Name, e.g. `hawser 0 tension`. */
-  name: string;
-  /** Unit: `N`, `m` for a gap, `-` for a broken flag. */
-  unit: string;
+  /**
+   * Names of the links in the channel names, in the order of `links` (e.g. `fwd breast` → `hawser fwd breast
+   * tension`); default each link's index among the hawsers or among the fenders.
+   */
+  linkNames?: readonly string[];
+  /**
+   * Which mooring-line channels {@link CouplingLoads.channels} has: `each` (default) — every line's tension and
+   * broken flag — or `largest`, one channel `largest line tension` [N] (the largest fairlead tension of all lines).
+   */
+  lineChannels?: 'each' | 'largest';
 }
 
 /**
@@ -66,12 +70,15 @@ export class CouplingLoads {
   /** 1 for each mooring line that has broken, else 0. */
   readonly lineBroken: Uint8Array;
   private readonly lineBody: Int32Array;
+  private readonly hawserNames: readonly string[];
+  private readonly fenderNames: readonly string[];
+  private readonly lineChannels: 'each' | 'largest';
   private readonly bodyPose = new Float64Array(6);
   /** Each body's rotation matrix at the poses being evaluated (9 per body), computed once for all its links and lines. */
   private readonly rotations: Float64Array;
   private readonly rotation = new Float64Array(9);
 
-  /** Collects the couplings; throws MooringError `mooring.invalid-input` for a link or mooring on a body ≥ `bodyCount`. */
+  /** Collects the couplings; throws MooringError `mooring.invalid-input` for a link or mooring on a body ≥ `bodyCount` or link names that are not one per link. */
   constructor(options: Readonly<CouplingLoadsOptions>) {
     const { bodyCount } = options;
     if (!Number.isInteger(bodyCount) || bodyCount < 1) {
@@ -88,6 +95,14 @@ export class CouplingLoads {
     });
     this.hawsers = links.filter((link): link is Hawser => link instanceof Hawser);
     this.fenders = links.filter((link): link is Fender => link instanceof Fender);
+    const names = options.linkNames;
+    if (names && names.length !== links.length) {
+      throw new MooringError('mooring.invalid-input', `couplingLoads linkNames has ${names.length} names for ${links.length} links; give one name per link.`, { field: 'linkNames' });
+    }
+    const nameOf = (link: Hawser | Fender, kind: readonly (Hawser | Fender)[]): string => (names ? names[links.indexOf(link)]! : String(kind.indexOf(link)));
+    this.hawserNames = this.hawsers.map((h) => nameOf(h, this.hawsers));
+    this.fenderNames = this.fenders.map((f) => nameOf(f, this.fenders));
+    this.lineChannels = options.lineChannels ?? 'each';
     const mooring = options.mooring ?? [];
     this.moorings = Array.isArray(mooring) ? [...(mooring as readonly BodyMooring[])] : [{ body: 0, system: mooring as MooringSystem }];
     this.moorings.forEach((m, i) => {
@@ -170,28 +185,50 @@ export class CouplingLoads {
   }
 
   /**
-   * The recorded quantities in the order {@link sample} writes them: `hawser i tension` [N], `fender i load` [N],
-   * `fender i gap` [m], `<line name> tension` [N], `<line name> broken` [-], each name prefixed by `prefix` (default none).
+   * The recorded quantities in the order {@link sample} writes them, with the signs of the class comment:
+   * `hawser <name> tension` [N], `fender <name> load` [N] (≤ 0), `fender <name> gap` [m] (≤ 0 in contact), then
+   * `<line name> tension` [N] and `<line name> broken` [-] of every line (or one `largest line tension` [N], see
+   * `lineChannels`), each name prefixed by `prefix` (default none). Link names are `linkNames` or indices.
    */
-  channels(prefix = ''): CouplingChannel[] {
-    const out: CouplingChannel[] = [];
-    this.hawsers.forEach((_, i) => out.push({ name: `${prefix}hawser ${i} tension`, unit: 'N' }));
-    this.fenders.forEach((_, i) => out.push({ name: `${prefix}fender ${i} load`, unit: 'N' }));
-    this.fenders.forEach((_, i) => out.push({ name: `${prefix}fender ${i} gap`, unit: 'm' }));
-    this.lines.forEach((line) => out.push({ name: `${prefix}${line.name} tension`, unit: 'N' }));
-    this.lines.forEach((line) => out.push({ name: `${prefix}${line.name} broken`, unit: '-' }));
+  channels(prefix = ''): Channel[] {
+    const out: Channel[] = [];
+    for (const name of this.hawserNames) out.push({ name: `${prefix}hawser ${name} tension`, unit: 'N' });
+    for (const name of this.fenderNames) out.push({ name: `${prefix}fender ${name} load`, unit: 'N' });
+    for (const name of this.fenderNames) out.push({ name: `${prefix}fender ${name} gap`, unit: 'm' });
+    if (this.lineChannels === 'largest') {
+      if (this.lines.length > 0) out.push({ name: `${prefix}largest line tension`, unit: 'N' });
+    } else {
+      this.lines.forEach((line) => out.push({ name: `${prefix}${line.name} tension`, unit: 'N' }));
+      this.lines.forEach((line) => out.push({ name: `${prefix}${line.name} broken`, unit: '-' }));
+    }
     return out;
   }
 
-  /** Writes the values of {@link channels} from the last evaluation into `out` from `offset`; returns the next offset. Allocates nothing. */
-  sample(out: Float64Array | number[], offset = 0): number {
+  /** Number of {@link channels} (the values {@link sample} writes). */
+  get channelCount(): number {
+    const lines = this.lineChannels === 'largest' ? Math.min(1, this.lines.length) : 2 * this.lines.length;
+    return this.hawsers.length + 2 * this.fenders.length + lines;
+  }
+
+  /**
+   * Writes the values of {@link channels} from the last evaluation into `out` from `offset` (default 0; `out`
+   * defaults to a new array of {@link channelCount}) and returns `out`. Allocates nothing when `out` is given.
+   */
+  sample(out: Float64Array | number[] = new Float64Array(this.channelCount), offset = 0): Float64Array | number[] {
     let k = offset;
     for (let i = 0; i < this.hawserTensions.length; i++) out[k++] = this.hawserTensions[i]!;
     for (let i = 0; i < this.fenderLoads.length; i++) out[k++] = this.fenderLoads[i]!;
     for (let i = 0; i < this.fenderGaps.length; i++) out[k++] = this.fenderGaps[i]!;
+    if (this.lineChannels === 'largest') {
+      if (this.lines.length === 0) return out;
+      let most = 0;
+      for (let i = 0; i < this.lineTensions.length; i++) most = Math.max(most, this.lineTensions[i]!);
+      out[k] = most;
+      return out;
+    }
     for (let i = 0; i < this.lineTensions.length; i++) out[k++] = this.lineTensions[i]!;
     for (let i = 0; i < this.lineBroken.length; i++) out[k++] = this.lineBroken[i]!;
-    return k;
+    return out;
   }
 
   /**

@@ -11,6 +11,7 @@
  * - any name with a force unit (`line 1 [N]`, `hawser.tension [kN]`): a line or hawser tension;
  * - `wave`, `elevation`, or a name ending in `.elevation` / ` elevation` with a length unit: wave elevation.
  */
+import type { Channel } from '../channel.js';
 import { DOF_NAMES, type DofName } from '../hydro/dofs.js';
 
 /** Physical quantity of a unit. */
@@ -42,12 +43,11 @@ export function unitFactor(unit: string): { quantity: UnitQuantity; factor: numb
 /** Kind of a measurement channel. */
 export type ChannelKind = 'pose' | 'acceleration' | 'tension' | 'elevation';
 
-/** One measurement channel as read from a header: its name, unit, kind, SI factor and what it measures. */
-export interface MeasurementChannel {
-  /** Name as in the header, e.g. `psv.heave`, `psv.crane tip.az`, `hawser 1`. */
-  name: string;
-  /** Unit as in the header, e.g. `deg`. */
-  unit: string;
+/**
+ * One measurement channel as read from a header: a {@link Channel} (name and unit as in the header, e.g.
+ * `psv.heave`, `psv.crane tip.az`, `hawser 1`; `deg`) with its kind, SI factor and what it measures.
+ */
+export interface MeasurementChannel extends Channel {
   /** What the channel measures. */
   kind: ChannelKind;
   /** Factor from the header unit to SI (value in file × factor = SI value). */

@@ -25,8 +25,8 @@ const browser = findChromium();
 interface ChannelRow {
   name: string;
   unit: string;
-  timeDomain: { mean: number; std: number; max: number } | null;
-  prediction: { mean: number; std: number; max: number } | null;
+  timeDomain: { mean: number; std: number; min: number; max: number } | null;
+  prediction: { mean: number; std: number; min: number; max: number } | null;
 }
 /** The page's hook extensions (examples/operations.ts). */
 interface OperationsHook {
@@ -122,14 +122,15 @@ describe('operations.html in Chromium', () => {
       const scale = Math.max(Math.abs(statistics.mean(i)), statistics.std(i), 1e-12);
       expect(Math.abs(td.mean - statistics.mean(i)) / scale, `${c.name} mean`).toBeLessThan(1e-9);
       expect(Math.abs(td.std - statistics.std(i)) / scale, `${c.name} std`).toBeLessThan(1e-9);
+      expect(Math.abs(td.min - statistics.min(i)) / scale, `${c.name} min`).toBeLessThan(1e-9);
       expect(Math.abs(td.max - statistics.max(i)) / scale, `${c.name} max`).toBeLessThan(1e-9);
       // The table shows these numbers, in its units.
       const row = table.find((r) => r[0] === c.name)!;
       const shown = op.channels.info[i]!.shownScale;
-      expect(row.slice(2, 5)).toEqual([formatStat(statistics.mean(i) * shown), formatStat(statistics.std(i) * shown), formatStat(statistics.max(i) * shown)]);
+      expect(row.slice(2, 6)).toEqual([formatStat(statistics.mean(i) * shown), formatStat(statistics.std(i) * shown), formatStat(statistics.min(i) * shown), formatStat(statistics.max(i) * shown)]);
     });
     // Next to it the linear prediction: the hawser's rest tension, and a dynamic part of the same order.
-    const fwd = state.channels.find((c) => c.name === 'hawser fwd breast')!;
+    const fwd = state.channels.find((c) => c.name === 'hawser fwd breast tension')!;
     expect(fwd.prediction!.mean).toBeCloseTo(300e3, -3);
     expect(fwd.timeDomain!.mean / fwd.prediction!.mean).toBeGreaterThan(0.5);
     const heave = state.channels.find((c) => c.name === 'FPSO.heave')!;
@@ -149,8 +150,8 @@ describe('operations.html in Chromium', () => {
     expect(await page.locator('[data-testid="plot-fenders"]').isVisible()).toBe(false);
     await page.evaluate(() => window.vesselHydro!.setParams({ hawsers: true, fenders: true, mooring: true, memory: 'convolution' }));
     const back = await names();
-    expect(back).toContain('hawser aft spring');
-    expect(back).toContain('line max');
+    expect(back).toContain('hawser aft spring tension');
+    expect(back).toContain('largest line tension');
     const t0 = await page.evaluate(() => window.vesselHydro!.time());
     await page.waitForFunction((t) => window.vesselHydro!.time() > t + 2, t0, { timeout: 60_000 });
     expect((await hook(page)).failure).toBe('');

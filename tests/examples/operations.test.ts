@@ -12,7 +12,7 @@ import { PhysicsTimer, TIMING_FRAMES } from '../../examples/operations/physicsTi
 import { deflectionAt, fenderLayouts, hawserLayouts, ORIGINS } from '../../examples/operations/layout.js';
 import { buildLinks, linearisedStiffness, REST_POSES } from '../../examples/operations/links.js';
 import { formatStat } from '../../examples/operations/statisticsPanel.js';
-import { allowedTension, cellSettings, largestOf, splitCells, studyCells } from '../../examples/operations/study.js';
+import { allowedTension, cellSettings, extremeOf, splitCells, studyCells } from '../../examples/operations/study.js';
 import { DEFAULT_SETTINGS } from '../../examples/operations/settings.js';
 
 const spread = buildSpreadMooring(DEFAULT_MOORING);
@@ -79,22 +79,25 @@ describe('operations couplings at rest', () => {
 });
 
 describe('OperationChannels', () => {
-  it('reads motions, tensions, compressions, gaps and the largest line tension from the poses', () => {
+  it('reads motions and the library’s coupling channels (tensions, fender loads ≤ 0, gaps, the largest line tension) from the poses', () => {
     const links = buildLinks(spread.lines, all);
     const channels = new OperationChannels(links, ['FPSO', 'Suezmax']);
     const names = channels.info.map((c) => c.name);
     expect(names.slice(0, 3)).toEqual(['FPSO.surge', 'FPSO.sway', 'FPSO.heave']);
-    expect(names).toContain('hawser fwd breast');
-    expect(names).toContain('gap fender 1');
-    expect(names.at(-1)).toBe('line max');
+    expect(names.slice(12)).toEqual(links.coupling.channels().map((c) => c.name));
+    expect(names).toContain('hawser fwd breast tension');
+    expect(names).toContain('fender 1 gap');
+    expect(names.at(-1)).toBe('largest line tension');
     const out = new Float64Array(names.length);
     const moved = Float64Array.from(REST_POSES);
     moved[7] = REST_POSES[7]! - 0.5; // Suezmax 0.5 m away (to starboard) from the FPSO: gaps open by 0.5 m
     channels.sample(moved, out);
     expect(out[7]).toBeCloseTo(-0.5, 12);
-    expect(out[channels.indexOf('gap fender 2')]).toBeCloseTo(4.5, 9);
-    expect(out[channels.indexOf('hawser fwd breast')]).toBeGreaterThan(links.hawserLayouts[0]!.pretension);
-    expect(out[channels.indexOf('line max')]).toBeCloseTo(DEFAULT_MOORING.pretensionKN * 1e3, -2);
+    expect(out[channels.indexOf('fender 2 gap')]).toBeCloseTo(4.5 - links.fenders[1]!.freeLength, 9);
+    expect(out[channels.indexOf('fender 2 load')]).toBe(links.coupling.fenderLoads[1]);
+    expect(out[channels.indexOf('fender 2 load')]).toBeLessThanOrEqual(0);
+    expect(out[channels.indexOf('hawser fwd breast tension')]).toBeGreaterThan(links.hawserLayouts[0]!.pretension);
+    expect(out[channels.indexOf('largest line tension')]).toBeCloseTo(DEFAULT_MOORING.pretensionKN * 1e3, -2);
   });
 
   it('adds the hulls’ waterline gap: 4 m alongside, 0.5 m more when the Suezmax moves 0.5 m to starboard', () => {
@@ -129,8 +132,10 @@ describe('operability study bookkeeping', () => {
     expect(splitCells(cells.slice(0, 2), 8)).toHaveLength(2);
     const s = cellSettings({ base: DEFAULT_SETTINGS }, cells[7]!);
     expect(s).toEqual({ ...DEFAULT_SETTINGS, hs: 2, tp: 8, headingDeg: 180 });
-    expect(largestOf(['FPSO.surge', 'hawser a', 'hawser b'], [{ max: 9 }, { max: 2 }, { max: 3 }], 'hawser ')).toBe(3);
-    expect(largestOf(['x'], [{ max: 1 }], 'hawser ')).toBe(-Infinity);
+    const stats = [{ min: -9, max: 9 }, { min: -2, max: 2 }, { min: -3, max: 3 }, { min: -5, max: 0 }];
+    expect(extremeOf(['FPSO.surge', 'hawser a tension', 'hawser b tension', 'hawser b gap'], stats, 'hawser ', ' tension')).toBe(3);
+    expect(extremeOf(['FPSO.surge', 'fender 1 load', 'fender 2 load', 'fender 1 gap'], stats, 'fender ', ' load', 'min')).toBe(-3);
+    expect(extremeOf(['x'], stats, 'hawser ', ' tension')).toBe(-Infinity);
     expect(allowedTension(3e6, 2)).toBe(1.5e6);
   });
 

@@ -64,12 +64,26 @@ describe('CouplingLoads', () => {
       'sts.NE tension', 'sts.NW tension', 'sts.SW tension', 'sts.SE tension',
       'sts.NE broken', 'sts.NW broken', 'sts.SW broken', 'sts.SE broken',
     ]);
-    const values = new Float64Array(channels.length);
-    expect(couplings.sample(values)).toBe(channels.length);
+    const values = new Float64Array(channels.length + 1);
+    expect(couplings.channelCount).toBe(channels.length);
+    expect(couplings.sample(values, 1)).toBe(values);
+    expect(values[0]).toBe(0); // before the offset: untouched
+    expect(Array.from(couplings.sample()).slice(0, 3)).toEqual(Array.from(values.subarray(1, 4)));
+    values.copyWithin(0, 1);
     expect(values[0]).toBe(hawsers[0]!.tension);
     expect(values[4]).toBeCloseTo(fenders[0]!.distance - 8.5, 12);
     expect(values[4]).toBeLessThan(0);
     expect(values[6]).toBe(mooring.lines[0]!.fairleadTension);
+  });
+
+  it('names the link channels after linkNames and records only the largest line tension when asked', () => {
+    const { placement, hawsers, fenders, mooring } = sideBySide();
+    const named = couplingLoads({ bodyCount: 2, links: [...hawsers, ...fenders], mooring: [{ body: 0, system: mooring }], linkNames: ['bow', 'stern', 'F1', 'F2'], lineChannels: 'largest' });
+    expect(named.channels().map((c) => c.name)).toEqual(['hawser bow tension', 'hawser stern tension', 'fender F1 load', 'fender F2 load', 'fender F1 gap', 'fender F2 gap', 'largest line tension']);
+    expect(named.channelCount).toBe(7);
+    named.update(placement);
+    expect(named.sample()[6]).toBe(Math.max(...named.lineTensions));
+    expect(thrown(() => couplingLoads({ bodyCount: 2, links: hawsers, linkNames: ['bow'] })).field).toBe('linkNames');
   });
 
   it('with both bodies rolled, pitched and yawed (one rotation per body shared by its links and lines) the loads equal each element on its own to 1e-12', () => {

@@ -63,6 +63,16 @@ describe('SimulationClock', () => {
     expect(clock.time).toBeCloseTo(1, 12);
   });
 
+  it('undoes a step whose callback throws: time stays at the last completed step', () => {
+    const clock = new SimulationClock({ fixedStep: 0.5 });
+    const fail = (_dt: number, time: number): void => {
+      if (time > 1.2) throw new Error('model failed');
+    };
+    expect(() => clock.advanceBy(3, fail)).toThrow('model failed');
+    expect(clock.time).toBe(1);
+    expect(clock.steps).toBe(2);
+  });
+
   it('rejects invalid options with the value and the fix', () => {
     expect(() => new SimulationClock({ fixedStep: 0 })).toThrow('SimulationClock: fixedStep must be a positive number of seconds, got 0');
     expect(() => new SimulationClock({ maxSubSteps: 1.5 })).toThrow('maxSubSteps must be a positive integer, got 1.5');
