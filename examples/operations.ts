@@ -6,7 +6,7 @@
  * statistics table next to the linear frequency-domain prediction of the same quantities; an operability study
  * on time-domain statistics in Web Workers. The physics time per frame is measured and shown.
  */
-import { mostProbableMaximum, StreamingStatistics, type Scenario } from 'vessel-hydro';
+import { mostProbableMaximum, StreamingStatistics, type ChannelSummary, type Scenario } from 'vessel-hydro';
 import { createCasePage, commonParams, type CasePageContext } from './shared/casePage.js';
 import { everySeconds } from './bem/bemCasePage.js';
 import { WATER_DEPTH } from './bem/design.js';
@@ -19,7 +19,6 @@ import { OperabilityPanel } from './operations/operabilityPanel.js';
 import { OperationsScene } from './operations/scene.js';
 import { StatisticsPanel } from './operations/statisticsPanel.js';
 import './operations/operations.css';
-import type { ChannelStatistics } from './operations/channels.js';
 
 const params = {
   hs: { value: 2, min: 0.5, max: 5, step: 0.25, label: 'Hs [m]', folder: 'Sea' },
@@ -86,7 +85,7 @@ function settingsOf(p: Values): OperationSettings {
 }
 
 /** Time-domain statistics of the live run, by channel. */
-function timeDomainStatistics(): (ChannelStatistics | undefined)[] {
+function timeDomainStatistics(): (ChannelSummary | undefined)[] {
   const s = statistics;
   if (!s || !operation) return [];
   return operation.channels.info.map((_, i) => s.channel(i) ?? undefined);
@@ -98,8 +97,8 @@ function recordedTime(): number {
 }
 
 /** The prediction for the recorded duration: mean, std and mean ∓ most probable largest amplitude in that time. */
-function predictionNow(): Map<string, ChannelStatistics> {
-  const out = new Map<string, ChannelStatistics>();
+function predictionNow(): Map<string, ChannelSummary> {
+  const out = new Map<string, ChannelSummary>();
   if (!prediction) return out;
   const recorded = recordedTime();
   const seconds = Math.max(recorded, 1);

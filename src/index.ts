@@ -373,10 +373,8 @@ export {
   type SlowDriftStdOptions,
 } from './hydro/drift.js';
 export {
-  channelStatistics,
   recorderStatistics,
   statisticsToCSV,
-  ThresholdCounter,
   type ChannelStatistics,
   type ChannelStatisticsOptions,
   type NamedChannelStatistics,
@@ -447,7 +445,7 @@ export { synthesizeMeasurements, type MeasurementSynthesisOptions, type Synthesi
 export {
   compareChannels,
   evaluateAlarms,
-  recordStatistics,
+  spectralStatistics,
   type AlarmLimit,
   type AlarmState,
   type ChannelComparison,

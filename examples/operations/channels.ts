@@ -10,14 +10,6 @@ import { DOF_NAMES, DOF_UNITS } from 'vessel-hydro';
 import type { OperationLinks } from './links.js';
 import { REST_POSES } from './links.js';
 
-/** Mean, standard deviation, smallest and largest value of a channel (SI units). */
-export interface ChannelStatistics {
-  mean: number;
-  std: number;
-  min: number;
-  max: number;
-}
-
 /** A channel (SI unit) with the unit the page shows and the factor to it. */
 export interface ShownChannel extends Channel {
   shownUnit: string;

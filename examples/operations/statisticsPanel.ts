@@ -5,7 +5,8 @@
  * largest value in the same duration), in the units the page shows. Cells are created once and updated in place.
  */
 import { createPanel, type Panel } from '../shared/panels.js';
-import type { ChannelStatistics, ShownChannel } from './channels.js';
+import type { ChannelSummary } from 'vessel-hydro';
+import type { ShownChannel } from './channels.js';
 
 const HEADERS = ['quantity', 'unit', 'TD mean', 'TD std', 'TD min', 'TD max', 'FD mean', 'FD std', 'FD min', 'FD max'];
 const FIELDS = ['mean', 'std', 'min', 'max'] as const;
@@ -60,7 +61,7 @@ export class StatisticsPanel {
   }
 
   /** Shows time-domain statistics (by channel index) and the prediction (by channel name) after `seconds` of record. */
-  show(timeDomain: readonly (ChannelStatistics | undefined)[], prediction: ReadonlyMap<string, ChannelStatistics>, seconds: number, text: string): void {
+  show(timeDomain: readonly (ChannelSummary | undefined)[], prediction: ReadonlyMap<string, ChannelSummary>, seconds: number, text: string): void {
     this.note.textContent = text || `Statistics over ${seconds.toFixed(0)} s after the ramp; FD min, max = most probable extremes in the same time.`;
     this.channels.forEach((c, i) => {
       const td = timeDomain[i];

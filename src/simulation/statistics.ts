@@ -1,8 +1,8 @@
 /**
- * Statistics of a recorded run, per channel: mean, standard deviation, minimum, maximum, the number of slack
- * events (a tension that falls to zero) and the time spent above a limit, from raw arrays or from a
- * {@link ProcessRecorder}; a CSV table of them; and {@link ThresholdCounter}, the streaming count of slack events
- * and time above a limit for a live page (no allocation per sample).
+ * Statistics of what a {@link ProcessRecorder} holds, per channel: mean, standard deviation, minimum, maximum
+ * (those four by the one {@link StreamingStatistics}), the number of slack events (a tension that falls to zero)
+ * and the time spent above a limit; and a CSV table of them. (Live statistics are a `StreamingStatistics` sink of
+ * the scenario; the spectral statistics of a measured record are `spectralStatistics` in twin/.)
  *
  * Definitions. Samples (tᵢ, xᵢ), i = 0 … n − 1, times ascending:
  * - mean and std are over the samples (population std √(Σ(x − x̄)²/n)); for a uniformly sampled record they are
@@ -14,6 +14,7 @@
  */
 import { VesselHydroError } from '../errors.js';
 import type { ProcessRecorder } from './process.js';
+import { StreamingStatistics, type ChannelSummary } from './streamingStatistics.js';
 
 /** Options of {@link channelStatistics} and {@link recorderStatistics}. */
 export interface ChannelStatisticsOptions {
@@ -23,20 +24,12 @@ export interface ChannelStatisticsOptions {
   slackThreshold?: number;
 }
 
-/** Statistics of one channel of a run (in the channel's unit; times in s). */
-export interface ChannelStatistics {
+/** Statistics of one channel of a run (in the channel's unit; times in s): its summary and more. */
+export interface ChannelStatistics extends ChannelSummary {
   /** Number of samples. */
   count: number;
   /** Time from the first to the last sample [s]. */
   duration: number;
-  /** Mean of the samples. */
-  mean: number;
-  /** Population standard deviation of the samples. */
-  std: number;
-  /** Smallest sample. */
-  min: number;
-  /** Largest sample. */
-  max: number;
   /** Number of falls to or below `slackThreshold` from above it. */
   slackEvents: number;
   /** Time above `limit` [s] (linear between samples). */
@@ -46,31 +39,43 @@ export interface ChannelStatistics {
 }
 
 /**
- * Statistics of one channel from its sample times [s] and values.
+ * Statistics of one channel from its sample times [s] and values (module-internal: {@link recorderStatistics}
+ * is the public form).
  * @throws VesselHydroError `statistics.invalid-input` for arrays of different lengths, no sample, times that go back, or a non-finite value
  */
 export function channelStatistics(time: ArrayLike<number>, values: ArrayLike<number>, options: Readonly<ChannelStatisticsOptions> = {}): ChannelStatistics {
   const n = values.length;
   if (time.length !== n) throw new VesselHydroError('statistics.invalid-input', `channelStatistics: ${time.length} times but ${n} values; give one time per value.`, { field: 'values' });
   if (n === 0) throw new VesselHydroError('statistics.invalid-input', 'channelStatistics: no samples.', { field: 'values' });
-  const counter = new ThresholdCounter(options);
-  let mean = 0;
-  let min = Infinity;
-  let max = -Infinity;
+  const limit = options.limit ?? Infinity;
+  const slackThreshold = options.slackThreshold ?? 0;
+  if (Number.isNaN(limit) || !Number.isFinite(slackThreshold)) {
+    throw new VesselHydroError('statistics.invalid-input', `channelStatistics: limit must be a number (Infinity for none) and slackThreshold finite, got ${limit} and ${slackThreshold}.`, { field: Number.isNaN(limit) ? 'limit' : 'slackThreshold' });
+  }
+  const summary = new StreamingStatistics(1);
+  const sample = [0];
+  let slackEvents = 0;
+  let timeAboveLimit = 0;
   for (let i = 0; i < n; i++) {
     const t = time[i]!;
     const x = values[i]!;
     if (!Number.isFinite(x)) throw new VesselHydroError('statistics.invalid-input', `channelStatistics: value[${i}] is ${x}; every sample must be finite.`, { field: `values[${i}]` });
     if (!Number.isFinite(t) || (i > 0 && t < time[i - 1]!)) throw new VesselHydroError('statistics.invalid-input', `channelStatistics: time[${i}] = ${t} s is not finite or goes back from ${time[i - 1]} s; times must be ascending.`, { field: `time[${i}]` });
-    counter.add(t, x);
-    mean += x;
-    if (x < min) min = x;
-    if (x > max) max = x;
+    sample[0] = x;
+    summary.record(t, sample);
+    if (i === 0) continue;
+    const x0 = values[i - 1]!;
+    if (x0 > slackThreshold && x <= slackThreshold) slackEvents++;
+    timeAboveLimit += timeAbove(t - time[i - 1]!, x0, x, limit);
   }
-  mean /= n;
-  let square = 0;
-  for (let i = 0; i < n; i++) square += (values[i]! - mean) ** 2;
-  return { count: n, duration: time[n - 1]! - time[0]!, mean, std: Math.sqrt(square / n), min, max, slackEvents: counter.slackEvents, timeAboveLimit: counter.timeAboveLimit, limit: counter.limit };
+  return { count: n, duration: time[n - 1]! - time[0]!, mean: summary.mean(0), std: summary.std(0), min: summary.min(0), max: summary.max(0), slackEvents, timeAboveLimit, limit };
+}
+
+/** Time [s] the straight line from `x0` to `x1` over `dt` spends above `limit`. */
+function timeAbove(dt: number, x0: number, x1: number, limit: number): number {
+  if (!(dt > 0) || (x0 <= limit && x1 <= limit)) return 0;
+  if (x0 > limit && x1 > limit) return dt;
+  return x0 > limit ? (dt * (x0 - limit)) / (x0 - x1) : (dt * (x1 - limit)) / (x1 - x0);
 }
 
 /** Statistics of a recorder channel with its name and unit. */
@@ -121,58 +126,6 @@ export function statisticsToCSV(statistics: readonly NamedChannelStatistics[], d
   const header = 'channel,unit,samples,duration [s],mean,std,min,max,slack events,limit,time above limit [s]';
   const rows = statistics.map((s) => [csvField(s.name), csvField(s.unit), String(s.count), fmt(s.duration, digits), fmt(s.mean, digits), fmt(s.std, digits), fmt(s.min, digits), fmt(s.max, digits), String(s.slackEvents), fmt(s.limit, digits), fmt(s.timeAboveLimit, digits)].join(','));
   return [header, ...rows].join('\n') + '\n';
-}
-
-/**
- * Streaming slack events and time above a limit of one channel (definitions in the module comment): feed
- * samples in time order with {@link add}; allocates nothing.
- */
-export class ThresholdCounter {
-  /** The limit [channel unit] (+∞: none). */
-  readonly limit: number;
-  /** The slack threshold [channel unit]. */
-  readonly slackThreshold: number;
-  /** Slack events so far. */
-  slackEvents = 0;
-  /** Time above the limit so far [s]. */
-  timeAboveLimit = 0;
-  private lastTime = NaN;
-  private lastValue = NaN;
-
-  /** A counter with `limit` (default +∞) and `slackThreshold` (default 0). */
-  constructor(options: Readonly<ChannelStatisticsOptions> = {}) {
-    this.limit = options.limit ?? Infinity;
-    this.slackThreshold = options.slackThreshold ?? 0;
-    if (Number.isNaN(this.limit) || !Number.isFinite(this.slackThreshold)) {
-      throw new VesselHydroError('statistics.invalid-input', `ThresholdCounter: limit must be a number (Infinity for none) and slackThreshold finite, got ${this.limit} and ${this.slackThreshold}.`, { field: Number.isNaN(this.limit) ? 'limit' : 'slackThreshold' });
-    }
-  }
-
-  /** Adds the sample `value` at time `t` [s] (t not before the previous sample). */
-  add(t: number, value: number): void {
-    const t0 = this.lastTime;
-    const x0 = this.lastValue;
-    if (!Number.isNaN(t0)) {
-      if (x0 > this.slackThreshold && value <= this.slackThreshold) this.slackEvents++;
-      const limit = this.limit;
-      const dt = t - t0;
-      if (dt > 0 && (x0 > limit || value > limit)) {
-        if (x0 > limit && value > limit) this.timeAboveLimit += dt;
-        else if (x0 > limit) this.timeAboveLimit += (dt * (x0 - limit)) / (x0 - value);
-        else this.timeAboveLimit += (dt * (value - limit)) / (value - x0);
-      }
-    }
-    this.lastTime = t;
-    this.lastValue = value;
-  }
-
-  /** Forgets every sample. */
-  reset(): void {
-    this.slackEvents = 0;
-    this.timeAboveLimit = 0;
-    this.lastTime = NaN;
-    this.lastValue = NaN;
-  }
 }
 
 function fmt(x: number, digits: number): string {

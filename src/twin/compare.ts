@@ -32,9 +32,9 @@ function checkSeries(where: string, name: string, x: ArrayLike<number> | undefin
  * `momentsOfTable`) through `statisticsFromMoments` (most probable maximum over `durationS`, default 3 h), plus the mean.
  * @throws TwinError for fewer than 16 samples, non-finite values, unsorted or uneven times
  */
-export function recordStatistics(time: ArrayLike<number>, values: ArrayLike<number>, durationS = 10800, name = ''): ResponseStatistics & { mean: number } {
-  const dt = sampleInterval('recordStatistics', time);
-  const x = checkSeries('recordStatistics', name || 'values', values, time.length);
+export function spectralStatistics(time: ArrayLike<number>, values: ArrayLike<number>, durationS = 10800, name = ''): ResponseStatistics & { mean: number } {
+  const dt = sampleInterval('spectralStatistics', time);
+  const x = checkSeries('spectralStatistics', name || 'values', values, time.length);
   let mean = 0;
   for (let i = 0; i < x.length; i++) mean += x[i]!;
   mean /= x.length;
@@ -149,12 +149,12 @@ export interface AlarmState {
   predictedMax: number;
   /** Probability that the limit is exceeded at least once in `durationS` (Rayleigh amplitudes, D/Tz cycles) [-]. */
   exceedanceProbability: number;
-  /** Statistics of the channel (`recordStatistics`). */
+  /** Statistics of the channel (`spectralStatistics`). */
   statistics: ResponseStatistics & { mean: number };
 }
 
 /**
- * Threshold alarms from a window of measurements: for each limit, the channel's statistics (`recordStatistics`, the
+ * Threshold alarms from a window of measurements: for each limit, the channel's statistics (`spectralStatistics`, the
  * irregular-sea module's `statisticsFromMoments`), its most probable maximum over the next `durationS` seconds
  * (default 3 h) and the probability of exceeding the limit in that time, P = 1 − exp(−(D/Tz) e^{−a²/(2m0)}) with a the
  * limit above the mean level (0 for `amplitude`). By that definition P = 1 − 1/e when the limit equals the most
@@ -166,7 +166,7 @@ export function evaluateAlarms(time: ArrayLike<number>, channels: Readonly<Recor
   return limits.map((l) => {
     if (!channels[l.channel]) throw new TwinError('no-channels', `${where}: there is no channel '${l.channel}' for its limit; the channels are ${Object.keys(channels).join(', ') || 'none'}.`, l.channel);
     if (!Number.isFinite(l.limit) || ((l.kind ?? 'amplitude') === 'amplitude' && !(l.limit > 0))) throw new TwinError('invalid-option', `${where}: the limit of '${l.channel}' must be a finite number (> 0 for an amplitude limit), got ${l.limit}.`, l.channel);
-    const stats = recordStatistics(time, channels[l.channel]!, durationS, l.channel);
+    const stats = spectralStatistics(time, channels[l.channel]!, durationS, l.channel);
     const x = channels[l.channel]!;
     const upper = l.kind === 'upper';
     let measuredMax = -Infinity;

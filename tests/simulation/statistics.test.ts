@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { channelStatistics, recorderStatistics, statisticsToCSV, ThresholdCounter } from '../../src/simulation/statistics.js';
+import { channelStatistics, recorderStatistics, statisticsToCSV } from '../../src/simulation/statistics.js';
 import { ProcessRecorder } from '../../src/simulation/process.js';
 import { VesselHydroError } from '../../src/errors.js';
 import { thrown } from '../helpers/thrown.js';
@@ -50,11 +50,8 @@ describe('channelStatistics', () => {
     // 0 → 10 over 10 s, then flat, limit 4: above from t = 4 to 12.
     const s = channelStatistics([0, 10, 12], [0, 10, 10], { limit: 4 });
     expect(s.timeAboveLimit).toBeCloseTo(8, 12);
-    const counter = new ThresholdCounter({ limit: 4 });
-    [0, 10, 12].forEach((t, i) => counter.add(t, [0, 10, 10][i]!));
-    expect(counter.timeAboveLimit).toBeCloseTo(8, 12);
-    counter.reset();
-    expect([counter.timeAboveLimit, counter.slackEvents]).toEqual([0, 0]);
+    // Falling through the limit: 10 → 0 over 10 s is above 4 for the first 6 s.
+    expect(channelStatistics([0, 10], [10, 0], { limit: 4 }).timeAboveLimit).toBeCloseTo(6, 12);
   });
 
   it('rejects bad input with code and field', () => {

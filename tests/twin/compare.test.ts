@@ -3,7 +3,7 @@
 // defining property of the most probable maximum (exceedance probability 1 − 1/e at that level).
 import { describe, expect, it } from 'vitest';
 import { dofChannel, mostProbableMaximum, seaResponseStatistics, transferFromRaoTable } from '../../src/index.js';
-import { compareChannels, evaluateAlarms, recordStatistics } from '../../src/twin/compare.js';
+import { compareChannels, evaluateAlarms, spectralStatistics } from '../../src/twin/compare.js';
 import { synthesizeMeasurements } from '../../src/twin/synthesize.js';
 import { TwinError } from '../../src/twin/spectral.js';
 import { thrown } from '../helpers/thrown.js';
@@ -33,13 +33,13 @@ describe('compareChannels', () => {
   });
 });
 
-describe('recordStatistics and evaluateAlarms', () => {
+describe('spectralStatistics and evaluateAlarms', () => {
   const table = psvTable(0);
   const record = synthesizeMeasurements(table, { hs: 3, tp: 9, heading: (120 * Math.PI) / 180, spreading: 5, duration: 3600, noise: 0, seed: 424242 });
   const roll = record.channels.roll;
 
   it('measured roll statistics agree with the spectral statistics of the same sea (seaResponseStatistics)', () => {
-    const measured = recordStatistics(record.time, roll, 10800, 'roll');
+    const measured = spectralStatistics(record.time, roll, 10800, 'roll');
     const [expected] = seaResponseStatistics(transferFromRaoTable(table), record.truth.sea, [dofChannel(3, 6)], { durationS: 10800 });
     expect(measured.rms / expected!.rms).toBeGreaterThan(0.9);
     expect(measured.rms / expected!.rms).toBeLessThan(1.1);
@@ -49,7 +49,7 @@ describe('recordStatistics and evaluateAlarms', () => {
   });
 
   it('levels and exceedance probability: P = 1 − 1/e at the most probable maximum, alarm above, ok well below', () => {
-    const stats = recordStatistics(record.time, roll, 10800, 'roll');
+    const stats = spectralStatistics(record.time, roll, 10800, 'roll');
     const at = evaluateAlarms(record.time, { roll }, [{ channel: 'roll', limit: stats.mostProbableMaximum }])[0]!;
     expect(at.exceedanceProbability).toBeCloseTo(1 - Math.exp(-1), 9);
     const high = evaluateAlarms(record.time, { roll }, [{ channel: 'roll', limit: 3 * stats.mostProbableMaximum }])[0]!;
@@ -66,9 +66,9 @@ describe('recordStatistics and evaluateAlarms', () => {
     const heave = record.channels.heave;
     const tension = heave.map((z) => 4e5 + 2e5 * z);
     const heaveMean = heave.reduce((a, b) => a + b, 0) / heave.length;
-    const stats = recordStatistics(record.time, tension, 10800, 'hawser');
+    const stats = spectralStatistics(record.time, tension, 10800, 'hawser');
     expect(stats.mean).toBeCloseTo(4e5 + 2e5 * heaveMean, 6);
-    expect(stats.rms).toBeCloseTo(2e5 * recordStatistics(record.time, heave).rms, 3);
+    expect(stats.rms).toBeCloseTo(2e5 * spectralStatistics(record.time, heave).rms, 3);
     const [state] = evaluateAlarms(record.time, { hawser: tension }, [{ channel: 'hawser', limit: 4e5 + stats.mostProbableMaximum, kind: 'upper' }]);
     expect(state!.predictedMax).toBeCloseTo(4e5 + stats.mostProbableMaximum, -3);
     expect(state!.exceedanceProbability).toBeGreaterThan(0.6);
