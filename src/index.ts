@@ -340,7 +340,7 @@ export {
   type ScenarioOptions,
   type ScenarioRecordOptions,
 } from './simulation/scenario.js';
-export type { Channel } from './channel.js';
+export type { Channel, ChannelRecord } from './channel.js';
 export type { Sink, SinkOptions } from './simulation/sink.js';
 export { ProcessRecorder, type ProcessRecorderOptions } from './simulation/process.js';
 export { StreamingStatistics, type ChannelSummary, type StreamingStatisticsOptions } from './simulation/streamingStatistics.js';
@@ -397,7 +397,6 @@ export {
 export {
   DEFAULT_GAP_TOLERANCE,
   findSegments,
-  MeasurementBuffer,
   MeasurementRecord,
   medianStep,
   type MeasuredBody,
@@ -406,6 +405,7 @@ export {
   type RecordSegment,
   type SeaStateInput,
   type SeaStateInputOptions,
+  type SnapshotOptions,
 } from './twin/record.js';
 export { readMeasurementCsv, splitCsvLine, type CsvCell, type MeasurementCsvOptions } from './twin/csv.js';
 export {

@@ -101,7 +101,7 @@ export class AlarmsPanel {
         thresholds.push({ channel: t.channel.name, limit: limits.tensionLimitKN, kind: 'upper' });
       }
       try {
-        for (const a of evaluateAlarms(part.time, channels, thresholds)) {
+        for (const a of evaluateAlarms({ time: part.time, channels }, thresholds)) {
           if (a.level === 'ok') continue;
           const unit = a.channel === 'roll' ? '°' : ' kN';
           this.alarms.push({

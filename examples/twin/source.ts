@@ -4,7 +4,7 @@
  * for the measured pose of the first body at a time and for a record of the last window to estimate from.
  * A bad file or a refused header never replaces the current data ("the twin keeps its last good state").
  */
-import { MeasurementBuffer, readMeasurementCsv, type HydroWarning, type MeasurementRecord, type StreamCounts, type StreamState } from 'vessel-hydro';
+import { MeasurementRecord, ProcessRecorder, readMeasurementCsv, type HydroWarning, type MeasurementChannel, type StreamCounts, type StreamState } from 'vessel-hydro';
 import type { StreamCommand, StreamEvent } from './stream.worker.js';
 
 /** One line of the page's message list. */
@@ -27,12 +27,12 @@ const MAX_ARRIVALS = 200_000;
 
 /**
  * The page side of a live stream: the WebSocket and the library's `MeasurementStream` run in a Web Worker
- * (./stream.worker.ts); this mirror keeps the accepted samples in a `MeasurementBuffer` for the plots and the
+ * (./stream.worker.ts); this mirror keeps the accepted samples in a `ProcessRecorder` for the plots and the
  * estimator.
  */
 export class LiveStream {
   /** Samples accepted by the worker's stream (undefined before the first header). */
-  buffer: MeasurementBuffer | undefined;
+  buffer: ProcessRecorder<MeasurementChannel> | undefined;
   /** The worker stream's counters, as of its last message. */
   counts: StreamCounts = { messages: 0, samples: 0, dropped: 0, gaps: 0, missing: 0 };
   /** Connection state. */
@@ -49,7 +49,7 @@ export class LiveStream {
       const e = event.data;
       if (e.type === 'header') {
         const same = this.buffer && this.buffer.channels.length === e.channels.length && this.buffer.channels.every((c, i) => c.name === e.channels[i]!.name && c.factor === e.channels[i]!.factor);
-        if (!same) this.buffer = new MeasurementBuffer(e.channels, 20_000);
+        if (!same) this.buffer = new ProcessRecorder({ channels: e.channels, capacity: 20_000 });
         this.source = e.source;
         this.nominalStep = e.nominalStep;
         handlers.onMessage('info', `${url}: header of ${e.source}: ${e.channels.map((c) => `${c.name} [${c.unit}]`).join(', ')}.`);
@@ -61,7 +61,7 @@ export class LiveStream {
         // The worker's stream checked the order within a session: an earlier time is a restarted source.
         const restarted = b.length > 0 && !(e.t > b.lastTime);
         if (restarted) b.clear();
-        b.push(e.t, e.values);
+        b.record(e.t, e.values);
         // Epoch ms of the arrival in the worker, on this page's performance.now() clock.
         handlers.onSample(e.t, e.arrivedAt - performance.timeOrigin);
         if (restarted) handlers.onRestart();
@@ -92,7 +92,7 @@ export class LiveStream {
   /** The buffer (or its last `lastSeconds` seconds) as a record; undefined before any sample. */
   toRecord(lastSeconds?: number): MeasurementRecord | undefined {
     if (!this.buffer || this.buffer.length === 0) return undefined;
-    return this.buffer.toRecord({ ...(lastSeconds !== undefined && { lastSeconds }), nominalStep: this.nominalStep, source: this.source });
+    return MeasurementRecord.fromRecorder(this.buffer, { ...(lastSeconds !== undefined && { lastSeconds }), nominalStep: this.nominalStep, source: this.source });
   }
 
   private command(c: StreamCommand): void {
@@ -118,7 +118,7 @@ export class TwinSource {
   onChange: () => void = () => undefined;
   /** Called when a new source replaced the previous one (the page rebuilds its scenario). */
   onNewSource: () => void = () => undefined;
-  private mappedBuffer: MeasurementBuffer | undefined;
+  private mappedBuffer: ProcessRecorder<MeasurementChannel> | undefined;
   private readonly poseChannels = new Int8Array(6);
 
   /** Adds a message to the list (bounded). */
@@ -234,22 +234,22 @@ export class TwinSource {
       let hi = b.length;
       while (lo < hi) {
         const mid = (lo + hi) >> 1;
-        if (b.timeAt(mid) <= time) lo = mid + 1;
+        if (b.time(mid) <= time) lo = mid + 1;
         else hi = mid;
       }
       const i = Math.max(0, lo - 1);
       const j = Math.min(b.length - 1, i + 1);
       const step = this.stream!.nominalStep;
-      const span = b.timeAt(j) - b.timeAt(i);
-      const f = j > i && span <= 1.5 * (Number.isFinite(step) ? step : span) ? Math.min(1, Math.max(0, (time - b.timeAt(i)) / span)) : 0;
+      const span = b.time(j) - b.time(i);
+      const f = j > i && span <= 1.5 * (Number.isFinite(step) ? step : span) ? Math.min(1, Math.max(0, (time - b.time(i)) / span)) : 0;
       for (let d = 0; d < 6; d++) {
         const k = this.poseChannels[d]!;
         if (k < 0) {
           out[d] = 0;
           continue;
         }
-        const a = b.valueAt(k, i);
-        const c = b.valueAt(k, j);
+        const a = b.value(k, i);
+        const c = b.value(k, j);
         if (Number.isFinite(a) && Number.isFinite(c)) out[d] = a + f * (c - a);
         else if (Number.isFinite(a)) out[d] = a; // a missing value keeps the last drawn one
       }

@@ -3,21 +3,22 @@ import type { Channel } from '../channel.js';
 import type { Sink } from './sink.js';
 
 /** Options of a {@link ProcessRecorder}. */
-export interface ProcessRecorderOptions {
+export interface ProcessRecorderOptions<C extends Channel = Channel> {
   /** The recorded quantities, in the order of the `values` given to {@link ProcessRecorder.record}. */
-  channels: readonly Channel[];
+  channels: readonly C[];
   /** Number of samples kept; older samples are overwritten (ring buffer). Default 2000. */
   capacity?: number;
 }
 
 /**
- * The process of the seed paper's taxonomy: the history of states of a scenario, kept as a ring buffer of
- * samples (time + one value per channel) in preallocated typed arrays. Plots read it; {@link toCSV} exports it.
- * Recording allocates nothing.
+ * The one ring buffer of samples (time + one value per channel) in preallocated typed arrays: the process of the
+ * seed paper's taxonomy (the history of states of a scenario, its own sink), and the twin's live measurements
+ * (`ProcessRecorder<MeasurementChannel>`, snapshotted by `MeasurementRecord.fromRecorder`). Plots read it;
+ * {@link toCSV} exports it. Recording allocates nothing.
  */
-export class ProcessRecorder implements Sink {
+export class ProcessRecorder<C extends Channel = Channel> implements Sink {
   /** The recorded channels. */
-  readonly channels: readonly Channel[];
+  readonly channels: readonly C[];
   /** Maximum number of samples kept. */
   readonly capacity: number;
   private readonly times: Float64Array;
@@ -26,13 +27,13 @@ export class ProcessRecorder implements Sink {
   private count = 0;
 
   /** An empty ring buffer for `channels` holding `capacity` samples (default 2000); throws VesselHydroError `process.invalid-option` for a capacity < 2 or no channel. */
-  constructor(options: ProcessRecorderOptions) {
+  constructor(options: ProcessRecorderOptions<C>) {
     const { channels, capacity = 2000 } = options;
     if (!Number.isInteger(capacity) || capacity < 2) {
       throw new VesselHydroError('process.invalid-option', `ProcessRecorder: capacity must be an integer ≥ 2, got ${capacity}`, { field: 'capacity' });
     }
     if (channels.length === 0) throw new VesselHydroError('process.invalid-option', 'ProcessRecorder: give at least one channel {name, unit}', { field: 'channels' });
-    this.channels = channels.map((c) => ({ name: c.name, unit: c.unit }));
+    this.channels = [...channels];
     this.capacity = capacity;
     this.times = new Float64Array(capacity);
     this.values = new Float64Array(capacity * channels.length);
@@ -46,6 +47,16 @@ export class ProcessRecorder implements Sink {
   /** Time [s] of the newest sample, or NaN when empty. */
   get lastTime(): number {
     return this.count === 0 ? NaN : this.times[(this.head - 1 + this.capacity) % this.capacity]!;
+  }
+
+  /** Time [s] of the oldest sample held, or NaN when empty. */
+  get firstTime(): number {
+    return this.count === 0 ? NaN : this.times[(this.head - this.count + this.capacity) % this.capacity]!;
+  }
+
+  /** Value of channel `channel` in the newest sample, or NaN when empty. */
+  lastValue(channel: number): number {
+    return this.count === 0 ? NaN : this.values[((this.head - 1 + this.capacity) % this.capacity) * this.channels.length + channel]!;
   }
 
   /** Appends one sample: time [s] and one value per channel (extra values are ignored, missing ones are NaN). */

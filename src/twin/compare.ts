@@ -4,6 +4,7 @@
  * spectrum (`momentsOfTable`) turned into RMS, zero-crossing period and most probable maximum by
  * `statisticsFromMoments` — the same numbers `responseStatistics` gives for a modelled sea state.
  */
+import type { ChannelRecord } from '../channel.js';
 import { momentsOfTable, statisticsFromMoments, type ResponseStatistics } from '../motion/response.js';
 import { TwinError, welchCrossSpectra } from './spectral.js';
 
@@ -80,20 +81,21 @@ function std(x: ArrayLike<number>, from: number, to: number): number {
  * Compares measured and modelled channels sampled at the same times: RMS of the difference, ratio of the standard
  * deviations over the whole record and in sub-windows of `windowDuration`, and the drift of that ratio [1/h] —
  * a model whose sea state has gone stale shows a ratio moving away from 1.
- * @param measured channel name → samples; @param modelled the same names → model samples
+ * @param measured the measured record (times and channels); @param modelled the same channel names → model samples at those times
  * @throws TwinError for a channel missing from `modelled`, unequal lengths, non-finite samples, bad times
  */
-export function compareChannels(time: ArrayLike<number>, measured: Readonly<Record<string, ArrayLike<number>>>, modelled: Readonly<Record<string, ArrayLike<number>>>, options: CompareOptions = {}): ChannelComparison[] {
+export function compareChannels(measured: Readonly<ChannelRecord>, modelled: Readonly<ChannelRecord['channels']>, options: CompareOptions = {}): ChannelComparison[] {
   const where = 'compareChannels';
+  const time = measured.time;
   const dt = sampleInterval(where, time);
   const n = time.length;
   const windowDuration = options.windowDuration ?? 300;
   if (!(windowDuration > 0)) throw new TwinError('invalid-option', `${where}: windowDuration must be a positive time in s, got ${windowDuration}.`, 'windowDuration');
   const per = Math.max(2, Math.min(n, Math.round(windowDuration / dt)));
-  const names = Object.keys(measured);
+  const names = Object.keys(measured.channels).filter((name) => measured.channels[name] !== undefined);
   if (names.length === 0) throw new TwinError('no-channels', `${where}: no measured channels given.`, 'measured');
   return names.map((name) => {
-    const a = checkSeries(where, name, measured[name], n);
+    const a = checkSeries(where, name, measured.channels[name], n);
     const b = checkSeries(where, name, modelled[name], n);
     let sq = 0;
     for (let i = 0; i < n; i++) sq += (a[i]! - b[i]!) ** 2;
@@ -161,10 +163,11 @@ export interface AlarmState {
  * probable maximum.
  * @throws TwinError for a limit on a missing channel, a non-positive or non-finite limit, bad samples or times
  */
-export function evaluateAlarms(time: ArrayLike<number>, channels: Readonly<Record<string, ArrayLike<number>>>, limits: readonly AlarmLimit[], durationS = 10800): AlarmState[] {
+export function evaluateAlarms(record: Readonly<ChannelRecord>, limits: readonly AlarmLimit[], durationS = 10800): AlarmState[] {
   const where = 'evaluateAlarms';
+  const { time, channels } = record;
   return limits.map((l) => {
-    if (!channels[l.channel]) throw new TwinError('no-channels', `${where}: there is no channel '${l.channel}' for its limit; the channels are ${Object.keys(channels).join(', ') || 'none'}.`, l.channel);
+    if (!channels[l.channel]) throw new TwinError('no-channels', `${where}: there is no channel '${l.channel}' for its limit; the channels are ${Object.keys(channels).filter((k) => channels[k] !== undefined).join(', ') || 'none'}.`, l.channel);
     if (!Number.isFinite(l.limit) || ((l.kind ?? 'amplitude') === 'amplitude' && !(l.limit > 0))) throw new TwinError('invalid-option', `${where}: the limit of '${l.channel}' must be a finite number (> 0 for an amplitude limit), got ${l.limit}.`, l.channel);
     const stats = spectralStatistics(time, channels[l.channel]!, durationS, l.channel);
     const x = channels[l.channel]!;

@@ -12,6 +12,7 @@
  * Both use the imaginary parts of the heave–roll–pitch cross-spectra, which is what tells waves from port and from
  * starboard, from ahead and from astern (heave alone cannot: its estimate is flagged `headingAmbiguous`).
  */
+import type { ChannelRecord } from '../channel.js';
 import type { Environment } from '../environment/environment.js';
 import { jonswapNormalisation } from '../environment/spectra.js';
 import type { RaoTable } from '../hydro/raoTable.js';
@@ -25,13 +26,11 @@ import { ShapeFit, wrapAngle } from './estimate/shapeFit.js';
 import { searchShape } from './estimate/shapeSearch.js';
 import { standardErrors } from './estimate/standardErrors.js';
 
-/** A window of measured motions: sample times and any of the six DOFs of one body (m, rad; body axes). */
-export interface MotionRecord {
-  /** Sample times [s], strictly ascending and evenly spaced. */
-  time: ArrayLike<number>;
-  /** Measured motions, one value per sample: surge, sway, heave [m]; roll, pitch, yaw [rad]. */
-  channels: Partial<Record<DofName, ArrayLike<number>>>;
-}
+/**
+ * A window of measured motions, the one record type: sample times [s] (strictly ascending, evenly spaced) and any
+ * of the six DOFs of one body (surge, sway, heave [m]; roll, pitch, yaw [rad]; body axes).
+ */
+export type MotionRecord = ChannelRecord<DofName>;
 
 /** Options of {@link estimateSeaState}. */
 export interface SeaStateEstimateOptions {

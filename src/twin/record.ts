@@ -10,6 +10,8 @@
  */
 import { VesselHydroError } from '../errors.js';
 import { DOF_NAMES, type DofName } from '../hydro/dofs.js';
+import type { ChannelRecord } from '../channel.js';
+import type { ProcessRecorder } from '../simulation/process.js';
 import type { MeasurementChannel } from './channels.js';
 
 /** Default gap tolerance: a step longer than 1.5 × the nominal step is a gap. */
@@ -39,13 +41,11 @@ export interface MeasuredSeries {
   values: Float64Array;
 }
 
-/** The record shape `estimateSeaState` takes (API.md): times [s] and the motions of one body [m, rad]. */
-export interface SeaStateInput {
-  /** Sample times [s], ascending, at a constant step. */
-  time: number[];
-  /** Motions of the body origin: surge, sway, heave [m]; roll, pitch, yaw [rad]; only the measured ones. */
-  channels: Partial<Record<DofName, number[]>>;
-}
+/**
+ * The record `estimateSeaState` takes (API.md), as plain arrays (to post to a worker): the one record type with
+ * times [s] at a constant step and the measured motions of one body origin (surge, sway, heave [m]; roll, pitch, yaw [rad]).
+ */
+export type SeaStateInput = ChannelRecord<DofName, number[]>;
 
 /** Which samples {@link MeasurementRecord.toSeaStateInput} takes. */
 export interface SeaStateInputOptions {
@@ -70,6 +70,18 @@ export interface MeasurementRecordData {
   /** Gap tolerance: steps longer than `gapTolerance × nominalStep` split segments; default 1.5. */
   gapTolerance?: number;
   /** Where the record came from (file name, URL), for messages. */
+  source?: string;
+}
+
+/** Options of {@link MeasurementRecord.fromRecorder}. */
+export interface SnapshotOptions {
+  /** Only the samples of the last `lastSeconds` seconds [s]; default all held. */
+  lastSeconds?: number;
+  /** Nominal sample step [s]; default the median step. */
+  nominalStep?: number;
+  /** Gap tolerance (× nominal step); default 1.5. */
+  gapTolerance?: number;
+  /** Where the samples came from (URL), for messages. */
   source?: string;
 }
 
@@ -209,6 +221,34 @@ export class MeasurementRecord {
   }
 
   /**
+   * A snapshot of the samples a live source's ring buffer holds (or of those in its last `lastSeconds` seconds) as
+   * a record; copies.
+   */
+  static fromRecorder(recorder: ProcessRecorder<MeasurementChannel>, options: SnapshotOptions = {}): MeasurementRecord {
+    const n = recorder.length;
+    let first = 0;
+    if (options.lastSeconds !== undefined && n > 0) {
+      const from = recorder.lastTime - options.lastSeconds;
+      while (first < n - 1 && recorder.time(first) < from) first++;
+    }
+    const size = n - first;
+    const time = new Float64Array(size);
+    const values = recorder.channels.map(() => new Float64Array(size));
+    for (let i = 0; i < size; i++) {
+      time[i] = recorder.time(first + i);
+      for (let c = 0; c < values.length; c++) values[c]![i] = recorder.value(c, first + i);
+    }
+    return new MeasurementRecord({
+      time,
+      channels: recorder.channels,
+      values,
+      ...(options.nominalStep !== undefined && Number.isFinite(options.nominalStep) && { nominalStep: options.nominalStep }),
+      ...(options.gapTolerance !== undefined && { gapTolerance: options.gapTolerance }),
+      ...(options.source !== undefined && { source: options.source }),
+    });
+  }
+
+  /**
    * The motions of one body over one segment (or its last `window` seconds) in the shape `estimateSeaState`
    * takes (API.md): `{ time, channels: { heave, roll, pitch, … } }` in m and rad, measured DOFs only. Never spans a
    * gap; throws VesselHydroError `twin.no-segment` when the record has no gap-free run of two or more samples.
@@ -233,104 +273,5 @@ export class MeasurementRecord {
       if (values) channels[DOF_NAMES[d]!] = Array.from(values.subarray(start, segment.end));
     });
     return { time: Array.from(this.time.subarray(start, segment.end)), channels };
-  }
-}
-
-/**
- * A growing record for live sources: a ring buffer of the last `capacity` samples (times and SI values of fixed
- * channels) in preallocated typed arrays; {@link push} allocates nothing, {@link toRecord} copies a snapshot.
- */
-export class MeasurementBuffer {
-  /** The channels, in the order of the values given to {@link push}. */
-  readonly channels: readonly MeasurementChannel[];
-  /** Maximum number of samples kept; older ones are overwritten. */
-  readonly capacity: number;
-  private readonly times: Float64Array;
-  private readonly data: Float64Array; // capacity × channels, row-major by sample
-  private head = 0;
-  private count = 0;
-
-  /** An empty buffer of `capacity` samples (default 20 000) for `channels`. */
-  constructor(channels: readonly MeasurementChannel[], capacity = 20_000) {
-    if (!Number.isInteger(capacity) || capacity < 2) throw new VesselHydroError('twin.invalid-option', `MeasurementBuffer: capacity must be an integer ≥ 2, got ${capacity}.`, { field: 'capacity' });
-    this.channels = channels;
-    this.capacity = capacity;
-    this.times = new Float64Array(capacity);
-    this.data = new Float64Array(capacity * Math.max(1, channels.length));
-  }
-
-  /** Number of samples held. */
-  get length(): number {
-    return this.count;
-  }
-
-  /** Time [s] of the newest sample, or NaN when empty. */
-  get lastTime(): number {
-    return this.count === 0 ? NaN : this.times[(this.head - 1 + this.capacity) % this.capacity]!;
-  }
-
-  /** Time [s] of the oldest sample held, or NaN when empty. */
-  get firstTime(): number {
-    return this.count === 0 ? NaN : this.times[(this.head - this.count + this.capacity) % this.capacity]!;
-  }
-
-  /** Time [s] of sample `i` (0 = oldest held); NaN outside 0 … length − 1. */
-  timeAt(i: number): number {
-    return i >= 0 && i < this.count ? this.times[(this.head - this.count + i + this.capacity) % this.capacity]! : NaN;
-  }
-
-  /** Value [SI] of channel `channel` at sample `i` (0 = oldest held); NaN outside the held samples. */
-  valueAt(channel: number, i: number): number {
-    return i >= 0 && i < this.count ? this.data[((this.head - this.count + i + this.capacity) % this.capacity) * this.channels.length + channel]! : NaN;
-  }
-
-  /** Value [SI] of channel `channel` in the newest sample, or NaN when empty. */
-  lastValue(channel: number): number {
-    return this.count === 0 ? NaN : this.data[((this.head - 1 + this.capacity) % this.capacity) * this.channels.length + channel]!;
-  }
-
-  /** Appends one sample: time [s] and SI values in channel order (the caller checks the order). */
-  push(time: number, values: ArrayLike<number>): void {
-    const n = this.channels.length;
-    this.times[this.head] = time;
-    for (let c = 0; c < n; c++) this.data[this.head * n + c] = values[c]!;
-    this.head = (this.head + 1) % this.capacity;
-    if (this.count < this.capacity) this.count++;
-  }
-
-  /** Forgets every sample. */
-  clear(): void {
-    this.head = 0;
-    this.count = 0;
-  }
-
-  /**
-   * A snapshot of the held samples (or of those in the last `lastSeconds` seconds) as a {@link MeasurementRecord};
-   * copies.
-   */
-  toRecord(options: { lastSeconds?: number; nominalStep?: number; gapTolerance?: number; source?: string } = {}): MeasurementRecord {
-    const n = this.channels.length;
-    const start = (this.head - this.count + this.capacity) % this.capacity;
-    let first = 0;
-    if (options.lastSeconds !== undefined && this.count > 0) {
-      const from = this.lastTime - options.lastSeconds;
-      while (first < this.count - 1 && this.times[(start + first) % this.capacity]! < from) first++;
-    }
-    const size = this.count - first;
-    const time = new Float64Array(size);
-    const values = this.channels.map(() => new Float64Array(size));
-    for (let i = 0; i < size; i++) {
-      const s = (start + first + i) % this.capacity;
-      time[i] = this.times[s]!;
-      for (let c = 0; c < n; c++) values[c]![i] = this.data[s * n + c]!;
-    }
-    return new MeasurementRecord({
-      time,
-      channels: this.channels,
-      values,
-      ...(options.nominalStep !== undefined && Number.isFinite(options.nominalStep) && { nominalStep: options.nominalStep }),
-      ...(options.gapTolerance !== undefined && { gapTolerance: options.gapTolerance }),
-      ...(options.source !== undefined && { source: options.source }),
-    });
   }
 }

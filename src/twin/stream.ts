@@ -26,8 +26,9 @@
 import { VesselHydroError } from '../errors.js';
 import { jsonErrorPosition } from '../io/text.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
-import { ChannelProblem, classifyChannel, splitHeaderCell, unitFactor, unitsOf, type MeasurementChannel } from './channels.js';
-import { DEFAULT_GAP_TOLERANCE, MeasurementBuffer, MeasurementRecord, medianStep } from './record.js';
+import { CHANNEL_FORMS, ChannelProblem, classifyChannel, splitHeaderCell, unitFactor, unitsOf, type MeasurementChannel } from './channels.js';
+import { ProcessRecorder } from '../simulation/process.js';
+import { DEFAULT_GAP_TOLERANCE, MeasurementRecord, medianStep } from './record.js';
 
 /** The part of the browser's WebSocket the stream uses. */
 export interface WebSocketLike {
@@ -116,7 +117,7 @@ export class MeasurementStream {
   private attempt = 0;
   private timer: ReturnType<typeof setTimeout> | undefined;
   private wanted = false;
-  private _buffer: MeasurementBuffer | undefined;
+  private _buffer: ProcessRecorder<MeasurementChannel> | undefined;
   private channels: MeasurementChannel[] = [];
   private keep: number[] = [];
   private timeScale = 1;
@@ -147,7 +148,7 @@ export class MeasurementStream {
   }
 
   /** The buffer of accepted samples of the current channels (undefined before the first valid header). */
-  get buffer(): MeasurementBuffer | undefined {
+  get buffer(): ProcessRecorder<MeasurementChannel> | undefined {
     return this._buffer;
   }
 
@@ -159,7 +160,7 @@ export class MeasurementStream {
   /** A snapshot of the buffer (or its last `lastSeconds` seconds) as a record; undefined before any sample. */
   toRecord(lastSeconds?: number): MeasurementRecord | undefined {
     if (!this._buffer || this._buffer.length === 0) return undefined;
-    return this._buffer.toRecord({
+    return MeasurementRecord.fromRecorder(this._buffer, {
       ...(lastSeconds !== undefined && { lastSeconds }),
       nominalStep: this._nominalStep,
       gapTolerance: this.options.gapTolerance ?? DEFAULT_GAP_TOLERANCE,
@@ -322,8 +323,12 @@ export class MeasurementStream {
       channels.push(channel);
       keep.push(k - 1);
     }
+    if (channels.length === 0) {
+      this.refuse(`${where}: the header has no channel besides the time; name at least one ${CHANNEL_FORMS}.`, 'twin.no-channels');
+      return;
+    }
     const same = channels.length === this.channels.length && channels.every((c, i) => c.name === this.channels[i]!.name && c.factor === this.channels[i]!.factor);
-    if (!same || !this._buffer) this._buffer = new MeasurementBuffer(channels, this.options.capacity ?? 20_000);
+    if (!same || !this._buffer) this._buffer = new ProcessRecorder({ channels, capacity: this.options.capacity ?? 20_000 });
     this.channels = channels;
     this.keep = keep;
     this.timeScale = tf.factor;
@@ -389,7 +394,7 @@ export class MeasurementStream {
       this.counts.gaps++;
       this.warn({ code: 'twin.gap', message: `${this.url}, ${where}: gap of ${fmt(time - last)} s after ${fmt(last)} s, ${((time - last) / this._nominalStep).toFixed(1)} × the nominal step ${fmt(this._nominalStep)} s; records split into segments there, nothing is interpolated.` });
     }
-    buffer.push(time, out);
+    buffer.record(time, out);
     this.sessionSamples++;
     this.counts.samples++;
     this.lastGoodTime = time;

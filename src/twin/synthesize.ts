@@ -5,6 +5,7 @@
  * The sea is the library's seeded `irregularSea` and the motions are `IrregularResponse` time histories (each
  * component felt at its encounter frequency ω − kU cos β), so a record is exactly what the irregular-sea pages draw.
  */
+import type { ChannelRecord } from '../channel.js';
 import { irregularSea, type IrregularSea } from '../environment/irregular.js';
 import { cos2sSpreading, jonswapSpectrum, type DirectionalSpreading } from '../environment/spectra.js';
 import { SeededRandom } from '../environment/random.js';
@@ -49,10 +50,8 @@ export interface MeasurementSynthesisOptions {
   environment?: Environment;
 }
 
-/** A synthesised record: sample times and the channels, plus the truth it was made from. */
-export interface SynthesizedMeasurements {
-  /** Sample times [s], evenly spaced. */
-  time: number[];
+/** A synthesised record (the one record type, times evenly spaced), plus the truth it was made from. */
+export interface SynthesizedMeasurements extends ChannelRecord<DofName | 'waveElevation', number[]> {
   /** Surge, sway, heave [m]; roll, pitch, yaw [rad] of the body (body axes, about its origin); encountered wave elevation at the body origin [m]. */
   channels: Record<DofName | 'waveElevation', number[]>;
   /** What the record was made from. */

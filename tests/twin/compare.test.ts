@@ -19,7 +19,7 @@ describe('compareChannels', () => {
     const offset = time.map((t, i) => model[i]! + 0.2 * Math.cos(0.31 * t));
     // measured = gain(t) × model with gain 1 → 1.5 over the hour: drift 0.5 per hour
     const growing = time.map((t, i) => (1 + (0.5 * t) / 3600) * model[i]!);
-    const [a, b] = compareChannels(time, { roll: offset, heave: growing }, { roll: model, heave: model }, { windowDuration: 300 });
+    const [a, b] = compareChannels({ time, channels: { roll: offset, heave: growing } }, { roll: model, heave: model }, { windowDuration: 300 });
     expect(a!.rmsDifference).toBeCloseTo(0.2 / Math.SQRT2, 3);
     expect(a!.windows.length).toBe(12);
     expect(b!.ratioDrift).toBeCloseTo(0.5, 2);
@@ -28,8 +28,8 @@ describe('compareChannels', () => {
     expect(b!.windows[0]!.stdRatio).toBeCloseTo(1 + (0.5 * 150) / 3600, 2);
   });
   it('bad input: a channel the model lacks, unequal lengths', () => {
-    expect(thrown(() => compareChannels(time, { roll: time }, {}), TwinError).message).toBe("compareChannels: channel 'roll' is missing.");
-    expect(thrown(() => compareChannels(time, { roll: [1, 2] }, { roll: [1, 2] }), TwinError).message).toBe("compareChannels: channel 'roll' has 2 samples but time has 7200.");
+    expect(thrown(() => compareChannels({ time, channels: { roll: time } }, {}), TwinError).message).toBe("compareChannels: channel 'roll' is missing.");
+    expect(thrown(() => compareChannels({ time, channels: { roll: [1, 2] } }, { roll: [1, 2] }), TwinError).message).toBe("compareChannels: channel 'roll' has 2 samples but time has 7200.");
   });
 });
 
@@ -50,14 +50,14 @@ describe('spectralStatistics and evaluateAlarms', () => {
 
   it('levels and exceedance probability: P = 1 − 1/e at the most probable maximum, alarm above, ok well below', () => {
     const stats = spectralStatistics(record.time, roll, 10800, 'roll');
-    const at = evaluateAlarms(record.time, { roll }, [{ channel: 'roll', limit: stats.mostProbableMaximum }])[0]!;
+    const at = evaluateAlarms({ time: record.time, channels: { roll } }, [{ channel: 'roll', limit: stats.mostProbableMaximum }])[0]!;
     expect(at.exceedanceProbability).toBeCloseTo(1 - Math.exp(-1), 9);
-    const high = evaluateAlarms(record.time, { roll }, [{ channel: 'roll', limit: 3 * stats.mostProbableMaximum }])[0]!;
+    const high = evaluateAlarms({ time: record.time, channels: { roll } }, [{ channel: 'roll', limit: 3 * stats.mostProbableMaximum }])[0]!;
     expect(high.level).toBe('ok');
     expect(high.exceedanceProbability).toBeLessThan(1e-6);
-    const warn = evaluateAlarms(record.time, { roll }, [{ channel: 'roll', limit: 1.1 * stats.mostProbableMaximum }])[0]!;
+    const warn = evaluateAlarms({ time: record.time, channels: { roll } }, [{ channel: 'roll', limit: 1.1 * stats.mostProbableMaximum }])[0]!;
     expect(warn.level).toBe('warning');
-    const low = evaluateAlarms(record.time, { roll }, [{ channel: 'roll', limit: 0.5 * stats.mostProbableMaximum }])[0]!;
+    const low = evaluateAlarms({ time: record.time, channels: { roll } }, [{ channel: 'roll', limit: 0.5 * stats.mostProbableMaximum }])[0]!;
     expect(low.level).toBe('alarm');
     expect(low.measuredMax).toBeGreaterThan(0.5 * stats.mostProbableMaximum);
   });
@@ -69,14 +69,14 @@ describe('spectralStatistics and evaluateAlarms', () => {
     const stats = spectralStatistics(record.time, tension, 10800, 'hawser');
     expect(stats.mean).toBeCloseTo(4e5 + 2e5 * heaveMean, 6);
     expect(stats.rms).toBeCloseTo(2e5 * spectralStatistics(record.time, heave).rms, 3);
-    const [state] = evaluateAlarms(record.time, { hawser: tension }, [{ channel: 'hawser', limit: 4e5 + stats.mostProbableMaximum, kind: 'upper' }]);
+    const [state] = evaluateAlarms({ time: record.time, channels: { hawser: tension } }, [{ channel: 'hawser', limit: 4e5 + stats.mostProbableMaximum, kind: 'upper' }]);
     expect(state!.predictedMax).toBeCloseTo(4e5 + stats.mostProbableMaximum, -3);
     expect(state!.exceedanceProbability).toBeGreaterThan(0.6);
     expect(state!.exceedanceProbability).toBeLessThan(0.66);
   });
 
   it('bad input: a limit on a missing channel, a non-positive amplitude limit', () => {
-    expect(thrown(() => evaluateAlarms(record.time, { roll }, [{ channel: 'hawser', limit: 1 }]), TwinError).message).toBe("evaluateAlarms: there is no channel 'hawser' for its limit; the channels are roll.");
-    expect(thrown(() => evaluateAlarms(record.time, { roll }, [{ channel: 'roll', limit: 0 }]), TwinError).message).toBe("evaluateAlarms: the limit of 'roll' must be a finite number (> 0 for an amplitude limit), got 0.");
+    expect(thrown(() => evaluateAlarms({ time: record.time, channels: { roll } }, [{ channel: 'hawser', limit: 1 }]), TwinError).message).toBe("evaluateAlarms: there is no channel 'hawser' for its limit; the channels are roll.");
+    expect(thrown(() => evaluateAlarms({ time: record.time, channels: { roll } }, [{ channel: 'roll', limit: 0 }]), TwinError).message).toBe("evaluateAlarms: the limit of 'roll' must be a finite number (> 0 for an amplitude limit), got 0.");
   });
 });

@@ -2,7 +2,7 @@
 // missing values, the conversion to estimateSeaState's { time, channels } shape (one segment, optional last
 // window, measured DOFs only), and the live ring buffer (wrap-around, snapshot of the last seconds).
 import { describe, expect, it } from 'vitest';
-import { classifyChannel, findSegments, MeasurementBuffer, MeasurementRecord, medianStep, VesselHydroError, type MeasurementChannel } from '../../src/index.js';
+import { classifyChannel, findSegments, MeasurementRecord, medianStep, ProcessRecorder, VesselHydroError, type MeasurementChannel } from '../../src/index.js';
 import { thrown } from '../helpers/thrown.js';
 
 function channel(name: string, unit: string): MeasurementChannel {
@@ -68,20 +68,21 @@ describe('MeasurementRecord', () => {
   });
 });
 
-describe('MeasurementBuffer', () => {
+describe('MeasurementRecord.fromRecorder (a live source in the one ring buffer, ProcessRecorder)', () => {
   it('keeps the last capacity samples in order across the wrap and snapshots the last seconds', () => {
-    const buffer = new MeasurementBuffer(channels.slice(0, 2), 5);
-    expect(buffer.toRecord().length).toBe(0);
-    for (let i = 0; i < 8; i++) buffer.push(0.5 * i, [i, -i]);
+    const buffer = new ProcessRecorder({ channels: channels.slice(0, 2), capacity: 5 });
+    expect(MeasurementRecord.fromRecorder(buffer).length).toBe(0);
+    for (let i = 0; i < 8; i++) buffer.record(0.5 * i, [i, -i]);
     expect([buffer.length, buffer.firstTime, buffer.lastTime, buffer.lastValue(1)]).toEqual([5, 1.5, 3.5, -7]);
-    const all = buffer.toRecord({ source: 'ws://x' });
+    const all = MeasurementRecord.fromRecorder(buffer, { source: 'ws://x' });
     expect(Array.from(all.time)).toEqual([1.5, 2, 2.5, 3, 3.5]);
     expect(Array.from(all.values[0]!)).toEqual([3, 4, 5, 6, 7]);
+    expect(all.channels).toEqual(channels.slice(0, 2)); // the measurement channels with their kinds and factors
     expect(all.source).toBe('ws://x');
-    expect(Array.from(buffer.toRecord({ lastSeconds: 1 }).time)).toEqual([2.5, 3, 3.5]);
-    expect([buffer.timeAt(0), buffer.timeAt(4), buffer.valueAt(0, 0), buffer.valueAt(1, 4), buffer.timeAt(5)]).toEqual([1.5, 3.5, 3, -7, NaN]);
+    expect(Array.from(MeasurementRecord.fromRecorder(buffer, { lastSeconds: 1 }).time)).toEqual([2.5, 3, 3.5]);
+    expect([buffer.time(0), buffer.time(4), buffer.value(0, 0), buffer.value(1, 4)]).toEqual([1.5, 3.5, 3, -7]);
     buffer.clear();
-    expect([buffer.length, Number.isNaN(buffer.lastTime)]).toEqual([0, true]);
-    expect(thrown(() => new MeasurementBuffer(channels, 1)).message).toBe('MeasurementBuffer: capacity must be an integer ≥ 2, got 1.');
+    expect([buffer.length, Number.isNaN(buffer.lastTime), Number.isNaN(buffer.firstTime), Number.isNaN(buffer.lastValue(0))]).toEqual([0, true, true, true]);
+    expect(thrown(() => new ProcessRecorder({ channels, capacity: 1 })).message).toBe('ProcessRecorder: capacity must be an integer ≥ 2, got 1');
   });
 });

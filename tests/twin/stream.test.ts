@@ -154,6 +154,11 @@ describe('MeasurementStream: headers, restarts and connection', () => {
     second.socket.send(sample(0, [1500, 250]));
     expect(second.samples).toEqual([{ t: 0, v: [2.5] }]);
     expect(second.warnings.map((w) => w.code)).toEqual(['twin.unknown-channel']);
+    // A header left with no channel besides the time is refused.
+    const third = setup({ unknownChannels: 'ignore' });
+    third.socket.send(JSON.stringify({ type: 'header', channels: ['time [s]', 'engine rpm [m]'] }));
+    expect(third.errors.map((e) => e.code)).toEqual(['twin.no-channels']);
+    expect(third.stream.buffer).toBeUndefined();
   });
 
   it('starts the buffer again when a new session restarts its time (a replay from the start)', () => {
