@@ -1,4 +1,5 @@
 import { VesselHydroError } from '../errors.js';
+import { csvField, csvNumber as fmt } from './csvCells.js';
 import type { Channel } from '../channel.js';
 import type { Sink } from './sink.js';
 
@@ -135,13 +136,4 @@ export class ProcessRecorder<C extends Channel = Channel> implements Sink {
     }
     return rows.join('\n') + '\n';
   }
-}
-
-function fmt(x: number, digits: number): string {
-  if (!Number.isFinite(x)) return Number.isNaN(x) ? 'NaN' : x > 0 ? 'Infinity' : '-Infinity';
-  return String(Number(x.toPrecision(digits)));
-}
-
-function csvField(s: string): string {
-  return /[",\n\r]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s;
 }

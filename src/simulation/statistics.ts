@@ -13,6 +13,7 @@
  *   (exact for a piecewise-linear record), in s.
  */
 import { VesselHydroError } from '../errors.js';
+import { csvField, csvNumber as fmt } from './csvCells.js';
 import type { ProcessRecorder } from './process.js';
 import { StreamingStatistics, type ChannelSummary } from './streamingStatistics.js';
 
@@ -126,13 +127,4 @@ export function statisticsToCSV(statistics: readonly NamedChannelStatistics[], d
   const header = 'channel,unit,samples,duration [s],mean,std,min,max,slack events,limit,time above limit [s]';
   const rows = statistics.map((s) => [csvField(s.name), csvField(s.unit), String(s.count), fmt(s.duration, digits), fmt(s.mean, digits), fmt(s.std, digits), fmt(s.min, digits), fmt(s.max, digits), String(s.slackEvents), fmt(s.limit, digits), fmt(s.timeAboveLimit, digits)].join(','));
   return [header, ...rows].join('\n') + '\n';
-}
-
-function fmt(x: number, digits: number): string {
-  if (!Number.isFinite(x)) return Number.isNaN(x) ? 'NaN' : x > 0 ? 'Infinity' : '-Infinity';
-  return String(Number(x.toPrecision(digits)));
-}
-
-function csvField(s: string): string {
-  return /[",\n\r]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s;
 }
