@@ -11,12 +11,12 @@ const layerZones = [
   ...LAYERS.slice(0, -1).map((layer, i) => ({
     target: `./src/${layer}`,
     from: LAYERS.slice(i + 1).map((above) => `./src/${above}`),
-    message: `Layer rule: src/${layer}/ may import only from ${LAYERS.slice(0, i + 1).join(', ')} (and src/errors.ts, src/warnings.ts); see docs/ARCHITECTURE.md.`,
+    message: `Layer rule: src/${layer}/ may import only from ${LAYERS.slice(0, i + 1).join(', ')} (and src/errors.ts, src/warnings.ts, src/channel.ts); see docs/ARCHITECTURE.md.`,
   })),
   {
     target: ['./src/errors.ts', './src/warnings.ts', './src/channel.ts'],
     from: LAYERS.map((layer) => `./src/${layer}`),
-    message: 'Layer rule: src/errors.ts and src/warnings.ts are the base of every layer and import none of them.',
+    message: 'Layer rule: src/errors.ts, src/warnings.ts and src/channel.ts are the base of every layer and import none of them.',
   },
   {
     target: './src/index.ts',
