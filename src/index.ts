@@ -329,17 +329,12 @@ export {
   type ScenarioOptions,
   type ScenarioRecordOptions,
 } from './simulation/scenario.js';
-export { ProcessRecorder, type ProcessChannel, type ProcessRecorderOptions } from './simulation/process.js';
-// --- issue 15, operations page and operability study: statistics of time-domain runs ---
-export {
-  RunningStatistics,
-  runTimeDomain,
-  TimeDomainRun,
-  type ChannelSummary,
-  type RunTimeDomainOptions,
-  type TimeDomainRunOptions,
-  type TimeDomainRunResult,
-} from './simulation/timeDomainRun.js';
+export type { Channel, ChannelRecord } from './channel.js';
+export type { Sink, SinkOptions } from './simulation/sink.js';
+export { ProcessRecorder, type ProcessRecorderOptions } from './simulation/process.js';
+export { StreamingStatistics, type ChannelSummary, type StreamingStatisticsOptions } from './simulation/streamingStatistics.js';
+// --- issue 15, operations page and operability study: one cell of a time-domain study ---
+export { runTimeDomain, type RunTimeDomainOptions, type TimeDomainRunResult } from './simulation/runTimeDomain.js';
 
 // --- issue 15: couplings, drift, statistics ---
 export {
@@ -352,7 +347,7 @@ export {
   type NormalisedFenderCurve,
   type NormalisedRopeCurve,
 } from './mooring/linkTables.js';
-export { CouplingLoads, couplingLoads, type BodyMooring, type CouplingChannel, type CouplingLoadsOptions } from './mooring/couplings.js';
+export { CouplingLoads, couplingLoads, type BodyMooring, type CouplingLoadsOptions } from './mooring/couplings.js';
 export { HullGap, waterlineOutline } from './mooring/gap.js';
 export { parseWamitDrift, type WamitDriftData } from './io/wamit.js';
 export {
@@ -367,10 +362,8 @@ export {
   type SlowDriftStdOptions,
 } from './hydro/drift.js';
 export {
-  channelStatistics,
   recorderStatistics,
   statisticsToCSV,
-  ThresholdCounter,
   type ChannelStatistics,
   type ChannelStatisticsOptions,
   type NamedChannelStatistics,
@@ -392,7 +385,6 @@ export {
 export {
   DEFAULT_GAP_TOLERANCE,
   findSegments,
-  MeasurementBuffer,
   MeasurementRecord,
   type MeasuredBody,
   type MeasuredSeries,
@@ -400,6 +392,7 @@ export {
   type RecordSegment,
   type SeaStateInput,
   type SeaStateInputOptions,
+  type SnapshotOptions,
 } from './twin/record.js';
 export { readMeasurementCsv, type CsvCell, type MeasurementCsvOptions } from './twin/csv.js';
 export {
@@ -430,7 +423,7 @@ export { synthesizeMeasurements, type MeasurementSynthesisOptions, type Synthesi
 export {
   compareChannels,
   evaluateAlarms,
-  recordStatistics,
+  spectralStatistics,
   type AlarmLimit,
   type AlarmState,
   type ChannelComparison,

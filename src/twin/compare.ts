@@ -4,6 +4,7 @@
  * spectrum (`momentsOfTable`) turned into RMS, zero-crossing period and most probable maximum by
  * `statisticsFromMoments` — the same numbers `responseStatistics` gives for a modelled sea state.
  */
+import type { ChannelRecord } from '../channel.js';
 import { momentsOfTable, statisticsFromMoments, type ResponseStatistics } from '../motion/irregular/spectralStatistics.js';
 import { TwinError } from './errors.js';
 import { welchCrossSpectra } from './spectral.js';
@@ -33,9 +34,9 @@ function checkSeries(where: string, name: string, x: ArrayLike<number> | undefin
  * `momentsOfTable`) through `statisticsFromMoments` (most probable maximum over `durationS`, default 3 h), plus the mean.
  * @throws TwinError for fewer than 16 samples, non-finite values, unsorted or uneven times
  */
-export function recordStatistics(time: ArrayLike<number>, values: ArrayLike<number>, durationS = 10800, name = ''): ResponseStatistics & { mean: number } {
-  const dt = sampleInterval('recordStatistics', time);
-  const x = checkSeries('recordStatistics', name || 'values', values, time.length);
+export function spectralStatistics(time: ArrayLike<number>, values: ArrayLike<number>, durationS = 10800, name = ''): ResponseStatistics & { mean: number } {
+  const dt = sampleInterval('spectralStatistics', time);
+  const x = checkSeries('spectralStatistics', name || 'values', values, time.length);
   let mean = 0;
   for (let i = 0; i < x.length; i++) mean += x[i]!;
   mean /= x.length;
@@ -81,20 +82,21 @@ function std(x: ArrayLike<number>, from: number, to: number): number {
  * Compares measured and modelled channels sampled at the same times: RMS of the difference, ratio of the standard
  * deviations over the whole record and in sub-windows of `windowDuration`, and the drift of that ratio [1/h] —
  * a model whose sea state has gone stale shows a ratio moving away from 1.
- * @param measured channel name → samples; @param modelled the same names → model samples
+ * @param measured the measured record (times and channels); @param modelled the same channel names → model samples at those times
  * @throws TwinError for a channel missing from `modelled`, unequal lengths, non-finite samples, bad times
  */
-export function compareChannels(time: ArrayLike<number>, measured: Readonly<Record<string, ArrayLike<number>>>, modelled: Readonly<Record<string, ArrayLike<number>>>, options: CompareOptions = {}): ChannelComparison[] {
+export function compareChannels(measured: Readonly<ChannelRecord>, modelled: Readonly<ChannelRecord['channels']>, options: CompareOptions = {}): ChannelComparison[] {
   const where = 'compareChannels';
+  const time = measured.time;
   const dt = sampleInterval(where, time);
   const n = time.length;
   const windowDuration = options.windowDuration ?? 300;
   if (!(windowDuration > 0)) throw new TwinError('invalid-option', `${where}: windowDuration must be a positive time in s, got ${windowDuration}.`, 'windowDuration');
   const per = Math.max(2, Math.min(n, Math.round(windowDuration / dt)));
-  const names = Object.keys(measured);
+  const names = Object.keys(measured.channels).filter((name) => measured.channels[name] !== undefined);
   if (names.length === 0) throw new TwinError('no-channels', `${where}: no measured channels given.`, 'measured');
   return names.map((name) => {
-    const a = checkSeries(where, name, measured[name], n);
+    const a = checkSeries(where, name, measured.channels[name], n);
     const b = checkSeries(where, name, modelled[name], n);
     let sq = 0;
     for (let i = 0; i < n; i++) sq += (a[i]! - b[i]!) ** 2;
@@ -150,24 +152,25 @@ export interface AlarmState {
   predictedMax: number;
   /** Probability that the limit is exceeded at least once in `durationS` (Rayleigh amplitudes, D/Tz cycles) [-]. */
   exceedanceProbability: number;
-  /** Statistics of the channel (`recordStatistics`). */
+  /** Statistics of the channel (`spectralStatistics`). */
   statistics: ResponseStatistics & { mean: number };
 }
 
 /**
- * Threshold alarms from a window of measurements: for each limit, the channel's statistics (`recordStatistics`, the
+ * Threshold alarms from a window of measurements: for each limit, the channel's statistics (`spectralStatistics`, the
  * irregular-sea module's `statisticsFromMoments`), its most probable maximum over the next `durationS` seconds
  * (default 3 h) and the probability of exceeding the limit in that time, P = 1 − exp(−(D/Tz) e^{−a²/(2m0)}) with a the
  * limit above the mean level (0 for `amplitude`). By that definition P = 1 − 1/e when the limit equals the most
  * probable maximum.
  * @throws TwinError for a limit on a missing channel, a non-positive or non-finite limit, bad samples or times
  */
-export function evaluateAlarms(time: ArrayLike<number>, channels: Readonly<Record<string, ArrayLike<number>>>, limits: readonly AlarmLimit[], durationS = 10800): AlarmState[] {
+export function evaluateAlarms(record: Readonly<ChannelRecord>, limits: readonly AlarmLimit[], durationS = 10800): AlarmState[] {
   const where = 'evaluateAlarms';
+  const { time, channels } = record;
   return limits.map((l) => {
-    if (!channels[l.channel]) throw new TwinError('no-channels', `${where}: there is no channel '${l.channel}' for its limit; the channels are ${Object.keys(channels).join(', ') || 'none'}.`, l.channel);
+    if (!channels[l.channel]) throw new TwinError('no-channels', `${where}: there is no channel '${l.channel}' for its limit; the channels are ${Object.keys(channels).filter((k) => channels[k] !== undefined).join(', ') || 'none'}.`, l.channel);
     if (!Number.isFinite(l.limit) || ((l.kind ?? 'amplitude') === 'amplitude' && !(l.limit > 0))) throw new TwinError('invalid-option', `${where}: the limit of '${l.channel}' must be a finite number (> 0 for an amplitude limit), got ${l.limit}.`, l.channel);
-    const stats = recordStatistics(time, channels[l.channel]!, durationS, l.channel);
+    const stats = spectralStatistics(time, channels[l.channel]!, durationS, l.channel);
     const x = channels[l.channel]!;
     const upper = l.kind === 'upper';
     let measuredMax = -Infinity;

@@ -11,8 +11,9 @@ import { findChromium, launchChromium, INSTALL_HINT, builtSite, watchPageProblem
 import { serveStatic, SITE_CSP, type StaticServer } from './server.js';
 import { pixelStats, thumbnail } from './images.js';
 import type {} from '../../examples/shared/hook.js';
-import { TimeDomainRun } from '../../src/index.js';
+import { StreamingStatistics } from '../../src/index.js';
 import { buildOperation, operationCase, type OperationCase } from '../../examples/operations/case.js';
+import { operationScenario } from '../../examples/operations/scenario.js';
 import { operationTexts } from '../examples/helpers.js';
 import { STEP, TRANSIENT, type OperationSettings } from '../../examples/operations/settings.js';
 import { formatStat } from '../../examples/operations/statisticsPanel.js';
@@ -24,8 +25,8 @@ const browser = findChromium();
 interface ChannelRow {
   name: string;
   unit: string;
-  timeDomain: { mean: number; std: number; max: number } | null;
-  prediction: { mean: number; std: number; max: number } | null;
+  timeDomain: { mean: number; std: number; min: number; max: number } | null;
+  prediction: { mean: number; std: number; min: number; max: number } | null;
 }
 /** The page's hook extensions (examples/operations.ts). */
 interface OperationsHook {
@@ -107,26 +108,29 @@ describe('operations.html in Chromium', () => {
     const state = await hook(page);
     const table = await page.evaluate(() => (window.vesselHydro as unknown as OperationsHook).statisticsTable());
     expect(state.settings.seed).toBe(7);
-    // The same run in Node: the page's case and settings, the library's TimeDomainRun, as many steps.
+    // The same run in Node: the page's case and settings, the library's Scenario with streaming statistics, as many steps.
     const op = buildOperation(opCase, state.settings);
-    const run = new TimeDomainRun({ model: op.model, channelCount: op.channels.info.length, sample: (m, out) => op.channels.sample(m.pose, out), step: state.settings.timeStep, transient: TRANSIENT });
-    for (let k = 0; k < state.steps; k++) run.step();
-    expect(run.time).toBeCloseTo(state.time, 9);
-    expect(run.statistics.count).toBeGreaterThan(300);
+    const statistics = new StreamingStatistics({ channelCount: op.channels.info.length, from: TRANSIENT });
+    const scenario = operationScenario(op, { step: state.settings.timeStep, sinks: [statistics] });
+    scenario.advance(state.steps * state.settings.timeStep);
+    expect(scenario.steps).toBe(state.steps);
+    expect(scenario.time).toBeCloseTo(state.time, 9);
+    expect(statistics.count).toBeGreaterThan(300);
     expect(state.channels.map((c) => c.name)).toEqual(op.channels.info.map((c) => c.name));
     state.channels.forEach((c, i) => {
       const td = c.timeDomain!;
-      const scale = Math.max(Math.abs(run.statistics.mean(i)), run.statistics.std(i), 1e-12);
-      expect(Math.abs(td.mean - run.statistics.mean(i)) / scale, `${c.name} mean`).toBeLessThan(1e-9);
-      expect(Math.abs(td.std - run.statistics.std(i)) / scale, `${c.name} std`).toBeLessThan(1e-9);
-      expect(Math.abs(td.max - run.statistics.max(i)) / scale, `${c.name} max`).toBeLessThan(1e-9);
+      const scale = Math.max(Math.abs(statistics.mean(i)), statistics.std(i), 1e-12);
+      expect(Math.abs(td.mean - statistics.mean(i)) / scale, `${c.name} mean`).toBeLessThan(1e-9);
+      expect(Math.abs(td.std - statistics.std(i)) / scale, `${c.name} std`).toBeLessThan(1e-9);
+      expect(Math.abs(td.min - statistics.min(i)) / scale, `${c.name} min`).toBeLessThan(1e-9);
+      expect(Math.abs(td.max - statistics.max(i)) / scale, `${c.name} max`).toBeLessThan(1e-9);
       // The table shows these numbers, in its units.
       const row = table.find((r) => r[0] === c.name)!;
       const shown = op.channels.info[i]!.shownScale;
-      expect(row.slice(2, 5)).toEqual([formatStat(run.statistics.mean(i) * shown), formatStat(run.statistics.std(i) * shown), formatStat(run.statistics.max(i) * shown)]);
+      expect(row.slice(2, 6)).toEqual([formatStat(statistics.mean(i) * shown), formatStat(statistics.std(i) * shown), formatStat(statistics.min(i) * shown), formatStat(statistics.max(i) * shown)]);
     });
     // Next to it the linear prediction: the hawser's rest tension, and a dynamic part of the same order.
-    const fwd = state.channels.find((c) => c.name === 'hawser fwd breast')!;
+    const fwd = state.channels.find((c) => c.name === 'hawser fwd breast tension')!;
     expect(fwd.prediction!.mean).toBeCloseTo(300e3, -3);
     expect(fwd.timeDomain!.mean / fwd.prediction!.mean).toBeGreaterThan(0.5);
     const heave = state.channels.find((c) => c.name === 'FPSO.heave')!;
@@ -146,8 +150,8 @@ describe('operations.html in Chromium', () => {
     expect(await page.locator('[data-testid="plot-fenders"]').isVisible()).toBe(false);
     await page.evaluate(() => window.vesselHydro!.setParams({ hawsers: true, fenders: true, mooring: true, memory: 'convolution' }));
     const back = await names();
-    expect(back).toContain('hawser aft spring');
-    expect(back).toContain('line max');
+    expect(back).toContain('hawser aft spring tension');
+    expect(back).toContain('largest line tension');
     const t0 = await page.evaluate(() => window.vesselHydro!.time());
     await page.waitForFunction((t) => window.vesselHydro!.time() > t + 2, t0, { timeout: 60_000 });
     expect((await hook(page)).failure).toBe('');

@@ -2,17 +2,17 @@
 // built from it (balanced at rest, loads as laid out), the channels read from the poses, the linearisation the
 // frequency-domain prediction uses, and the operability study's grid bookkeeping.
 import { describe, expect, it } from 'vitest';
-import { HullGap, ROPE_CURVES, TimeDomainRun, VesselHydroError, type MotionModel } from '../../src/index.js';
+import { HullGap, ROPE_CURVES } from '../../src/index.js';
 import { COUPLINGS } from '../../examples/imported/design.js';
 import { HAWSER_BREAKING_LOAD } from '../../examples/imported/offloadingState.js';
 import { buildSpreadMooring } from '../../examples/imported/spreadMooring.js';
 import { DEFAULT_MOORING } from '../../examples/imported/design.js';
 import { OperationChannels } from '../../examples/operations/channels.js';
-import { LiveRun } from '../../examples/operations/liveRun.js';
+import { PhysicsTimer, TIMING_FRAMES } from '../../examples/operations/physicsTiming.js';
 import { deflectionAt, fenderLayouts, hawserLayouts, ORIGINS } from '../../examples/operations/layout.js';
 import { buildLinks, linearisedStiffness, REST_POSES } from '../../examples/operations/links.js';
 import { formatStat } from '../../examples/operations/statisticsPanel.js';
-import { allowedTension, cellSettings, largestOf, splitCells, studyCells } from '../../examples/operations/study.js';
+import { allowedTension, cellSettings, extremeOf, splitCells, studyCells } from '../../examples/operations/study.js';
 import { DEFAULT_SETTINGS } from '../../examples/operations/settings.js';
 
 const spread = buildSpreadMooring(DEFAULT_MOORING);
@@ -88,22 +88,25 @@ describe('operations couplings at rest', () => {
 });
 
 describe('OperationChannels', () => {
-  it('reads motions, tensions, compressions, gaps and the largest line tension from the poses', () => {
+  it('reads motions and the library’s coupling channels (tensions, fender loads ≤ 0, gaps, the largest line tension) from the poses', () => {
     const links = buildLinks(spread.lines, all);
     const channels = new OperationChannels(links, ['FPSO', 'Suezmax']);
     const names = channels.info.map((c) => c.name);
     expect(names.slice(0, 3)).toEqual(['FPSO.surge', 'FPSO.sway', 'FPSO.heave']);
-    expect(names).toContain('hawser fwd breast');
-    expect(names).toContain('gap fender 1');
-    expect(names.at(-1)).toBe('line max');
+    expect(names.slice(12)).toEqual(links.coupling.channels().map((c) => c.name));
+    expect(names).toContain('hawser fwd breast tension');
+    expect(names).toContain('fender 1 gap');
+    expect(names.at(-1)).toBe('largest line tension');
     const out = new Float64Array(names.length);
     const moved = Float64Array.from(REST_POSES);
     moved[7] = REST_POSES[7]! - 0.5; // Suezmax 0.5 m away (to starboard) from the FPSO: gaps open by 0.5 m
     channels.sample(moved, out);
     expect(out[7]).toBeCloseTo(-0.5, 12);
-    expect(out[channels.indexOf('gap fender 2')]).toBeCloseTo(4.5, 9);
-    expect(out[channels.indexOf('hawser fwd breast')]).toBeGreaterThan(links.hawserLayouts[0]!.pretension);
-    expect(out[channels.indexOf('line max')]).toBeCloseTo(DEFAULT_MOORING.pretensionKN * 1e3, -2);
+    expect(out[channels.indexOf('fender 2 gap')]).toBeCloseTo(4.5 - links.fenders[1]!.freeLength, 9);
+    expect(out[channels.indexOf('fender 2 load')]).toBe(links.coupling.fenderLoads[1]);
+    expect(out[channels.indexOf('fender 2 load')]).toBeLessThanOrEqual(0);
+    expect(out[channels.indexOf('hawser fwd breast tension')]).toBeGreaterThan(links.hawserLayouts[0]!.pretension);
+    expect(out[channels.indexOf('largest line tension')]).toBeCloseTo(DEFAULT_MOORING.pretensionKN * 1e3, -2);
   });
 
   it('adds the hulls’ waterline gap: 4 m alongside, 0.5 m more when the Suezmax moves 0.5 m to starboard', () => {
@@ -138,8 +141,10 @@ describe('operability study bookkeeping', () => {
     expect(splitCells(cells.slice(0, 2), 8)).toHaveLength(2);
     const s = cellSettings({ base: DEFAULT_SETTINGS }, cells[7]!);
     expect(s).toEqual({ ...DEFAULT_SETTINGS, hs: 2, tp: 8, headingDeg: 180 });
-    expect(largestOf(['FPSO.surge', 'hawser a', 'hawser b'], [{ max: 9 }, { max: 2 }, { max: 3 }], 'hawser ')).toBe(3);
-    expect(largestOf(['x'], [{ max: 1 }], 'hawser ')).toBe(-Infinity);
+    const stats = [{ min: -9, max: 9 }, { min: -2, max: 2 }, { min: -3, max: 3 }, { min: -5, max: 0 }];
+    expect(extremeOf(['FPSO.surge', 'hawser a tension', 'hawser b tension', 'hawser b gap'], stats, 'hawser ', ' tension')).toBe(3);
+    expect(extremeOf(['FPSO.surge', 'fender 1 load', 'fender 2 load', 'fender 1 gap'], stats, 'fender ', ' load', 'min')).toBe(-3);
+    expect(extremeOf(['x'], stats, 'hawser ', ' tension')).toBe(-Infinity);
     expect(allowedTension(3e6, 2)).toBe(1.5e6);
   });
 
@@ -152,51 +157,17 @@ describe('operability study bookkeeping', () => {
   });
 });
 
-describe('LiveRun', () => {
-  /** A one-body model whose heave grows tenfold each step (overflows to Infinity), or throws at a given time. */
-  class Runaway implements MotionModel {
-    readonly bodyCount = 1;
-    readonly pose = new Float64Array(6);
-    time = 0;
-    constructor(private readonly throwAt = Infinity) {}
-    advance(dt: number): void {
-      this.time += dt;
-      if (this.time > this.throwAt) throw new VesselHydroError('motion.diverged', `diverged at t = ${this.time.toFixed(2)} s in DOF 2 (heave)`, { field: 'pose[2]' });
-      this.pose[2] = this.pose[2] === 0 ? 1 : this.pose[2]! * 1e60;
-    }
-    reset(): void {
-      this.time = 0;
-      this.pose.fill(0);
-    }
-  }
-  const sample = (m: MotionModel, out: Float64Array): void => {
-    out[0] = m.pose[2]!;
-  };
-
-  it('stops at the first non-finite pose, keeps the last good one and names the time and DOF', () => {
-    const live = new LiveRun(new TimeDomainRun({ model: new Runaway(), channelCount: 1, sample, step: 0.5 }));
-    for (let k = 0; k < 10; k++) live.advance(0.5);
-    expect(live.failure).toMatch(/^The run diverged at t = 3\.50 s: DOF 2 is not finite\.$/);
-    expect(live.time).toBe(3);
-    expect(live.pose[2]! / 1e300).toBeCloseTo(1, 12);
-    live.advance(0.5);
-    expect(live.time).toBe(3);
-    live.reset();
-    expect(live.failure).toBe('');
-    expect(live.time).toBe(0);
-    expect(live.run.statistics.count).toBe(0);
-  });
-
-  it('keeps the model’s own error message and the state before it', () => {
-    const live = new LiveRun(new TimeDomainRun({ model: new Runaway(1.2), channelCount: 1, sample, step: 0.5 }));
-    for (let k = 0; k < 4; k++) live.advance(0.5);
-    expect(live.failure).toBe('diverged at t = 1.50 s in DOF 2 (heave)');
-    expect(live.time).toBe(1);
-    expect(live.run.statistics.count).toBe(2);
-    const timing = live.endFrame();
-    expect(timing.frames).toBe(1);
-    expect(timing.last).toBeGreaterThanOrEqual(0);
-    // Two good steps of 0.5 s were simulated in this frame.
-    expect(timing.per60HzFrame).toBeCloseTo(timing.last / 1 / 60, 12);
+describe('PhysicsTimer', () => {
+  it('averages the physics time over its window of frames and scales it to a 60 Hz frame of real time', () => {
+    const timer = new PhysicsTimer();
+    timer.frame(2, 0.05);
+    const t = timer.frame(4, 0.1);
+    expect(t).toMatchObject({ last: 4, mean: 3, max: 4, frames: 2 });
+    expect(t.per60HzFrame).toBeCloseTo(6 / 0.15 / 60, 12);
+    for (let k = 0; k < TIMING_FRAMES; k++) timer.frame(1, 0.05);
+    expect(timer.physics).toMatchObject({ last: 1, mean: 1, max: 1, frames: TIMING_FRAMES });
+    expect(timer.physics.per60HzFrame).toBeCloseTo(1 / 0.05 / 60, 12);
+    timer.clear();
+    expect(timer.physics.frames).toBe(0);
   });
 });
