@@ -8,7 +8,7 @@
  * time or a missing value (NaN) ends a segment; nothing is ever interpolated across one. The estimator gets a
  * window from one segment only ({@link MeasurementRecord.toSeaStateInput}).
  */
-import { VesselHydroError } from '../errors.js';
+import { TwinError } from './errors.js';
 import { DOF_NAMES, type DofName } from '../hydro/dofs.js';
 import type { ChannelRecord } from '../channel.js';
 import type { ProcessRecorder } from '../simulation/process.js';
@@ -151,11 +151,11 @@ export class MeasurementRecord {
   /** Where the record came from (file name, URL), or `record`. */
   readonly source: string;
 
-  /** Wraps the arrays (not copied); throws VesselHydroError `twin.invalid-record` for mismatched lengths or unordered times. */
+  /** Wraps the arrays (not copied); throws TwinError `twin.invalid-record` for mismatched lengths or unordered times. */
   constructor(data: MeasurementRecordData) {
     const { time, channels, values } = data;
     const fail = (reason: string, field: string): never => {
-      throw new VesselHydroError('twin.invalid-record', `MeasurementRecord: ${reason}`, { field });
+      throw new TwinError('invalid-record', `MeasurementRecord: ${reason}`, { field });
     };
     if (channels.length !== values.length) fail(`${channels.length} channels but ${values.length} value arrays`, 'values');
     values.forEach((v, c) => v.length !== time.length && fail(`channel '${channels[c]!.name}' has ${v.length} values for ${time.length} times`, `values[${c}]`));
@@ -198,12 +198,12 @@ export class MeasurementRecord {
     return c < 0 ? undefined : this.values[c];
   }
 
-  /** The measured body with index or name `body`; throws VesselHydroError `twin.unknown-body`. */
+  /** The measured body with index or name `body`; throws TwinError `twin.unknown-body`. */
   body(body: number | string = 0): MeasuredBody {
     const found = typeof body === 'number' ? this.bodies[body] : this.bodies.find((b) => b.name === body);
     if (!found) {
       const names = this.bodies.map((b) => b.name).join(', ') || 'none';
-      throw new VesselHydroError('twin.unknown-body', `${this.source}: no measured body ${typeof body === 'number' ? `#${body}` : `'${body}'`}; the record has ${names}.`, { field: 'body' });
+      throw new TwinError('unknown-body', `${this.source}: no measured body ${typeof body === 'number' ? `#${body}` : `'${body}'`}; the record has ${names}.`, { field: 'body' });
     }
     return found;
   }
@@ -251,7 +251,7 @@ export class MeasurementRecord {
   /**
    * The motions of one body over one segment (or its last `window` seconds) in the shape `estimateSeaState`
    * takes (API.md): `{ time, channels: { heave, roll, pitch, … } }` in m and rad, measured DOFs only. Never spans a
-   * gap; throws VesselHydroError `twin.no-segment` when the record has no gap-free run of two or more samples.
+   * gap; throws TwinError `twin.no-segment` when the record has no gap-free run of two or more samples.
    */
   toSeaStateInput(options: SeaStateInputOptions = {}): SeaStateInput {
     const body = this.body(options.body ?? 0);
@@ -261,7 +261,7 @@ export class MeasurementRecord {
     else if (choice === 'last') segment = this.segments[this.segments.length - 1];
     else for (const s of this.segments) if (!segment || s.end - s.start > segment.end - segment.start) segment = s;
     if (!segment || segment.end - segment.start < 2) {
-      throw new VesselHydroError('twin.no-segment', `${this.source}: no gap-free run of finite samples${typeof choice === 'number' ? ` at segment ${choice}` : ''} to estimate from (${this.segments.length} segments in ${this.length} samples).`, { field: 'segment' });
+      throw new TwinError('no-segment', `${this.source}: no gap-free run of finite samples${typeof choice === 'number' ? ` at segment ${choice}` : ''} to estimate from (${this.segments.length} segments in ${this.length} samples).`, { field: 'segment' });
     }
     let start = segment.start;
     if (options.window !== undefined) {

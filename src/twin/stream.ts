@@ -23,7 +23,7 @@
  * `reconnect.delay` seconds, doubling up to `reconnect.maxDelay`, at most `reconnect.attempts` times in a row.
  * Library code: nothing is printed; everything is reported through the callbacks.
  */
-import { VesselHydroError } from '../errors.js';
+import { TwinError } from './errors.js';
 import { jsonErrorPosition } from '../io/text.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
 import { CHANNEL_FORMS, ChannelProblem, classifyChannel, splitHeaderCell, unitFactor, unitsOf, type MeasurementChannel } from './channels.js';
@@ -83,7 +83,7 @@ export interface MeasurementStreamOptions {
   /** Defects in the data (dropped lines and samples, gaps, missing values); the stream goes on. */
   onWarning?: WarningHandler;
   /** A refused header or a connection that could not be made; the buffer keeps its data. */
-  onError?: (error: VesselHydroError) => void;
+  onError?: (error: TwinError) => void;
   /** The connection state changed; `message` says why. */
   onState?: (state: StreamState, message: string) => void;
 }
@@ -130,12 +130,12 @@ export class MeasurementStream {
   private scratch = new Float64Array(0);
   private lastGoodTime = NaN;
 
-  /** A stream for `options.url`; call {@link connect} to open it. Throws VesselHydroError `twin.no-websocket` when no constructor is available. */
+  /** A stream for `options.url`; call {@link connect} to open it. Throws TwinError `twin.no-websocket` when no constructor is available. */
   constructor(options: MeasurementStreamOptions) {
     this.options = options;
     this.url = options.url;
     const Socket = options.WebSocket ?? (globalThis as { WebSocket?: WebSocketConstructor }).WebSocket;
-    if (!Socket) throw new VesselHydroError('twin.no-websocket', 'MeasurementStream: no WebSocket here; pass options.WebSocket (e.g. the ws package in Node).', { field: 'WebSocket' });
+    if (!Socket) throw new TwinError('no-websocket', 'MeasurementStream: no WebSocket here; pass options.WebSocket (e.g. the ws package in Node).', { field: 'WebSocket' });
     this.Socket = Socket;
     const r = options.reconnect ?? true;
     this.reconnect = r === false ? undefined : { delay: 0.5, maxDelay: 8, attempts: 10, ...(r === true ? {} : r) };
@@ -201,7 +201,7 @@ export class MeasurementStream {
       socket = new this.Socket(this.url);
     } catch (e) {
       this.wanted = false;
-      const error = new VesselHydroError('twin.stream-url', `${this.url}: cannot connect (${e instanceof Error ? e.message : String(e)}); give a URL such as ws://127.0.0.1:8765.`, { field: 'url', cause: e });
+      const error = new TwinError('stream-url', `${this.url}: cannot connect (${e instanceof Error ? e.message : String(e)}); give a URL such as ws://127.0.0.1:8765.`, { field: 'url', cause: e });
       this.setState('failed', error.message);
       this.options.onError?.(error);
       return;
@@ -222,7 +222,7 @@ export class MeasurementStream {
       if (!this.wanted) return;
       if (!this.reconnect || this.attempt >= this.reconnect.attempts) {
         this.wanted = false;
-        const error = new VesselHydroError('twin.stream-closed', `${why}; ${this.reconnect ? `gave up after ${this.attempt} attempts` : 'not reconnecting'}. The twin keeps its last data; connect again when the source is back.`, { field: 'url' });
+        const error = new TwinError('stream-closed', `${why}; ${this.reconnect ? `gave up after ${this.attempt} attempts` : 'not reconnecting'}. The twin keeps its last data; connect again when the source is back.`, { field: 'url' });
         this.setState('failed', error.message);
         this.options.onError?.(error);
         return;
@@ -286,7 +286,8 @@ export class MeasurementStream {
   private refuse(reason: string, code: string): void {
     // A refused header: samples are ignored until a valid one; the buffer keeps the last good data.
     this.valueCount = -1;
-    this.options.onError?.(new VesselHydroError(code, `${this.url}, ${reason} Samples are ignored until a valid header arrives; the twin keeps its last data.`, { field: 'channels' }));
+    // Every code here is a `twin.*` code (the header's own or classifyChannel's).
+    this.options.onError?.(new TwinError(code.replace(/^twin\./, ''), `${this.url}, ${reason} Samples are ignored until a valid header arrives; the twin keeps its last data.`, { field: 'channels' }));
   }
 
   private header(o: Record<string, unknown>, where: string): void {

@@ -21,3 +21,17 @@ describe('TwinError', () => {
     expect([whole.message, whole.line, whole.column]).toEqual(['ship.csv: no header line.', 0, undefined]);
   });
 });
+
+describe('every twin.* error is a TwinError', () => {
+  it('records, streams and the twin readers throw no other class for a twin.* code (source scan)', async () => {
+    const { readdirSync, readFileSync, statSync } = await import('node:fs');
+    const { join } = await import('node:path');
+    const root = new URL('../../src/twin/', import.meta.url).pathname;
+    const files = (dir: string): string[] => readdirSync(dir).flatMap((n) => (statSync(join(dir, n)).isDirectory() ? files(join(dir, n)) : [join(dir, n)]));
+    const other = files(root).flatMap((path) => readFileSync(path, 'utf8').split('\n').map((line, i) => ({ path, line, i })))
+      .filter(({ line }) => /new (?!TwinError)\w*Error\(\s*['`]twin\./.test(line))
+      .map(({ path, i }) => `${path}:${i + 1}`);
+    expect(other).toEqual([]);
+  });
+
+});

@@ -4,6 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { classifyChannel, findSegments, MeasurementRecord, ProcessRecorder, VesselHydroError, type MeasurementChannel } from '../../src/index.js';
 import { medianStep } from '../../src/twin/record.js';
+import { TwinError } from '../../src/twin/errors.js';
 import { thrown } from '../helpers/thrown.js';
 
 function channel(name: string, unit: string): MeasurementChannel {
@@ -32,12 +33,12 @@ describe('MeasurementRecord', () => {
     expect(r.series('nothing')).toBeUndefined();
     expect(r.body('b').pose[4]![2]).toBe(3);
     expect(thrown(() => r.body('c')).message).toBe("record: no measured body 'c'; the record has a, b.");
-    expect(thrown(() => r.body(2)).code).toBe('twin.unknown-body');
+    expect(thrown(() => r.body(2), TwinError).code).toBe('twin.unknown-body');
     expect([r.length, r.duration, r.nominalStep]).toEqual([3, 2, 1]);
   });
 
   it('refuses unordered times and mismatched lengths', () => {
-    const e = thrown(() => record([0, 2, 1], channels.map(() => [0, 0, 0])), VesselHydroError);
+    const e = thrown(() => record([0, 2, 1], channels.map(() => [0, 0, 0])), TwinError);
     expect(e.code).toBe('twin.invalid-record');
     expect(e.message).toBe('MeasurementRecord: times must be strictly ascending; sample 2 (1 s) follows 2 s');
     expect(thrown(() => record([0, 1], channels.map(() => [0, 0, 0]))).message).toBe("MeasurementRecord: channel 'a.heave' has 3 values for 2 times");
