@@ -6,23 +6,8 @@
 import type { Matrix } from '../math/matrix.js';
 import type { Complex } from '../math/complex.js';
 import { VesselHydroError } from '../errors.js';
-import { axisIndex, type AxisLookupOptions } from './axes.js';
-import { dofIndex, resolveDof, type DofKey, type DofName } from './dofs.js';
-
-/**
- * Complex transfer functions on a period × heading grid, per metre of wave amplitude: exciting forces
- * (`.2`, `.3`, `.3fk`, `.3sc`) [N, N·m] or motion RAOs (`.4`) [m, rad].
- */
-export interface WamitTransferData {
-  /** Wave periods [s], ascending. */
-  periods: Float64Array;
-  /** Wave propagation directions β [rad], ascending as found (not necessarily a regular grid). */
-  headings: Float64Array;
-  /** 6N. */
-  dofCount: number;
-  /** Interleaved (re, im) at index 2·((iPeriod·nHeadings + iHeading)·dofCount + dof). Missing rows are zero. */
-  values: Float64Array;
-}
+import { TransferGrid, type AxisLookupOptions, type TransferData } from './grid.js';
+import { resolveDof, type DofKey } from './dofs.js';
 
 /** Mass and external force matrices of one body from a WAMIT `.frc` or `.mmx` file (dimensional, 6×6, SI). */
 export interface WamitForceMatrices {
@@ -70,8 +55,12 @@ export interface MeanDriftData {
   readonly values: Float64Array;
   /** How they were computed: WAMIT `.8` (momentum / far field), `.9` (pressure integration), or the panel-method far field. */
   readonly method: 'far-field' | 'pressure' | 'control-surface';
-  /** Earth-frame origin of each body's DOFs [m], for the system yaw moment; default all at the earth origin. */
-  readonly bodyOrigins?: readonly (readonly number[])[];
+  /**
+   * What the moments are about: `body-origins` (each body's yaw moment about its own origin, `HydroDatabase.bodies`)
+   * or `earth-origin` (a far-field system load, on body 0's DOFs, about the earth z axis). Default: `earth-origin`
+   * for `far-field`, `body-origins` otherwise.
+   */
+  readonly momentReference?: 'body-origins' | 'earth-origin';
 }
 
 /**
@@ -94,7 +83,7 @@ export interface HydroBodyInput {
   massMatrix?: Matrix | null;
 }
 
-function resolveBodies(inputs: readonly HydroBodyInput[] | undefined, bodyCount: number, fallbackOrigins: readonly (readonly number[])[] | undefined): readonly HydroBody[] {
+function resolveBodies(inputs: readonly HydroBodyInput[] | undefined, bodyCount: number): readonly HydroBody[] {
   if (inputs && inputs.length !== bodyCount) throw new VesselHydroError('hydro.invalid-data', `HydroDatabase: ${inputs.length} bodies given for ${bodyCount} (dofCount / 6).`, { field: 'bodies' });
   const bodies: HydroBody[] = [];
   const names = new Set<string>();
@@ -103,7 +92,7 @@ function resolveBodies(inputs: readonly HydroBodyInput[] | undefined, bodyCount:
     const name = input?.name ?? `body ${b + 1}`;
     if (names.has(name)) throw new VesselHydroError('hydro.invalid-data', `HydroDatabase: body name "${name}" is used twice; give each body its own name.`, { field: `bodies[${b}].name` });
     names.add(name);
-    const given = input?.origin ?? fallbackOrigins?.[b] ?? [0, 0, 0];
+    const given = input?.origin ?? [0, 0, 0];
     if (given.length !== 3 || !given.every(Number.isFinite)) throw new VesselHydroError('hydro.invalid-data', `HydroDatabase: body "${name}" origin must be three finite coordinates [m].`, { field: `bodies[${b}].origin` });
     const mass = input?.massMatrix ?? null;
     if (mass && (mass.length !== 6 || mass.some((row) => row.length !== 6))) throw new VesselHydroError('hydro.invalid-data', `HydroDatabase: body "${name}" mass matrix must be 6×6.`, { field: `bodies[${b}].massMatrix` });
@@ -122,15 +111,7 @@ function resolveBodies(inputs: readonly HydroBodyInput[] | undefined, bodyCount:
  * (`addedMass(i)`, `excitation(i, h)`) or by value and name (`periodIndex(T)`, `headingIndex(β)`,
  * `addedMassAt(T, 'heave', 'heave')`, `excitationAt(T, β, 'pitch')`).
  */
-export class HydroDatabase {
-  /** Wave periods [s], ascending. */
-  readonly periods: Float64Array;
-  /** Circular frequencies ω = 2π/T [rad/s], matching `periods`. */
-  readonly omegas: Float64Array;
-  /** Wave propagation directions β [rad], ascending. */
-  readonly headings: Float64Array;
-  /** 6N. */
-  readonly dofCount: number;
+export class HydroDatabase extends TransferGrid {
   /** Restoring C (6N×6N) [N/m, N, N·m/rad], from `.hst`: hydrostatics plus weight. */
   readonly restoring: Matrix;
   /**
@@ -146,7 +127,7 @@ export class HydroDatabase {
   /** Mass and external matrices found in `.frc` / `.mmx`, if any were given. */
   readonly forceMatrices: WamitForceMatrices | null;
   /** Motion RAOs of the `.4` file when one was given (e.g. for `raoTableFromWamit4`), else null. */
-  readonly motionRaos: WamitTransferData | null;
+  readonly motionRaos: TransferData | null;
   /** Mean drift coefficients when present (see {@link meanDriftLoads}), else null. */
   readonly meanDriftData: MeanDriftData | null;
   /** The N bodies in DOF order (body b owns DOFs 6b … 6b + 5): names, origins and mass matrices where known. */
@@ -168,9 +149,9 @@ export class HydroDatabase {
     addedMassZeroFrequency?: Float64Array | null;
     addedMassInfiniteFrequency?: Float64Array | null;
     forceMatrices?: WamitForceMatrices | null;
-    motionRaos?: WamitTransferData | null;
+    motionRaos?: TransferData | null;
     meanDrift?: MeanDriftData | null;
-    /** One entry per body (N = dofCount / 6); default names `body 1` …, origins from `meanDrift.bodyOrigins` or the earth origin. */
+    /** One entry per body (N = dofCount / 6); default names `body 1` …, origins at the earth origin, no mass matrix. */
     bodies?: readonly HydroBodyInput[];
   }) {
     const n = data.dofCount;
@@ -180,10 +161,7 @@ export class HydroDatabase {
     if (data.excitation.length !== nP * nH * n * 2) throw new VesselHydroError('hydro.invalid-data', `HydroDatabase: excitation must hold ${nP}×${nH}×${n} complex values.`, { field: 'excitation' });
     if (data.restoring.length !== n * n) throw new VesselHydroError('hydro.invalid-data', `HydroDatabase: restoring must be ${n}×${n}.`, { field: 'restoring' });
     for (let i = 1; i < nP; i++) if (!(data.periods[i]! > data.periods[i - 1]!)) throw new VesselHydroError('hydro.invalid-data', 'HydroDatabase: periods must be strictly ascending.', { field: 'periods' });
-    this.periods = data.periods;
-    this.omegas = Float64Array.from(data.periods, (period) => (2 * Math.PI) / period);
-    this.headings = data.headings;
-    this.dofCount = n;
+    super(data, { owner: 'HydroDatabase' });
     this.addedMassFlat = data.addedMass;
     this.dampingFlat = data.damping;
     this.excitationFlat = data.excitation;
@@ -197,7 +175,7 @@ export class HydroDatabase {
     if (drift && drift.values.length !== nP * nH * n) throw new VesselHydroError('hydro.invalid-data', `HydroDatabase: meanDrift.values must hold ${nP}×${nH}×${n} values.`, { field: 'meanDrift' });
     this.meanDriftData = drift;
     if (!Number.isInteger(n / 6) || n <= 0) throw new VesselHydroError('hydro.invalid-data', `HydroDatabase: dofCount ${n} is not a positive multiple of 6.`, { field: 'dofCount' });
-    this.bodies = resolveBodies(data.bodies, n / 6, drift?.bodyOrigins);
+    this.bodies = resolveBodies(data.bodies, n / 6);
   }
 
   /** True when the database carries mean drift coefficients (WAMIT `.8`/`.9`, or the panel-method solver). */
@@ -213,7 +191,7 @@ export class HydroDatabase {
   meanDriftLoads(iPeriod: number, iHeading: number, out: Float64Array = new Float64Array(this.dofCount)): Float64Array {
     const drift = this.requireDrift();
     const n = this.dofCount;
-    const base = (this.excitationOffset(iPeriod, iHeading) / 2) | 0;
+    const base = this.gridOffset(iPeriod, iHeading, n);
     for (let k = 0; k < n; k++) out[k] = drift.values[base + k]!;
     return out;
   }
@@ -221,23 +199,24 @@ export class HydroDatabase {
   /**
    * Mean drift of the whole system per unit wave amplitude squared at grid period index `iPeriod` and heading
    * index `iHeading`: surge and sway forces summed over the bodies [N/m²] and the yaw moment about the earth
-   * z axis through the origin [N·m/m²] (each body's yaw moment plus x F_y − y F_x of its force at its origin
-   * `bodyOrigins`, default all at the earth origin).
+   * z axis through the origin [N·m/m²]: each body's yaw moment plus x F_y − y F_x of its force at its origin
+   * (`bodies[b].origin`), unless the data's moments are already about the earth origin (`momentReference`).
    * @throws VesselHydroError `hydro.no-mean-drift` when the database has none
    */
   meanDrift(iPeriod: number, iHeading: number): { surge: number; sway: number; yaw: number } {
     const drift = this.requireDrift();
     const loads = this.meanDriftLoads(iPeriod, iHeading);
+    const aboutBodies = (drift.momentReference ?? (drift.method === 'far-field' ? 'earth-origin' : 'body-origins')) === 'body-origins';
     let surge = 0;
     let sway = 0;
     let yaw = 0;
     for (let b = 0; b < this.bodyCount; b++) {
       const fx = loads[6 * b]!;
       const fy = loads[6 * b + 1]!;
-      const origin = drift.bodyOrigins?.[b] ?? [0, 0, 0];
+      const origin = this.bodies[b]!.origin;
       surge += fx;
       sway += fy;
-      yaw += loads[6 * b + 5]! + origin[0]! * fy - origin[1]! * fx;
+      yaw += loads[6 * b + 5]! + (aboutBodies ? origin[0] * fy - origin[1] * fx : 0);
     }
     return { surge, sway, yaw };
   }
@@ -247,44 +226,9 @@ export class HydroDatabase {
     return this.meanDriftData;
   }
 
-  /** Number of bodies N (dofCount / 6). */
-  get bodyCount(): number {
-    return this.dofCount / 6;
-  }
-
   /** The axes of the coefficient arrays, in index order: excitation is period × heading × DOF, matrices period × DOF × DOF. */
   get axes(): { readonly excitation: readonly ['period', 'heading', 'dof']; readonly matrices: readonly ['period', 'dof', 'dof'] } {
     return { excitation: ['period', 'heading', 'dof'], matrices: ['period', 'dof', 'dof'] };
-  }
-
-  /**
-   * Index of wave period `period` [s] in {@link periods} (relative tolerance, default 1e-6).
-   * @throws VesselHydroError `hydro.value-not-found` naming the nearest periods
-   */
-  periodIndex(period: number, options?: AxisLookupOptions): number {
-    return axisIndex(this.periods, period, 'relative', { owner: 'HydroDatabase.periodIndex', field: 'period', unit: 's' }, options);
-  }
-
-  /**
-   * Index of circular frequency `omega` [rad/s] in {@link omegas} (relative tolerance, default 1e-6).
-   * @throws VesselHydroError `hydro.value-not-found` naming the nearest frequencies
-   */
-  omegaIndex(omega: number, options?: AxisLookupOptions): number {
-    return axisIndex(this.omegas, omega, 'relative', { owner: 'HydroDatabase.omegaIndex', field: 'omega', unit: 'rad/s' }, options);
-  }
-
-  /**
-   * Index of heading `heading` [rad] (propagation direction β, compared modulo 2π) in {@link headings}
-   * (absolute tolerance, default 1e-6 rad).
-   * @throws VesselHydroError `hydro.value-not-found` naming the nearest headings (in degrees)
-   */
-  headingIndex(heading: number, options?: AxisLookupOptions): number {
-    return axisIndex(this.headings, heading, 'heading', { owner: 'HydroDatabase.headingIndex', field: 'heading', unit: '°', scale: 180 / Math.PI }, options);
-  }
-
-  /** 0-based index of DOF `name` of body `body` (0-based) in this database's 6N DOFs; throws for a body ≥ N. */
-  dofIndex(name: DofName, body = 0): number {
-    return dofIndex(name, body, this.bodyCount);
   }
 
   /**
@@ -381,9 +325,7 @@ export class HydroDatabase {
    * @internal
    */
   excitationOffset(iPeriod: number, iHeading: number): number {
-    if (!(iPeriod >= 0 && iPeriod < this.periods.length && Number.isInteger(iPeriod))) throw new VesselHydroError('hydro.index-out-of-range', `HydroDatabase: period index ${iPeriod} outside 0..${this.periods.length - 1}.`, { field: 'iPeriod' });
-    if (!(iHeading >= 0 && iHeading < this.headings.length && Number.isInteger(iHeading))) throw new VesselHydroError('hydro.index-out-of-range', `HydroDatabase: heading index ${iHeading} outside 0..${this.headings.length - 1}.`, { field: 'iHeading' });
-    return 2 * (iPeriod * this.headings.length + iHeading) * this.dofCount;
+    return this.gridOffset(iPeriod, iHeading, 2 * this.dofCount);
   }
 
   private matrixEntry(list: Float64Array[], period: number, i: DofKey, j: DofKey, options: AxisLookupOptions | undefined): number {

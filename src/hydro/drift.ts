@@ -15,13 +15,16 @@
  *   Sea Loads on Ships and Offshore Structures, ch. 5), and a slowly varying response x of a DOF with mass m,
  *   damping b and stiffness k has σ_x² = ∫ S_F(μ) / ((k − m μ²)² + (b μ)²) dμ.
  *
- * D between grid points: linear in ω and in β; below the lowest tabulated ω it falls linearly to 0 at ω = 0
- * (drift vanishes in long waves), above the highest it keeps the last value. Headings wrap around when the grid
- * covers the whole circle; otherwise a direction outside the grid is an error. Loads are those of the mean
- * position (the body's yaw does not turn the coefficients).
+ * D between grid points: the grid's one rule (src/hydro/grid.ts): linear in ω and in β, headings periodic in 2π
+ * (a direction in a wide gap of a partial grid is interpolated across it, with a `drift.heading-gap` warning), the
+ * last value held above the highest tabulated ω (`drift.period-extrapolated`); below the lowest it falls linearly
+ * to 0 at ω = 0 (drift vanishes in long waves). Loads are those of the mean position (the body's yaw does not turn
+ * the coefficients).
  */
 import { VesselHydroError } from '../errors.js';
-import type { HydroDatabase } from './database.js';
+import type { WarningHandler } from '../warnings.js';
+import type { HydroDatabase, MeanDriftData } from './database.js';
+import { TransferGrid } from './grid.js';
 import type { IrregularSea } from '../environment/irregular.js';
 import type { DirectionalSpreading, WaveSpectrum } from '../environment/spectra.js';
 
@@ -36,78 +39,25 @@ export class DriftError extends VesselHydroError {
   override readonly name = 'DriftError';
 }
 
-/**
- * D(ω, β) of every DOF of a database by linear interpolation (see the module comment), into `out` (6N).
- * @throws DriftError `drift.no-coefficients` for a database without mean drift, `drift.heading-out-of-range` for a direction the grid does not cover
- */
-export function meanDriftCoefficients(database: HydroDatabase, omega: number, heading: number, out: Float64Array = new Float64Array(database.dofCount)): Float64Array {
+/** The drift data of `database`, or DriftError `drift.no-coefficients`. */
+function driftData(database: HydroDatabase): MeanDriftData {
   const drift = database.meanDriftData;
   if (drift === null) throw new DriftError('drift.no-coefficients', 'the database has no mean drift coefficients; read a WAMIT .8 or .9 file with readWamit, or solve with meanDrift: true.', { field: 'database' });
-  const n = database.dofCount;
-  const nH = database.headings.length;
-  const [h0, w0, h1, w1] = headingWeights(database.headings, heading);
-  const omegas = database.omegas; // descending (periods ascending)
-  const nP = omegas.length;
-  out.fill(0);
-  const add = (ip: number, weight: number) => {
-    if (weight === 0) return;
-    const a = (ip * nH + h0) * n;
-    const b = (ip * nH + h1) * n;
-    for (let k = 0; k < n; k++) out[k] = out[k]! + weight * (w0 * drift.values[a + k]! + w1 * drift.values[b + k]!);
-  };
-  const lowest = omegas[nP - 1]!;
-  const highest = omegas[0]!;
-  if (omega <= lowest) {
-    add(nP - 1, omega > 0 ? omega / lowest : 0);
-  } else if (omega >= highest) {
-    add(0, 1);
-  } else {
-    let ip = 0;
-    while (ip < nP - 2 && omegas[ip + 1]! > omega) ip++;
-    const t = (omegas[ip]! - omega) / (omegas[ip]! - omegas[ip + 1]!);
-    add(ip, 1 - t);
-    add(ip + 1, t);
-  }
-  return out;
+  return drift;
 }
 
-/** Grid indices and weights of the two headings around `heading` (wrapping when the grid covers the circle). */
-function headingWeights(headings: Float64Array, heading: number): [number, number, number, number] {
-  const nH = headings.length;
-  if (nH === 1) {
-    if (Math.abs(wrap(heading - headings[0]!)) > 1e-6) throw outOfRange(headings, heading);
-    return [0, 1, 0, 0];
-  }
-  const first = headings[0]!;
-  const span = headings[nH - 1]! - first;
-  const step = span / (nH - 1);
-  const full = Math.abs(span + step - 2 * Math.PI) < 1e-6 * 2 * Math.PI;
-  let b = heading;
-  if (full) {
-    b = first + ((((heading - first) % (2 * Math.PI)) + 2 * Math.PI) % (2 * Math.PI));
-  } else {
-    // Move β by whole turns into [first, first + 2π) and accept it within the grid (with a rounding allowance).
-    b = first + ((((heading - first + 1e-9) % (2 * Math.PI)) + 2 * Math.PI) % (2 * Math.PI)) - 1e-9;
-    if (b > headings[nH - 1]! + 1e-9) throw outOfRange(headings, heading);
-  }
-  for (let h = 0; h < nH - 1; h++) {
-    if (b <= headings[h + 1]!) {
-      const t = (b - headings[h]!) / (headings[h + 1]! - headings[h]!);
-      return [h, 1 - Math.max(0, t), h + 1, Math.max(0, t)];
-    }
-  }
-  // Between the last heading and the first + 2π (full circle only).
-  const t = (b - headings[nH - 1]!) / (first + 2 * Math.PI - headings[nH - 1]!);
-  return [nH - 1, 1 - t, 0, t];
+/** The interpolation grid of a database's drift coefficients (vanishing at ω = 0), warnings to `onWarning`. */
+function driftGrid(database: HydroDatabase, owner: string, onWarning: WarningHandler | undefined): TransferGrid {
+  return new TransferGrid(database, { owner, code: 'drift', quantity: 'mean drift', zeroFrequency: 'zero', ...(onWarning && { onWarning }) });
 }
 
-function wrap(angle: number): number {
-  return Math.atan2(Math.sin(angle), Math.cos(angle));
-}
-
-function outOfRange(headings: Float64Array, heading: number): DriftError {
-  const deg = (v: number) => ((v * 180) / Math.PI).toFixed(1);
-  return new DriftError('drift.heading-out-of-range', `wave direction ${deg(heading)}° lies outside the database's headings ${deg(headings[0]!)}° … ${deg(headings[headings.length - 1]!)}°; compute the drift for the whole circle (or mirror a symmetric body's table yourself).`, { field: 'heading' });
+/**
+ * D(ω, β) of every DOF of a database by linear interpolation (see the module comment; no warnings: use
+ * {@link DriftLoads} or the spectrum functions with `onWarning` to be told of extrapolation), into `out` (6N).
+ * @throws DriftError `drift.no-coefficients` for a database without mean drift
+ */
+export function meanDriftCoefficients(database: HydroDatabase, omega: number, heading: number, out: Float64Array = new Float64Array(database.dofCount)): Float64Array {
+  return driftGrid(database, 'meanDriftCoefficients', undefined).interpolateInto(driftData(database).values, omega, heading, out);
 }
 
 /** Options of {@link DriftLoads}. */
@@ -120,6 +70,8 @@ export interface DriftLoadsOptions {
   model?: 'newman' | 'mean';
   /** Ramp-up [s]: the loads grow as r(t)² with the half-cosine ramp r of the wave amplitude; default 0 (none). */
   rampDuration?: number;
+  /** Receives `drift.period-extrapolated` and `drift.heading-gap` (once each) for components off the database's grid. */
+  onWarning?: WarningHandler;
 }
 
 /**
@@ -155,7 +107,7 @@ export class DriftLoads {
   private stepDelta = 0;
   private candidateDelta = NaN;
 
-  /** Tabulates D at the sea's components; throws DriftError for a database without drift or directions outside its headings. */
+  /** Tabulates D at the sea's components; throws DriftError for a database without drift. */
   constructor(options: Readonly<DriftLoadsOptions>) {
     const { database, sea } = options;
     this.model = options.model ?? 'newman';
@@ -172,8 +124,10 @@ export class DriftLoads {
     this.current = new Float64Array(n);
     const d = new Float64Array(n);
     const all = new Float64Array(sea.count * n);
+    const values = driftData(database).values;
+    const grid = driftGrid(database, 'DriftLoads', options.onWarning);
     for (let i = 0; i < sea.count; i++) {
-      meanDriftCoefficients(database, sea.omega[i]!, sea.direction[i]!, d);
+      grid.interpolateInto(values, sea.omega[i]!, sea.direction[i]!, d);
       const a = sea.amplitude[i]!;
       for (let k = 0; k < n; k++) {
         all[i * n + k] = a * d[k]!;
@@ -299,6 +253,8 @@ export interface DriftSpectrumOptions {
   points?: number;
   /** Number of direction points when spreading. Default 41. */
   directions?: number;
+  /** Receives `drift.period-extrapolated` and `drift.heading-gap` (once each) for points off the database's grid. */
+  onWarning?: WarningHandler;
 }
 
 /** D(ω) of DOF `dof` averaged over the spreading (or at the heading), on a frequency grid. */
@@ -322,10 +278,12 @@ function spreadCoefficients(options: Readonly<DriftSpectrumOptions>, omegas: Flo
     dirs.push({ angle: 0, weight: 1 });
   }
   const buffer = new Float64Array(n);
+  const values = driftData(database).values;
+  const grid = driftGrid(database, 'drift spectrum', options.onWarning);
   return Array.from(omegas, (omega) => {
     const out = new Float64Array(n);
     for (const d of dirs) {
-      meanDriftCoefficients(database, omega, heading + d.angle, buffer);
+      grid.interpolateInto(values, omega, heading + d.angle, buffer);
       for (let k = 0; k < n; k++) if (dof === null || k === dof) out[k] = out[k]! + d.weight * buffer[k]!;
     }
     return out;

@@ -7,7 +7,8 @@
  */
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
 import { isDataLine, parseFortranNumber, SortedKeys, textLines, WamitParseError } from './text.js';
-import { HydroDatabase, type WamitTransferData } from '../hydro/database.js';
+import { HydroDatabase } from '../hydro/database.js';
+import type { TransferData } from '../hydro/grid.js';
 import type { Wamit1Data } from './wamit.js';
 
 /** Options of the Nemoh readers. */
@@ -135,7 +136,7 @@ function headingOfZone(zone: Zone, fileName: string): number {
  * [N/m, N·m/m] in WAMIT's e^{+iωt} convention: X = conj(|F| e^{i arg F}) = |F| e^{−i arg F}.
  * @throws WamitParseError when a zone title has no direction, zones differ, or a row is malformed
  */
-export function parseNemohExcitation(text: string, opts?: NemohOptions): WamitTransferData {
+export function parseNemohExcitation(text: string, opts?: NemohOptions): TransferData {
   const fileName = opts?.fileName ?? 'ExcitationForce.tec';
   const zones = zonesOf(text, fileName);
   if (zones.length === 0) throw new WamitParseError(fileName, 0, 'no numeric rows found; is this a Nemoh ExcitationForce.tec file?', CODE);

@@ -14,7 +14,7 @@
  * (optionally with a body number: `heave2`). Translations are in m per m of wave amplitude.
  */
 import { isDataLine, parseFortranNumber, SortedKeys, textLines, WamitParseError, type ParseErrorDetail } from './text.js';
-import type { WamitTransferData } from '../hydro/database.js';
+import type { TransferData } from '../hydro/grid.js';
 import { dofFromName, isRotationalDof } from '../hydro/dofs.js';
 
 /** Units declared in a plain RAO table header. */
@@ -32,7 +32,7 @@ export interface RaoTableUnits {
 }
 
 /** Result of {@link parseRaoTable}: SI grid data (rad, rad/m, e^{+iωt} lead) plus the units the file declared. */
-export interface PlainRaoTableData extends WamitTransferData {
+export interface PlainRaoTableData extends TransferData {
   /** The units the file header declared (the data are already converted to SI). */
   units: RaoTableUnits;
 }
@@ -150,7 +150,7 @@ export function parseRaoTable(text: string, opts?: RaoTableParseOptions): PlainR
  * Writes RAO grid data (e.g. `parseWamit4`'s result or a solved table's data) as a plain RAO table with periods in s,
  * headings in deg, phases in deg (lead) and rotations in deg/m; `parseRaoTable` reads it back.
  */
-export function formatRaoTable(data: WamitTransferData, title = 'vessel-hydro plain RAO table'): string {
+export function formatRaoTable(data: TransferData, title = 'vessel-hydro plain RAO table'): string {
   const { periods, headings, dofCount: n, values } = data;
   const out = [`# ${title}`, '# period: s', '# heading: deg (propagation direction, 0 = following seas, 180 = head seas)', '# phase: deg lead (relative to the wave crest at the earth origin)', '# rotation: deg/m', 'period heading dof amplitude phase'];
   for (let ip = 0; ip < periods.length; ip++) {

@@ -9,7 +9,8 @@
 import type { Complex } from '../math/complex.js';
 import { dispersionOmega } from '../environment/waves.js';
 import { defaultEnvironment } from '../environment/environment.js';
-import { HydroDatabase, flatToMatrix, type MeanDriftData, type WamitForceMatrices, type WamitTransferData } from '../hydro/database.js';
+import { HydroDatabase, flatToMatrix, type HydroBodyInput, type MeanDriftData, type WamitForceMatrices } from '../hydro/database.js';
+import type { TransferData } from '../hydro/grid.js';
 import { isRotationalDof } from '../hydro/dofs.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
 import { parseFortranNumber, scanRows, SortedKeys, textLines, WamitParseError, type TextRow } from './text.js';
@@ -79,9 +80,9 @@ export interface Wamit1Data {
 
 
 /** Dimensional exciting forces of a `.2`/`.3`/`.3fk`/`.3sc` file. */
-export type Wamit3Data = WamitTransferData;
+export type Wamit3Data = TransferData;
 /** Dimensional motion RAOs of a `.4` file. */
-export type Wamit4Data = WamitTransferData;
+export type Wamit4Data = TransferData;
 
 /** Dimensional restoring of a `.hst` file. */
 export interface WamitHstData {
@@ -221,7 +222,7 @@ export function parseWamit1(text: string, opts?: WamitOptions): Wamit1Data {
 }
 
 /** Shared reader of the 7-column period × heading files (`.2`, `.3`, `.3fk`, `.3sc`, `.4`). */
-function parseTransfer(text: string, o: Resolved, scaleOf: (dof: number) => number, valueName: string): WamitTransferData {
+function parseTransfer(text: string, o: Resolved, scaleOf: (dof: number) => number, valueName: string): TransferData {
   const rows = scanRows(text, o.fileName, { columns: ['PER', 'BETA', 'I', `|${valueName}|`, 'phase', `Re ${valueName}`, `Im ${valueName}`], counts: [7], integerColumns: [2] });
   const kind = firstColumnKind(rows, o);
   let maxIndex = 0;
@@ -684,7 +685,7 @@ function readDrift(files: WamitFiles, opts: ReadWamitOptions | undefined, base: 
 }
 
 /** a + b on the same grid (Froude–Krylov plus scattering). */
-function sumTransfers(a: WamitTransferData, b: WamitTransferData, nameOfB: string): WamitTransferData {
+function sumTransfers(a: TransferData, b: TransferData, nameOfB: string): TransferData {
   const same = a.periods.length === b.periods.length && a.headings.length === b.headings.length && a.periods.every((p, i) => Math.abs(p - b.periods[i]!) <= 1e-9 * p) && a.headings.every((h, i) => Math.abs(h - b.headings[i]!) <= 1e-9);
   if (!same) throw new WamitParseError(nameOfB, 0, 'the .3fk and .3sc files must have the same periods and headings to be summed.');
   const values = new Float64Array(a.values.length);

@@ -8,8 +8,8 @@
  * with the motions) or the direct convolution of the stored velocity history with the sampled kernels of
  * `radiationKernels`, truncated after `kernelDuration`. Wave excitation is first order at the mean position: for a
  * regular wave F = Re{A e^{iφ} X(ω, β) e^{iωt}}, for an irregular sea the same sum over the sea's own seeded components
- * (one direction each, so directional spreading is that of the drawn ocean), with X interpolated in (Re, Im) linearly
- * in period and heading and phases relative to the wave at the earth origin (e^{+iωt}, CONVENTIONS.md). The excitation
+ * (one direction each, so directional spreading is that of the drawn ocean), with X interpolated by the grid rule of
+ * src/hydro/grid.ts (linear in ω and heading on (Re, Im), held beyond the tabulated periods) and phases relative to the wave at the earth origin (e^{+iωt}, CONVENTIONS.md). The excitation
  * is ramped up by ½(1 − cos(π t/T_ramp)) over `rampDuration`. `loads` add any force in the earth frame (moorings,
  * hawsers, fenders, drift). Integration: classical Runge–Kutta of order 4 with a fixed step; the pose at a time between
  * steps is a cubic Hermite interpolation. See docs/TIME_DOMAIN.md.
@@ -19,6 +19,8 @@ import type { ReadonlyMatrix } from '../math/matrix.js';
 import { realLuFactor, realLuSolve } from '../math/linear.js';
 import type { HydroDatabase } from '../hydro/database.js';
 import { dofName } from '../hydro/dofs.js';
+import { TransferGrid } from '../hydro/grid.js';
+import type { WarningHandler } from '../warnings.js';
 import { RegularWave } from '../environment/waves.js';
 import { IrregularSea } from '../environment/irregular.js';
 import type { BodyPlacement, MotionModel } from './model.js';
@@ -70,6 +72,8 @@ export interface CumminsModelOptions {
   initialState?: { pose: ArrayLike<number>; velocity?: ArrayLike<number> };
   /** A state beyond these is a diverged run: translations [m] (default 10 000) and roll/pitch [rad] (default π/2). */
   divergenceLimits?: { translation?: number; rotation?: number };
+  /** Receives `cummins.period-extrapolated` and `cummins.heading-gap` (once per model) for wave components off the database's grid. */
+  onWarning?: WarningHandler;
 }
 
 function fail(field: string, message: string): never {
@@ -88,62 +92,6 @@ function readSquare(matrix: ReadonlyMatrix | undefined, n: number, field: string
       if (typeof value !== 'number' || !Number.isFinite(value)) fail(`${field}[${i}][${j}]`, `${field}[${i}][${j}] must be a finite number in SI units, got ${String(value)}.`);
       out[i * n + j] = value;
     }
-  }
-  return out;
-}
-
-/** Excitation X at one (ω, β) for all DOFs, interpolated in (Re, Im) linearly in period and heading (β wraps at 2π). */
-function excitationAt(db: HydroDatabase, omega: number, heading: number, out: Float64Array): Float64Array {
-  const n = db.dofCount;
-  const periods = db.periods;
-  const nP = periods.length;
-  const period = (2 * Math.PI) / omega;
-  let p0 = 0;
-  let p1 = 0;
-  let tp = 0;
-  if (period >= periods[nP - 1]!) p0 = p1 = nP - 1;
-  else if (period > periods[0]!) {
-    while (periods[p0 + 1]! < period) p0++;
-    p1 = p0 + 1;
-    tp = (period - periods[p0]!) / (periods[p1]! - periods[p0]!);
-  }
-  const headings = db.headings;
-  const nH = headings.length;
-  const twoPi = 2 * Math.PI;
-  const h = ((heading % twoPi) + twoPi) % twoPi;
-  let h0 = 0;
-  let h1 = 0;
-  let th = 0;
-  if (nH > 1) {
-    // Headings wrapped into [0, 2π), sorted by angle, with the gap across 2π.
-    const order = Array.from({ length: nH }, (_, k) => k).sort((a, b) => (((headings[a]! % twoPi) + twoPi) % twoPi) - (((headings[b]! % twoPi) + twoPi) % twoPi));
-    const wrapped = order.map((k) => ((headings[k]! % twoPi) + twoPi) % twoPi);
-    let found = false;
-    for (let k = 0; k + 1 < nH; k++) {
-      if (h >= wrapped[k]! && h <= wrapped[k + 1]!) {
-        const gap = wrapped[k + 1]! - wrapped[k]!;
-        h0 = order[k]!;
-        h1 = order[k + 1]!;
-        th = gap > 0 ? (h - wrapped[k]!) / gap : 0;
-        found = true;
-        break;
-      }
-    }
-    if (!found) {
-      const gap = wrapped[0]! + twoPi - wrapped[nH - 1]!;
-      h0 = order[nH - 1]!;
-      h1 = order[0]!;
-      const from = h >= wrapped[nH - 1]! ? h - wrapped[nH - 1]! : h + twoPi - wrapped[nH - 1]!;
-      th = gap > 0 ? from / gap : 0;
-    }
-  }
-  const x = db.excitationInterleaved();
-  const o00 = db.excitationOffset(p0, h0);
-  const o01 = db.excitationOffset(p0, h1);
-  const o10 = db.excitationOffset(p1, h0);
-  const o11 = db.excitationOffset(p1, h1);
-  for (let k = 0; k < 2 * n; k++) {
-    out[k] = (1 - tp) * ((1 - th) * x[o00 + k]! + th * x[o01 + k]!) + tp * ((1 - th) * x[o10 + k]! + th * x[o11 + k]!);
   }
   return out;
 }
@@ -451,6 +399,9 @@ export class CumminsModel implements MotionModel {
     this.waveRe = new Float64Array(n * count);
     this.waveIm = new Float64Array(n * count);
     const x = new Float64Array(2 * n);
+    // X(ω, β) by the grid's one rule (src/hydro/grid.ts): linear in ω and heading, held beyond the periods (warned once).
+    const grid = new TransferGrid(db, { owner: 'CumminsModel', code: 'cummins', quantity: 'excitation', ...(options.onWarning && { onWarning: options.onWarning }) });
+    const excitation = db.excitationInterleaved();
     for (let i = 0; i < count; i++) {
       const c = components[i]!;
       this.waveOmega[i] = c.omega;
@@ -458,7 +409,7 @@ export class CumminsModel implements MotionModel {
       const phase = c.phase - c.k * (this.originX * Math.cos(c.direction) + this.originY * Math.sin(c.direction));
       const ar = c.amplitude * Math.cos(phase);
       const ai = c.amplitude * Math.sin(phase);
-      excitationAt(db, c.omega, c.direction - this.heading, x);
+      grid.interpolateInto(excitation, c.omega, c.direction - this.heading, x);
       for (let d = 0; d < n; d++) {
         this.waveRe[d * count + i] = ar * x[2 * d]! - ai * x[2 * d + 1]!;
         this.waveIm[d * count + i] = ar * x[2 * d + 1]! + ai * x[2 * d]!;

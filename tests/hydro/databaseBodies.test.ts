@@ -24,13 +24,12 @@ describe('HydroDatabase bodies', () => {
     expect(db.bodies[0]!.massMatrix).toBeNull();
   });
 
-  it('keeps the names, origins and mass matrices it is given, and takes origins from the drift data otherwise', () => {
+  it('keeps the names, origins and mass matrices it is given, with the defaults for what is not given', () => {
     const mass = Array.from({ length: 6 }, (_, i) => Array.from({ length: 6 }, (__, j) => (i === j ? 1e6 : 0)));
     const db = database(2, { bodies: [{ name: 'fpso', origin: [0, 40, 0], massMatrix: mass }, { name: 'shuttle' }] });
     expect(db.bodies[0]).toEqual({ name: 'fpso', origin: [0, 40, 0], massMatrix: mass });
     expect(db.bodies[1]!.origin).toEqual([0, 0, 0]);
-    const fromDrift = database(1, { meanDrift: { values: new Float64Array(12), method: 'far-field', bodyOrigins: [[3, -2, 0]] } });
-    expect(fromDrift.bodies[0]!.origin).toEqual([3, -2, 0]);
+    expect(db.bodies[1]!.massMatrix).toBeNull();
   });
 
   it('refuses a wrong body count, a repeated name, a bad origin or a mass matrix that is not 6×6, naming the field', () => {

@@ -1,6 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { readWamit } from '../../src/io/wamit.js';
+import type { HydroWarning } from '../../src/warnings.js';
 import { DriftError, DriftLoads, meanDriftCoefficients, meanDriftLoad, slowDriftStd } from '../../src/hydro/drift.js';
 import { irregularSea, IrregularSea } from '../../src/environment/irregular.js';
 import { cos2sSpreading, jonswapSpectrum } from '../../src/environment/spectra.js';
@@ -84,16 +85,22 @@ describe('mean drift coefficients between grid points', () => {
     expect(meanDriftCoefficients(db, 0.5 * long, 0)[0]).toBeCloseTo(0.5 * db.meanDriftLoads(db.periods.length - 1, 0)[0]!, 9);
   });
 
-  it('refuse a database without drift and directions outside a half-circle grid', () => {
+  it('refuse a database without drift; a direction outside a half-circle grid is interpolated across the gap (the grid rule), warned once per DriftLoads', () => {
     const noDrift = readWamit({ '1': data('1'), '3': data('3') });
     expect(thrown(() => meanDriftCoefficients(noDrift, 1, 0), DriftError).code).toBe('drift.no-coefficients');
     const one = '10 1 1 1 1';
     const three = ['10 0 1 1 0 1 0', '10 90 1 1 0 1 0', '10 180 1 1 0 1 0'].join('\n');
     const half = readWamit({ '1': one, '3': three, '8': ['0', '90', '180'].map((b) => `10 ${b} ${b} 1 1 0 1 0`).join('\n') });
     expect(meanDriftCoefficients(half, (2 * Math.PI) / 10, Math.PI / 4)[0]).toBeCloseTo(1025 * 9.81, 6);
-    const error = thrown(() => meanDriftCoefficients(half, 0.6, -Math.PI / 4), DriftError);
-    expect(error.code).toBe('drift.heading-out-of-range');
-    expect(error.message).toBe("wave direction -45.0° lies outside the database's headings 0.0° … 180.0°; compute the drift for the whole circle (or mirror a symmetric body's table yourself).");
+    // Until this change: DriftError drift.heading-out-of-range. Now −45° lies 3/4 of the way across the 180°–360° gap.
+    const period10 = (2 * Math.PI) / 10;
+    expect(meanDriftCoefficients(half, period10, -Math.PI / 4)[0]).toBeCloseTo(1025 * 9.81, 6);
+    const warnings: HydroWarning[] = [];
+    const sea = irregularSea(jonswapSpectrum({ hs: 2, tp: 10 }), { count: 20, seed: 3, heading: -Math.PI / 4 });
+    new DriftLoads({ database: half, sea, onWarning: (w) => warnings.push(w) });
+    // One warning per kind for the 20 components: the gap, and the periods shorter than the only tabulated 10 s.
+    expect(warnings.map((w) => w.code).sort()).toEqual(['drift.heading-gap', 'drift.period-extrapolated']);
+    expect(warnings.filter((w) => w.code === 'drift.heading-gap')).toEqual([{ code: 'drift.heading-gap', message: 'DriftLoads: heading -45.0° lies in a 180° gap between the table\'s headings; the mean drift is interpolated across it and may be meaningless. Run the BEM code for that heading.' }]);
   });
 });
 

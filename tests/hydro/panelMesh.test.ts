@@ -25,7 +25,7 @@ describe('createPanelMesh', () => {
 
 describe('HydroDatabase mean drift', () => {
   const one = (n: number) => new Float64Array(n);
-  const database = (drift: Float64Array | null) =>
+  const database = (drift: Float64Array | null, method: 'pressure' | 'far-field' = 'pressure') =>
     new HydroDatabase({
       periods: new Float64Array([5, 10]),
       headings: new Float64Array([0]),
@@ -34,7 +34,8 @@ describe('HydroDatabase mean drift', () => {
       damping: [one(144), one(144)],
       excitation: one(2 * 2 * 12),
       restoring: one(144),
-      meanDrift: drift && { values: drift, method: 'far-field', bodyOrigins: [[0, 10, 0], [50, -20, 0]] },
+      meanDrift: drift && { values: drift, method },
+      bodies: [{ origin: [0, 10, 0] }, { origin: [50, -20, 0] }],
     });
   it('sums surge and sway over the bodies and takes the yaw moment about the earth origin', () => {
     const values = new Float64Array(2 * 12);
@@ -44,6 +45,11 @@ describe('HydroDatabase mean drift', () => {
     expect(db.hasMeanDrift).toBe(true);
     expect(db.meanDrift(1, 0)).toEqual({ surge: 5, sway: 7, yaw: 3 + (0 * 2 - 10 * 1) + 6 + (50 * 5 - -20 * 4) });
     expect(Array.from(db.meanDriftLoads(1, 0)).slice(6, 8)).toEqual([4, 5]);
+  });
+  it('takes a far-field system load as it is: its yaw moment is already about the earth origin', () => {
+    const values = new Float64Array(2 * 12);
+    values.set([1, 2, 0, 0, 0, 3, 4, 5, 0, 0, 0, 6], 12);
+    expect(database(values, 'far-field').meanDrift(1, 0)).toEqual({ surge: 5, sway: 7, yaw: 9 });
   });
   it('says so when there is none', () => {
     const error = thrown(() => database(null).meanDrift(0, 0), VesselHydroError);

@@ -59,7 +59,7 @@ export interface BemOptions {
    * Far-field mean drift (Maruo/Newman, Kochin functions of the total potential with the free-floating motions; needs
    * every body's `massMatrix`): `db.meanDrift(iPeriod, iHeading)` gives the whole system's surge and sway force
    * [N/m²] and yaw moment about the earth z axis [N·m/m²] per unit wave amplitude squared. The far field sees the
-   * system only: the loads sit on body 0's DOFs (bodyOrigins at the earth origin). Default false.
+   * system only: the loads sit on body 0's DOFs (moments about the earth origin). Default false.
    */
   meanDrift?: boolean;
   /** Called after setup and after each period with (done, total) steps. */
@@ -515,7 +515,7 @@ export function solveBem(bodies: readonly BemBody[], options: BemOptions): Hydro
     damping,
     excitation,
     restoring,
-    ...(drift && { meanDrift: { values: drift, method: 'far-field' as const, bodyOrigins: bodies.map(() => [0, 0, 0]) } }),
+    ...(drift && { meanDrift: { values: drift, method: 'far-field' as const } }),
   });
 }
 
