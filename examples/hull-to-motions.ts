@@ -142,7 +142,7 @@ function replot(p: Values): void {
   const body = result.request.body;
   const mass = current.massMatrixFor(db.dofCount);
   const damping = criticalDampingMatrix(db, mass, [0, 0, 0, p.rollDampingPercent, 0, 0]);
-  raos = solveRaos(db, { mass, externalDamping: damping, bodyOrigins: [body.rotationCenter] });
+  raos = solveRaos(db, { mass, externalDamping: damping }); // origins: db.bodies (solveBem's rotation centres)
   const target = (p.plotHeadingDeg * Math.PI) / 180;
   let ih = 0;
   for (let i = 1; i < db.headings.length; i++) if (Math.abs(db.headings[i]! - target) < Math.abs(db.headings[ih]! - target)) ih = i;

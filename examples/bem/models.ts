@@ -34,14 +34,16 @@ export interface BemCase {
 /** Reads a case from its texts (the library's `readWamit`, then the mass JSON). */
 export function loadBemCase(name: string, texts: BemCaseTexts): BemCase {
   const properties = parseMassProperties(JSON.parse(texts.json) as unknown, `${name}.json`);
-  const db = readWamit({ '1': texts['1'], '3': texts['3'], hst: texts.hst, ...(texts['8'] !== undefined ? { '8': texts['8'] } : {}) }, { baseName: name, rho: properties.rho, g: properties.g });
-  if (db.dofCount !== 6 * properties.bodies.length) {
+  const read = readWamit({ '1': texts['1'], '3': texts['3'], hst: texts.hst, ...(texts['8'] !== undefined ? { '8': texts['8'] } : {}) }, { baseName: name, rho: properties.rho, g: properties.g });
+  if (read.dofCount !== 6 * properties.bodies.length) {
     throw new VesselHydroError(
       'bem.dof-mismatch',
-      `${name}: the WAMIT files have ${db.dofCount} DOFs but ${name}.json describes ${properties.bodies.length} bodies (${6 * properties.bodies.length} DOFs).`,
+      `${name}: the WAMIT files have ${read.dofCount} DOFs but ${name}.json describes ${properties.bodies.length} bodies (${6 * properties.bodies.length} DOFs).`,
       { fileName: `${name}.json`, field: 'bodies' },
     );
   }
+  // The numeric files hold no names or origins: the mass JSON gives them, and every later stage reads db.bodies.
+  const db = read.withBodies(properties.bodies.map((b) => ({ name: b.name, origin: b.origin, massMatrix: b.massMatrix })));
   return { name, db, properties, mass: assembleMassMatrix(properties.bodies) };
 }
 
@@ -118,7 +120,6 @@ function capitalise(name: string): string {
 export function solveModel(model: HydroModel): RaoTable {
   return solveRaos(model.bemCase.db, {
     mass: model.bemCase.mass,
-    bodyOrigins: model.bemCase.properties.bodies.map((b) => b.origin),
     externalDamping: model.externalDamping,
     externalStiffness: model.externalStiffness,
   });

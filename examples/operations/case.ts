@@ -160,8 +160,6 @@ export function buildOperation(c: OperationCase, s: OperationSettings): Operatio
     loads: s.drift && c.ships ? [links.coupling.loads, driftLoads(c.ships, sea).loads] : [links.coupling.loads],
     rampDuration: RAMP,
     timeStep: s.timeStep,
-    bodyOrigins: c.bemCase.properties.bodies.map((b) => b.origin),
-    bodyNames: [...BODY_NAMES],
     ...(s.memory === 'state-space' ? { radiation: (c.radiation ??= shipsRadiation(c)) } : {}),
     ...(s.suezmaxOffset !== 0 ? { initialState: { pose } } : {}),
   });

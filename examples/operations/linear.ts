@@ -24,7 +24,6 @@ import { REST_POSES, linearisedStiffness, type OperationLinks } from './links.js
 export function linearRaos(bemCase: BemCase, links: OperationLinks, externalDamping: number[][]): RaoTable {
   return solveRaos(bemCase.db, {
     mass: bemCase.mass,
-    bodyOrigins: bemCase.properties.bodies.map((b) => b.origin),
     externalStiffness: linearisedStiffness(links),
     externalDamping,
   });

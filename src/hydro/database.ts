@@ -178,6 +178,31 @@ export class HydroDatabase extends TransferGrid {
     this.bodies = resolveBodies(data.bodies, n / 6);
   }
 
+  /**
+   * The same coefficients (shared, not copied) with the bodies' names, origins and mass matrices replaced where
+   * `bodies` gives them (one entry per body; a field left out keeps this database's value), e.g. the names and
+   * origins of a WAMIT run, which its numeric files do not hold.
+   * @throws VesselHydroError `hydro.invalid-data` for a wrong body count, a repeated name, a bad origin or mass matrix
+   */
+  withBodies(bodies: readonly HydroBodyInput[]): HydroDatabase {
+    if (bodies.length !== this.bodyCount) throw new VesselHydroError('hydro.invalid-data', `HydroDatabase.withBodies: ${bodies.length} bodies given for ${this.bodyCount} (dofCount / 6).`, { field: 'bodies' });
+    return new HydroDatabase({
+      periods: this.periods,
+      headings: this.headings,
+      dofCount: this.dofCount,
+      addedMass: this.addedMassFlat,
+      damping: this.dampingFlat,
+      excitation: this.excitationFlat,
+      restoring: this.restoringFlat,
+      addedMassZeroFrequency: this.addedMassZeroFrequencyFlat,
+      addedMassInfiniteFrequency: this.addedMassInfiniteFrequencyFlat,
+      forceMatrices: this.forceMatrices,
+      motionRaos: this.motionRaos,
+      meanDrift: this.meanDriftData,
+      bodies: this.bodies.map((body, b) => ({ ...body, ...bodies[b] })),
+    });
+  }
+
   /** True when the database carries mean drift coefficients (WAMIT `.8`/`.9`, or the panel-method solver). */
   get hasMeanDrift(): boolean {
     return this.meanDriftData !== null;

@@ -5,7 +5,7 @@
  * database sorted by period.
  */
 import { VesselHydroError } from '../errors.js';
-import { HydroDatabase, type MeanDriftData } from './database.js';
+import { HydroDatabase, type HydroBody, type MeanDriftData } from './database.js';
 
 /** The constructor data of a {@link HydroDatabase} as plain typed arrays (structured-clone friendly, transferable). */
 export interface DatabaseData {
@@ -29,6 +29,8 @@ export interface DatabaseData {
   addedMassInfiniteFrequency: Float64Array | null;
   /** Mean drift coefficients, or null. */
   meanDrift: MeanDriftData | null;
+  /** The bodies (names, origins, mass matrices), as `HydroDatabase.bodies`. */
+  bodies: readonly HydroBody[];
 }
 
 /** Copies the coefficients of `db` into fresh plain arrays (safe to transfer: `db` keeps its own). */
@@ -44,6 +46,7 @@ export function databaseData(db: HydroDatabase): DatabaseData {
     addedMassZeroFrequency: db.addedMassZeroFrequencyFlat ? Float64Array.from(db.addedMassZeroFrequencyFlat) : null,
     addedMassInfiniteFrequency: db.addedMassInfiniteFrequencyFlat ? Float64Array.from(db.addedMassInfiniteFrequencyFlat) : null,
     meanDrift: db.meanDriftData ? { ...db.meanDriftData, values: Float64Array.from(db.meanDriftData.values) } : null,
+    bodies: db.bodies.map((b) => ({ name: b.name, origin: [...b.origin], massMatrix: b.massMatrix && b.massMatrix.map((row) => [...row]) })),
   };
 }
 
@@ -69,7 +72,8 @@ export function splitInterleaved(count: number, workers: number): number[][] {
 
 /**
  * One database from parts solved on disjoint periods with the same headings and DOFs: coefficients sorted by
- * period; restoring and the ω = 0 / ∞ limits from the first part that has them; mean drift when every part has it.
+ * period; restoring, the bodies and the ω = 0 / ∞ limits from the first part (that has them); mean drift when every
+ * part has it.
  * @throws VesselHydroError `hydro.invalid-data` when there are no parts, the parts disagree on headings or DOFs, or share a period
  */
 export function mergeByPeriod(parts: readonly DatabaseData[]): HydroDatabase {
@@ -109,5 +113,6 @@ export function mergeByPeriod(parts: readonly DatabaseData[]): HydroDatabase {
     addedMassZeroFrequency: zero,
     addedMassInfiniteFrequency: infinite,
     meanDrift: drift && first.meanDrift ? { ...first.meanDrift, values: drift } : null,
+    bodies: first.bodies,
   });
 }

@@ -19,8 +19,6 @@ export interface SolveRaosOptions {
   externalDamping?: ReadonlyMatrix;
   /** External stiffness Cᴱ [N/m, N·m/rad …] (moorings, hawsers, fenders); default zero. */
   externalStiffness?: ReadonlyMatrix;
-  /** Body origins in the earth frame, passed to the resulting {@link RaoTable} for its poses. */
-  bodyOrigins?: readonly (readonly number[])[];
   /** Warning handler for the resulting table (period extrapolation, heading gaps). */
   onWarning?: WarningHandler;
 }
@@ -44,7 +42,8 @@ function checkedFlat(matrix: ReadonlyMatrix | undefined, n: number, name: string
 
 /**
  * Solves the coupled equation of motion (seed paper Eq. 5) for every period × heading of `db` and returns the
- * motion RAOs per metre of wave amplitude [m/m, rad/m], e^{+iωt}, phases relative to the wave at the earth origin.
+ * motion RAOs per metre of wave amplitude [m/m, rad/m], e^{+iωt}, phases relative to the wave at the earth origin,
+ * with the body origins of `db.bodies`.
  * One complex LU factorisation per period serves all headings; the loop allocates nothing.
  * @throws VesselHydroError (`hydro.invalid-matrix`) when a matrix has the wrong shape or a non-finite entry; SingularMatrixError when the
  *   impedance matrix is singular (a DOF without mass, stiffness and damping)
@@ -99,7 +98,7 @@ export function solveRaos(db: HydroDatabase, options: SolveRaosOptions): RaoTabl
   }
   return new RaoTable(
     { periods: db.periods, headings: db.headings, dofCount: n, values },
-    { bodyOrigins: options.bodyOrigins, onWarning: options.onWarning },
+    { bodyOrigins: db.bodies.map((body) => body.origin), onWarning: options.onWarning },
   );
 }
 

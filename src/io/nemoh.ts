@@ -193,7 +193,9 @@ export interface NemohFiles {
 
 /**
  * Assembles a {@link HydroDatabase} from Nemoh / Capytaine legacy `.tec` outputs, converted to e^{+iωt}.
- * Frequencies missing from the excitation file are dropped with a `nemoh.period-missing` warning.
+ * Frequencies missing from the excitation file are dropped with a `nemoh.period-missing` warning. The `.tec` files
+ * carry no body names, origins or masses (they are in `Nemoh.cal`): the bodies are the defaults (`body 1` … at the
+ * earth origin); give them with `db.withBodies([{ name, origin, massMatrix }, …])`.
  * @throws WamitParseError naming the file and line of the first problem
  */
 export function readNemoh(files: NemohFiles, opts?: Omit<NemohOptions, 'fileName'>): HydroDatabase {

@@ -7,6 +7,7 @@
  * per metre of wave amplitude. Phases are WAMIT's e^{+iωt} leads relative to the incident wave at the earth origin.
  */
 import type { Complex } from '../math/complex.js';
+import type { Matrix } from '../math/matrix.js';
 import { dispersionOmega } from '../environment/waves.js';
 import { defaultEnvironment } from '../environment/environment.js';
 import { HydroDatabase, flatToMatrix, type HydroBodyInput, type MeanDriftData, type WamitForceMatrices } from '../hydro/database.js';
@@ -581,11 +582,26 @@ export interface ReadWamitOptions extends Omit<WamitOptions, 'fileName' | 'dofCo
   meanDriftFile?: '8' | '9';
 }
 
+/** 6×6 block of body `b` of a 6N×6N (or, for one body, 6×6) mass matrix, or null. */
+function massBlock(mass: Matrix | null, b: number, n: number): Matrix | null {
+  if (mass === null || (mass.length !== n && mass.length !== 6)) return null;
+  const at = mass.length === n ? 6 * b : b === 0 ? 0 : -1;
+  if (at < 0) return null;
+  return Array.from({ length: 6 }, (_, i) => Array.from({ length: 6 }, (__, j) => mass[at + i]![at + j]!));
+}
+
+/** The bodies of a WAMIT run: the mass matrix of the `.frc`/`.mmx` where it gives one (names and origins are not in these files). */
+function wamitBodies(forceMatrices: WamitForceMatrices | null, n: number): HydroBodyInput[] {
+  return Array.from({ length: n / 6 }, (_, b) => ({ massMatrix: massBlock(forceMatrices?.mass ?? null, b, n) }));
+}
+
 /**
  * Assembles a {@link HydroDatabase} from WAMIT files: `.1` (required), exciting forces from `.3`, else `.2`, else
  * `.3fk` + `.3sc` summed (Froude–Krylov plus scattering), `.hst` (zero restoring if absent), optional
  * `.frc` / `.mmx` matrices and an optional `.4` kept as `motionRaos`. Periods present in `.1` but missing from the force file are dropped with a
- * `wamit.period-missing` warning. All files are padded to the largest DOF count found.
+ * `wamit.period-missing` warning. All files are padded to the largest DOF count found. `bodies` carry the mass
+ * matrix of the `.frc`/`.mmx` where it gives one; the numeric files hold no names or origins (WAMIT keeps XBODY in
+ * the `.cfg`): give those with `db.withBodies([{ name, origin }, …])`.
  * @throws WamitParseError naming the file and line of the first problem
  */
 export function readWamit(files: WamitFiles, opts?: ReadWamitOptions): HydroDatabase {
@@ -645,6 +661,7 @@ export function readWamit(files: WamitFiles, opts?: ReadWamitOptions): HydroData
     forceMatrices,
     motionRaos: parsed.raos,
     meanDrift,
+    bodies: wamitBodies(forceMatrices, n),
   });
 }
 

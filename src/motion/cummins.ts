@@ -64,10 +64,6 @@ export interface CumminsModelOptions {
   kernelDuration?: number;
   /** Where the database frame sits in the earth frame (x, y, z and heading of its origin); default the earth origin. */
   placement?: BodyPlacement;
-  /** Each body's origin in the database frame [m] (where its DOFs are taken about); default all at the database origin. */
-  bodyOrigins?: readonly (readonly number[])[];
-  /** Body names for messages (default `body 0`, `body 1` …). */
-  bodyNames?: readonly string[];
   /** Initial earth-frame pose and velocity (6N each); default at rest at the placement. */
   initialState?: { pose: ArrayLike<number>; velocity?: ArrayLike<number> };
   /** A state beyond these is a diverged run: translations [m] (default 10 000) and roll/pitch [rad] (default π/2). */
@@ -219,7 +215,7 @@ export class CumminsModel implements MotionModel {
     this.memory = memory;
     this.loads = options.loads ?? [];
     for (let k = 0; k < this.loads.length; k++) if (typeof this.loads[k] !== 'function') fail(`loads[${k}]`, `loads[${k}] must be a function (t, pose, velocity, out) => void.`);
-    this.names = Array.from({ length: this.bodyCount }, (_, b) => options.bodyNames?.[b] ?? `body ${b}`);
+    this.names = db.bodies.map((body) => body.name);
     this.translationLimit = options.divergenceLimits?.translation ?? 1e4;
     this.rotationLimit = options.divergenceLimits?.rotation ?? Math.PI / 2;
 
@@ -373,18 +369,8 @@ export class CumminsModel implements MotionModel {
     for (const [key, value] of Object.entries({ x: this.originX, y: this.originY, z: this.originZ, heading: this.heading })) if (!Number.isFinite(value)) fail(`placement.${key}`, `placement.${key} must be finite, got ${value}.`);
     this.cosHeading = Math.cos(this.heading);
     this.sinHeading = Math.sin(this.heading);
-    this.bodyOffsets = new Float64Array(3 * this.bodyCount);
-    if (options.bodyOrigins !== undefined) {
-      if (options.bodyOrigins.length !== this.bodyCount) fail('bodyOrigins', `bodyOrigins must hold one [x, y, z] per body (${this.bodyCount}), got ${options.bodyOrigins.length}.`);
-      for (let b = 0; b < this.bodyCount; b++) {
-        const o = options.bodyOrigins[b]!;
-        for (let c = 0; c < 3; c++) {
-          const value = o[c] ?? 0;
-          if (!Number.isFinite(value)) fail(`bodyOrigins[${b}][${c}]`, `bodyOrigins[${b}][${c}] must be finite, got ${value}.`);
-          this.bodyOffsets[3 * b + c] = value;
-        }
-      }
-    }
+    // Each body's origin in the database frame (where its DOFs are taken about): the database's bodies.
+    this.bodyOffsets = Float64Array.from(db.bodies.flatMap((body) => body.origin));
 
     // Excitation: one complex coefficient per component and DOF.
     const waves = options.waves;
@@ -505,7 +491,7 @@ export class CumminsModel implements MotionModel {
   }
 
   private dofLabel(d: number): string {
-    return `${this.names[Math.floor(d / 6)] ?? `body ${Math.floor(d / 6)}`} ${dofName(d)}`;
+    return `${this.names[Math.floor(d / 6)]!} ${dofName(d)}`;
   }
 
   private readState(state: { pose: ArrayLike<number>; velocity?: ArrayLike<number> }, where: string): void {

@@ -32,6 +32,16 @@ describe('HydroDatabase bodies', () => {
     expect(db.bodies[1]!.massMatrix).toBeNull();
   });
 
+  it('withBodies: the same coefficients (shared) with names, origins and masses replaced where given', () => {
+    const mass = Array.from({ length: 6 }, (_, i) => Array.from({ length: 6 }, (__, j) => (i === j ? 2e6 : 0)));
+    const db = database(2, { bodies: [{ name: 'a', massMatrix: mass }, { name: 'b' }] });
+    const moved = db.withBodies([{ origin: [10, 0, 0] }, { name: 'c', origin: [0, -50, 0] }]);
+    expect(moved.bodies).toEqual([{ name: 'a', origin: [10, 0, 0], massMatrix: mass }, { name: 'c', origin: [0, -50, 0], massMatrix: null }]);
+    expect(moved.excitationInterleaved()).toBe(db.excitationInterleaved());
+    expect(db.bodies[0]!.origin).toEqual([0, 0, 0]);
+    expect(() => db.withBodies([{}])).toThrow('HydroDatabase.withBodies: 1 bodies given for 2 (dofCount / 6).');
+  });
+
   it('refuses a wrong body count, a repeated name, a bad origin or a mass matrix that is not 6×6, naming the field', () => {
     const bad = (extra: Partial<ConstructorParameters<typeof HydroDatabase>[0]>): VesselHydroError => {
       try {

@@ -47,6 +47,13 @@ describe('mergeByPeriod of interleaved parts', () => {
     expect(Math.abs(merged.meanDrift(0, 0).surge)).toBeGreaterThan(0);
   });
 
+  it('keeps the bodies of the parts (names, origins, mass matrices)', () => {
+    const named = databaseData(whole.withBodies([{ name: 'box', origin: [1, 2, 0] }]));
+    const merged = mergeByPeriod([structuredClone(named)]);
+    expect(merged.bodies).toEqual(whole.withBodies([{ name: 'box', origin: [1, 2, 0] }]).bodies);
+    expect(merged.bodies[0]!.name).toBe('box');
+  });
+
   it('refuses no parts, a shared period and different headings', () => {
     expect(thrown(() => mergeByPeriod([])).code).toBe('hydro.invalid-data');
     const one = databaseData(solveBem([body], { periods: [4], headings }));

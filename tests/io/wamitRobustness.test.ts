@@ -189,6 +189,9 @@ describe('.3fk + .3sc, .frc and .mmx', () => {
     expect(warnings.map((w) => w.code)).toEqual(['wamit.mmx-column-order-assumed']);
     const db = readWamit({ '1': data('barge', '1'), '3': data('barge', '3'), mmx: fixture('barge.mmx') });
     expect(db.forceMatrices?.externalStiffness?.[5]?.[5]).toBe(3e8);
+    // The body carries the .mmx mass matrix; the files hold no name or origin, so those are the defaults.
+    expect(db.bodies).toEqual([{ name: 'body 1', origin: [0, 0, 0], massMatrix: m.mass }]);
+    expect(readWamit({ '1': data('barge', '1'), '3': data('barge', '3') }).bodies[0]!.massMatrix).toBeNull();
   });
 });
 

@@ -73,8 +73,8 @@ describe('couplings in CumminsModel', () => {
 
   it('12-DOF side by side in an irregular sea: hawser tension ≥ 0 and fender load ≤ 0 at every evaluation and step', () => {
     const file = (ext: string) => readFileSync(new URL(`../../data/side-by-side/side-by-side.${ext}`, import.meta.url), 'utf8');
-    const db = readWamit({ '1': file('1'), '3': file('3'), hst: file('hst') });
     const json = JSON.parse(file('json')) as { bodies: { origin: number[]; mass_matrix: number[][] }[] };
+    const db = readWamit({ '1': file('1'), '3': file('3'), hst: file('hst') }).withBodies(json.bodies.map((b) => ({ origin: b.origin })));
     const mass = Array.from({ length: 12 }, (_, i) => Array.from({ length: 12 }, (_, j) => (Math.floor(i / 6) === Math.floor(j / 6) ? json.bodies[Math.floor(i / 6)]!.mass_matrix[i % 6]![j % 6]! : 0)));
     const [o0, o1] = [json.bodies[0]!.origin, json.bodies[1]!.origin];
     const placement = [o0[0]!, o0[1]!, 0, 0, 0, 0, o1[0]!, o1[1]!, 0, 0, 0, 0];
@@ -95,7 +95,6 @@ describe('couplings in CumminsModel', () => {
       database: db, mass, waves: sea, rampDuration: 30, timeStep: 0.1, fit: { tolerance: 0.6 },
       externalDamping: diag(Array.from({ length: 12 }, (_, i) => (i % 6 < 3 ? 2e5 : 1e8))),
       externalStiffness: diag(Array.from({ length: 12 }, (_, i) => (i % 6 === 5 || i % 6 < 2 ? 0.02 * Math.abs(linear[i]![i]!) : 0))),
-      bodyOrigins: [o0, o1],
       loads: [(t, pose, velocity, out) => {
         couplings.loads(t, pose, velocity, out);
         for (const h of couplings.hawserTensions) worstHawser = Math.min(worstHawser, h);

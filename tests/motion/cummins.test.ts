@@ -89,7 +89,7 @@ describe('CumminsModel', () => {
     // A negative heave spring makes the run diverge: the error names the time and the DOF, the model keeps the last good state.
     const unstable = mass.map((row) => row.map(() => 0));
     unstable[2]![2] = -3 * db.restoring[2]![2]!;
-    const model = new CumminsModel({ database: db, mass, externalStiffness: unstable, bodyNames: ['fpso'] });
+    const model = new CumminsModel({ database: db, mass, externalStiffness: unstable }); // the database names its body fpso
     model.setState({ pose: [0, 0, 0.1, 0, 0, 0] });
     const diverged = thrown(() => model.advance(3600));
     expect(diverged.code).toBe('cummins.diverged');

@@ -16,8 +16,8 @@ export interface Case {
 
 function readCase(folder: string): { db: HydroDatabase; mass: number[][] } {
   const file = (ext: string): string => readFileSync(new URL(`../../data/${folder}/${folder}.${ext}`, import.meta.url), 'utf8');
-  const db = readWamit({ '1': file('1'), '3': file('3'), hst: file('hst') });
-  const spec = JSON.parse(file('json')) as { bodies: { mass_matrix: number[][] }[] };
+  const spec = JSON.parse(file('json')) as { bodies: { name: string; mass_matrix: number[][] }[] };
+  const db = readWamit({ '1': file('1'), '3': file('3'), hst: file('hst') }).withBodies(spec.bodies.map((body) => ({ name: body.name })));
   const n = db.dofCount;
   const mass = Array.from({ length: n }, () => new Array<number>(n).fill(0));
   spec.bodies.forEach((body, b) => body.mass_matrix.forEach((row, i) => row.forEach((v, j) => (mass[6 * b + i]![6 * b + j] = v))));

@@ -88,6 +88,15 @@ describe('mass matrix builder', () => {
   });
 });
 
+describe('solveRaos takes the body origins from the database', () => {
+  it('side-by-side with the case origins: the table places each body at its db.bodies origin', () => {
+    const { db, mass } = load('side-by-side');
+    const placed = db.withBodies([{ origin: [0, 0, 0] }, { origin: [0, -56, 0] }]);
+    expect(solveRaos(placed, { mass }).bodyOrigins).toEqual([[0, 0, 0], [0, -56, 0]]);
+    expect(solveRaos(db, { mass }).bodyOrigins).toEqual([[0, 0, 0], [0, 0, 0]]);
+  });
+});
+
 describe('raoTableFromWamit4 and the solver give the same numbers', () => {
   it('side-by-side: value() and interpolate() at grid points agree to 0.5 %', () => {
     const { db, mass, reference } = load('side-by-side');
