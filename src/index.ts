@@ -79,6 +79,7 @@ export {
   type OceanGrid,
   type SeaComponents,
 } from './environment/irregular.js';
+export { waveRamp } from './environment/ramp.js';
 
 // --- ship entities and hydrostatics ---
 export {

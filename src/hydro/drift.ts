@@ -25,6 +25,7 @@ import { VesselHydroError } from '../errors.js';
 import type { WarningHandler } from '../warnings.js';
 import type { HydroDatabase, MeanDriftData } from './database.js';
 import { TransferGrid } from './grid.js';
+import { waveRamp } from '../environment/ramp.js';
 import type { IrregularSea } from '../environment/irregular.js';
 import type { DirectionalSpreading, WaveSpectrum } from '../environment/spectra.js';
 
@@ -68,7 +69,7 @@ export interface DriftLoadsOptions {
   sea: IrregularSea;
   /** `'newman'` (default): mean plus slowly varying drift by Newman's approximation; `'mean'`: the constant mean only. */
   model?: 'newman' | 'mean';
-  /** Ramp-up [s]: the loads grow as r(t)² with the half-cosine ramp r of the wave amplitude; default 0 (none). */
+  /** Ramp-up [s]: the loads grow as r(t)² with the wave ramp r of `waveRamp` (from sea time 0); default 0 (none). */
   rampDuration?: number;
   /** Receives `drift.period-extrapolated` and `drift.heading-gap` (once each) for components off the database's grid. */
   onWarning?: WarningHandler;
@@ -162,7 +163,7 @@ export class DriftLoads {
 
   /** Drift loads at time `t` [s] into {@link current}; returns it. */
   evaluate(t: number): Float64Array {
-    const ramp = this.rampDuration > 0 && t < this.rampDuration ? 0.5 * (1 - Math.cos((Math.PI * Math.max(0, t)) / this.rampDuration)) : 1;
+    const ramp = waveRamp(t, this.rampDuration);
     const scale = ramp * ramp;
     if (this.model === 'mean') {
       for (let k = 0; k < this.dofCount; k++) this.current[k] = scale * this.mean[k]!;

@@ -10,7 +10,7 @@
  * regular wave F = Re{A e^{iφ} X(ω, β) e^{iωt}}, for an irregular sea the same sum over the sea's own seeded components
  * (one direction each, so directional spreading is that of the drawn ocean), with X interpolated by the grid rule of
  * src/hydro/grid.ts (linear in ω and heading on (Re, Im), held beyond the tabulated periods) and phases relative to the wave at the earth origin (e^{+iωt}, CONVENTIONS.md). The excitation
- * is ramped up by ½(1 − cos(π t/T_ramp)) over `rampDuration`. `loads` add any force in the earth frame (moorings,
+ * is ramped up by ½(1 − cos(π t/T_ramp)) over `rampDuration` from sea time t = 0 (`waveRamp`, the ramp of the drift loads). `loads` add any force in the earth frame (moorings,
  * hawsers, fenders, drift). Integration: classical Runge–Kutta of order 4 with a fixed step; the pose at a time between
  * steps is a cubic Hermite interpolation. See docs/TIME_DOMAIN.md.
  */
@@ -20,6 +20,7 @@ import { realLuFactor, realLuSolve } from '../math/linear.js';
 import type { HydroDatabase } from '../hydro/database.js';
 import { dofName } from '../hydro/dofs.js';
 import { TransferGrid } from '../hydro/grid.js';
+import { waveRamp } from '../environment/ramp.js';
 import type { WarningHandler } from '../warnings.js';
 import { RegularWave } from '../environment/waves.js';
 import { IrregularSea } from '../environment/irregular.js';
@@ -52,7 +53,10 @@ export interface CumminsModelOptions {
   waves?: RegularWave | IrregularSea;
   /** Loads added at every evaluation (moorings, hawsers, fenders, drift). */
   loads?: readonly CumminsLoad[];
-  /** Ramp-up time of the wave excitation [s] from the start time; default 0 (no ramp). */
+  /**
+   * Ramp-up time of the wave excitation [s]: r(t) of `waveRamp`, from sea time t = 0 as the drift loads and
+   * `regularWaveForces` ramp (not from the time of a `reset`); default 0 (no ramp).
+   */
   rampDuration?: number;
   /** Fixed integration step [s]; default 0.05. */
   timeStep?: number;
@@ -624,8 +628,7 @@ export class CumminsModel implements MotionModel {
       this.phasorRotations = 0;
     }
     this.phasorIndex = index;
-    const elapsed = t - this.startTime;
-    const ramp = this.rampDuration > 0 && elapsed < this.rampDuration ? 0.5 * (1 - Math.cos((Math.PI * elapsed) / this.rampDuration)) : 1;
+    const ramp = waveRamp(t, this.rampDuration);
     // Coefficients are stored DOF-major ([d·count + i]): each DOF's sum runs over contiguous components in a local.
     const re = this.waveRe;
     const im = this.waveIm;

@@ -17,6 +17,7 @@ import type { WarningHandler } from '../warnings.js';
 import { ignoreWarnings } from '../warnings.js';
 import type { CoriolisTerms, ForceFunction } from './fossen.js';
 import { rotationMatrixZyx } from '../math/rotation.js';
+import { waveRamp } from '../environment/ramp.js';
 
 /**
  * Adds loads in earth axes into `out` (length 6): forces [N] and moments about the body origin [N·m] for the
@@ -105,8 +106,7 @@ export function regularWaveForces(options: RegularWaveForceOptions): ForceFuncti
     im[i] = x.im * amplitude;
   }
   return (t, _pose, _velocity, out) => {
-    let ramp = 1;
-    if (rampDuration > 0 && t < rampDuration) ramp = t <= 0 ? 0 : 0.5 * (1 - Math.cos((Math.PI * t) / rampDuration));
+    const ramp = waveRamp(t, rampDuration);
     const c = Math.cos(omega * t + phase) * ramp;
     const s = Math.sin(omega * t + phase) * ramp;
     // Re{(a + ib)(cos + i sin)} = a cos − b sin
