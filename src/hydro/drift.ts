@@ -26,6 +26,7 @@ import type { WarningHandler } from '../warnings.js';
 import type { HydroDatabase, MeanDriftData } from './database.js';
 import { TransferGrid } from './grid.js';
 import { waveRamp } from '../environment/ramp.js';
+import { phasorsInto, rotatePhasors } from '../math/phasor.js';
 import type { IrregularSea } from '../environment/irregular.js';
 import type { DirectionalSpreading, WaveSpectrum } from '../environment/spectra.js';
 
@@ -206,32 +207,18 @@ export class DriftLoads {
     const delta = this.stepDelta;
     const slack = TIME_SLACK * Math.max(1, Math.abs(t));
     if (delta > 0 && this.rotations < MAX_ROTATIONS && Math.abs(t - (this.anchorTime + (this.rotations + 1) * delta)) <= slack) {
-      const rc = this.stepCos;
-      const rs = this.stepSin;
-      for (let i = 0; i < m; i++) {
-        const c = cos[i]!;
-        const s = sin[i]!;
-        cos[i] = c * rc[i]! - s * rs[i]!;
-        sin[i] = s * rc[i]! + c * rs[i]!;
-      }
+      rotatePhasors(this.stepCos, this.stepSin, cos, sin);
       this.rotations++;
     } else {
       const spacing = t - this.phaseTime;
-      for (let i = 0; i < m; i++) {
-        const psi = this.omega[i]! * t + this.phase[i]!;
-        cos[i] = Math.cos(psi);
-        sin[i] = Math.sin(psi);
-      }
+      phasorsInto(this.omega, t, this.phase, cos, sin);
       this.anchorTime = t;
       this.rotations = 0;
       // A new spacing seen twice in a row becomes the rotation step (a spacing close to the current one is kept).
       if (spacing > 0 && Number.isFinite(spacing)) {
         if (Math.abs(spacing - this.candidateDelta) <= slack && !(Math.abs(spacing - delta) <= 1e-6 * spacing)) {
           this.stepDelta = spacing;
-          for (let i = 0; i < m; i++) {
-            this.stepCos[i] = Math.cos(this.omega[i]! * spacing);
-            this.stepSin[i] = Math.sin(this.omega[i]! * spacing);
-          }
+          phasorsInto(this.omega, spacing, null, this.stepCos, this.stepSin);
         }
         this.candidateDelta = spacing;
       }

@@ -17,6 +17,7 @@
 import { VesselHydroError } from '../errors.js';
 import type { ReadonlyMatrix } from '../math/matrix.js';
 import { realLuFactor, realLuSolve } from '../math/linear.js';
+import { phasorsInto, rotatePhasors } from '../math/phasor.js';
 import type { HydroDatabase } from '../hydro/database.js';
 import { dofName } from '../hydro/dofs.js';
 import { TransferGrid } from '../hydro/grid.js';
@@ -409,8 +410,9 @@ export class CumminsModel implements MotionModel {
     this.rampedSin = new Float64Array(count);
     this.phasorCos = new Float64Array(count);
     this.phasorSin = new Float64Array(count);
-    this.halfCos = Float64Array.from(this.waveOmega, (w) => Math.cos(0.5 * w * timeStep));
-    this.halfSin = Float64Array.from(this.waveOmega, (w) => Math.sin(0.5 * w * timeStep));
+    this.halfCos = new Float64Array(count);
+    this.halfSin = new Float64Array(count);
+    phasorsInto(this.waveOmega, 0.5 * timeStep, null, this.halfCos, this.halfSin);
     this.excitationCache = [new Float64Array(n), new Float64Array(n), new Float64Array(n)];
     this.excitationIndex = new Float64Array([NaN, NaN, NaN]);
 
@@ -610,21 +612,10 @@ export class CumminsModel implements MotionModel {
     const pc = this.phasorCos;
     const ps = this.phasorSin;
     if (index === this.phasorIndex + 1 && this.phasorRotations < 64) {
-      const hc = this.halfCos;
-      const hs = this.halfSin;
-      for (let i = 0; i < count; i++) {
-        const c = pc[i]!;
-        const s = ps[i]!;
-        pc[i] = c * hc[i]! - s * hs[i]!;
-        ps[i] = c * hs[i]! + s * hc[i]!;
-      }
+      rotatePhasors(this.halfCos, this.halfSin, pc, ps);
       this.phasorRotations++;
     } else if (index !== this.phasorIndex) {
-      const omega = this.waveOmega;
-      for (let i = 0; i < count; i++) {
-        pc[i] = Math.cos(omega[i]! * t);
-        ps[i] = Math.sin(omega[i]! * t);
-      }
+      phasorsInto(this.waveOmega, t, null, pc, ps);
       this.phasorRotations = 0;
     }
     this.phasorIndex = index;

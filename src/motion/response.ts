@@ -18,6 +18,7 @@ import { jensenResponseInto, prepareJensenHull, type JensenHullParams, type Jens
 import { VesselHydroError } from '../errors.js';
 import { ClosedFormModel, placeMotionInto, resolvePlacements, type BodyPlacement } from './model.js';
 import { dofLabel } from '../hydro/dofs.js';
+import { rotatePhasors } from '../math/phasor.js';
 
 /** Complex transfer function of DOF `dof` [m/m or rad/m] at ω [rad/s] and wave heading β [rad] relative to the body x axis. */
 export type TransferFunction = (omega: number, heading: number, dof: number) => Complex;
@@ -784,12 +785,7 @@ export class IrregularResponse extends ClosedFormModel {
     const delta = t - this.lastT;
     const sameStep = Math.abs(delta - this.lastDelta) <= 1e-12 * Math.abs(delta);
     if (sameStep && this.rotations < 64) {
-      for (let i = 0; i < n; i++) {
-        const c = cosBuf[i]!;
-        const s = sinBuf[i]!;
-        cosBuf[i] = c * rotCos[i]! - s * rotSin[i]!;
-        sinBuf[i] = c * rotSin[i]! + s * rotCos[i]!;
-      }
+      rotatePhasors(rotCos, rotSin, cosBuf, sinBuf);
       this.rotations++;
     } else {
       for (let i = 0; i < n; i++) {
