@@ -44,12 +44,12 @@ export function chartData(db: HydroDatabase, raos: RaoTable, ih: number, dof: nu
     out.jensenAmplitude = [];
     out.jensenPhaseDeg = [];
   }
-  const x = db.excitationInterleaved();
+  const x = new Float64Array(2 * n);
   for (let ip = 0; ip < periods.length; ip++) {
-    out.addedMass.push(db.addedMassRowMajor(ip)[dof * n + dof]!);
-    out.damping.push(db.dampingRowMajor(ip)[dof * n + dof]!);
-    const k = db.excitationOffset(ip, ih) + 2 * dof;
-    out.excitation.push(Math.hypot(x[k]!, x[k + 1]!));
+    out.addedMass.push(db.addedMassEntry(ip, dof, dof));
+    out.damping.push(db.dampingEntry(ip, dof, dof));
+    db.excitationInto(ip, ih, x);
+    out.excitation.push(Math.hypot(x[2 * dof]!, x[2 * dof + 1]!));
     const r = raos.value(ip, ih, dof);
     out.raoAmplitude.push(cabs(r) * scale);
     out.raoPhaseDeg.push((carg(r) * 180) / Math.PI);

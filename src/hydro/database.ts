@@ -308,6 +308,37 @@ export class HydroDatabase extends TransferGrid {
     return out;
   }
 
+  /**
+   * Added mass A_ij [kg, kg·m, kg·m²] at period index `iPeriod` for DOFs `i`, `j` (index, name of body 0, or
+   * `{ name, body }`); no allocation, for loops over the periods.
+   * @throws VesselHydroError `hydro.index-out-of-range` for a bad index or DOF
+   */
+  addedMassEntry(iPeriod: number, i: DofKey, j: DofKey): number {
+    const n = this.dofCount;
+    return this.checkedPeriod(this.addedMassFlat, iPeriod)[resolveDof(i, n, 'HydroDatabase.addedMassEntry') * n + resolveDof(j, n, 'HydroDatabase.addedMassEntry')]!;
+  }
+
+  /**
+   * Radiation damping B_ij [kg/s, kg·m/s, kg·m²/s] at period index `iPeriod` for DOFs `i`, `j`; no allocation.
+   * @throws VesselHydroError `hydro.index-out-of-range` for a bad index or DOF
+   */
+  dampingEntry(iPeriod: number, i: DofKey, j: DofKey): number {
+    const n = this.dofCount;
+    return this.checkedPeriod(this.dampingFlat, iPeriod)[resolveDof(i, n, 'HydroDatabase.dampingEntry') * n + resolveDof(j, n, 'HydroDatabase.dampingEntry')]!;
+  }
+
+  /**
+   * Exciting force per metre of wave amplitude X(ω, β) [N/m, N·m/m] of every DOF at period index `iPeriod` and
+   * heading index `iHeading`, interleaved (re, im) into `out` (length ≥ 2·dofCount; a new array by default).
+   * @returns out
+   * @throws VesselHydroError `hydro.index-out-of-range` for bad indices
+   */
+  excitationInto(iPeriod: number, iHeading: number, out: Float64Array = new Float64Array(2 * this.dofCount)): Float64Array {
+    const base = this.excitationOffset(iPeriod, iHeading);
+    out.set(this.excitationFlat.subarray(base, base + 2 * this.dofCount));
+    return out;
+  }
+
   /** Added mass at ω = ∞ (6N×6N), e.g. for a time-domain model, or null when the source had none. */
   get addedMassInfiniteFrequency(): Matrix | null {
     return this.addedMassInfiniteFrequencyFlat && flatToMatrix(this.addedMassInfiniteFrequencyFlat, this.dofCount);
