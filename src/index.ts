@@ -329,7 +329,8 @@ export {
 } from './motion/operability.js';
 
 // --- motion: Cummins time domain ---
-export { CumminsModel, type CumminsLoad, type CumminsModelOptions } from './motion/cummins.js';
+export { CumminsModel } from './motion/cummins/model.js';
+export { type CumminsLoad, type CumminsModelOptions } from './motion/cummins/options.js';
 export { RadiationKernels, radiationKernels, type RadiationKernelOptions } from './motion/radiationMemory.js';
 export { RadiationStateSpace, fitRadiationStateSpace, type RadiationFitDiagnostics, type RadiationFitEntry, type RadiationFitOptions, type RadiationFitSection } from './motion/radiationFit.js';
 

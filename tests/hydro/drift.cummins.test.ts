@@ -9,7 +9,7 @@ import { readWamit } from '../../src/io/wamit.js';
 import { DriftLoads, slowDriftStd } from '../../src/hydro/drift.js';
 import { irregularSea } from '../../src/environment/irregular.js';
 import { jonswapSpectrum } from '../../src/environment/spectra.js';
-import { CumminsModel } from '../../src/motion/cummins.js';
+import { CumminsModel } from '../../src/motion/cummins/model.js';
 import { fitRadiationStateSpace } from '../../src/motion/radiationFit.js';
 import { solveLinear } from './solve.js';
 

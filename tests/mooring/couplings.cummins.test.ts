@@ -8,7 +8,7 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { HydroDatabase } from '../../src/hydro/database.js';
 import { readWamit } from '../../src/io/wamit.js';
-import { CumminsModel } from '../../src/motion/cummins.js';
+import { CumminsModel } from '../../src/motion/cummins/model.js';
 import { couplingLoads } from '../../src/mooring/couplings.js';
 import { Fender, Hawser } from '../../src/mooring/hawser.js';
 import { fenderLoadDeflection, PNEUMATIC_FENDER_CURVE, ROPE_CURVES, ropeLoadElongation } from '../../src/mooring/linkTables.js';

@@ -10,7 +10,8 @@ import { DriftLoads } from '../../src/hydro/drift.js';
 import { irregularSea } from '../../src/environment/irregular.js';
 import { jonswapSpectrum } from '../../src/environment/spectra.js';
 import { waveRamp } from '../../src/environment/ramp.js';
-import { CumminsModel, type CumminsModelOptions } from '../../src/motion/cummins.js';
+import { CumminsModel } from '../../src/motion/cummins/model.js';
+import type { CumminsModelOptions } from '../../src/motion/cummins/options.js';
 import { fitRadiationStateSpace } from '../../src/motion/radiationFit.js';
 
 const data = (ext: string): string => readFileSync(new URL(`../../data/barge/barge.${ext}`, import.meta.url), 'utf8');
