@@ -78,8 +78,11 @@ export interface HydroBody {
 
 /** What a reader or solver knows of a body; missing fields take the {@link HydroBody} defaults. */
 export interface HydroBodyInput {
+  /** Name, unique within the database; default `body 1`, `body 2` … */
   name?: string;
+  /** Earth-frame origin [x, y, z] of the body's DOFs [m]; default the earth origin. */
   origin?: readonly number[];
+  /** 6×6 rigid-body mass matrix about `origin` [kg, kg·m, kg·m²]; default null (unknown). */
   massMatrix?: Matrix | null;
 }
 

@@ -1,0 +1,152 @@
+/**
+ * Options shared by the WAMIT readers and their resolution: densities, gravity, length scale, the first column's
+ * meaning, and the checks every reader makes on DOF indices and periods.
+ */
+import { dispersionOmega } from '../../environment/waves.js';
+import { defaultEnvironment } from '../../environment/environment.js';
+import { isRotationalDof } from '../../hydro/dofs.js';
+import { ignoreWarnings, type WarningHandler } from '../../warnings.js';
+import { WamitParseError, type TextRow } from '../text.js';
+
+/**
+ * What the first column of a WAMIT file holds (WAMIT's IPEROUT): period [s], ω [rad/s], f [Hz], wave number k [rad/m]
+ * (HAMS `Output_frequency_type` 1 or 2, converted with ω² = g k tanh(k h) at the `depth` option), or detect.
+ */
+export type WamitFirstColumn = 'period' | 'omega' | 'hz' | 'wavenumber' | 'auto';
+
+/** Options of the WAMIT readers. */
+export interface WamitOptions {
+  /** Water density [kg/m³] used to dimensionalise; default 1025. */
+  rho?: number;
+  /** Gravity [m/s²] used to dimensionalise; default 9.81. */
+  g?: number;
+  /** WAMIT length scale ULEN [m]; default 1. */
+  ulen?: number;
+  /** Name used in error messages; default e.g. `WAMIT .1 file`. */
+  fileName?: string;
+  /**
+   * Meaning of the first column: `period` (default, IPEROUT = 1), `omega` (rad/s, IPEROUT = 2), `hz`, or `auto`
+   * (frequency when every positive value is below 3.2 — full-scale wave periods are above 3.2 s — with a
+   * `wamit.frequency-detected` warning).
+   */
+  firstColumn?: WamitFirstColumn;
+  /**
+   * Water depth h [m] used to turn a `wavenumber` first column into ω = √(g k tanh(k h)); default Infinity
+   * (deep water, ω = √(g k)). Only read when `firstColumn` is `wavenumber`.
+   */
+  depth?: number;
+  /**
+   * Meaning of the `.1` limit rows. `wamit` (default): PER = −1 is ω = 0 and PER = 0 is ω = ∞ whatever the first
+   * column holds, as WAMIT writes them. `by-value`: the value is read literally in the unit of the first column
+   * (in a frequency file 0 is ω = 0 and −1 stands for ω = ∞), as HAMS writes frequency files. A `wavenumber`
+   * first column (only HAMS writes those) defaults to `by-value`.
+   */
+  limitRows?: 'wamit' | 'by-value';
+  /**
+   * Program that wrote the file. `wamit` (default) reads every file as WAMIT defines it. `hams`: HAMS (Liu 2019)
+   * writes its `.4` motion RAOs as i·ξ/(ρg) — 90° ahead and ρg too small, the same at every period, heading and DOF
+   * (found on its certification cases; its `.1`, `.3` and `.hst` follow WAMIT) — and `parseWamit4` multiplies them
+   * by −i·ρg. Only `.4` is affected. Pass HAMS's own g (9.80665) and ρ.
+   */
+  producer?: 'wamit' | 'hams';
+  /** Forces the DOF count (6N) instead of taking it from the largest index in the file. */
+  dofCount?: number;
+  /** Receives legal-but-suspicious findings (detected frequency column, periods missing from a file). */
+  onWarning?: WarningHandler;
+}
+
+
+/** Options of a single reader with their defaults resolved. */
+export interface Resolved {
+  rho: number;
+  g: number;
+  ulen: number;
+  fileName: string;
+  firstColumn: WamitFirstColumn;
+  depth: number;
+  limitRows: 'wamit' | 'by-value' | undefined;
+  dofCount: number | undefined;
+  onWarning: WarningHandler;
+}
+
+/** `opts` with defaults, for messages under `defaultName`. */
+export function resolve(opts: WamitOptions | undefined, defaultName: string): Resolved {
+  const rho = opts?.rho ?? defaultEnvironment.rho;
+  const g = opts?.g ?? defaultEnvironment.g;
+  const ulen = opts?.ulen ?? 1;
+  const fileName = opts?.fileName ?? defaultName;
+  for (const [name, value] of [['rho', rho], ['g', g], ['ulen', ulen]] as const) {
+    if (!(value > 0) || !Number.isFinite(value)) throw new WamitParseError(fileName, 0, `option ${name} must be a positive finite number, got ${value}.`, { code: 'wamit.invalid-option', field: name });
+  }
+  const dofCount = opts?.dofCount;
+  if (dofCount !== undefined && !(Number.isInteger(dofCount) && dofCount > 0 && dofCount % 6 === 0)) {
+    throw new WamitParseError(fileName, 0, `option dofCount must be a positive multiple of 6 (6 per body), got ${dofCount}.`, { code: 'wamit.invalid-option', field: 'dofCount' });
+  }
+  const depth = opts?.depth ?? Infinity;
+  if (!(depth > 0)) throw new WamitParseError(fileName, 0, `option depth must be a positive number of metres (Infinity for deep water), got ${depth}.`, { code: 'wamit.invalid-option', field: 'depth' });
+  const firstColumn = opts?.firstColumn ?? 'period';
+  if (!['period', 'omega', 'hz', 'wavenumber', 'auto'].includes(firstColumn)) throw new WamitParseError(fileName, 0, `option firstColumn must be 'period', 'omega', 'hz', 'wavenumber' or 'auto', got '${String(firstColumn)}'.`, { code: 'wamit.invalid-option', field: 'firstColumn' });
+  return { rho, g, ulen, fileName, firstColumn, depth, limitRows: opts?.limitRows, dofCount, onWarning: opts?.onWarning ?? ignoreWarnings };
+}
+
+/** True for the rotational DOFs (roll, pitch, yaw of any body). */
+export const isRotation = isRotationalDof;
+
+/** 6N from the largest DOF index of a file (or the forced count). */
+export function dofCountOf(maxIndex: number, forced: number | undefined, fileName: string): number {
+  const fromFile = Math.ceil(maxIndex / 6) * 6;
+  if (forced === undefined) return Math.max(fromFile, 6);
+  if (fromFile > forced) throw new WamitParseError(fileName, 0, `the file has DOF index ${maxIndex} but option dofCount is ${forced}; raise dofCount to at least ${fromFile}.`, { code: 'wamit.invalid-option', field: 'dofCount' });
+  return forced;
+}
+
+/** Decides once per file whether the first column holds periods or frequencies. */
+/** What the first column of a file holds. */
+export type ColumnKind = 'period' | 'omega' | 'hz' | 'wavenumber';
+
+/** The first column's kind, from the option or guessed from the rows. */
+export function firstColumnKind(rows: readonly TextRow[], o: Resolved): ColumnKind {
+  if (o.firstColumn !== 'auto') return o.firstColumn;
+  let largest = 0;
+  for (const row of rows) largest = Math.max(largest, row.values[0]!);
+  if (largest > 0 && largest < 3.2) {
+    o.onWarning({ code: 'wamit.frequency-detected', message: `${o.fileName}: every value of the first column is below 3.2, so it was read as wave frequency ω [rad/s]; pass firstColumn: 'period' if these are periods in s (e.g. model scale), or firstColumn: 'wavenumber' (with depth) if the file is HAMS output with Output_frequency_type 1 or 2.` });
+    return 'omega';
+  }
+  return 'period';
+}
+
+/** Period [s] of a positive first-column value (wave numbers through ω² = g k tanh(k h)). */
+/** The wave period [s] of a first-column value of kind `kind`. */
+export function toPeriod(value: number, kind: ColumnKind, o: Resolved): number {
+  if (kind === 'period') return value;
+  if (kind === 'omega') return (2 * Math.PI) / value;
+  if (kind === 'wavenumber') return (2 * Math.PI) / dispersionOmega(value, o.depth, o.g);
+  return 1 / value;
+}
+
+/**
+ * Warns (`wamit.rows-missing`) when some (period, heading) pairs lack rows for DOFs that other pairs of the file have:
+ * a heading block missing for one period, or a DOF dropped from part of the file. Those values stay zero, as the
+ * readers promise for missing pairs, but a user should know that the grid is not complete.
+ */
+export function reportGaps(seenLine: Int32Array, periods: Float64Array, headingsDeg: Float64Array, n: number, o: Resolved): void {
+  const nP = periods.length;
+  const nH = headingsDeg.length;
+  const present = new Uint8Array(n);
+  for (let slot = 0; slot < seenLine.length; slot++) if (seenLine[slot] !== 0) present[slot % n] = 1;
+  const gaps: string[] = [];
+  let count = 0;
+  for (let ip = 0; ip < nP; ip++) {
+    for (let ih = 0; ih < nH; ih++) {
+      const lacking: number[] = [];
+      for (let dof = 0; dof < n; dof++) if (present[dof] === 1 && seenLine[(ip * nH + ih) * n + dof] === 0) lacking.push(dof + 1);
+      if (lacking.length === 0) continue;
+      count++;
+      if (gaps.length < 4) gaps.push(`period ${periods[ip]} s, heading ${headingsDeg[ih]}°: ${lacking.length === present.reduce((a, b) => a + b, 0) ? 'no rows' : `no rows for I = ${lacking.join(', ')}`}`);
+    }
+  }
+  if (count > 0) {
+    o.onWarning({ code: 'wamit.rows-missing', message: `${o.fileName}: ${count} of ${nP * nH} (period, heading) pairs lack rows that the rest of the file has (${gaps.join('; ')}${count > gaps.length ? '; …' : ''}); those values are taken as zero. Check that the file is complete.` });
+  }
+}
