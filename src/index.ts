@@ -132,7 +132,7 @@ export { scaleShip, type ScaleFactors, type ScaleShipOptions } from './ship/scal
 // --- hydrodynamic data: databases, RAO tables, DOF names, the coupled frequency-domain solve ---
 export { DOF_NAMES, DOF_UNITS, dofIndex, dofLabel, dofName, type DofKey, type DofName } from './hydro/dofs.js';
 export { TransferGrid, type AxisLookupOptions, type TransferData, type TransferGridOptions } from './hydro/grid.js';
-export { HydroDatabase, type HydroBody, type HydroBodyInput, type MeanDriftData, type WamitForceMatrices } from './hydro/database.js';
+export { HydroDatabase, type HydroBody, type HydroBodyInput, type HydroDatabaseData, type MeanDriftData, type WamitForceMatrices } from './hydro/database.js';
 export { createPanelMesh, type PanelMesh } from './hydro/mesh/panelMesh.js';
 export { RaoTable, raoTableFromWamit4, type RaoTableOptions } from './hydro/raoTable.js';
 export { blockDiagonal, rigidBodyMassMatrix, type RigidBodyProperties } from './hydro/massMatrix.js';

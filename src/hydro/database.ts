@@ -105,6 +105,39 @@ function resolveBodies(inputs: readonly HydroBodyInput[] | undefined, bodyCount:
 }
 
 /**
+ * What a {@link HydroDatabase} is built from: dimensional SI coefficients as row-major typed arrays (kept, not
+ * copied), the grid-ordered layout of {@link TransferData}.
+ */
+export interface HydroDatabaseData {
+  /** Wave periods [s], strictly ascending. */
+  periods: Float64Array;
+  /** Wave headings β [rad]. */
+  headings: Float64Array;
+  /** 6N. */
+  dofCount: number;
+  /** Per period: 6N×6N added mass, row-major [kg, kg·m, kg·m²]. */
+  addedMass: Float64Array[];
+  /** Per period: 6N×6N radiation damping, row-major [N·s/m, N·s, N·m·s]. */
+  damping: Float64Array[];
+  /** Exciting forces per metre of wave amplitude, interleaved (re, im) per (period, heading, DOF) [N/m, N·m/m]. */
+  excitation: Float64Array;
+  /** 6N×6N restoring, row-major [N/m, N, N·m]. */
+  restoring: Float64Array;
+  /** Zero-frequency added mass, row-major, or null. */
+  addedMassZeroFrequency?: Float64Array | null;
+  /** Infinite-frequency added mass, row-major, or null. */
+  addedMassInfiniteFrequency?: Float64Array | null;
+  /** Mass and external matrices of a `.frc` / `.mmx`, or null. */
+  forceMatrices?: WamitForceMatrices | null;
+  /** Motion RAOs that came with the data (a WAMIT `.4`), or null. */
+  motionRaos?: TransferData | null;
+  /** Mean drift coefficients, or null. */
+  meanDrift?: MeanDriftData | null;
+  /** One entry per body (N = dofCount / 6); default names `body 1` …, origins at the earth origin, no mass matrix. */
+  bodies?: readonly HydroBodyInput[];
+}
+
+/**
  * Hydrodynamic coefficients of one or several bodies on a period × heading grid, dimensional (SI), e^{+iωt},
  * phases relative to the incident wave at the earth origin. Matrices are 6N×6N in the DOF order of CONVENTIONS.md.
  *
@@ -141,22 +174,7 @@ export class HydroDatabase extends TransferGrid {
   private readonly restoringFlat: Float64Array;
 
   /** Wraps dimensional SI data (kept, not copied): per-period 6N×6N added mass [kg, kg·m, kg·m²] and damping, interleaved excitation per (period, heading, DOF), row-major restoring; throws VesselHydroError `hydro.invalid-data` for mismatched sizes or unsorted periods. */
-  constructor(data: {
-    periods: Float64Array;
-    headings: Float64Array;
-    dofCount: number;
-    addedMass: Float64Array[];
-    damping: Float64Array[];
-    excitation: Float64Array;
-    restoring: Float64Array;
-    addedMassZeroFrequency?: Float64Array | null;
-    addedMassInfiniteFrequency?: Float64Array | null;
-    forceMatrices?: WamitForceMatrices | null;
-    motionRaos?: TransferData | null;
-    meanDrift?: MeanDriftData | null;
-    /** One entry per body (N = dofCount / 6); default names `body 1` …, origins at the earth origin, no mass matrix. */
-    bodies?: readonly HydroBodyInput[];
-  }) {
+  constructor(data: HydroDatabaseData) {
     const n = data.dofCount;
     const nP = data.periods.length;
     const nH = data.headings.length;

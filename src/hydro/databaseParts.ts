@@ -5,24 +5,13 @@
  * database sorted by period.
  */
 import { VesselHydroError } from '../errors.js';
-import { HydroDatabase, type HydroBody, type MeanDriftData } from './database.js';
+import { HydroDatabase, type HydroBody, type HydroDatabaseData, type MeanDriftData } from './database.js';
 
-/** The constructor data of a {@link HydroDatabase} as plain typed arrays (structured-clone friendly, transferable). */
-export interface DatabaseData {
-  /** Wave periods [s], ascending. */
-  periods: Float64Array;
-  /** Wave headings β [rad]. */
-  headings: Float64Array;
-  /** 6N. */
-  dofCount: number;
-  /** Per period: 6N×6N added mass, row-major [kg, kg·m, kg·m²]. */
-  addedMass: Float64Array[];
-  /** Per period: 6N×6N radiation damping, row-major [N·s/m, N·s, N·m·s]. */
-  damping: Float64Array[];
-  /** Exciting forces per metre of wave amplitude, interleaved (re, im) per (period, heading, DOF) [N/m, N·m/m]. */
-  excitation: Float64Array;
-  /** 6N×6N restoring, row-major [N/m, N, N·m]. */
-  restoring: Float64Array;
+/**
+ * The constructor data of a {@link HydroDatabase} as plain typed arrays (structured-clone friendly, transferable),
+ * every optional part present (null when absent).
+ */
+export interface DatabaseData extends Pick<HydroDatabaseData, 'periods' | 'headings' | 'dofCount' | 'addedMass' | 'damping' | 'excitation' | 'restoring'> {
   /** Zero-frequency added mass, row-major, or null. */
   addedMassZeroFrequency: Float64Array | null;
   /** Infinite-frequency added mass, row-major, or null. */

@@ -10,6 +10,7 @@ import { isDataLine, parseFortranNumber, SortedKeys, textLines, WamitParseError 
 import { HydroDatabase } from '../hydro/database.js';
 import type { TransferData } from '../hydro/grid.js';
 import type { Wamit1Data } from './wamit.js';
+import { joinByPeriod } from './joinPeriods.js';
 
 /** Options of the Nemoh readers. */
 export interface NemohOptions {
@@ -206,24 +207,16 @@ export function readNemoh(files: NemohFiles, opts?: Omit<NemohOptions, 'fileName
   if (excitation.dofCount !== n) throw new WamitParseError('ExcitationForce.tec', 0, `has ${excitation.dofCount} DOFs but RadiationCoefficients.tec has ${n}; both must come from the same run.`, CODE);
   const restoring = files.hydrostatics !== undefined ? parseNemohHydrostatics(files.hydrostatics) : new Float64Array(n * n);
   if (restoring.length !== n * n) throw new WamitParseError('KH.dat', 0, `is ${Math.sqrt(restoring.length)}×${Math.sqrt(restoring.length)} but the radiation file has ${n} DOFs.`, CODE);
-  const keys = new SortedKeys(excitation.periods);
-  const kept: number[] = [];
-  for (let ip = 0; ip < radiation.periods.length; ip++) if (keys.indexOf(radiation.periods[ip]!, 1e-5) >= 0) kept.push(ip);
-  if (kept.length < radiation.periods.length) onWarning({ code: 'nemoh.period-missing', message: `ExcitationForce.tec lacks ${radiation.periods.length - kept.length} of the radiation file's frequencies; those were dropped.` });
-  if (kept.length === 0) throw new WamitParseError('ExcitationForce.tec', 0, 'shares no frequency with RadiationCoefficients.tec; both must come from the same run.', CODE);
-  const nH = excitation.headings.length;
-  const values = new Float64Array(kept.length * nH * n * 2);
-  kept.forEach((ip, k) => {
-    const from = keys.indexOf(radiation.periods[ip]!, 1e-5);
-    values.set(excitation.values.subarray(from * nH * n * 2, (from + 1) * nH * n * 2), k * nH * n * 2);
-  });
+  const joined = joinByPeriod(radiation, excitation);
+  if (joined.missing.length > 0) onWarning({ code: 'nemoh.period-missing', message: `ExcitationForce.tec lacks ${joined.missing.length} of the radiation file's frequencies; those were dropped.` });
+  if (joined.periods.length === 0) throw new WamitParseError('ExcitationForce.tec', 0, 'shares no frequency with RadiationCoefficients.tec; both must come from the same run.', CODE);
   return new HydroDatabase({
-    periods: Float64Array.from(kept, (ip) => radiation.periods[ip]!),
+    periods: joined.periods,
     headings: excitation.headings,
     dofCount: n,
-    addedMass: kept.map((ip) => radiation.addedMass[ip]!),
-    damping: kept.map((ip) => radiation.damping[ip]!),
-    excitation: values,
+    addedMass: joined.addedMass,
+    damping: joined.damping,
+    excitation: joined.excitation,
     restoring,
   });
 }

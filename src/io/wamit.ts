@@ -14,6 +14,7 @@ import { HydroDatabase, type HydroBodyInput, type MeanDriftData, type WamitForce
 import type { TransferData } from '../hydro/grid.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
 import { SortedKeys, WamitParseError } from './text.js';
+import { joinByPeriod } from './joinPeriods.js';
 import type { WamitOptions } from './wamit/options.js';
 import { parseWamit1, parseWamit3, parseWamit4 } from './wamit/coefficients.js';
 import { parseWamitDrift } from './wamit/drift.js';
@@ -102,35 +103,21 @@ export function readWamit(files: WamitFiles, opts?: ReadWamitOptions): HydroData
   let force = parsed.forces[0]!;
   if (parsed.forces.length === 2) force = sumTransfers(force, parsed.forces[1]!, `${base}.3sc`);
   const forceName = `${base}.${forceKeys.length === 2 ? '3fk' : forceKeys[0]}`;
-  const periodKeys = new SortedKeys(force.periods);
-  const kept: number[] = [];
-  const missing: number[] = [];
-  for (let ip = 0; ip < radiation.periods.length; ip++) {
-    // Files of one run may print periods with different precision: join within 1e-5.
-    const inForce = periodKeys.indexOf(radiation.periods[ip]!, 1e-5);
-    if (inForce >= 0) kept.push(ip);
-    else missing.push(radiation.periods[ip]!);
-  }
-  if (kept.length === 0) throw new WamitParseError(forceName, 0, `no period of ${base}.1 appears in this file; the two files come from different runs.`);
+  const joined = joinByPeriod(radiation, force);
+  const missing = joined.missing;
+  if (joined.periods.length === 0) throw new WamitParseError(forceName, 0, `no period of ${base}.1 appears in this file; the two files come from different runs.`);
   if (missing.length > 0) onWarning({ code: 'wamit.period-missing', message: `${forceName} has no rows for period(s) ${missing.join(', ')} s of ${base}.1; those periods were dropped.` });
-  const nH = force.headings.length;
-  const excitation = new Float64Array(kept.length * nH * n * 2);
-  kept.forEach((ip, k) => {
-    const from = periodKeys.indexOf(radiation.periods[ip]!, 1e-5);
-    excitation.set(force.values.subarray(from * nH * n * 2, (from + 1) * nH * n * 2), k * nH * n * 2);
-  });
   let forceMatrices: WamitForceMatrices | null = null;
   if (files.mmx !== undefined) forceMatrices = parseWamitMmx(files.mmx, { fileName: `${base}.mmx`, dofCount: n, onWarning, ...(opts?.rho !== undefined && { rho: opts.rho }), ...(opts?.ulen !== undefined && { ulen: opts.ulen }) });
   else if (files.frc !== undefined) forceMatrices = parseWamitFrc(files.frc, { fileName: `${base}.frc` });
-  const keptPeriods = Float64Array.from(kept, (ip) => radiation.periods[ip]!);
-  const meanDrift = readDrift(files, opts, base, keptPeriods, force.headings, n, onWarning);
+  const meanDrift = readDrift(files, opts, base, joined.periods, force.headings, n, onWarning);
   return new HydroDatabase({
-    periods: Float64Array.from(kept, (ip) => radiation.periods[ip]!),
+    periods: joined.periods,
     headings: force.headings,
     dofCount: n,
-    addedMass: kept.map((ip) => radiation.addedMass[ip]!),
-    damping: kept.map((ip) => radiation.damping[ip]!),
-    excitation,
+    addedMass: joined.addedMass,
+    damping: joined.damping,
+    excitation: joined.excitation,
     restoring: hst?.restoring ?? new Float64Array(n * n),
     addedMassZeroFrequency: radiation.addedMassZeroFrequency,
     addedMassInfiniteFrequency: radiation.addedMassInfiniteFrequency,
