@@ -1,5 +1,5 @@
 /**
- * One ramp, one origin: in a CumminsModel with drift loads, reset to t0 ≠ 0, the wave excitation and the drift
+ * The wave excitation of CumminsModel. One ramp, one origin: in a CumminsModel with drift loads, reset to t0 ≠ 0, the wave excitation and the drift
  * ramp with the same factor r(t0) of sea time (drift as r²). Until the ramp had one origin, the excitation ramped
  * from the reset time (r = 0 at t0) while the drift ramped from t = 0.
  */
@@ -13,6 +13,7 @@ import { waveRamp } from '../../src/environment/ramp.js';
 import { CumminsModel } from '../../src/motion/cummins/model.js';
 import type { CumminsModelOptions } from '../../src/motion/cummins/options.js';
 import { fitRadiationStateSpace } from '../../src/motion/radiationFit.js';
+import type { HydroWarning } from '../../src/warnings.js';
 
 const data = (ext: string): string => readFileSync(new URL(`../../data/barge/barge.${ext}`, import.meta.url), 'utf8');
 const db = readWamit({ '1': data('1'), '3': data('3'), hst: data('hst'), '8': data('8') }, { baseName: 'barge' });
@@ -50,6 +51,22 @@ describe('CumminsModel wave ramp after reset(t0 ≠ 0)', () => {
       const excitationFactor = (all[dof]! - driftOnly[dof]!) / unramped[dof]!;
       expect(recorded).toBeCloseTo(waveRamp(t0, RAMP) ** 2, 12);
       expect(Math.abs(excitationFactor / Math.sqrt(recorded) - 1), `t0 = ${t0} s`).toBeLessThan(1e-3);
+    }
+  });
+
+});
+
+describe('CumminsModel excitation off the database grid', () => {
+  it('warns once per model, at construction, when sea components lie beyond the database periods (excitation held there)', () => {
+    const sea = irregularSea(jonswapSpectrum({ hs: 3, tp: 8 }), { count: 60, seed: 5, heading: Math.PI / 6 });
+    const shortest = db.periods[0]!;
+    expect(Array.from(sea.omega).some((w) => (2 * Math.PI) / w < shortest)).toBe(true);
+    for (let k = 0; k < 2; k++) {
+      const warnings: HydroWarning[] = [];
+      const model = new CumminsModel({ database: db, mass, radiation, waves: sea, onWarning: (w) => warnings.push(w) });
+      model.advance(5);
+      expect(warnings.map((w) => w.code)).toEqual(['cummins.period-extrapolated']);
+      expect(warnings[0]!.message).toMatch(/^CumminsModel: wave period [0-9.]+ s is shorter than the table's shortest period 3 s; the excitation at that period is used \(constant extrapolation\)/);
     }
   });
 });
