@@ -220,7 +220,7 @@ export class TransferGrid {
   interpolateInto(values: ArrayLike<number>, omega: number, heading: number, out: Float64Array): Float64Array {
     if (!Number.isFinite(omega) || !Number.isFinite(heading)) throw new VesselHydroError('grid.invalid-argument', `${this.owner}: omega [rad/s] and heading [rad] must be finite, got ${omega}, ${heading}.`, { field: Number.isFinite(omega) ? 'heading' : 'omega' });
     const nH = this.headings.length;
-    const width = values.length / (this.periods.length * nH);
+    const width = (values.length / (this.periods.length * nH)) | 0; // an integer, so the indices below stay small integers
     // Frequency bracket: periods p0, p1 with weights.
     const ws = this.omegaAscending;
     const nW = ws.length;
@@ -230,10 +230,10 @@ export class TransferGrid {
     let scale = 1;
     if (omega <= ws[0]!) {
       if (this.vanishesAtZero) scale = omega > 0 ? omega / ws[0]! : 0;
-      else if (omega < ws[0]! * (1 - 1e-12)) this.warnPeriod(omega, 'long');
+      else if (!this.warnedLow && omega < ws[0]! * (1 - 1e-12)) this.warnPeriod(omega, 'long');
     } else if (omega >= ws[nW - 1]!) {
       w0 = w1 = nW - 1;
-      if (omega > ws[nW - 1]! * (1 + 1e-12)) this.warnPeriod(omega, 'short');
+      if (!this.warnedHigh && omega > ws[nW - 1]! * (1 + 1e-12)) this.warnPeriod(omega, 'short');
     } else {
       w0 = bracketIndex(ws, omega);
       w1 = w0 + 1;
@@ -243,7 +243,7 @@ export class TransferGrid {
     const hs = this.wrappedHeadings;
     const nHw = hs.length;
     const h = wrapHeading(heading);
-    if (Math.abs(heading) > 2 * TWO_PI) this.warnDegrees(heading);
+    if (!this.warnedDegrees && Math.abs(heading) > 2 * TWO_PI) this.warnDegrees(heading);
     let h0 = 0;
     let h1 = 0;
     let th = 0;
@@ -259,8 +259,8 @@ export class TransferGrid {
         gap = hs[h1]! - hs[h0]!;
         th = (h - hs[h0]!) / gap;
       }
-      if (gap > this.largestHeadingGapOk && th > 1e-12 && th < 1 - 1e-12) this.warnGap(heading, gap);
-    } else {
+      if (!this.warnedGap && gap > this.largestHeadingGapOk && th > 1e-12 && th < 1 - 1e-12) this.warnGap(heading, gap);
+    } else if (!this.warnedGap) {
       const d = Math.abs(h - hs[0]!);
       if (Math.min(d, TWO_PI - d) > 1e-9) this.warnSingleHeading(heading);
     }
