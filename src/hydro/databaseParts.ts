@@ -5,32 +5,21 @@
  * database sorted by period.
  */
 import { VesselHydroError } from '../errors.js';
-import { HydroDatabase, type HydroBodyInput, type MeanDriftData } from './database.js';
+import { HydroDatabase, type HydroBody, type HydroDatabaseData, type MeanDriftData } from './database.js';
 
-/** The constructor data of a {@link HydroDatabase} as plain typed arrays (structured-clone friendly, transferable). */
-export interface DatabaseData {
-  /** Wave periods [s], ascending. */
-  periods: Float64Array;
-  /** Wave headings β [rad]. */
-  headings: Float64Array;
-  /** 6N. */
-  dofCount: number;
-  /** Per period: 6N×6N added mass, row-major [kg, kg·m, kg·m²]. */
-  addedMass: Float64Array[];
-  /** Per period: 6N×6N radiation damping, row-major [N·s/m, N·s, N·m·s]. */
-  damping: Float64Array[];
-  /** Exciting forces per metre of wave amplitude, interleaved (re, im) per (period, heading, DOF) [N/m, N·m/m]. */
-  excitation: Float64Array;
-  /** 6N×6N restoring, row-major [N/m, N, N·m]. */
-  restoring: Float64Array;
+/**
+ * The constructor data of a {@link HydroDatabase} as plain typed arrays (structured-clone friendly, transferable),
+ * every optional part present (null when absent).
+ */
+export interface DatabaseData extends Pick<HydroDatabaseData, 'periods' | 'headings' | 'dofCount' | 'addedMass' | 'damping' | 'excitation' | 'restoring'> {
   /** Zero-frequency added mass, row-major, or null. */
   addedMassZeroFrequency: Float64Array | null;
   /** Infinite-frequency added mass, row-major, or null. */
   addedMassInfiniteFrequency: Float64Array | null;
   /** Mean drift coefficients, or null. */
   meanDrift: MeanDriftData | null;
-  /** The bodies (name, origin [m], mass matrix or null), in DOF order. */
-  bodies: HydroBodyInput[];
+  /** The bodies (names, origins, mass matrices), as `HydroDatabase.bodies`. */
+  bodies: readonly HydroBody[];
 }
 
 /** Copies the coefficients of `db` into fresh plain arrays (safe to transfer: `db` keeps its own). */
@@ -46,7 +35,7 @@ export function databaseData(db: HydroDatabase): DatabaseData {
     addedMassZeroFrequency: db.addedMassZeroFrequencyFlat ? Float64Array.from(db.addedMassZeroFrequencyFlat) : null,
     addedMassInfiniteFrequency: db.addedMassInfiniteFrequencyFlat ? Float64Array.from(db.addedMassInfiniteFrequencyFlat) : null,
     meanDrift: db.meanDriftData ? { ...db.meanDriftData, values: Float64Array.from(db.meanDriftData.values) } : null,
-    bodies: db.bodies.map((b) => ({ name: b.name, origin: [...b.origin], massMatrix: b.massMatrix ? b.massMatrix.map((row) => [...row]) : null })),
+    bodies: db.bodies.map((b) => ({ name: b.name, origin: [...b.origin], massMatrix: b.massMatrix && b.massMatrix.map((row) => [...row]) })),
   };
 }
 
@@ -72,7 +61,8 @@ export function splitInterleaved(count: number, workers: number): number[][] {
 
 /**
  * One database from parts solved on disjoint periods with the same headings and DOFs: coefficients sorted by
- * period; restoring, bodies and the ω = 0 / ∞ limits from the first part (that has them); mean drift when every part has it.
+ * period; restoring, the bodies and the ω = 0 / ∞ limits from the first part (that has them); mean drift when every
+ * part has it.
  * @throws VesselHydroError `hydro.invalid-data` when there are no parts, the parts disagree on headings or DOFs, or share a period
  */
 export function mergeByPeriod(parts: readonly DatabaseData[]): HydroDatabase {

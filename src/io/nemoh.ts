@@ -7,8 +7,10 @@
  */
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
 import { isDataLine, parseFortranNumber, SortedKeys, textLines, WamitParseError } from './text.js';
-import { HydroDatabase, type WamitTransferData } from '../hydro/database.js';
+import { HydroDatabase } from '../hydro/database.js';
+import type { TransferData } from '../hydro/grid.js';
 import type { Wamit1Data } from './wamit.js';
+import { joinByPeriod } from './joinPeriods.js';
 
 /** Options of the Nemoh readers. */
 export interface NemohOptions {
@@ -135,7 +137,7 @@ function headingOfZone(zone: Zone, fileName: string): number {
  * [N/m, N·m/m] in WAMIT's e^{+iωt} convention: X = conj(|F| e^{i arg F}) = |F| e^{−i arg F}.
  * @throws WamitParseError when a zone title has no direction, zones differ, or a row is malformed
  */
-export function parseNemohExcitation(text: string, opts?: NemohOptions): WamitTransferData {
+export function parseNemohExcitation(text: string, opts?: NemohOptions): TransferData {
   const fileName = opts?.fileName ?? 'ExcitationForce.tec';
   const zones = zonesOf(text, fileName);
   if (zones.length === 0) throw new WamitParseError(fileName, 0, 'no numeric rows found; is this a Nemoh ExcitationForce.tec file?', CODE);
@@ -192,7 +194,9 @@ export interface NemohFiles {
 
 /**
  * Assembles a {@link HydroDatabase} from Nemoh / Capytaine legacy `.tec` outputs, converted to e^{+iωt}.
- * Frequencies missing from the excitation file are dropped with a `nemoh.period-missing` warning.
+ * Frequencies missing from the excitation file are dropped with a `nemoh.period-missing` warning. The `.tec` files
+ * carry no body names, origins or masses (they are in `Nemoh.cal`): the bodies are the defaults (`body 1` … at the
+ * earth origin); give them with `db.withBodies([{ name, origin, massMatrix }, …])`.
  * @throws WamitParseError naming the file and line of the first problem
  */
 export function readNemoh(files: NemohFiles, opts?: Omit<NemohOptions, 'fileName'>): HydroDatabase {
@@ -203,24 +207,16 @@ export function readNemoh(files: NemohFiles, opts?: Omit<NemohOptions, 'fileName
   if (excitation.dofCount !== n) throw new WamitParseError('ExcitationForce.tec', 0, `has ${excitation.dofCount} DOFs but RadiationCoefficients.tec has ${n}; both must come from the same run.`, CODE);
   const restoring = files.hydrostatics !== undefined ? parseNemohHydrostatics(files.hydrostatics) : new Float64Array(n * n);
   if (restoring.length !== n * n) throw new WamitParseError('KH.dat', 0, `is ${Math.sqrt(restoring.length)}×${Math.sqrt(restoring.length)} but the radiation file has ${n} DOFs.`, CODE);
-  const keys = new SortedKeys(excitation.periods);
-  const kept: number[] = [];
-  for (let ip = 0; ip < radiation.periods.length; ip++) if (keys.indexOf(radiation.periods[ip]!, 1e-5) >= 0) kept.push(ip);
-  if (kept.length < radiation.periods.length) onWarning({ code: 'nemoh.period-missing', message: `ExcitationForce.tec lacks ${radiation.periods.length - kept.length} of the radiation file's frequencies; those were dropped.` });
-  if (kept.length === 0) throw new WamitParseError('ExcitationForce.tec', 0, 'shares no frequency with RadiationCoefficients.tec; both must come from the same run.', CODE);
-  const nH = excitation.headings.length;
-  const values = new Float64Array(kept.length * nH * n * 2);
-  kept.forEach((ip, k) => {
-    const from = keys.indexOf(radiation.periods[ip]!, 1e-5);
-    values.set(excitation.values.subarray(from * nH * n * 2, (from + 1) * nH * n * 2), k * nH * n * 2);
-  });
+  const joined = joinByPeriod(radiation, excitation);
+  if (joined.missing.length > 0) onWarning({ code: 'nemoh.period-missing', message: `ExcitationForce.tec lacks ${joined.missing.length} of the radiation file's frequencies; those were dropped.` });
+  if (joined.periods.length === 0) throw new WamitParseError('ExcitationForce.tec', 0, 'shares no frequency with RadiationCoefficients.tec; both must come from the same run.', CODE);
   return new HydroDatabase({
-    periods: Float64Array.from(kept, (ip) => radiation.periods[ip]!),
+    periods: joined.periods,
     headings: excitation.headings,
     dofCount: n,
-    addedMass: kept.map((ip) => radiation.addedMass[ip]!),
-    damping: kept.map((ip) => radiation.damping[ip]!),
-    excitation: values,
+    addedMass: joined.addedMass,
+    damping: joined.damping,
+    excitation: joined.excitation,
     restoring,
   });
 }

@@ -18,6 +18,7 @@ import { ignoreWarnings } from '../warnings.js';
 import type { CoriolisTerms } from './fossen.js';
 import type { LoadFunction } from './model.js';
 import { rotationMatrixZyx } from '../math/rotation.js';
+import { waveRamp } from '../environment/ramp.js';
 
 /**
  * One body-frame {@link LoadFunction} (for `FossenModel`'s `forces`) from several earth-frame ones — forces [N] and
@@ -96,8 +97,7 @@ export function regularWaveForces(options: RegularWaveForceOptions): LoadFunctio
     im[i] = x.im * amplitude;
   }
   return (t, _pose, _velocity, out) => {
-    let ramp = 1;
-    if (rampDuration > 0 && t < rampDuration) ramp = t <= 0 ? 0 : 0.5 * (1 - Math.cos((Math.PI * t) / rampDuration));
+    const ramp = waveRamp(t, rampDuration);
     const c = Math.cos(omega * t + phase) * ramp;
     const s = Math.sin(omega * t + phase) * ramp;
     // Re{(a + ib)(cos + i sin)} = a cos − b sin

@@ -5,14 +5,14 @@
  * run four times per step (the three later Runge–Kutta stages and f(yNext)), not nine.
  */
 import { describe, expect, it } from 'vitest';
-import { CumminsModel, fitRadiationStateSpace, irregularSea, jonswapSpectrum, type CumminsLoad } from '../../src/index.js';
+import { CumminsModel, fitRadiationStateSpace, irregularSea, jonswapSpectrum, type LoadFunction } from '../../src/index.js';
 import { cases } from './cumminsCases.js';
 
 const STEP = 0.05;
 const STEPS = 400;
 
 /** A pure nonlinear load (cubic surge and sway springs, a velocity-dependent yaw moment), counting its calls. */
-function countingLoad(): { load: CumminsLoad; calls: () => number } {
+function countingLoad(): { load: LoadFunction; calls: () => number } {
   let calls = 0;
   return {
     load: (_t, pose, velocity, out) => {
@@ -30,7 +30,7 @@ describe('CumminsModel trial steps', () => {
     it(`${memory} memory: advancing in 0.4 h + 0.6 h pieces gives the grid states of whole steps bit for bit, with 4 load calls per step`, () => {
       const { db, mass, stiffness, damping } = cases().fpso;
       const radiation = memory === 'state-space' ? fitRadiationStateSpace(db) : undefined;
-      const build = (load: CumminsLoad): CumminsModel =>
+      const build = (load: LoadFunction): CumminsModel =>
         new CumminsModel({
           database: db,
           mass,

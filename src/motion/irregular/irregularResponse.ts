@@ -2,6 +2,7 @@
  * Time histories of bodies in irregular seas by superposition of the sea's own components, so that the motions drawn
  * are those of the drawn ocean (transfer functions: `transferFunction.ts`; channels: `channels.ts`).
  */
+import { rotatePhasors } from '../../math/phasor.js';
 import type { IrregularSea } from '../../environment/irregular.js';
 import { encounterFrequencyFromWaveNumber } from '../../environment/waves.js';
 import { ClosedFormModel, placeMotionInto, resolvePlacements, type BodyPlacement } from '../model.js';
@@ -144,12 +145,7 @@ export class IrregularResponse extends ClosedFormModel {
     const delta = t - this.lastT;
     const sameStep = Math.abs(delta - this.lastDelta) <= 1e-12 * Math.abs(delta);
     if (sameStep && this.rotations < 64) {
-      for (let i = 0; i < n; i++) {
-        const c = cosBuf[i]!;
-        const s = sinBuf[i]!;
-        cosBuf[i] = c * rotCos[i]! - s * rotSin[i]!;
-        sinBuf[i] = c * rotSin[i]! + s * rotCos[i]!;
-      }
+      rotatePhasors(rotCos, rotSin, cosBuf, sinBuf);
       this.rotations++;
     } else {
       for (let i = 0; i < n; i++) {
