@@ -5,7 +5,7 @@
  * (src/twin/estimate/crossSpectrumModel.ts). Two estimates:
  * - parametric: JONSWAP(Hs, Tp, γ) × cos^{2s}(β − β₀) fitted by Levenberg–Marquardt least squares on the normalised
  *   cross-spectra (Hs² solved in closed form at every step: variable projection), from a grid of starting headings and
- *   periods, with standard errors from the Jacobian and the residuals;
+ *   periods, with standard errors from the Jacobian and the sampling covariance of the Welch estimate;
  * - non-parametric (Bayesian): cell energies of S(ω, β) on a frequency × direction grid from the same linear
  *   equations with a smoothness prior in direction and frequency, its weight chosen by minimising Akaike's Bayesian
  *   information criterion (ABIC), non-negativity enforced, and the posterior covariance for the uncertainty.
@@ -67,7 +67,7 @@ export interface SeaStateEstimateOptions {
   directional?: boolean;
 }
 
-/** Standard errors of the parametric estimate (one standard deviation, from the fit's Jacobian and residuals). */
+/** Standard errors of the parametric estimate (one standard deviation over records of a Gaussian sea, src/twin/estimate/standardErrors.ts). */
 export interface SeaStateUncertainty {
   /** σ(Hs) [m]. */ hs: number;
   /** σ(Tp) [s]. */ tp: number;
@@ -148,6 +148,8 @@ export interface SeaStateDiagnostics {
 }
 
 const TWO_PI = 2 * Math.PI;
+/** Overlap of the Welch segments (fraction of a segment). */
+const OVERLAP = 0.5;
 
 /** The cross-spectrum model of the record's Welch analysis and the bins of the fit: 1 … min(encounterMax, Nyquist). */
 function crossSpectrumModelOf(transfer: RaoTable, dofs: readonly number[], measured: CrossSpectra, dt: number, settings: EstimateSettings, options: SeaStateEstimateOptions): { model: CrossSpectrumModel; firstBin: number; lastBin: number } {
@@ -194,7 +196,7 @@ function fittedSpectrum(omega: Float64Array, hs2: number, tp: number, gamma: num
 export function estimateSeaState(record: MotionRecord, transfer: RaoTable, options: SeaStateEstimateOptions = {}): SeaStateEstimate {
   const { names, series, dt, dofs } = checkRecord(record, transfer, options);
   const settings = checkSettings(transfer, options);
-  const measured = welchCrossSpectra(series, dt, { segmentLength: options.segmentLength, window: 'hann', overlap: 0.5, detrend: 'linear' });
+  const measured = welchCrossSpectra(series, dt, { segmentLength: options.segmentLength, window: 'hann', overlap: OVERLAP, detrend: 'linear' });
   const { model, firstBin, lastBin } = crossSpectrumModelOf(transfer, dofs, measured, dt, settings, options);
   const spectra = new NormalisedSpectra(measured, model.pairs, firstBin, lastBin);
   const flat = names.findIndex((_, i) => !(spectra.peak[i]! > 0));
@@ -204,7 +206,7 @@ export function estimateSeaState(record: MotionRecord, transfer: RaoTable, optio
   fit.respond(best.x);
   const [hs2, cost] = fit.project(fit.residual);
   const modelled = Float64Array.from(fit.unit, (u, r) => (hs2 * u) / spectra.rowWeight[r]!);
-  const uncertainty = standardErrors(fit, best.x, hs2, cost);
+  const uncertainty = standardErrors(fit, best.x, hs2, Math.max(1, Math.round(measured.segmentLength * (1 - OVERLAP))));
   const tp = Math.exp(best.x[0]);
   const gamma = Math.exp(best.x[1]);
   const omega = Float64Array.from(model.omega);

@@ -1,7 +1,7 @@
 // estimateSeaState beyond the synthetic-truth table: the non-parametric (Bayesian) directional estimate, heave-only
 // data (the 180° ambiguity it cannot resolve is reported), the standard errors against the scatter over 16 seeds,
 // and bad input with its exact messages.
-import { beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { estimateSeaState } from '../../src/twin/estimate.js';
 import { synthesizeMeasurements } from '../../src/twin/synthesize.js';
 import { VesselHydroError } from '../../src/errors.js';
@@ -71,14 +71,21 @@ describe('heave alone', () => {
 describe('standard errors', () => {
   // 16 independent 20-minute records of one sea: the sample standard deviation of 16 estimates scatters by
   // 1/√(2·15) ≈ 18 % about the true one, so a factor 1.6 either way (2.6 of those) is a bound a factor-2 error fails.
+  // The standard errors are those of a Gaussian sea; the synthesised sea has components of fixed amplitudes (random
+  // phases only), whose record-to-record scatter is smaller when few components share a 2π/T-wide frequency bin (the
+  // diagonal terms of var m̂0 are missing, see hsSamplingSpread in vessels.ts): 6000 components instead of the default
+  // 1500 bring σ(Hs) of the realised Hs from 0.79 to about 0.95 of the Gaussian one (tests/twin/truth.test.ts).
   const seeds = Array.from({ length: 16 }, (_, i) => 11 * (i + 1));
   const FACTOR = 1.6;
-  let ratios: Record<'hs' | 'tp' | 'heading', { ratio: number; scatter: number; reported: number }>;
-  beforeAll(() => {
+  const COMPONENTS = 6000;
+  type Name = 'hs' | 'tp' | 'heading';
+  type Ratios = Record<Name, { ratio: number; scatter: number; reported: number }>;
+  /** Scatter of the estimates over the seeds / mean reported σ, for one sea [Hs m, Tp s, heading °, s]. */
+  const scatterRatios = ([hs, tp, hdg, s]: readonly [number, number, number, number]): Ratios => {
     const values = { hs: [] as number[], tp: [] as number[], heading: [] as number[] };
     const reported = { hs: 0, tp: 0, heading: 0 };
     for (const seed of seeds) {
-      const record = synthesizeMeasurements(table, { hs: 3, tp: 11, heading: 150 * DEG, spreading: 5, seed });
+      const record = synthesizeMeasurements(table, { hs, tp, heading: hdg * DEG, spreading: s, seed, components: COMPONENTS });
       const { heave, roll, pitch } = record.channels;
       const e = estimateSeaState({ time: record.time, channels: { heave, roll, pitch } }, table, { directional: false });
       values.hs.push(e.hs);
@@ -90,23 +97,30 @@ describe('standard errors', () => {
       const m = x.reduce((a, b) => a + b, 0) / x.length;
       return Math.sqrt(x.reduce((a, b) => a + (b - m) ** 2, 0) / (x.length - 1));
     };
-    const entry = (k: 'hs' | 'tp' | 'heading') => ({ ratio: scatter(values[k]) / reported[k], scatter: scatter(values[k]), reported: reported[k] });
-    ratios = { hs: entry('hs'), tp: entry('tp'), heading: entry('heading') };
-    report(`scatter / reported σ over ${seeds.length} seeds: Hs ${ratios.hs.ratio.toFixed(2)}, Tp ${ratios.tp.ratio.toFixed(2)}, β₀ ${ratios.heading.ratio.toFixed(2)}`);
-  }, 300_000);
-  const within = (name: 'hs' | 'tp' | 'heading'): void => {
+    const entry = (k: Name) => ({ ratio: scatter(values[k]) / reported[k], scatter: scatter(values[k]), reported: reported[k] });
+    const ratios = { hs: entry('hs'), tp: entry('tp'), heading: entry('heading') };
+    report(`Hs ${hs} m, Tp ${tp} s, β ${hdg}°, s ${s}: scatter / reported σ over ${seeds.length} seeds: Hs ${ratios.hs.ratio.toFixed(2)}, Tp ${ratios.tp.ratio.toFixed(2)}, β₀ ${ratios.heading.ratio.toFixed(2)}`);
+    return ratios;
+  };
+  const within = (ratios: Ratios, name: Name): void => {
     const { ratio, scatter, reported } = ratios[name];
     expect(ratio, `${name}: scatter ${scatter} vs reported ${reported}`).toBeGreaterThan(1 / FACTOR);
     expect(ratio, `${name}: scatter ${scatter} vs reported ${reported}`).toBeLessThan(FACTOR);
   };
-  it('the reported σ(β₀) matches the scatter of the heading estimates over 16 independent seas within a factor 1.6', () => within('heading'));
-  // Known defect of estimateSeaState (src/twin/estimate.ts): σ(Hs) and σ(Tp) are 1.9 and 3.2 times smaller than the
-  // scatter of the estimates (24 seeds; 16: the same within the bound). Marked as failing so that the suite states
-  // it; when the standard errors are fixed this turns red: drop `.fails`.
-  it.fails('the reported σ(Hs) and σ(Tp) match the scatter of the estimates over 16 independent seas within a factor 1.6 (known defect: 2–3× too small)', () => {
-    within('hs');
-    within('tp');
-  });
+  // [Hs m, Tp s, heading °, s]. The second sea (another period, heading and spreading: scatter / reported 0.72, 0.88,
+  // 0.83) takes as long as the first (about 30 s on a loaded machine), so it runs only with VH_SLOW=1.
+  const SEAS: [number, number, number, number][] = [
+    [3, 11, 150, 5],
+    ...(process.env.VH_SLOW ? [[2, 8, 60, 10] as [number, number, number, number]] : []),
+  ];
+  for (const sea of SEAS) {
+    it(`Hs ${sea[0]} m, Tp ${sea[1]} s, β ${sea[2]}°, s ${sea[3]}: the reported σ(Hs), σ(Tp) and σ(β₀) match the scatter of the estimates over 16 independent seas within a factor 1.6`, () => {
+      const ratios = scatterRatios(sea);
+      within(ratios, 'hs');
+      within(ratios, 'tp');
+      within(ratios, 'heading');
+    }, 300_000);
+  }
 });
 
 describe('bad input', () => {

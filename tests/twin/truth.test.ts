@@ -36,6 +36,7 @@ import { describe, expect, it } from 'vitest';
 import { estimateSeaState } from '../../src/twin/estimate.js';
 import { synthesizeMeasurements } from '../../src/twin/synthesize.js';
 import type { DofName, RaoTable } from '../../src/index.js';
+import { report } from '../helpers/report.js';
 import { fpsoTable, hsSamplingSpread, psvTable, realisedHs } from './vessels.js';
 
 type Case = [hs: number, tp: number, headingDeg: number, speed: number, seed: number, spreading: number];
@@ -83,6 +84,7 @@ function check(table: RaoTable, [hs, tp, headingDeg, speed, seed, spreading]: Ca
   const realised = realisedHs(record);
   const spread = hsSamplingSpread(record.truth.sea, speed, DURATION);
   const label = `${hs} m ${tp} s ${headingDeg}° ${speed} m/s: realised Hs ${realised.toFixed(2)} m (σ ${(100 * spread).toFixed(1)} %) → Hs ${estimate.hs.toFixed(2)} ± ${estimate.uncertainty.hs.toFixed(2)} m, Tp ${estimate.tp.toFixed(2)} s, heading ${(estimate.heading / DEG).toFixed(1)}°`;
+  report(label);
   outcomes.push({ label, nominal: hs, realised, estimate: estimate.hs, spread, standardError: estimate.uncertainty.hs / estimate.hs });
   // the issue's bounds, Hs against the sea state the record realised
   expect(Math.abs(estimate.hs / realised - 1), label).toBeLessThan(0.1);

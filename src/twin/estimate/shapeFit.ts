@@ -144,9 +144,10 @@ export class ShapeFit {
   }
 
   /**
-   * Sets the prior's weight from a residual cost: σ̂² of an independent datum, with N/(1.5 Q) of the N rows
-   * independent (the Q components of a bin fluctuate together and neighbouring Welch bins overlap by 1.5 bins of
-   * the Hann window, the same count as for the standard errors). No-op without a prior.
+   * Sets the prior's weight from a residual cost: σ̂² of an independent datum, with N/(1.5 Q) of the N rows taken
+   * as independent (the Q components of a bin fluctuate together and neighbouring Welch bins overlap by 1.5 bins of
+   * the Hann window). A tuned weight of the fit, not a variance: the standard errors take the sampling covariance
+   * of the Welch estimate instead (standardErrors.ts). No-op without a prior.
    */
   setPriorWeight(residualCost: number): void {
     const prior = this.bounds.gammaPrior;
