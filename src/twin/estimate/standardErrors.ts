@@ -87,26 +87,30 @@ function modelMatrices(fit: ShapeFit, model: Float64Array): { re: Float64Array; 
 /**
  * Covariance of the real components of one cross-periodogram of circular complex Gaussian Fourier coefficients
  * (Isserlis): for a = XᵢXⱼ*, b = XₖXₗ*, E[a b̄] − E a E b̄ = ΦᵢₖΦₗⱼ and E[a b] − E a E b = ΦᵢₗΦₖⱼ, whence the covariance
- * of Re/Im a with Re/Im b (Bendat & Piersol 2010, Random Data, ch. 9). Φ is the mean of bins `b1` and `b2`.
+ * of Re/Im a with Re/Im b (Bendat & Piersol 2010, Random Data, ch. 9). Φ is the mean of bins `b1` and `b2` (into
+ * the scratch `mean`).
  */
-function periodogramCovariance(fit: ShapeFit, spectra: { re: Float64Array; im: Float64Array }, b1: number, b2: number, out: Float64Array): Float64Array {
-  const { re, im } = spectra;
+function periodogramCovariance(fit: ShapeFit, spectra: { re: Float64Array; im: Float64Array }, b1: number, b2: number, mean: { re: Float64Array; im: Float64Array }, out: Float64Array): Float64Array {
   const C = fit.spectra.channelCount;
   const pairs = fit.model.pairs;
   const Q = pairs.length;
-  const at = (i: number, j: number): [number, number] => [0.5 * (re[(b1 * C + i) * C + j]! + re[(b2 * C + i) * C + j]!), 0.5 * (im[(b1 * C + i) * C + j]! + im[(b2 * C + i) * C + j]!)];
+  const { re, im } = mean;
+  for (let n = 0; n < C * C; n++) {
+    re[n] = 0.5 * (spectra.re[b1 * C * C + n]! + spectra.re[b2 * C * C + n]!);
+    im[n] = 0.5 * (spectra.im[b1 * C * C + n]! + spectra.im[b2 * C * C + n]!);
+  }
   for (let q = 0; q < Q; q++) {
     const [i, j, pa] = pairs[q]!;
     for (let q2 = 0; q2 < Q; q2++) {
       const [k, l, pb] = pairs[q2]!;
-      const [ikr, iki] = at(i, k);
-      const [ljr, lji] = at(l, j);
-      const [ilr, ili] = at(i, l);
-      const [kjr, kji] = at(k, j);
-      const Ar = ikr * ljr - iki * lji;
-      const Ai = ikr * lji + iki * ljr;
-      const Br = ilr * kjr - ili * kji;
-      const Bi = ilr * kji + ili * kjr;
+      const ik = i * C + k;
+      const lj = l * C + j;
+      const il = i * C + l;
+      const kj = k * C + j;
+      const Ar = re[ik]! * re[lj]! - im[ik]! * im[lj]!;
+      const Ai = re[ik]! * im[lj]! + im[ik]! * re[lj]!;
+      const Br = re[il]! * re[kj]! - im[il]! * im[kj]!;
+      const Bi = re[il]! * im[kj]! + im[il]! * re[kj]!;
       const aIm = pa === 'im';
       const bIm = pb === 'im';
       out[q * Q + q2] = !aIm && !bIm ? 0.5 * (Ar + Br) : aIm && bIm ? 0.5 * (Ar - Br) : aIm ? 0.5 * (Ai + Bi) : 0.5 * (Bi - Ai);
@@ -125,10 +129,12 @@ function welchRowCovariance(fit: ShapeFit, Jf: Float64Array, model: Float64Array
   const spectra = modelMatrices(fit, model);
   const u = Float64Array.from(Jf, (v, k) => v * rowWeight[Math.floor(k / P)]!);
   const g = new Float64Array(Q * Q);
+  const C = fit.spectra.channelCount;
+  const mean = { re: new Float64Array(C * C), im: new Float64Array(C * C) };
   const middle = new Float64Array(P * P);
   for (let b = 0; b < bins; b++) {
     for (let b2 = Math.max(0, b - MAX_LAG); b2 <= Math.min(bins - 1, b + MAX_LAG); b2++) {
-      periodogramCovariance(fit, spectra, b, b2, g);
+      periodogramCovariance(fit, spectra, b, b2, mean, g);
       const c = correlation[Math.abs(b2 - b)]!;
       for (let q = 0; q < Q; q++) {
         for (let q2 = 0; q2 < Q; q2++) {
