@@ -108,10 +108,10 @@ describe('standard errors', () => {
     expect(ratio, `${name}: scatter ${scatter} vs reported ${reported}`).toBeLessThan(FACTOR);
   };
   // [Hs m, Tp s, heading °, s]. The second sea (another period, heading and spreading: scatter / reported 0.72, 0.88,
-  // 0.83) takes as long as the first (about 30 s on a loaded machine), so it runs only with VH_SLOW=1.
+  // 0.83) shows the fix is not tuned to one case; each sea takes about 30 s on a loaded machine.
   const SEAS: [number, number, number, number][] = [
     [3, 11, 150, 5],
-    ...(process.env.VH_SLOW ? [[2, 8, 60, 10] as [number, number, number, number]] : []),
+    [2, 8, 60, 10],
   ];
   for (const sea of SEAS) {
     it(`Hs ${sea[0]} m, Tp ${sea[1]} s, β ${sea[2]}°, s ${sea[3]}: the reported σ(Hs), σ(Tp) and σ(β₀) match the scatter of the estimates over 16 independent seas within a factor 1.6`, () => {
