@@ -8,9 +8,9 @@ import { bench, describe } from 'vitest';
 import { readWamit } from '../src/io/wamit.js';
 import { spreadMooring } from '../src/mooring/layouts.js';
 import { MooringSystem } from '../src/mooring/system.js';
-import { bargeCoefficients } from '../src/motion/bargeCoefficients.js';
-import { FossenModel } from '../src/motion/fossen.js';
-import { bemCoefficients, combineForces, earthFrameForces, regularWaveForcesFromDatabase } from '../src/motion/fossenForces.js';
+import { bargeCoefficients } from '../src/motion/fossen/bargeCoefficients.js';
+import { FossenModel } from '../src/motion/fossen/model.js';
+import { bemCoefficients, combineForces, earthFrameForces, regularWaveForcesFromDatabase } from '../src/motion/fossen/forces.js';
 
 const lines = spreadMooring({
   lineCount: 8,

@@ -2,7 +2,7 @@
  * Motion RAO tables: complex responses per metre of wave amplitude on a period × heading grid for 6N DOFs, their
  * interpolation (lead convention of CONVENTIONS.md: x(t) = A·Re{ξ e^{iωt}} = A|ξ| cos(ωt + arg ξ), phase relative to
  * the wave crest at the earth origin). Time histories in a regular wave are the motion model
- * `RegularWaveResponse` (src/motion/regularWaveResponse.ts).
+ * `RegularWaveResponse` (src/motion/rao/regularWaveResponse.ts).
  */
 import type { Complex } from '../math/complex.js';
 import type { WarningHandler } from '../warnings.js';

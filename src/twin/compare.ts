@@ -1,11 +1,11 @@
 /**
  * The twin's comparison of measured and modelled channels and its threshold alarms. Statistics are those of the
- * irregular-sea module (src/motion/irregular/spectralStatistics.ts): spectral moments m_n = ∫ ωⁿ S(ω) dω of each channel's Welch
+ * irregular-sea module (src/motion/rao/spectralStatistics.ts): spectral moments m_n = ∫ ωⁿ S(ω) dω of each channel's Welch
  * spectrum (`momentsOfTable`) turned into RMS, zero-crossing period and most probable maximum by
  * `statisticsFromMoments` — the same numbers `responseStatistics` gives for a modelled sea state.
  */
 import type { ChannelRecord } from '../channel.js';
-import { momentsOfTable, statisticsFromMoments, type ResponseStatistics } from '../motion/irregular/spectralStatistics.js';
+import { momentsOfTable, statisticsFromMoments, type ResponseStatistics } from '../motion/rao/spectralStatistics.js';
 import { TwinError } from './errors.js';
 import { welchCrossSpectra } from './spectral.js';
 

@@ -5,7 +5,7 @@ import type { HydroWarning } from '../../src/warnings.js';
 import { DriftError, DriftLoads, meanDriftCoefficients, meanDriftLoad, slowDriftStd } from '../../src/hydro/drift.js';
 import { irregularSea, IrregularSea } from '../../src/environment/irregular.js';
 import { cos2sSpreading, jonswapSpectrum } from '../../src/environment/spectra.js';
-import { FossenModel } from '../../src/motion/fossen.js';
+import { FossenModel } from '../../src/motion/fossen/model.js';
 import { thrown } from '../helpers/thrown.js';
 
 const data = (ext: string): string => readFileSync(new URL(`../../data/barge/barge.${ext}`, import.meta.url), 'utf8');

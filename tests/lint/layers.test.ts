@@ -39,7 +39,7 @@ describe('layer rule', () => {
   const DOWNWARD: [string, string, string][] = [
     ['ship imports math and environment', 'src/ship/__layer_probe__.ts', "import { cmul } from '../math/complex.js';\nimport { waveNumber } from '../environment/waves.js';\nexport const x = [cmul, waveNumber];"],
     ['io imports ship (the reader over the spec types)', 'src/io/__layer_probe__.ts', "import { validateShipSpec } from '../ship/specValidation.js';\nexport const x = validateShipSpec;"],
-    ['three imports the core', 'src/three/__layer_probe__.ts', "import { FossenModel } from '../motion/fossen.js';\nimport { RaoTable } from '../hydro/raoTable.js';\nexport const x = [FossenModel, RaoTable];"],
+    ['three imports the core', 'src/three/__layer_probe__.ts', "import { FossenModel } from '../motion/fossen/model.js';\nimport { RaoTable } from '../hydro/raoTable.js';\nexport const x = [FossenModel, RaoTable];"],
     ['a layer imports itself and the base', 'src/mooring/__layer_probe__.ts', "import { solveCatenary } from './catenary/solution.js';\nimport { VesselHydroError } from '../errors.js';\nimport { ignoreWarnings } from '../warnings.js';\nexport const x = [solveCatenary, VesselHydroError, ignoreWarnings];"],
     ['the entries import their package', 'src/three/index.ts', "export * from '../index.js';\nexport * from './sync.js';"],
   ];

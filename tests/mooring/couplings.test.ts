@@ -4,7 +4,7 @@ import { Fender, Hawser } from '../../src/mooring/hawser.js';
 import { spreadMooring } from '../../src/mooring/layouts.js';
 import { MooringSystem } from '../../src/mooring/system.js';
 import { MooringError } from '../../src/mooring/errors.js';
-import { FossenModel } from '../../src/motion/fossen.js';
+import { FossenModel } from '../../src/motion/fossen/model.js';
 import { fenderLoadDeflection, PNEUMATIC_FENDER_CURVE, ROPE_CURVES, ropeLoadElongation } from '../../src/mooring/linkTables.js';
 import { thrown } from '../helpers/thrown.js';
 

@@ -13,7 +13,7 @@ import {
   prolateSpheroidCoefficients,
   rectangleAddedMassCoefficient,
   shipCoefficients,
-} from '../../src/motion/bargeCoefficients.js';
+} from '../../src/motion/fossen/bargeCoefficients.js';
 import { parseShipSpec } from '../../src/io/shipSpec.js';
 import { Ship } from '../../src/ship/Ship.js';
 import type { HydroWarning } from '../../src/warnings.js';

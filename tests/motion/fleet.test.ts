@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { JensenFleet, JensenInputError, JensenVessel, RegularWave, jensenMotions, type FleetVessel, type HydroWarning, type JensenHullParams } from '../../src/index.js';
-import { FLEET_POSE_STRIDE } from '../../src/motion/fleet.js';
+import { FLEET_POSE_STRIDE } from '../../src/motion/jensen/fleet.js';
 
 const base: JensenHullParams = { length: 90, beam: 16, draft: 5.2, blockCoefficient: 0.66, waterplaneCoefficient: 0.8, gmt: 1.3 };
 

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { FossenModel, FossenModelError, eulerRateMatrixZyx } from '../../src/motion/fossen.js';
+import { FossenModel, FossenModelError, eulerRateMatrixZyx } from '../../src/motion/fossen/model.js';
 import { rotationMatrixZyx } from '../../src/math/rotation.js';
-import { bargeCoefficients } from '../../src/motion/bargeCoefficients.js';
+import { bargeCoefficients } from '../../src/motion/fossen/bargeCoefficients.js';
 import { add6, freeDecay, peakMagnitudes } from './fossenHelpers.js';
 import { FREE_DECAY } from './tolerances.js';
 

@@ -8,8 +8,8 @@ import { describe, expect, it } from 'vitest';
 import { cabs, carg } from '../../src/math/complex.js';
 import { parseWamit4, readWamit } from '../../src/io/wamit.js';
 import { solveRaos } from '../../src/hydro/frequency.js';
-import { FossenModel } from '../../src/motion/fossen.js';
-import { bemCoefficients, combineForces, earthFrameForces, regularWaveForcesFromDatabase } from '../../src/motion/fossenForces.js';
+import { FossenModel } from '../../src/motion/fossen/model.js';
+import { bemCoefficients, combineForces, earthFrameForces, regularWaveForcesFromDatabase } from '../../src/motion/fossen/forces.js';
 import type { HydroWarning } from '../../src/warnings.js';
 import { peakMagnitudes, upCrossings } from './fossenHelpers.js';
 

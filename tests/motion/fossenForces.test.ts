@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { combineForces, earthFrameForces, regularWaveForces } from '../../src/motion/fossenForces.js';
+import { combineForces, earthFrameForces, regularWaveForces } from '../../src/motion/fossen/forces.js';
 import type { LoadFunction } from '../../src/motion/model.js';
 
 const constantLoad = (load: number[]): LoadFunction => (_t, _pose, _velocity, out) => {

@@ -3,8 +3,8 @@
  * exact single-mode reference (effective inertia with the unrestrained DOFs eliminated), and the free-decay
  * measurement shared by tests/motion/fossen.test.ts and the validation page (tools/docs/validation.ts).
  */
-import { FossenModel } from '../../src/motion/fossen.js';
-import type { BargeCoefficients } from '../../src/motion/bargeCoefficients.js';
+import { FossenModel } from '../../src/motion/fossen/model.js';
+import type { BargeCoefficients } from '../../src/motion/fossen/bargeCoefficients.js';
 
 /** Times of zero up-crossings of samples `x` taken every `dt` from t = 0 (linear interpolation). */
 export function upCrossings(x: ArrayLike<number>, dt: number): number[] {

@@ -10,10 +10,10 @@ import { readWamit } from '../../src/io/wamit.js';
 import { spreadMooring } from '../../src/mooring/layouts.js';
 import { MooringLine } from '../../src/mooring/line.js';
 import { MooringSystem, mooringStiffness } from '../../src/mooring/system.js';
-import { bargeCoefficients } from '../../src/motion/bargeCoefficients.js';
-import { FossenModel } from '../../src/motion/fossen.js';
+import { bargeCoefficients } from '../../src/motion/fossen/bargeCoefficients.js';
+import { FossenModel } from '../../src/motion/fossen/model.js';
 import type { LoadFunction } from '../../src/motion/model.js';
-import { bemCoefficients, combineForces, earthFrameForces, regularWaveForcesFromDatabase } from '../../src/motion/fossenForces.js';
+import { bemCoefficients, combineForces, earthFrameForces, regularWaveForcesFromDatabase } from '../../src/motion/fossen/forces.js';
 import type { HydroWarning } from '../../src/warnings.js';
 
 const lines = spreadMooring({

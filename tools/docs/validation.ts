@@ -15,7 +15,7 @@ import { blockDiagonal } from '../../src/hydro/massMatrix.js';
 import { solveCatenary } from '../../src/mooring/catenary/solution.js';
 import { Hull } from '../../src/ship/Hull.js';
 import { hullHydrostatics } from '../../src/ship/hydrostatics.js';
-import { bargeCoefficients } from '../../src/motion/bargeCoefficients.js';
+import { bargeCoefficients } from '../../src/motion/fossen/bargeCoefficients.js';
 import { jonswap } from '../../src/environment/spectra.js';
 import { freeDecay } from '../../tests/motion/fossenHelpers.js';
 import { compareRaos } from '../../tests/motion/raoComparison.js';

@@ -3,14 +3,14 @@
  * Sect. 5.3). No interaction between vessels (no shadowing). Poses of all vessels are written every frame
  * into one preallocated Float64Array; changing the wave recomputes every vessel's amplitudes.
  */
-import { defaultEnvironment } from '../environment/environment.js';
-import { encounterFrequencyFromWaveNumber, type RegularWave } from '../environment/waves.js';
-import { ignoreWarnings } from '../warnings.js';
-import { VesselHydroError } from '../errors.js';
-import { ClosedFormModel } from './model.js';
-import { JensenInputError, prepareJensenHull, type JensenHull, type JensenHullParams, type JensenOptions } from './jensen/hull.js';
-import { jensenDepthWarning, jensenResponseInto } from './jensen/motions.js';
-import { jensenPoseInto } from './jensen/vessel.js';
+import { defaultEnvironment } from '../../environment/environment.js';
+import { encounterFrequencyFromWaveNumber, type RegularWave } from '../../environment/waves.js';
+import { ignoreWarnings } from '../../warnings.js';
+import { VesselHydroError } from '../../errors.js';
+import { ClosedFormModel } from '../model.js';
+import { JensenInputError, prepareJensenHull, type JensenHull, type JensenHullParams, type JensenOptions } from './hull.js';
+import { jensenDepthWarning, jensenResponseInto } from './motions.js';
+import { jensenPoseInto } from './vessel.js';
 
 /** One vessel of a fleet: earth-frame position of its body origin at t = 0 [m], heading ψ [rad], speed [m/s], hull. */
 export interface FleetVessel {

@@ -7,9 +7,9 @@
  * Gₙ,c = Σⱼ wⱼ |ω_e|ⁿ |H_c(ω_k, β + θⱼ)|² (`transferMoments`, the spectral method of `responseStatistics`).
  * The result is plain data (typed arrays), so a Web Worker can post it to a page.
  */
-import type { Environment } from '../environment/environment.js';
-import { jonswapSpectrum, type DirectionalSpreading, type WaveSpectrum } from '../environment/spectra.js';
-import { ResponseError, type ResponseChannel } from './irregular/channels.js';
+import type { Environment } from '../../environment/environment.js';
+import { jonswapSpectrum, type DirectionalSpreading, type WaveSpectrum } from '../../environment/spectra.js';
+import { ResponseError, type ResponseChannel } from './channels.js';
 import {
   logFrequencies,
   statisticsFromMoments,
@@ -19,8 +19,8 @@ import {
   weightedMoments,
   type ResponseStatistics,
   type TransferMoments,
-} from './irregular/spectralStatistics.js';
-import type { TransferFunction } from './irregular/transferFunction.js';
+} from './spectralStatistics.js';
+import type { TransferFunction } from './transferFunction.js';
 
 /** Which statistic a limit applies to. */
 export type LimitedStatistic = 'significant' | 'significantAmplitude' | 'rms' | 'mostProbableMaximum';

@@ -3,11 +3,11 @@
  * convention of CONVENTIONS.md): each DOF moves as x_d(t) = A·Re{ξ_d e^{i(ωt + φ)}} = A|ξ_d| cos(ωt + φ + arg ξ_d)
  * about its body's placement, phase relative to the wave crest at the origin of the table's frame.
  */
-import { defaultEnvironment, type Environment } from '../environment/environment.js';
-import { waveNumber } from '../environment/waves.js';
-import { VesselHydroError } from '../errors.js';
-import type { RaoTable } from '../hydro/raoTable.js';
-import { ClosedFormModel, placeMotionInto, resolvePlacements, type BodyPlacement } from './model.js';
+import { defaultEnvironment, type Environment } from '../../environment/environment.js';
+import { waveNumber } from '../../environment/waves.js';
+import { VesselHydroError } from '../../errors.js';
+import type { RaoTable } from '../../hydro/raoTable.js';
+import { ClosedFormModel, placeMotionInto, resolvePlacements, type BodyPlacement } from '../model.js';
 
 /** A regular wave for {@link RegularWaveResponse}: ζ(0, 0, t) = amplitude·cos(ωt + phase) at the earth origin. */
 export interface RaoWave {

@@ -9,16 +9,16 @@
  * pitch 7 %, roll 2 % for B/(2T) ≥ 2 but 23 % high at B/(2T) ≈ 1.5, yaw 13–15 % and surge 20–32 % high.
  * Imported BEM coefficients (`.1`, `.hst`) are the accurate alternative (seed paper Sect. 5.4).
  */
-import type { Environment } from '../environment/environment.js';
-import { defaultEnvironment } from '../environment/environment.js';
-import type { WarningHandler } from '../warnings.js';
-import { ignoreWarnings } from '../warnings.js';
-import type { Ship } from '../ship/Ship.js';
-import type { ShipState } from '../ship/ShipState.js';
-import { midshipBodyOrigin } from '../ship/frames.js';
-import { rigidBodyMassMatrix } from '../hydro/massMatrix.js';
-import { VesselHydroError } from '../errors.js';
-import type { ReadonlyMatrix } from '../math/matrix.js';
+import type { Environment } from '../../environment/environment.js';
+import { defaultEnvironment } from '../../environment/environment.js';
+import type { WarningHandler } from '../../warnings.js';
+import { ignoreWarnings } from '../../warnings.js';
+import type { Ship } from '../../ship/Ship.js';
+import type { ShipState } from '../../ship/ShipState.js';
+import { midshipBodyOrigin } from '../../ship/frames.js';
+import { rigidBodyMassMatrix } from '../../hydro/massMatrix.js';
+import { VesselHydroError } from '../../errors.js';
+import type { ReadonlyMatrix } from '../../math/matrix.js';
 
 /** Main particulars of a box-shaped barge. */
 export interface BargeParticulars {

@@ -12,11 +12,11 @@
  * steps, each by Dormand–Prince (`src/math/ode.ts`); the pose between grid points comes from the integrator's
  * dense output, so the state at a model time never depends on how the caller split the time into `advance` calls.
  */
-import { DormandPrinceStepper } from '../math/ode.js';
-import { rotationMatrixZyx } from '../math/rotation.js';
-import { VesselHydroError } from '../errors.js';
-import type { LoadFunction, MotionModel } from './model.js';
-import type { ReadonlyMatrix } from '../math/matrix.js';
+import { DormandPrinceStepper } from '../../math/ode.js';
+import { rotationMatrixZyx } from '../../math/rotation.js';
+import { VesselHydroError } from '../../errors.js';
+import type { LoadFunction, MotionModel } from '../model.js';
+import type { ReadonlyMatrix } from '../../math/matrix.js';
 
 /** Options of a {@link FossenModel}. */
 export interface FossenModelOptions {

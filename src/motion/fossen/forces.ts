@@ -9,16 +9,16 @@
  * loads are linear-theory loads in the seakeeping frame, which coincides with the body frame to first order
  * (Fossen 2011, Sect. 5.2); they are added unrotated, like the linear restoring C η they balance.
  */
-import type { Complex } from '../math/complex.js';
-import { VesselHydroError } from '../errors.js';
-import type { ReadonlyMatrix } from '../math/matrix.js';
-import type { HydroDatabase } from '../hydro/database.js';
-import type { WarningHandler } from '../warnings.js';
-import { ignoreWarnings } from '../warnings.js';
-import type { CoriolisTerms } from './fossen.js';
-import type { LoadFunction } from './model.js';
-import { rotationMatrixZyx } from '../math/rotation.js';
-import { waveRamp } from '../environment/ramp.js';
+import type { Complex } from '../../math/complex.js';
+import { VesselHydroError } from '../../errors.js';
+import type { ReadonlyMatrix } from '../../math/matrix.js';
+import type { HydroDatabase } from '../../hydro/database.js';
+import type { WarningHandler } from '../../warnings.js';
+import { ignoreWarnings } from '../../warnings.js';
+import type { CoriolisTerms } from './model.js';
+import type { LoadFunction } from '../model.js';
+import { rotationMatrixZyx } from '../../math/rotation.js';
+import { waveRamp } from '../../environment/ramp.js';
 
 /**
  * One body-frame {@link LoadFunction} (for `FossenModel`'s `forces`) from several earth-frame ones — forces [N] and
