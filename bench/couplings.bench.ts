@@ -37,17 +37,17 @@ const drift = new DriftLoads({ database: db, sea: irregularSea(jonswapSpectrum({
 const out6 = new Float64Array(6);
 
 describe('issue 15 couplings and drift (per right-hand-side evaluation)', () => {
-  bench('CouplingLoads.loads: 16 lines, 4 table hawsers, 4 table fenders, 12 DOF', () => {
+  bench('CouplingLoads.addLoads: 16 lines, 4 table hawsers, 4 table fenders, 12 DOF', () => {
     const t = 0.0125 * step++;
     pose[0] = 2 * Math.sin(0.05 * t);
     pose[6] = 1.5 * Math.sin(0.05 * t + 1);
     pose[7] = -56 + 0.5 * Math.sin(0.1 * t);
     pose[11] = 0.01 * Math.sin(0.07 * t);
     out.fill(0);
-    couplings.loads(t, pose, velocity, out);
+    couplings.addLoads(t, pose, velocity, out);
   });
-  bench('DriftLoads.loads: Newman slow drift, 200 components', () => {
+  bench('DriftLoads.addLoads: Newman slow drift, 200 components', () => {
     out6.fill(0);
-    drift.loads(0.0125 * step++, out6, out6, out6);
+    drift.addLoads(0.0125 * step++, out6, out6, out6);
   });
 });

@@ -149,7 +149,7 @@ export function buildOperation(c: OperationCase, s: OperationSettings): Operatio
     externalDamping,
     memory: s.memory,
     waves: sea,
-    loads: s.drift && c.ships ? [links.coupling.loads, driftLoads(c.ships, sea).loads] : [links.coupling.loads],
+    loads: s.drift && c.ships ? [links.coupling.addLoads, driftLoads(c.ships, sea).loads] : [links.coupling.addLoads],
     rampDuration: RAMP,
     timeStep: s.timeStep,
     ...(s.memory === 'state-space' ? { radiation: (c.radiation ??= shipsRadiation(c)) } : {}),

@@ -24,7 +24,7 @@ export interface OperationLinks {
   fenders: Fender[];
   hawserLayouts: HawserLayout[];
   fenderLayouts: FenderLayout[];
-  /** All of them as the time-domain loads (`coupling.loads`) with their recorded tensions. */
+  /** All of them as the time-domain loads (`coupling.addLoads`) with their recorded tensions. */
   coupling: CouplingLoads;
 }
 

@@ -132,7 +132,7 @@ export class LivePlot {
     this.sinceDraw = 0;
     const rec = this.recorder;
     if (!rec) return;
-    this.count = rec.copyInto(this.time, this.channelIndex, this.values);
+    this.count = rec.copyInto(this.channelIndex, this.time, this.values);
     // Show the last windowSeconds only.
     const tEnd = this.count > 0 ? this.time[this.count - 1]! : 0;
     let start = 0;

@@ -154,7 +154,7 @@ export class DriftLoads {
   }
 
   /** Adds the drift loads at time `t` [s] into `out` (6N); `pose` and `velocity` are not used (mean position). */
-  readonly loads = (t: number, _pose: ArrayLike<number>, _velocity: ArrayLike<number>, out: Float64Array | number[]): void => {
+  readonly addLoads = (t: number, _pose: ArrayLike<number>, _velocity: ArrayLike<number>, out: Float64Array | number[]): void => {
     this.evaluate(t);
     for (let j = 0; j < this.active.length; j++) {
       const k = this.active[j]!;

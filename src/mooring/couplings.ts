@@ -1,7 +1,7 @@
 /**
  * The nonlinear couplings of a multibody time-domain run in one place: hawsers and fenders between any two bodies
  * (or a body and the earth) and each body's quasi-static catenary mooring, evaluated at the current 6N poses
- * inside the equations of motion. {@link CouplingLoads.loads} has the shape of a time-domain `loads` callback
+ * inside the equations of motion. {@link CouplingLoads.addLoads} has the shape of a time-domain `loads` callback
  * (`CumminsModel`), adds earth-axis forces and moments about each body origin, and allocates nothing; the current
  * tensions, fender loads and broken-line flags stay readable for recording ({@link CouplingLoads.channels},
  * {@link CouplingLoads.sample}).
@@ -134,7 +134,7 @@ export class CouplingLoads {
    * `t` and `velocity` are not used). A line whose tension exceeds its breaking load breaks at that evaluation and
    * carries nothing afterwards. Allocates nothing.
    */
-  readonly loads = (_t: number, pose: ArrayLike<number>, _velocity: ArrayLike<number>, out: Float64Array | number[]): void => {
+  readonly addLoads = (_t: number, pose: ArrayLike<number>, _velocity: ArrayLike<number>, out: Float64Array | number[]): void => {
     this.evaluate(pose, out);
   };
 

@@ -97,10 +97,11 @@ export class ProcessRecorder<C extends Channel = Channel> implements Sink {
   }
 
   /**
-   * Writes the held samples in chronological order: times into `outTime` and channel `channel[k]` into
+   * Writes the held samples in chronological order: times into `outTime` and channel `channels[k]` into
    * `outSeries[k]` (each at least `length` long). Returns the number of samples written. Allocates nothing.
+   * (Two outputs, so both come last, after the input, in the order time, series: the out-parameter rule.)
    */
-  copyInto(outTime: Float64Array | number[], channels: readonly number[], outSeries: readonly (Float64Array | number[])[]): number {
+  copyInto(channels: readonly number[], outTime: Float64Array | number[], outSeries: readonly (Float64Array | number[])[]): number {
     const n = this.channels.length;
     const start = (this.head - this.count + this.capacity) % this.capacity;
     for (let i = 0; i < this.count; i++) {

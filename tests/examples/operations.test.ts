@@ -47,7 +47,7 @@ describe('operations layout', () => {
 describe('operations couplings at rest', () => {
   const links = buildLinks(spread.lines, all);
   const loads = new Float64Array(12);
-  links.coupling.loads(0, REST_POSES, new Float64Array(12), loads);
+  links.coupling.addLoads(0, REST_POSES, new Float64Array(12), loads);
 
   it('carries the laid-out pretension in every hawser and precompression in every fender', () => {
     links.hawsers.forEach((h, i) => expect(links.coupling.hawserTensions[i]).toBeCloseTo(links.hawserLayouts[i]!.pretension, 3));
@@ -61,7 +61,7 @@ describe('operations couplings at rest', () => {
     // Without the fenders the hawsers pull the Suezmax towards the FPSO (+y) with about 0.6 MN.
     const pull = buildLinks(spread.lines, { mooring: false, hawsers: true, fenders: false });
     const only = new Float64Array(12);
-    pull.coupling.loads(0, REST_POSES, new Float64Array(12), only);
+    pull.coupling.addLoads(0, REST_POSES, new Float64Array(12), only);
     expect(only[7]).toBeGreaterThan(5e5);
     expect(Math.abs(loads[7]!)).toBeLessThan(1e-6 * only[7]!);
   });

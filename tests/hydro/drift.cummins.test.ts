@@ -29,7 +29,7 @@ const radiation = fitRadiationStateSpace(db, { tolerance: 0.15 });
 const spectrum = jonswapSpectrum({ hs: 3, tp: 8 });
 
 function run(loads: DriftLoads, duration: number, skip: number): { mean: number[]; surgeStd: number } {
-  const model = new CumminsModel({ database: db, mass, externalStiffness: diag(k), externalDamping: diag(b), radiation, loads: [loads.loads], timeStep: 0.25 });
+  const model = new CumminsModel({ database: db, mass, externalStiffness: diag(k), externalDamping: diag(b), radiation, loads: [loads.addLoads], timeStep: 0.25 });
   const sum = new Array<number>(6).fill(0);
   let square = 0;
   let count = 0;

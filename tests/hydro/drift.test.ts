@@ -28,7 +28,7 @@ function fossenSurge(loads: DriftLoads, duration: number, skip: number): { mean:
     coriolis: 'none',
     fixedStep: 2,
     forces: (t, pose, velocity, out) => {
-      loads.loads(t, pose, velocity, out);
+      loads.addLoads(t, pose, velocity, out);
       out[1] = 0;
       out[5] = 0; // surge only
     },
@@ -143,7 +143,7 @@ describe('DriftLoads', () => {
     const d = Array.from({ length: sea.count }, (_, i) => meanDriftCoefficients(db, sea.omega[i]!, sea.direction[i]!));
     for (const t of [150, 433.3, 1000]) {
       const out = new Float64Array(6);
-      loads.loads(t, out, out, out);
+      loads.addLoads(t, out, out, out);
       for (const dof of [0, 1, 5]) {
         let sum = 0;
         for (let i = 0; i < sea.count; i++) {

@@ -1,5 +1,5 @@
 // The out-parameter rule (docs/STYLE.md, project note to rule 13): a parameter named `out` is the last one, only
-// an optional `offset` may follow it. Checked over every function, method, constructor and function type in src/
+// an optional `offset` may follow it (several outputs, `outTime`, `outSeries` …, all come after the inputs). Checked over every function, method, constructor and function type in src/
 // with the TypeScript parser, so a new breach fails here with its file, line and signature.
 import { describe, expect, it } from 'vitest';
 import { readFileSync, readdirSync, statSync } from 'node:fs';
@@ -25,9 +25,11 @@ export function outParameterBreaches(fileName: string, text: string): string[] {
   const visit = (node: ts.Node): void => {
     if (ts.isFunctionLike(node)) {
       const names = node.parameters.map((p) => p.name.getText(source));
-      const at = names.indexOf('out');
+      // `out`, or `outTime`, `outSeries` … where a method fills several arrays: all of them after the inputs.
+      const isOut = (name: string): boolean => /^out([A-Z]\w*)?$/.test(name);
+      const at = names.findIndex(isOut);
       if (at >= 0) {
-        const after = names.slice(at + 1);
+        const after = names.slice(at + 1).filter((name) => !isOut(name));
         if (after.length > 1 || (after.length === 1 && after[0] !== 'offset')) {
           const line = source.getLineAndCharacterOfPosition(node.getStart(source)).line + 1;
           const name = node.name ? node.name.getText(source) : '(anonymous)';
@@ -48,9 +50,11 @@ describe('out-parameter rule', () => {
       'class A { middle(pose: number[], out: number[], body = 0): number[] { return out; } }',
       'export function good(x: number, out: Float64Array, offset = 0): Float64Array { return out; }',
       'export type Load = (t: number, out: Float64Array) => void;',
+      'export function two(channels: number[], outTime: number[], outSeries: number[][]): number { return 0; }',
+      'export function early(outTime: number[], channels: number[], outSeries: number[][]): number { return 0; }',
     ].join('\n');
     const found = outParameterBreaches('probe.ts', probe);
-    expect(found).toEqual(['probe.ts:1 bad(out, x)', 'probe.ts:2 middle(pose, out, body)']);
+    expect(found).toEqual(['probe.ts:1 bad(out, x)', 'probe.ts:2 middle(pose, out, body)', 'probe.ts:6 early(outTime, channels, outSeries)']);
   });
 
   it('holds over src/', () => {

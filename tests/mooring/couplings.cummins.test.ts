@@ -75,7 +75,7 @@ describe('couplings in CumminsModel', () => {
       memory: 'convolution',
       timeStep: 0.01,
       loads: [(t, pose, velocity, out) => {
-        couplings.loads(t, pose, velocity, out);
+        couplings.addLoads(t, pose, velocity, out);
         smallest = Math.min(smallest, couplings.hawserTensions[0]!);
       }],
       initialState: { pose: [0, 0, 0, 0, 0, 0], velocity: [v, 0, 0, 0, 0, 0] },
@@ -131,7 +131,7 @@ describe('couplings in CumminsModel', () => {
       externalDamping: diag(Array.from({ length: 12 }, (_, i) => (i % 6 < 3 ? 2e5 : 1e8))),
       externalStiffness: diag(Array.from({ length: 12 }, (_, i) => (i % 6 === 5 || i % 6 < 2 ? 0.02 * Math.abs(linear[i]![i]!) : 0))),
       loads: [(t, pose, velocity, out) => {
-        couplings.loads(t, pose, velocity, out);
+        couplings.addLoads(t, pose, velocity, out);
         for (const h of couplings.hawserTensions) worstHawser = Math.min(worstHawser, h);
         for (const f of couplings.fenderLoads) worstFender = Math.max(worstFender, f);
       }],

@@ -47,7 +47,7 @@ describe('CouplingLoads', () => {
     const pose = [...placement];
     pose[0] = 3; pose[5] = 0.01; pose[7] = 60 - 1.5; pose[11] = -0.02; pose[1] = -2;
     const out = new Float64Array(12).fill(1);
-    couplings.loads(0, pose, new Float64Array(12), out);
+    couplings.addLoads(0, pose, new Float64Array(12), out);
     // Independent sum: each element on its own.
     const expected = new Array<number>(12).fill(1);
     for (const link of [...hawsers, ...fenders]) link.addLoads(pose, expected);
@@ -92,7 +92,7 @@ describe('CouplingLoads', () => {
     pose.splice(0, 6, 2, -1.5, 0.3, 0.03, -0.02, 0.05);
     pose.splice(6, 6, -1, 58.7, -0.2, -0.04, 0.015, -0.03);
     const out = new Float64Array(12);
-    couplings.loads(0, pose, new Float64Array(12), out);
+    couplings.addLoads(0, pose, new Float64Array(12), out);
     const expected = new Float64Array(12);
     for (const link of [...hawsers, ...fenders]) link.addLoads(pose, expected);
     const tensions = [...hawsers, ...fenders].map((l) => l.tension);
@@ -110,7 +110,7 @@ describe('CouplingLoads', () => {
     const k = couplings.stiffness(pose);
     const f = (p: number[]) => {
       const out = new Float64Array(12);
-      couplings.loads(0, p, p, out);
+      couplings.addLoads(0, p, p, out);
       return out;
     };
     let scale = 0;
@@ -162,7 +162,7 @@ describe('CouplingLoads', () => {
     expect(Array.from(couplings.lineBroken)).toEqual([1, 0, 0, 0]);
     expect(couplings.lineTensions[0]).toBe(0);
     const out = new Float64Array(12);
-    couplings.loads(0, placement, placement, out);
+    couplings.addLoads(0, placement, placement, out);
     // The remaining three lines at rest pull the body towards NE's opposite side: net force away from NE (−x −y).
     expect(out[0]).toBeLessThan(-0.1 * atRest);
     expect(out[1]).toBeLessThan(-0.1 * atRest);
@@ -192,7 +192,7 @@ describe('nonlinear couplings in a time-domain run (FossenModel, one body in sur
     const couplings = couplingLoads({ bodyCount: 1, links: [hawser] });
     let minTension = Infinity;
     const model = freeMass(m, v, (t, pose, velocity, out) => {
-      couplings.loads(t, pose, velocity, out);
+      couplings.addLoads(t, pose, velocity, out);
       minTension = Math.min(minTension, couplings.hawserTensions[0]!);
     });
     let peak = 0;
@@ -234,7 +234,7 @@ describe('nonlinear couplings in a time-domain run (FossenModel, one body in sur
     expect(peak).toBeGreaterThan(table.tension[2]!);
     const hawser = new Hawser({ bodyA: -1, bodyB: 0, pointA: [-60, 0, 0], pointB: [0, 0, 0], loadElongation: table, freeLength: 61 });
     const couplings = couplingLoads({ bodyCount: 1, links: [hawser] });
-    const model = freeMass(m, v, couplings.loads);
+    const model = freeMass(m, v, couplings.addLoads);
     let maxTension = 0;
     for (let step = 0; step < 4000; step++) {
       model.advance(0.01);
@@ -261,7 +261,7 @@ describe('nonlinear couplings in a time-domain run (FossenModel, one body in sur
       restoring: diag([0, 0, 1e7, 1e9, 1e9, 0]),
       coriolis: 'none',
       forces: (t, pose, velocity, out) => {
-        couplings.loads(t, pose, velocity, out);
+        couplings.addLoads(t, pose, velocity, out);
         out[1] = out[1]! + 6e5 * Math.sin(0.3 * t);
         worstHawser = Math.min(worstHawser, couplings.hawserTensions[0]!);
         worstFender = Math.max(worstFender, couplings.fenderLoads[0]!);

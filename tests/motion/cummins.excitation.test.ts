@@ -28,7 +28,7 @@ describe('CumminsModel wave ramp after reset(t0 ≠ 0)', () => {
     const drift = new DriftLoads({ database: db, sea, model: 'mean', rampDuration: RAMP });
     let driftFactor = NaN;
     const spy = (t: number, pose: Float64Array, velocity: Float64Array, out: Float64Array): void => {
-      drift.loads(t, pose, velocity, out);
+      drift.addLoads(t, pose, velocity, out);
       if (Number.isNaN(driftFactor)) driftFactor = drift.current[0]! / drift.mean[0]!;
     };
     const base: CumminsModelOptions = { database: db, mass, radiation, timeStep: STEP };
@@ -44,7 +44,7 @@ describe('CumminsModel wave ramp after reset(t0 ≠ 0)', () => {
       // minus that of the drift alone, and its ratio to the unramped response is the excitation's ramp factor.
       const all = oneStep({ waves: sea, rampDuration: RAMP, loads: [spy] }, t0);
       const recorded = driftFactor;
-      const driftOnly = oneStep({ loads: [drift.loads] }, t0);
+      const driftOnly = oneStep({ loads: [drift.addLoads] }, t0);
       const unramped = oneStep({ waves: sea }, t0);
       let dof = 0;
       for (let d = 1; d < 6; d++) if (Math.abs(unramped[d]!) > Math.abs(unramped[dof]!)) dof = d;

@@ -11,7 +11,7 @@ describe('ProcessRecorder', () => {
     expect(rec.lastTime).toBe(3);
     const t = new Float64Array(4);
     const b = new Float64Array(4);
-    expect(rec.copyInto(t, [1], [b])).toBe(4);
+    expect(rec.copyInto([1], t, [b])).toBe(4);
     expect(Array.from(t)).toEqual([1.5, 2, 2.5, 3]);
     expect(Array.from(b)).toEqual([-3, -4, -5, -6]);
     expect(() => rec.time(4)).toThrow('ProcessRecorder: sample 4 out of range 0..3');
