@@ -140,12 +140,12 @@ export type { ShipWeight, XYZ } from './ship/weight.js';
 
 // --- hydrodynamic data: databases, transfer grids, RAO tables, DOF names, the coupled frequency-domain solve, drift ---
 export {
+  type ForceMatrices,
   type HydroBody,
   type HydroBodyInput,
   HydroDatabase,
   type HydroDatabaseData,
   type MeanDriftData,
-  type WamitForceMatrices,
 } from './hydro/database.js';
 export {
   databaseData,
@@ -276,6 +276,7 @@ export {
   type WamitDriftData,
   type WamitFiles,
   type WamitFirstColumn,
+  type WamitForceMatrices,
   type WamitHstData,
   type WamitOptions,
 } from './io/wamit.js';

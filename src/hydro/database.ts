@@ -9,27 +9,14 @@ import { VesselHydroError } from '../errors.js';
 import { TransferGrid, type AxisLookupOptions, type TransferData } from './grid.js';
 import { resolveDof, type DofKey } from './dofs.js';
 
-/** Mass and external force matrices of one body from a WAMIT `.frc` or `.mmx` file (dimensional, 6×6, SI). */
-export interface WamitForceMatrices {
-  /** Rigid-body (or external) mass matrix [kg, kg·m, kg·m²], or null when the file does not give one. */
+/** Mass and external force matrices of the bodies (dimensional, 6N×6N, SI), as a reader found them. */
+export interface ForceMatrices {
+  /** Rigid-body (or external) mass matrix [kg, kg·m, kg·m²], or null when the source does not give one. */
   mass: Matrix | null;
   /** External damping matrix Bᴱ [N·s/m …], or null. */
   externalDamping: Matrix | null;
   /** External stiffness matrix Cᴱ [N/m …], or null. */
   externalStiffness: Matrix | null;
-  /** `.frc` alternative 1 only: vertical centre of gravity VCG [m] relative to the body origin. */
-  vcg?: number;
-  /** `.frc` alternative 1 only: the radii of gyration matrix XPRDCT [m] (3×3). */
-  radiiOfGyration?: Matrix;
-  /**
-   * `.frc` alternative 1 only: VCG and XPRDCT of every body when the file lists several (VCG(1), XPRDCT(1),
-   * VCG(2), XPRDCT(2) …, as WEC-Sim's multibody examples do); the first entry equals `vcg` / `radiiOfGyration`.
-   */
-  bodies?: { vcg: number; radiiOfGyration: Matrix }[];
-  /** `.frc` alternative 2 only: centre of gravity (XCG, YCG, ZCG) [m] as given. */
-  centreOfGravity?: [number, number, number];
-  /** `.frc` alternative 2 only: the water density RHO [kg/m³] as given. */
-  rho?: number;
 }
 
 /**
@@ -128,7 +115,7 @@ export interface HydroDatabaseData {
   /** Infinite-frequency added mass, row-major, or null. */
   addedMassInfiniteFrequency?: Float64Array | null;
   /** Mass and external matrices of a `.frc` / `.mmx`, or null. */
-  forceMatrices?: WamitForceMatrices | null;
+  forceMatrices?: ForceMatrices | null;
   /** Motion RAOs that came with the data (a WAMIT `.4`), or null. */
   motionRaos?: TransferData | null;
   /** Mean drift coefficients, or null. */
@@ -161,7 +148,7 @@ export class HydroDatabase extends TransferGrid {
    */
   readonly addedMassInfiniteFrequencyFlat: Float64Array | null;
   /** Mass and external matrices found in `.frc` / `.mmx`, if any were given. */
-  readonly forceMatrices: WamitForceMatrices | null;
+  readonly forceMatrices: ForceMatrices | null;
   /** Motion RAOs of the `.4` file when one was given (e.g. for `raoTableFromWamit4`), else null. */
   readonly motionRaos: TransferData | null;
   /** Mean drift coefficients when present (see {@link meanDriftLoads}), else null. */

@@ -10,7 +10,7 @@
  * into a HydroDatabase (`readWamit`) and re-exports them.
  */
 import type { Matrix } from '../math/matrix.js';
-import { HydroDatabase, type HydroBodyInput, type MeanDriftData, type WamitForceMatrices } from '../hydro/database.js';
+import { HydroDatabase, type HydroBodyInput, type MeanDriftData } from '../hydro/database.js';
 import type { TransferData } from '../hydro/grid.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
 import { SortedKeys, WamitParseError } from './text.js';
@@ -18,12 +18,12 @@ import { joinByPeriod } from './joinPeriods.js';
 import type { WamitOptions } from './wamit/options.js';
 import { parseWamit1, parseWamit3, parseWamit4 } from './wamit/coefficients.js';
 import { parseWamitDrift } from './wamit/drift.js';
-import { parseWamitFrc, parseWamitHst, parseWamitMmx } from './wamit/matrices.js';
+import { parseWamitFrc, parseWamitHst, parseWamitMmx, type WamitForceMatrices } from './wamit/matrices.js';
 
 export type { WamitFirstColumn, WamitOptions } from './wamit/options.js';
 export { parseWamit1, parseWamit2, parseWamit3, parseWamit4, type Wamit1Data, type Wamit3Data, type Wamit4Data } from './wamit/coefficients.js';
 export { parseWamitDrift, type WamitDriftData } from './wamit/drift.js';
-export { parseWamitFrc, parseWamitHst, parseWamitMmx, type WamitHstData } from './wamit/matrices.js';
+export { parseWamitFrc, parseWamitHst, parseWamitMmx, type WamitForceMatrices, type WamitHstData } from './wamit/matrices.js';
 
 /** The texts of a WAMIT run, keyed by file extension (without the dot). */
 export interface WamitFiles {

@@ -3,9 +3,27 @@
  * (WAMIT User Manual v7, ch. 4.1, 4.3, 4.9).
  */
 import { defaultEnvironment } from '../../environment/environment.js';
-import { type WamitForceMatrices } from '../../hydro/database.js';
+import type { ForceMatrices } from '../../hydro/database.js';
+import type { Matrix } from '../../math/matrix.js';
 import { parseFortranNumber, scanRows, textLines, WamitParseError } from '../text.js';
 import { dofCountOf, isRotation, resolve, type WamitOptions } from './options.js';
+
+/** Mass and external force matrices of one body from a WAMIT `.frc` or `.mmx` file (dimensional, 6×6, SI). */
+export interface WamitForceMatrices extends ForceMatrices {
+  /** `.frc` alternative 1 only: vertical centre of gravity VCG [m] relative to the body origin. */
+  vcg?: number;
+  /** `.frc` alternative 1 only: the radii of gyration matrix XPRDCT [m] (3×3). */
+  radiiOfGyration?: Matrix;
+  /**
+   * `.frc` alternative 1 only: VCG and XPRDCT of every body when the file lists several (VCG(1), XPRDCT(1),
+   * VCG(2), XPRDCT(2) …, as WEC-Sim's multibody examples do); the first entry equals `vcg` / `radiiOfGyration`.
+   */
+  bodies?: { vcg: number; radiiOfGyration: Matrix }[];
+  /** `.frc` alternative 2 only: centre of gravity (XCG, YCG, ZCG) [m] as given. */
+  centreOfGravity?: [number, number, number];
+  /** `.frc` alternative 2 only: the water density RHO [kg/m³] as given. */
+  rho?: number;
+}
 
 /** Dimensional restoring of a `.hst` file. */
 export interface WamitHstData {
