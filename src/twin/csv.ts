@@ -115,78 +115,107 @@ class WarningLimiter {
  *   `twin.csv-number`, `twin.csv-order` or `twin.csv-duplicate`, naming the file, the line and the column
  */
 export function readMeasurementCsv(text: string, options: MeasurementCsvOptions = {}): MeasurementRecord {
-  const fileName = options.fileName ?? 'measurement CSV';
-  const warnings = new WarningLimiter(options.onWarning ?? ignoreWarnings, options.maxWarningsPerKind ?? 10, fileName);
-  const gapTolerance = options.gapTolerance ?? DEFAULT_GAP_TOLERANCE;
-  let lineNumber = 0;
+  return new CsvRecordReader(text, options).read();
+}
+
+/** One pass over the lines of a measurement CSV: the header, then the sample rows, then the gap check. */
+class CsvRecordReader {
+  private readonly fileName: string;
+  private readonly warnings: WarningLimiter;
+  private readonly gapTolerance: number;
+  private readonly lines: string[];
+  private lineNumber = 0;
+  private header: CsvCell[] | undefined;
+  private headerLine = 0;
+  private readonly channels: MeasurementChannel[] = [];
+  /** Cell index of each kept channel. */
+  private readonly keep: number[] = [];
+  private timeScale = 1;
+  private readonly time: number[] = [];
+  private readonly columns: number[][] = [];
+  private readonly rowLines: number[] = [];
+
+  constructor(text: string, private readonly options: MeasurementCsvOptions) {
+    this.fileName = options.fileName ?? 'measurement CSV';
+    this.warnings = new WarningLimiter(options.onWarning ?? ignoreWarnings, options.maxWarningsPerKind ?? 10, this.fileName);
+    this.gapTolerance = options.gapTolerance ?? DEFAULT_GAP_TOLERANCE;
+    this.lines = text.split(/\r\n|\n|\r/);
+    if (this.lines.length > 0 && this.lines[0]!.charCodeAt(0) === 0xfeff) this.lines[0] = this.lines[0]!.slice(1);
+  }
+
   /** Refuses the file at the current line with `twin.<what>`. */
-  const fail = (what: string, reason: string, column?: number): never => {
-    throw TwinError.inFile(what, fileName, lineNumber, reason, column);
+  private readonly fail = (what: string, reason: string, column?: number): never => {
+    throw TwinError.inFile(what, this.fileName, this.lineNumber, reason, column);
   };
-  const lines = text.split(/\r\n|\n|\r/);
-  if (lines.length > 0 && lines[0]!.charCodeAt(0) === 0xfeff) lines[0] = lines[0]!.slice(1);
 
-  let header: CsvCell[] | undefined;
-  let headerLine = 0;
-  const channels: MeasurementChannel[] = [];
-  const keep: number[] = []; // cell index of each kept channel
-  let timeScale = 1;
-  const time: number[] = [];
-  const columns: number[][] = [];
-  const rowLines: number[] = [];
+  read(): MeasurementRecord {
+    const { lines, fail, time } = this;
+    for (let index = 0; index < lines.length; index++) {
+      this.lineNumber = index + 1;
+      const raw = lines[index]!;
+      const trimmed = raw.trim();
+      if (trimmed === '' || trimmed.startsWith('#')) continue;
+      const cells = splitCsvLine(raw);
+      if (!cells) fail('csv-quote', 'a quoted cell is not closed; close the quote (write "" for a quote inside a quoted cell).', raw.indexOf('"') + 1);
+      if (!this.header) this.readHeader(cells!);
+      else this.readRow(cells!, index);
+    }
+    this.lineNumber = 0;
+    if (!this.header) fail('csv-empty', "no header line; the first line must name the columns, e.g. 'time [s],psv.heave [m],psv.roll [deg]'.");
+    if (time.length === 0) fail('csv-empty', `the header (line ${this.headerLine}) is followed by no sample row.`);
+    const nominalStep = this.options.nominalStep ?? medianStep(time);
+    this.warnGaps(nominalStep);
+    this.warnings.finish();
+    return new MeasurementRecord({
+      time: Float64Array.from(time),
+      channels: this.channels,
+      values: this.columns.map((c) => Float64Array.from(c)),
+      nominalStep,
+      gapTolerance: this.gapTolerance,
+      source: this.fileName,
+    });
+  }
 
-  for (let index = 0; index < lines.length; index++) {
-    lineNumber = index + 1;
-    const raw = lines[index]!;
-    const trimmed = raw.trim();
-    if (trimmed === '' || trimmed.startsWith('#')) continue;
-    const cells = splitCsvLine(raw);
-    if (!cells) fail('csv-quote', 'a quoted cell is not closed; close the quote (write "" for a quote inside a quoted cell).', raw.indexOf('"') + 1);
-    if (!header) {
-      header = cells!;
-      headerLine = lineNumber;
-      timeScale = timeFactor(header[0]!, fail);
-      const seen = new Map<string, number>();
-      for (let k = 1; k < header.length; k++) {
-        const cell = header[k]!;
-        const { name, unit } = splitHeaderCell(cell.text);
-        const previous = seen.get(name);
-        if (previous !== undefined) fail('duplicate-channel', `channel '${name}' appears twice (columns ${previous} and ${k + 1}); each channel may appear once.`, cell.column);
-        seen.set(name, k + 1);
-        const channel = classifyChannel(name, unit);
-        if (channel instanceof ChannelProblem) {
-          if (channel.code === 'twin.unknown-channel' && options.unknownChannels === 'ignore') {
-            warnings.warn('twin.unknown-channel', `${fileName}, line ${lineNumber}, column ${cell.column}: ${channel.reason} The column is skipped.`);
-            continue;
-          }
-          fail(channel.code.slice('twin.'.length), `column ${k + 1}: ${channel.reason}`, cell.column); // ChannelProblem codes are `twin.<what>`
+  /** The header line: the time column's unit, then each channel (kept, or skipped with a warning). */
+  private readHeader(header: CsvCell[]): void {
+    const { fail, channels } = this;
+    this.header = header;
+    this.headerLine = this.lineNumber;
+    this.timeScale = timeFactor(header[0]!, fail);
+    const seen = new Map<string, number>();
+    for (let k = 1; k < header.length; k++) {
+      const cell = header[k]!;
+      const { name, unit } = splitHeaderCell(cell.text);
+      const previous = seen.get(name);
+      if (previous !== undefined) fail('duplicate-channel', `channel '${name}' appears twice (columns ${previous} and ${k + 1}); each channel may appear once.`, cell.column);
+      seen.set(name, k + 1);
+      const channel = classifyChannel(name, unit);
+      if (channel instanceof ChannelProblem) {
+        if (channel.code === 'twin.unknown-channel' && this.options.unknownChannels === 'ignore') {
+          this.warnings.warn('twin.unknown-channel', `${this.fileName}, line ${this.lineNumber}, column ${cell.column}: ${channel.reason} The column is skipped.`);
+          continue;
         }
-        channels.push(channel as MeasurementChannel);
-        keep.push(k);
+        fail(channel.code.slice('twin.'.length), `column ${k + 1}: ${channel.reason}`, cell.column); // ChannelProblem codes are `twin.<what>`
       }
-      columns.push(...channels.map(() => []));
-      continue;
+      channels.push(channel as MeasurementChannel);
+      this.keep.push(k);
     }
-    const row = cells!;
+    this.columns.push(...channels.map(() => []));
+  }
+
+  /** One sample row (line `index + 1`): appended, or dropped as a repeat of the previous sample. */
+  private readRow(row: CsvCell[], index: number): void {
+    const { fail, channels, time, columns, rowLines } = this;
+    const header = this.header!;
     if (row.length !== header.length) {
-      const isLast = lines.slice(index + 1).every((l) => l.trim() === '' || l.trim().startsWith('#'));
+      const isLast = this.lines.slice(index + 1).every((l) => l.trim() === '' || l.trim().startsWith('#'));
       const truncated = isLast && row.length < header.length ? ' The file looks truncated; export it again or delete the incomplete row.' : ' Check the separator (a comma) and that no row is split or merged.';
-      fail('csv-columns', `found ${row.length} cells, expected ${header.length} as in the header on line ${headerLine}.${truncated}`);
+      fail('csv-columns', `found ${row.length} cells, expected ${header.length} as in the header on line ${this.headerLine}.${truncated}`);
     }
-    const value = (k: number, what: string): number => {
-      const cell = row[k]!;
-      const t = cell.text;
-      if (t === '' || /^[+-]?(?:nan|inf|infinity)$/i.test(t)) {
-        warnings.warn('twin.missing-value', `${fileName}, line ${lineNumber}, column ${cell.column} (${what}): ${t === '' ? 'empty cell' : `'${t}'`}, kept as a missing value; the record is split into segments around it, nothing is interpolated.`);
-        return NaN;
-      }
-      if (!isNumberToken(t)) fail('csv-number', `column ${k + 1} (${what}) is '${t}', not a number.`, cell.column);
-      return parseFortranNumber(t);
-    };
     const t = row[0]!.text;
     if (!isNumberToken(t)) fail('csv-number', `the time (column 1) is '${t}', not a number; every sample needs its time.`, row[0]!.column);
-    const sampleTime = parseFortranNumber(t) * timeScale;
-    const values = keep.map((k, c) => value(k, channels[c]!.name) * channels[c]!.factor);
+    const sampleTime = parseFortranNumber(t) * this.timeScale;
+    const values = this.keep.map((k, c) => this.cellValue(row[k]!, k, channels[c]!.name) * channels[c]!.factor);
     const last = time.length - 1;
     if (last >= 0 && sampleTime <= time[last]!) {
       const here = `${fmtTime(sampleTime)}`;
@@ -195,32 +224,35 @@ export function readMeasurementCsv(text: string, options: MeasurementCsvOptions 
       }
       const same = values.every((v, c) => Object.is(v, columns[c]![last]) || v === columns[c]![last]);
       if (!same) fail('csv-duplicate', `a second sample at ${here} s (the first is on line ${rowLines[last]}) with different values; remove one of them.`, row[0]!.column);
-      warnings.warn('twin.duplicate-sample', `${fileName}, line ${lineNumber}: repeats the sample at ${here} s of line ${rowLines[last]}; the copy is dropped.`);
-      continue;
+      this.warnings.warn('twin.duplicate-sample', `${this.fileName}, line ${this.lineNumber}: repeats the sample at ${here} s of line ${rowLines[last]}; the copy is dropped.`);
+      return;
     }
     time.push(sampleTime);
-    rowLines.push(lineNumber);
+    rowLines.push(this.lineNumber);
     values.forEach((v, c) => columns[c]!.push(v));
   }
-  lineNumber = 0;
-  if (!header) fail('csv-empty', "no header line; the first line must name the columns, e.g. 'time [s],psv.heave [m],psv.roll [deg]'.");
-  if (time.length === 0) fail('csv-empty', `the header (line ${headerLine}) is followed by no sample row.`);
-  const nominalStep = options.nominalStep ?? medianStep(time);
-  for (let i = 1; i < time.length; i++) {
-    const dt = time[i]! - time[i - 1]!;
-    if (dt > gapTolerance * nominalStep) {
-      warnings.warn('twin.gap', `${fileName}, line ${rowLines[i]}: gap of ${fmtTime(dt)} s after ${fmtTime(time[i - 1]!)} s (line ${rowLines[i - 1]}), ${(dt / nominalStep).toFixed(1)} × the nominal step ${fmtTime(nominalStep)} s; the record is split into segments there, nothing is interpolated.`);
+
+  /** The value of the cell in column k + 1 (channel `what`), in the file's unit; NaN, with a warning, when missing. */
+  private cellValue(cell: CsvCell, k: number, what: string): number {
+    const t = cell.text;
+    if (t === '' || /^[+-]?(?:nan|inf|infinity)$/i.test(t)) {
+      this.warnings.warn('twin.missing-value', `${this.fileName}, line ${this.lineNumber}, column ${cell.column} (${what}): ${t === '' ? 'empty cell' : `'${t}'`}, kept as a missing value; the record is split into segments around it, nothing is interpolated.`);
+      return NaN;
+    }
+    if (!isNumberToken(t)) this.fail('csv-number', `column ${k + 1} (${what}) is '${t}', not a number.`, cell.column);
+    return parseFortranNumber(t);
+  }
+
+  /** Warns of every step longer than `gapTolerance × nominalStep` [s]. */
+  private warnGaps(nominalStep: number): void {
+    const { time, rowLines } = this;
+    for (let i = 1; i < time.length; i++) {
+      const dt = time[i]! - time[i - 1]!;
+      if (dt > this.gapTolerance * nominalStep) {
+        this.warnings.warn('twin.gap', `${this.fileName}, line ${rowLines[i]}: gap of ${fmtTime(dt)} s after ${fmtTime(time[i - 1]!)} s (line ${rowLines[i - 1]}), ${(dt / nominalStep).toFixed(1)} × the nominal step ${fmtTime(nominalStep)} s; the record is split into segments there, nothing is interpolated.`);
+      }
     }
   }
-  warnings.finish();
-  return new MeasurementRecord({
-    time: Float64Array.from(time),
-    channels,
-    values: columns.map((c) => Float64Array.from(c)),
-    nominalStep,
-    gapTolerance,
-    source: fileName,
-  });
 }
 
 /** A time [s] with up to 6 significant digits and no trailing zeros. */
