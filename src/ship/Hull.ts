@@ -105,6 +105,8 @@ export class Hull {
   private readonly scratchRow: Float64Array;
   private readonly scratchCell = { v: 0, mx: 0, mz: 0, side: 0 };
   private readonly cuts = new Float64Array(6);
+  /** Scratch: the running waterplane integrals (see `WP_AREA` …). */
+  private readonly waterplaneSums = new Float64Array(WP_SUM_COUNT);
   private ivIndex = 0;
   private ivMu = 0;
   private readonly spec: HullSpec;
@@ -366,99 +368,26 @@ export class Hull {
   waterplane(z: number, bounds: WaterplaneBounds = {}): WaterplaneProperties {
     const row = this.waterline(z, this.scratchRow);
     const xs = this.stationX;
-    const nSt = this.stationCount;
     const minX = bounds.minX ?? -Infinity;
     const maxX = bounds.maxX ?? Infinity;
     const minY = bounds.minY ?? -Infinity;
     const maxY = bounds.maxY ?? Infinity;
-    let area = 0;
-    let sx = 0;
-    let sy = 0;
-    let sxx = 0;
-    let syy = 0;
-    let xMin = Infinity;
-    let xMax = -Infinity;
-    let bMax = 0;
+    const sums = this.waterplaneSums;
+    sums.fill(0);
+    sums[WP_X_MIN] = Infinity;
+    sums[WP_X_MAX] = -Infinity;
     const cuts = this.cuts;
-    for (let j = 0; j < nSt - 1; j++) {
+    for (let j = 0; j < this.stationCount - 1; j++) {
       const xa = Math.max(xs[j]!, minX);
       const xb = Math.min(xs[j + 1]!, maxX);
       if (!(xb > xa)) continue;
       const x0 = xs[j]!;
-      const dxs = xs[j + 1]! - x0;
       const b0 = row[j]!;
-      const slope = (row[j + 1]! - b0) / dxs;
-      // Break points where b(x) crosses ±maxY or ±minY: the clipped width min(b, maxY) − max(−b, minY), floored
-      // at 0, has its kinks there (insertion-sorted into the preallocated `cuts`).
-      let nCuts = 0;
-      cuts[nCuts++] = xa;
-      if (slope !== 0) {
-        for (let c = 0; c < 4; c++) {
-          const level = c === 0 ? maxY : c === 1 ? -minY : c === 2 ? minY : -maxY;
-          if (!Number.isFinite(level)) continue;
-          const xc = x0 + (level - b0) / slope;
-          if (!(xc > xa && xc < xb)) continue;
-          let k = nCuts++;
-          while (k > 1 && cuts[k - 1]! > xc) {
-            cuts[k] = cuts[k - 1]!;
-            k--;
-          }
-          cuts[k] = xc;
-        }
-      }
-      cuts[nCuts++] = xb;
-      for (let k = 0; k < nCuts - 1; k++) {
-        const p = cuts[k]!;
-        const q = cuts[k + 1]!;
-        const h = q - p;
-        if (!(h > 0)) continue;
-        // Simpson on [p, q] of w, x·w, (u² − l²)/2, (u³ − l³)/3 and x²·w.
-        let aw = 0;
-        let ax = 0;
-        let ay = 0;
-        let axx = 0;
-        let ayy = 0;
-        for (let s = 0; s < 3; s++) {
-          const x = p + 0.5 * s * h;
-          const ws = s === 1 ? 4 : 1;
-          const b = b0 + slope * (x - x0);
-          const upper = Math.min(b, maxY);
-          const lower = Math.max(-b, minY);
-          const width = upper > lower ? upper - lower : 0;
-          const u = width > 0 ? upper : 0;
-          const l = width > 0 ? lower : 0;
-          aw += ws * width;
-          ax += ws * x * width;
-          ay += (ws * (u * u - l * l)) / 2;
-          axx += ws * x * x * width;
-          ayy += (ws * (u * u * u - l * l * l)) / 3;
-          if (width > 0) bMax = Math.max(bMax, u, -l);
-        }
-        const f = h / 6;
-        if (aw * f > 0) {
-          xMin = Math.min(xMin, p);
-          xMax = Math.max(xMax, q);
-        }
-        area += aw * f;
-        sx += ax * f;
-        sy += ay * f;
-        sxx += axx * f;
-        syy += ayy * f;
-      }
+      const slope = (row[j + 1]! - b0) / (xs[j + 1]! - x0);
+      const nCuts = clippedBreakPoints(xa, xb, x0, b0, slope, minY, maxY, cuts);
+      for (let k = 0; k < nCuts - 1; k++) addSimpsonStrip(cuts[k]!, cuts[k + 1]!, x0, b0, slope, minY, maxY, sums);
     }
-    const xc = area > 0 ? sx / area : NaN;
-    const yc = area > 0 ? sy / area : NaN;
-    return {
-      z,
-      area,
-      xc,
-      yc,
-      ixx: area > 0 ? syy - area * yc * yc : 0,
-      iyy: area > 0 ? sxx - area * xc * xc : 0,
-      minX: area > 0 ? xMin : NaN,
-      maxX: area > 0 ? xMax : NaN,
-      maxHalfBreadth: bMax,
-    };
+    return waterplaneFromSums(z, sums);
   }
 
   /**
@@ -563,4 +492,101 @@ function resolveTable(table: (number | null)[][], zs: Float64Array, nSt: number,
     }
   }
   return out;
+}
+
+/** Slots of the running waterplane integrals: area, first and second moments, x extent, widest half-breadth. */
+const WP_AREA = 0;
+const WP_SX = 1;
+const WP_SY = 2;
+const WP_SXX = 3;
+const WP_SYY = 4;
+const WP_X_MIN = 5;
+const WP_X_MAX = 6;
+const WP_B_MAX = 7;
+const WP_SUM_COUNT = 8;
+
+/**
+ * Break points [m] of [xa, xb] where the half-breadth b(x) = b0 + slope·(x − x0) crosses ±maxY or ±minY: the clipped
+ * width min(b, maxY) − max(−b, minY), floored at 0, has its kinks there. Written sorted into `out` (room for 6),
+ * from xa to xb; returns their count.
+ */
+function clippedBreakPoints(xa: number, xb: number, x0: number, b0: number, slope: number, minY: number, maxY: number, out: Float64Array): number {
+  let nCuts = 0;
+  out[nCuts++] = xa;
+  if (slope !== 0) {
+    for (let c = 0; c < 4; c++) {
+      const level = c === 0 ? maxY : c === 1 ? -minY : c === 2 ? minY : -maxY;
+      if (!Number.isFinite(level)) continue;
+      const xc = x0 + (level - b0) / slope;
+      if (!(xc > xa && xc < xb)) continue;
+      let k = nCuts++;
+      while (k > 1 && out[k - 1]! > xc) {
+        out[k] = out[k - 1]!;
+        k--;
+      }
+      out[k] = xc;
+    }
+  }
+  out[nCuts++] = xb;
+  return nCuts;
+}
+
+/**
+ * Adds to the running integrals `sums` (slots `WP_…`) the strip [p, q] of the clipped waterplane, whose half-breadth
+ * is linear there: Simpson on [p, q] of w, x·w, (u² − l²)/2, (u³ − l³)/3 and x²·w (exact for these cubics).
+ */
+function addSimpsonStrip(p: number, q: number, x0: number, b0: number, slope: number, minY: number, maxY: number, sums: Float64Array): void {
+  const h = q - p;
+  if (!(h > 0)) return;
+  let aw = 0;
+  let ax = 0;
+  let ay = 0;
+  let axx = 0;
+  let ayy = 0;
+  let bMax = sums[WP_B_MAX]!;
+  for (let s = 0; s < 3; s++) {
+    const x = p + 0.5 * s * h;
+    const ws = s === 1 ? 4 : 1;
+    const b = b0 + slope * (x - x0);
+    const upper = Math.min(b, maxY);
+    const lower = Math.max(-b, minY);
+    const width = upper > lower ? upper - lower : 0;
+    const u = width > 0 ? upper : 0;
+    const l = width > 0 ? lower : 0;
+    aw += ws * width;
+    ax += ws * x * width;
+    ay += (ws * (u * u - l * l)) / 2;
+    axx += ws * x * x * width;
+    ayy += (ws * (u * u * u - l * l * l)) / 3;
+    if (width > 0) bMax = Math.max(bMax, u, -l);
+  }
+  sums[WP_B_MAX] = bMax;
+  const f = h / 6;
+  if (aw * f > 0) {
+    sums[WP_X_MIN] = Math.min(sums[WP_X_MIN]!, p);
+    sums[WP_X_MAX] = Math.max(sums[WP_X_MAX]!, q);
+  }
+  sums[WP_AREA] += aw * f;
+  sums[WP_SX] += ax * f;
+  sums[WP_SY] += ay * f;
+  sums[WP_SXX] += axx * f;
+  sums[WP_SYY] += ayy * f;
+}
+
+/** The waterplane properties at height z [m] from its integrals `sums` (slots `WP_…`). */
+function waterplaneFromSums(z: number, sums: Float64Array): WaterplaneProperties {
+  const area = sums[WP_AREA]!;
+  const xc = area > 0 ? sums[WP_SX]! / area : NaN;
+  const yc = area > 0 ? sums[WP_SY]! / area : NaN;
+  return {
+    z,
+    area,
+    xc,
+    yc,
+    ixx: area > 0 ? sums[WP_SYY]! - area * yc * yc : 0,
+    iyy: area > 0 ? sums[WP_SXX]! - area * xc * xc : 0,
+    minX: area > 0 ? sums[WP_X_MIN]! : NaN,
+    maxX: area > 0 ? sums[WP_X_MAX]! : NaN,
+    maxHalfBreadth: sums[WP_B_MAX]!,
+  };
 }
