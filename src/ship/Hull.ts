@@ -105,8 +105,8 @@ export class Hull {
   private readonly scratchRow: Float64Array;
   private readonly scratchCell = { v: 0, mx: 0, mz: 0, side: 0 };
   private readonly cuts = new Float64Array(6);
-  /** Scratch: the running waterplane integrals (see `WP_AREA` …). */
-  private readonly waterplaneSums = new Float64Array(WP_SUM_COUNT);
+  /** Scratch: the running waterplane integrals. */
+  private readonly waterplaneSums: WaterplaneSums = { area: 0, sx: 0, sy: 0, sxx: 0, syy: 0, xMin: 0, xMax: 0, bMax: 0 };
   private ivIndex = 0;
   private ivMu = 0;
   private readonly spec: HullSpec;
@@ -373,9 +373,14 @@ export class Hull {
     const minY = bounds.minY ?? -Infinity;
     const maxY = bounds.maxY ?? Infinity;
     const sums = this.waterplaneSums;
-    sums.fill(0);
-    sums[WP_X_MIN] = Infinity;
-    sums[WP_X_MAX] = -Infinity;
+    sums.area = 0;
+    sums.sx = 0;
+    sums.sy = 0;
+    sums.sxx = 0;
+    sums.syy = 0;
+    sums.xMin = Infinity;
+    sums.xMax = -Infinity;
+    sums.bMax = 0;
     const cuts = this.cuts;
     for (let j = 0; j < this.stationCount - 1; j++) {
       const xa = Math.max(xs[j]!, minX);
@@ -494,16 +499,20 @@ function resolveTable(table: (number | null)[][], zs: Float64Array, nSt: number,
   return out;
 }
 
-/** Slots of the running waterplane integrals: area, first and second moments, x extent, widest half-breadth. */
-const WP_AREA = 0;
-const WP_SX = 1;
-const WP_SY = 2;
-const WP_SXX = 3;
-const WP_SYY = 4;
-const WP_X_MIN = 5;
-const WP_X_MAX = 6;
-const WP_B_MAX = 7;
-const WP_SUM_COUNT = 8;
+/**
+ * Running integrals of a waterplane: area [m²], first moments Σx·w, Σ(u² − l²)/2 [m³], second moments Σx²·w,
+ * Σ(u³ − l³)/3 [m⁴], the x extent of the non-empty strips [m] and the widest half-breadth [m].
+ */
+interface WaterplaneSums {
+  area: number;
+  sx: number;
+  sy: number;
+  sxx: number;
+  syy: number;
+  xMin: number;
+  xMax: number;
+  bMax: number;
+}
 
 /**
  * Break points [m] of [xa, xb] where the half-breadth b(x) = b0 + slope·(x − x0) crosses ±maxY or ±minY: the clipped
@@ -532,10 +541,10 @@ function clippedBreakPoints(xa: number, xb: number, x0: number, b0: number, slop
 }
 
 /**
- * Adds to the running integrals `sums` (slots `WP_…`) the strip [p, q] of the clipped waterplane, whose half-breadth
+ * Adds to the running integrals `sums` the strip [p, q] of the clipped waterplane, whose half-breadth
  * is linear there: Simpson on [p, q] of w, x·w, (u² − l²)/2, (u³ − l³)/3 and x²·w (exact for these cubics).
  */
-function addSimpsonStrip(p: number, q: number, x0: number, b0: number, slope: number, minY: number, maxY: number, sums: Float64Array): void {
+function addSimpsonStrip(p: number, q: number, x0: number, b0: number, slope: number, minY: number, maxY: number, sums: WaterplaneSums): void {
   const h = q - p;
   if (!(h > 0)) return;
   let aw = 0;
@@ -543,7 +552,7 @@ function addSimpsonStrip(p: number, q: number, x0: number, b0: number, slope: nu
   let ay = 0;
   let axx = 0;
   let ayy = 0;
-  let bMax = sums[WP_B_MAX]!;
+  let bMax = sums.bMax;
   for (let s = 0; s < 3; s++) {
     const x = p + 0.5 * s * h;
     const ws = s === 1 ? 4 : 1;
@@ -560,33 +569,33 @@ function addSimpsonStrip(p: number, q: number, x0: number, b0: number, slope: nu
     ayy += (ws * (u * u * u - l * l * l)) / 3;
     if (width > 0) bMax = Math.max(bMax, u, -l);
   }
-  sums[WP_B_MAX] = bMax;
+  sums.bMax = bMax;
   const f = h / 6;
   if (aw * f > 0) {
-    sums[WP_X_MIN] = Math.min(sums[WP_X_MIN]!, p);
-    sums[WP_X_MAX] = Math.max(sums[WP_X_MAX]!, q);
+    sums.xMin = Math.min(sums.xMin, p);
+    sums.xMax = Math.max(sums.xMax, q);
   }
-  sums[WP_AREA] += aw * f;
-  sums[WP_SX] += ax * f;
-  sums[WP_SY] += ay * f;
-  sums[WP_SXX] += axx * f;
-  sums[WP_SYY] += ayy * f;
+  sums.area += aw * f;
+  sums.sx += ax * f;
+  sums.sy += ay * f;
+  sums.sxx += axx * f;
+  sums.syy += ayy * f;
 }
 
-/** The waterplane properties at height z [m] from its integrals `sums` (slots `WP_…`). */
-function waterplaneFromSums(z: number, sums: Float64Array): WaterplaneProperties {
-  const area = sums[WP_AREA]!;
-  const xc = area > 0 ? sums[WP_SX]! / area : NaN;
-  const yc = area > 0 ? sums[WP_SY]! / area : NaN;
+/** The waterplane properties at height z [m] from its integrals `sums`. */
+function waterplaneFromSums(z: number, sums: WaterplaneSums): WaterplaneProperties {
+  const area = sums.area;
+  const xc = area > 0 ? sums.sx / area : NaN;
+  const yc = area > 0 ? sums.sy / area : NaN;
   return {
     z,
     area,
     xc,
     yc,
-    ixx: area > 0 ? sums[WP_SYY]! - area * yc * yc : 0,
-    iyy: area > 0 ? sums[WP_SXX]! - area * xc * xc : 0,
-    minX: area > 0 ? sums[WP_X_MIN]! : NaN,
-    maxX: area > 0 ? sums[WP_X_MAX]! : NaN,
-    maxHalfBreadth: sums[WP_B_MAX]!,
+    ixx: area > 0 ? sums.syy - area * yc * yc : 0,
+    iyy: area > 0 ? sums.sxx - area * xc * xc : 0,
+    minX: area > 0 ? sums.xMin : NaN,
+    maxX: area > 0 ? sums.xMax : NaN,
+    maxHalfBreadth: sums.bMax,
   };
 }
