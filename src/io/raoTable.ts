@@ -13,7 +13,7 @@
  * DOFs are 1-based indices 1..6N (body n owns 6n−5..6n) or the names surge, sway, heave, roll, pitch, yaw
  * (optionally with a body number: `heave2`). Translations are in m per m of wave amplitude.
  */
-import { isDataLine, parseFortranNumber, SortedKeys, textLines, WamitParseError, type ParseErrorDetail } from './text.js';
+import { isDataLine, parseFortranNumber, SortedKeys, textLines, WamitParseError, type ParseErrorDetail, type TextLine } from './text.js';
 import type { TransferData } from '../hydro/grid.js';
 import { dofFromName, isRotationalDof } from '../hydro/dofs.js';
 
@@ -54,6 +54,19 @@ export interface RaoTableParseOptions {
   fileName?: string;
 }
 
+/** One data row as written in the file (file units, 1-based DOF) and its line number. */
+interface RaoRow {
+  line: number;
+  period: number;
+  heading: number;
+  dof: number;
+  amplitude: number;
+  phase: number;
+}
+
+/** Refuses the file at a line (0: the whole file), optionally at a 1-based column. */
+type Fail = (lineNumber: number, reason: string, column?: number) => never;
+
 /**
  * Parses a plain RAO table (format above) into interleaved complex RAOs on ascending periods and headings [rad],
  * translations in m/m and rotations in rad/m, phases as e^{+iωt} leads. Missing rows are zero.
@@ -63,8 +76,8 @@ export function parseRaoTable(text: string, opts?: RaoTableParseOptions): PlainR
   const fileName = opts?.fileName ?? 'RAO table';
   const lines = textLines(text);
   const units: Partial<RaoTableUnits> = {};
-  const rows: { line: number; period: number; heading: number; dof: number; amplitude: number; phase: number }[] = [];
-  const fail = (lineNumber: number, reason: string, column?: number): never => {
+  const rows: RaoRow[] = [];
+  const fail: Fail = (lineNumber, reason, column) => {
     const detail: ParseErrorDetail = { code: 'rao-table.parse' };
     if (column !== undefined) detail.column = column;
     throw new WamitParseError(fileName, lineNumber, reason, detail);
@@ -72,56 +85,75 @@ export function parseRaoTable(text: string, opts?: RaoTableParseOptions): PlainR
   let started = false;
   for (let index = 0; index < lines.length; index++) {
     const line = lines[index]!;
-    const lineNumber = line.line;
-    const trimmed = line.text;
-    if (trimmed.startsWith('#')) {
-      const match = /^#\s*([A-Za-z]+)\s*:\s*(.*)$/.exec(trimmed);
-      const choices = match ? UNIT_CHOICES[match[1]!.toLowerCase()] : undefined;
-      if (!match || !choices) continue; // a comment
-      const words = match[2]!.replace(/\(.*$/, '').trim().split(/[\s,]+/).filter((w) => w !== '');
-      for (const choice of choices) {
-        const word = words.find((w) => choice.values.some((v) => v.toLowerCase() === w.toLowerCase()));
-        if (word === undefined) fail(lineNumber, `header '${match[1]}' must name one of ${choice.values.join(', ')}; found '${match[2]!.trim()}'.`);
-        (units as Record<string, string>)[choice.key] = choice.values.find((v) => v.toLowerCase() === word!.toLowerCase())!;
-      }
+    if (line.text.startsWith('#')) {
+      readUnitHeader(line, units, fail);
       continue;
     }
     // Column titles may precede the table; inside it every line that is not a `#` comment is a data row.
     if (!started && !isDataLine(line)) continue;
     started = true;
-    const { tokens } = line;
-    if (tokens.length !== 5) {
-      const truncated = index === lines.length - 1 && tokens.length < 5;
-      fail(lineNumber, truncated
-        ? `the last row has ${tokens.length} columns, expected 5 (period heading dof amplitude phase): the file looks truncated; export it again or delete the incomplete row.`
-        : `found ${tokens.length} columns, expected 5 (period heading dof amplitude phase).`);
-    }
-    const numbers: number[] = [];
-    const names = ['period', 'heading', 'dof', 'amplitude', 'phase'];
-    for (let column = 0; column < 5; column++) {
-      const token = tokens[column]!;
-      let value = parseFortranNumber(token);
-      if (column === 2) {
-        const named = dofFromName(token);
-        if (named !== undefined) value = named + 1;
-        if (!(Number.isInteger(value) && value >= 1)) fail(lineNumber, `column 3 (dof) is '${token}'; give a DOF index 1..6N or a name surge, sway, heave, roll, pitch, yaw (with a body number, e.g. heave2).`, line.columns[column]);
-      }
-      if (!Number.isFinite(value)) fail(lineNumber, `column ${column + 1} (${names[column]}) is '${token}', not a finite number.`, line.columns[column]);
-      numbers.push(value);
-    }
-    const [period, heading, dof, amplitude, phase] = numbers as [number, number, number, number, number];
-    if (!(period > 0)) fail(lineNumber, `column 1 (period) is ${period}; it must be positive.`, line.columns[0]);
-    if (amplitude < 0) fail(lineNumber, `column 4 (amplitude) is ${amplitude}; amplitudes are non-negative (put the sign into the phase).`, line.columns[3]);
-    rows.push({ line: lineNumber, period, heading, dof, amplitude, phase });
+    rows.push(readDataRow(line, index === lines.length - 1, fail));
   }
+  const resolved = resolvedUnits(units, fail);
+  if (rows.length === 0) fail(0, 'no data rows (period heading dof amplitude phase) found.');
+  return { ...raoGrid(rows, resolved, fail), units: resolved };
+}
+
+/** A `# key: unit …` header line into `units`; other `#` lines are comments. */
+function readUnitHeader(line: TextLine, units: Partial<RaoTableUnits>, fail: Fail): void {
+  const match = /^#\s*([A-Za-z]+)\s*:\s*(.*)$/.exec(line.text);
+  const choices = match ? UNIT_CHOICES[match[1]!.toLowerCase()] : undefined;
+  if (!match || !choices) return; // a comment
+  const words = match[2]!.replace(/\(.*$/, '').trim().split(/[\s,]+/).filter((w) => w !== '');
+  for (const choice of choices) {
+    const word = words.find((w) => choice.values.some((v) => v.toLowerCase() === w.toLowerCase()));
+    if (word === undefined) fail(line.line, `header '${match[1]}' must name one of ${choice.values.join(', ')}; found '${match[2]!.trim()}'.`);
+    (units as Record<string, string>)[choice.key] = choice.values.find((v) => v.toLowerCase() === word!.toLowerCase())!;
+  }
+}
+
+/** One data row `period heading dof amplitude phase`, checked; `isLast` marks the file's last line (truncation). */
+function readDataRow(line: TextLine, isLast: boolean, fail: Fail): RaoRow {
+  const lineNumber = line.line;
+  const { tokens } = line;
+  if (tokens.length !== 5) {
+    const truncated = isLast && tokens.length < 5;
+    fail(lineNumber, truncated
+      ? `the last row has ${tokens.length} columns, expected 5 (period heading dof amplitude phase): the file looks truncated; export it again or delete the incomplete row.`
+      : `found ${tokens.length} columns, expected 5 (period heading dof amplitude phase).`);
+  }
+  const numbers: number[] = [];
+  const names = ['period', 'heading', 'dof', 'amplitude', 'phase'];
+  for (let column = 0; column < 5; column++) {
+    const token = tokens[column]!;
+    let value = parseFortranNumber(token);
+    if (column === 2) {
+      const named = dofFromName(token);
+      if (named !== undefined) value = named + 1;
+      if (!(Number.isInteger(value) && value >= 1)) fail(lineNumber, `column 3 (dof) is '${token}'; give a DOF index 1..6N or a name surge, sway, heave, roll, pitch, yaw (with a body number, e.g. heave2).`, line.columns[column]);
+    }
+    if (!Number.isFinite(value)) fail(lineNumber, `column ${column + 1} (${names[column]}) is '${token}', not a finite number.`, line.columns[column]);
+    numbers.push(value);
+  }
+  const [period, heading, dof, amplitude, phase] = numbers as [number, number, number, number, number];
+  if (!(period > 0)) fail(lineNumber, `column 1 (period) is ${period}; it must be positive.`, line.columns[0]);
+  if (amplitude < 0) fail(lineNumber, `column 4 (amplitude) is ${amplitude}; amplitudes are non-negative (put the sign into the phase).`, line.columns[3]);
+  return { line: lineNumber, period, heading, dof, amplitude, phase };
+}
+
+/** The declared units, refusing a file that omits the heading, phase or rotation unit (the period defaults to s). */
+function resolvedUnits(units: Partial<RaoTableUnits>, fail: Fail): RaoTableUnits {
   for (const key of ['heading', 'phase', 'rotation'] as const) {
     if (units[key] === undefined) {
       const example = { heading: '# heading: deg', phase: '# phase: deg lead', rotation: '# rotation: deg/m' }[key];
       fail(0, `the header does not state the ${key} unit; add a line such as '${example}' before the data.`);
     }
   }
-  if (rows.length === 0) fail(0, 'no data rows (period heading dof amplitude phase) found.');
-  const resolved: RaoTableUnits = { period: units.period ?? 's', heading: units.heading!, phase: units.phase!, phaseSense: units.phaseSense!, rotation: units.rotation! };
+  return { period: units.period ?? 's', heading: units.heading!, phase: units.phase!, phaseSense: units.phaseSense!, rotation: units.rotation! };
+}
+
+/** The rows in SI on the grid of their periods [s] and headings [rad]; a (period, heading, DOF) given twice is refused. */
+function raoGrid(rows: RaoRow[], resolved: RaoTableUnits, fail: Fail): TransferData {
   const toPeriod = (value: number): number => (resolved.period === 's' ? value : resolved.period === 'rad/s' ? (2 * Math.PI) / value : 1 / value);
   const angle = (value: number, unit: 'deg' | 'rad'): number => (unit === 'deg' ? (value * Math.PI) / 180 : value);
   const periodKeys = new SortedKeys(rows.map((row) => toPeriod(row.period)));
@@ -143,7 +175,7 @@ export function parseRaoTable(text: string, opts?: RaoTableParseOptions): PlainR
     values[2 * slot] = modulus * Math.cos(lead);
     values[2 * slot + 1] = modulus * Math.sin(lead);
   }
-  return { periods: periodKeys.values, headings: headingKeys.values, dofCount: n, values, units: resolved };
+  return { periods: periodKeys.values, headings: headingKeys.values, dofCount: n, values };
 }
 
 /**
