@@ -15,6 +15,7 @@
  * free surface above the reference point.
  */
 import { VesselHydroError } from '../../errors.js';
+import { bracketIndex } from '../../math/interpolate.js';
 import type { Hull } from '../../ship/Hull.js';
 import type { Ship } from '../../ship/Ship.js';
 import { meshFromCorners, type PanelMesh } from './panelMesh.js';
@@ -172,13 +173,7 @@ function stationBreadth(hull: Hull, j: number, z: number): number {
   const nWl = hull.waterlineCount;
   if (z <= zs[0]!) return hb[j]!;
   if (z >= zs[nWl - 1]!) return hb[(nWl - 1) * nSt + j]!;
-  let lo = 0;
-  let hi = nWl - 1;
-  while (hi - lo > 1) {
-    const mid = (lo + hi) >> 1;
-    if (zs[mid]! <= z) lo = mid;
-    else hi = mid;
-  }
+  const lo = bracketIndex(zs, z);
   const mu = (z - zs[lo]!) / (zs[lo + 1]! - zs[lo]!);
   return (1 - mu) * hb[lo * nSt + j]! + mu * hb[(lo + 1) * nSt + j]!;
 }
