@@ -541,10 +541,10 @@ function clippedBreakPoints(xa: number, xb: number, x0: number, b0: number, slop
 }
 
 /**
- * Adds to the running integrals `sums` the strip [p, q] of the clipped waterplane, whose half-breadth
+ * Adds to the running integrals `out` the strip [p, q] of the clipped waterplane, whose half-breadth
  * is linear there: Simpson on [p, q] of w, x·w, (u² − l²)/2, (u³ − l³)/3 and x²·w (exact for these cubics).
  */
-function addSimpsonStrip(p: number, q: number, x0: number, b0: number, slope: number, minY: number, maxY: number, sums: WaterplaneSums): void {
+function addSimpsonStrip(p: number, q: number, x0: number, b0: number, slope: number, minY: number, maxY: number, out: WaterplaneSums): void {
   const h = q - p;
   if (!(h > 0)) return;
   let aw = 0;
@@ -552,7 +552,7 @@ function addSimpsonStrip(p: number, q: number, x0: number, b0: number, slope: nu
   let ay = 0;
   let axx = 0;
   let ayy = 0;
-  let bMax = sums.bMax;
+  let bMax = out.bMax;
   for (let s = 0; s < 3; s++) {
     const x = p + 0.5 * s * h;
     const ws = s === 1 ? 4 : 1;
@@ -569,17 +569,17 @@ function addSimpsonStrip(p: number, q: number, x0: number, b0: number, slope: nu
     ayy += (ws * (u * u * u - l * l * l)) / 3;
     if (width > 0) bMax = Math.max(bMax, u, -l);
   }
-  sums.bMax = bMax;
+  out.bMax = bMax;
   const f = h / 6;
   if (aw * f > 0) {
-    sums.xMin = Math.min(sums.xMin, p);
-    sums.xMax = Math.max(sums.xMax, q);
+    out.xMin = Math.min(out.xMin, p);
+    out.xMax = Math.max(out.xMax, q);
   }
-  sums.area += aw * f;
-  sums.sx += ax * f;
-  sums.sy += ay * f;
-  sums.sxx += axx * f;
-  sums.syy += ayy * f;
+  out.area += aw * f;
+  out.sx += ax * f;
+  out.sy += ay * f;
+  out.sxx += axx * f;
+  out.syy += ayy * f;
 }
 
 /** The waterplane properties at height z [m] from its integrals `sums`. */
