@@ -101,7 +101,8 @@ describe('documentation pages in Chromium', () => {
     expect(rows.length).toBeGreaterThanOrEqual(20);
     for (const r of rows) {
       expect(r[6], r.join(' | ')).toBe('pass');
-      expect(r[5], `${r[1]}: tolerance with its test file`).toMatch(/tests\/.+\.test\.ts:\d+/);
+      // The tolerance, its constant's name and the test that asserts it (tools/docs/tolerances.ts).
+      expect(r[5], `${r[1]}: tolerance with its constant and test file`).toMatch(/^\S.* \([\w.]+, asserted by tests\/\S+\.test\.ts\)$/);
     }
     for (const id of ['raos', 'catenary', 'hydrostatics', 'decay', 'spectra']) expect(await page.locator(`[data-testid="validation-${id}"]`).count()).toBe(1);
     const svgs = await page.$$eval('svg.plot', (s) => s.map((svg) => ({ paths: svg.querySelectorAll('path').length, marks: svg.querySelectorAll('circle').length, w: svg.getBoundingClientRect().width })));
