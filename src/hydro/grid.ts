@@ -15,6 +15,7 @@
  *   heading beyond ±4π is reported once as probably in degrees (`<code>.heading-looks-like-degrees`).
  */
 import { VesselHydroError } from '../errors.js';
+import { wrapAngle } from '../math/angle.js';
 import { bracketIndex } from '../math/interpolate.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
 import { dofIndex, type DofName } from './dofs.js';
@@ -65,11 +66,6 @@ function headingDifference(a: number, b: number): number {
   if (d > Math.PI) d -= TWO_PI;
   else if (d <= -Math.PI) d += TWO_PI;
   return d;
-}
-
-/** A heading reduced to [0, 2π). */
-function wrapHeading(heading: number): number {
-  return ((heading % TWO_PI) + TWO_PI) % TWO_PI;
 }
 
 const degrees = (radians: number): string => ((radians * 180) / Math.PI).toFixed(1);
@@ -152,7 +148,7 @@ export class TransferGrid {
     this.periodOfOmega = Int32Array.from({ length: nP }, (_, k) => nP - 1 - k);
     const wrapped: { h: number; index: number }[] = [];
     axes.headings.forEach((heading, index) => {
-      const h = wrapHeading(heading);
+      const h = wrapAngle(heading);
       if (!wrapped.some((e) => Math.abs(headingDifference(e.h, h)) < 1e-9)) wrapped.push({ h, index });
     });
     wrapped.sort((a, b) => a.h - b.h);
@@ -242,7 +238,7 @@ export class TransferGrid {
     // Heading bracket on the circle: wrapped headings h0, h1 with fraction th.
     const hs = this.wrappedHeadings;
     const nHw = hs.length;
-    const h = wrapHeading(heading);
+    const h = wrapAngle(heading);
     if (!this.warnedDegrees && Math.abs(heading) > 2 * TWO_PI) this.warnDegrees(heading);
     let h0 = 0;
     let h1 = 0;

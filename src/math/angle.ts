@@ -1,4 +1,4 @@
-/** Angle wrapping [rad]: one rule for the whole library (the heading folds of the twin; RAO and drift grids may follow). */
+/** Angle wrapping [rad]: one rule for the whole library (the heading folds of the twin, the heading axis of TransferGrid). */
 
 const TWO_PI = 2 * Math.PI;
 
