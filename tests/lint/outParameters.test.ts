@@ -2,21 +2,10 @@
 // an optional `offset` may follow it (several outputs, `outTime`, `outSeries` …, all come after the inputs). Checked over every function, method, constructor and function type in src/
 // with the TypeScript parser, so a new breach fails here with its file, line and signature.
 import { describe, expect, it } from 'vitest';
-import { readFileSync, readdirSync, statSync } from 'node:fs';
-import { join, relative, resolve } from 'node:path';
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import ts from 'typescript';
-
-const root = resolve(import.meta.dirname, '../..');
-
-function sourceFiles(dir: string): string[] {
-  const files: string[] = [];
-  for (const name of readdirSync(dir)) {
-    const path = join(dir, name);
-    if (statSync(path).isDirectory()) files.push(...sourceFiles(path));
-    else if (name.endsWith('.ts')) files.push(path);
-  }
-  return files;
-}
+import { filesUnder, repoRoot } from '../helpers/files.js';
 
 /** `file:line name(params)` of every signature in `text` whose `out` parameter is followed by anything but `offset`. */
 export function outParameterBreaches(fileName: string, text: string): string[] {
@@ -58,7 +47,9 @@ describe('out-parameter rule', () => {
   });
 
   it('holds over src/', () => {
-    const breaches = sourceFiles(join(root, 'src')).flatMap((path) => outParameterBreaches(relative(root, path), readFileSync(path, 'utf8')));
+    const breaches = filesUnder('src')
+      .filter((file) => file.endsWith('.ts'))
+      .flatMap((file) => outParameterBreaches(file, readFileSync(resolve(repoRoot, file), 'utf8')));
     expect(breaches).toEqual([]);
   });
 });

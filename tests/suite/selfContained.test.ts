@@ -2,23 +2,10 @@
 // repository (a sibling folder or an absolute machine path), and no test file skips, restricts or postpones tests
 // (skip, skipIf, runIf, todo, only), so a missing fixture or browser fails instead of quietly passing.
 // The patterns below are assembled from pieces so that this file does not match itself.
-import { readdirSync, readFileSync, statSync } from 'node:fs';
-import { join, relative, resolve } from 'node:path';
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
-
-const testsDir = resolve(import.meta.dirname, '..');
-const repoRoot = resolve(testsDir, '..');
-
-/** Every file under `dir`, recursively, as paths relative to the repository root (forward slashes). */
-function filesUnder(dir: string): string[] {
-  const out: string[] = [];
-  for (const name of readdirSync(dir)) {
-    const full = join(dir, name);
-    if (statSync(full).isDirectory()) out.push(...filesUnder(full));
-    else out.push(relative(repoRoot, full).split('\\').join('/'));
-  }
-  return out;
-}
+import { filesUnder, repoRoot } from '../helpers/files.js';
 
 /** Text of a file, or undefined for binary files (a NUL byte in the first 8 kB). */
 function textOf(path: string): string | undefined {
@@ -27,7 +14,7 @@ function textOf(path: string): string | undefined {
   return bytes.toString('utf8');
 }
 
-const allFiles = filesUnder(testsDir);
+const allFiles = filesUnder('tests');
 /** Fixture provenance notes may name where a file came from; everything else may not point outside the copy. */
 const provenance = /^tests\/fixtures\/.*\/(README|SOURCE)\.md$|^tests\/fixtures\/(README|SOURCE)\.md$/;
 const scanned = allFiles.filter((f) => !provenance.test(f));

@@ -3,6 +3,9 @@
 import { describe, expect, it } from 'vitest';
 import { VesselHydroError } from '../../src/errors.js';
 import { TwinError } from '../../src/twin/errors.js';
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { filesUnder, repoRoot } from '../helpers/files.js';
 
 describe('TwinError', () => {
   it('carries code twin.<what>, its message and the field; its name is TwinError; it is a VesselHydroError', () => {
@@ -23,12 +26,8 @@ describe('TwinError', () => {
 });
 
 describe('every twin.* error is a TwinError', () => {
-  it('records, streams and the twin readers throw no other class for a twin.* code (source scan)', async () => {
-    const { readdirSync, readFileSync, statSync } = await import('node:fs');
-    const { join } = await import('node:path');
-    const root = new URL('../../src/twin/', import.meta.url).pathname;
-    const files = (dir: string): string[] => readdirSync(dir).flatMap((n) => (statSync(join(dir, n)).isDirectory() ? files(join(dir, n)) : [join(dir, n)]));
-    const other = files(root).flatMap((path) => readFileSync(path, 'utf8').split('\n').map((line, i) => ({ path, line, i })))
+  it('records, streams and the twin readers throw no other class for a twin.* code (source scan)', () => {
+    const other = filesUnder('src/twin').flatMap((path) => readFileSync(resolve(repoRoot, path), 'utf8').split('\n').map((line, i) => ({ path, line, i })))
       .filter(({ line }) => /new (?!TwinError)\w*Error\(\s*['`]twin\./.test(line))
       .map(({ path, i }) => `${path}:${i + 1}`);
     expect(other).toEqual([]);
