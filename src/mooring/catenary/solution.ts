@@ -93,7 +93,7 @@ export class CatenarySolution {
    * Solves the line for `input` in place and returns `this`.
    * @param warmStart start the Newton iterations from the current tensions (ignored when they are zero or
    *   when `input.initialGuess` is given).
-   * @throws MooringError for an invalid or impossible configuration.
+   * @throws MooringError for an invalid or impossible configuration (`mooring.not-converged` when no start converges).
    */
   solve(input: Readonly<CatenaryInput>, warmStart = false): this {
     const xf = input.horizontalSpan;
@@ -143,16 +143,9 @@ export class CatenarySolution {
       this.solveVertical(xf, zf);
       return this;
     }
-    this.solveByNewton(input, warmStart, distance);
-    return this;
-  }
-
-  /**
-   * The general profiles (suspended, taut, touchdown): Newton iterations on (H, V) from the given guess, the current
-   * tensions (warm start) or the cold guess, then from the cold guess, then from the bracketing fallback.
-   * @throws MooringError `mooring.not-converged` when all three fail.
-   */
-  private solveByNewton(input: Readonly<CatenaryInput>, warmStart: boolean, distance: number): void {
+    // The general profiles (suspended, taut, touchdown): Newton iterations on (H, V) from the given guess, the current
+    // tensions (warm start) or the cold guess, then from the cold guess, then from the bracketing fallback. Inline in
+    // solve (not a method of its own): the call cost ~3 % of a mooring system's loads (bench/mooring.bench.ts).
     const tol = (input.tolerance ?? DEFAULT_TOLERANCE) * distance;
     const maxIterations = input.maxIterations ?? DEFAULT_MAX_ITERATIONS;
     const equations = this.equations;
@@ -181,18 +174,24 @@ export class CatenarySolution {
       converged = equations.iterate(hb, vb, tol, maxIterations);
     }
     this.iterations = equations.iterations;
-    if (!converged) {
-      throw new MooringError(
-        'mooring.not-converged',
-        `catenary did not converge for horizontalSpan ${fmt(this.horizontalSpan)} m, verticalSpan ${fmt(this.verticalSpan)} m, length ` +
-          `${fmt(this.length)} m, ea ${fmt(this.ea)} N, weight ${fmt(this.weight)} N/m (residual ${fmt(Math.hypot(equations.ex, equations.ez))} m); ` +
-          'please report this configuration.',
-      );
-    }
+    if (!converged) throw this.notConverged();
     this.fairleadHorizontal = equations.horizontal;
     this.fairleadVertical = equations.vertical;
     this.finishNewton(distance);
+    return this;
   }
+
+  /** The `mooring.not-converged` error of a general profile that no start reached (cold path, out of {@link solve}). */
+  private notConverged(): MooringError {
+    const equations = this.equations;
+    return new MooringError(
+      'mooring.not-converged',
+      `catenary did not converge for horizontalSpan ${fmt(this.horizontalSpan)} m, verticalSpan ${fmt(this.verticalSpan)} m, length ` +
+        `${fmt(this.length)} m, ea ${fmt(this.ea)} N, weight ${fmt(this.weight)} N/m (residual ${fmt(Math.hypot(equations.ex, equations.ez))} m); ` +
+        'please report this configuration.',
+    );
+  }
+
 
   /**
    * Line shape as `n` points from the anchor to the fairlead at equal unstretched arc-length steps, in the
