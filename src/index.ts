@@ -172,7 +172,7 @@ export { blockDiagonal, rigidBodyMassMatrix, type RigidBodyProperties } from './
 export { RaoTable, raoTableFromWamit4, type RaoTableOptions } from './hydro/raoTable.js';
 
 // --- hydro: panel meshes, their checks and hydrostatics ---
-export { meshFromHull, type MeshFromHullOptions } from './hydro/mesh/fromHull.js';
+export { MESH_FROM_HULL_MAX_PANELS, meshFromHull, type MeshFromHullOptions } from './hydro/mesh/fromHull.js';
 export {
   meshHydrostatics,
   type MeshHydrostatics,

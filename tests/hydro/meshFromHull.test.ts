@@ -47,17 +47,19 @@ describe('meshFromHull against the library hydrostatics of the same offsets', ()
     });
   }
 
-  it('converges with the panel size (psv: errors fall as the panels shrink)', () => {
+  it('spans the offsets\' bilinear surface exactly at every panel size (psv: volume, waterplane area and moment to round-off)', () => {
     const ship = load('specs/psv.json');
     const hull = ship.structure.hull;
     const draft = 6;
     const ref = hullHydrostatics(hull, draft);
-    const errors = [4, 2, 1, 0.5].map((panelSize) => {
+    for (const panelSize of [8, 4, 2, 1, 0.5]) {
       const h = meshHydrostatics(meshFromHull(hull, { draft, panelSize }));
-      return Math.abs(h.volume / ref.volume - 1) + Math.abs(h.waterplaneArea / ref.waterplaneArea - 1) + Math.abs(h.waterplaneMoments.ixx / (ref.bmt * ref.volume) - 1);
-    });
-    for (let k = 1; k < errors.length; k++) expect(errors[k]!).toBeLessThan(errors[k - 1]!);
-    expect(errors[3]!).toBeLessThan(2e-4);
+      expect(Math.abs(h.volume / ref.volume - 1)).toBeLessThan(1e-12);
+      expect(Math.abs(h.waterplaneArea / ref.waterplaneArea - 1)).toBeLessThan(1e-12);
+      expect(Math.abs(h.waterplaneMoments.ixx / (ref.bmt * ref.volume) - 1)).toBeLessThan(1e-12);
+      expect(Math.abs(h.centerOfBuoyancy[0] + hull.loa / 2 - ref.lcb)).toBeLessThan(1e-9 * hull.loa);
+      expect(Math.abs(h.centerOfBuoyancy[2] + draft - ref.kb)).toBeLessThan(1e-9 * draft);
+    }
   });
 
   it('panels at about panelSize and puts the body origin midships on the waterline', () => {

@@ -2,12 +2,21 @@
  * A panel mesh of the wetted hull of a Vessel.js ship specification, from its table of offsets.
  *
  * Surface: the one `Hull` models and integrates for the library's hydrostatics (src/ship/Hull.ts): half-breadths
- * linear in height along each station column (nulls resolved as `Hull` does) and linear between stations. The mesh
- * has the port and starboard sides y = ±b(x, z), the flat bottom at the lowest waterline of the table, and the end
- * sections where the hull is cut off square (a transom), cut exactly at the waterline. Columns of panels run at every
- * station of the table and between them at most `panelSize` apart; rows at every waterline of the table below the
- * draft and between them at most `panelSize` apart (with trim the rows follow the inclined waterline). Where the
- * hull has no breadth (b = 0 on a whole panel) no panel is made, so the two sides never double up.
+ * linear in height along each station column (nulls resolved as `Hull` does) and linear between stations, with
+ * steps where the table repeats a waterline (a horizontal face between the two rows) or a station (a transverse
+ * face between the two columns). The mesh has the port and starboard sides y = ±b(x, z) with their step faces, the
+ * flat bottom at the lowest waterline of the table, and the end sections where the hull is cut off square (a
+ * transom), cut exactly at the waterline. The side points lie on a grid (hullGrid.ts): columns at every station and
+ * between them at most `panelSize` apart, rows at every waterline below the draft and between them at most
+ * `panelSize` apart, steps divided likewise. Upright, every panel of the sides spans a piece of the hull's bilinear
+ * surface between its corners exactly, so the mesh's hydrostatics (meshHydrostatics integrates that surface) equal
+ * the table's; with trim the rows above the highest waterline wholly below the inclined waterline follow it. Where
+ * the hull has no breadth (b = 0 on a whole panel) no panel is made, so the two sides never double up. At a step
+ * the bottom and end sections meet the step faces vertex to vertex (extra triangles fill the margin), so the mesh
+ * is closed.
+ *
+ * Size: the panel count is estimated before anything is built, and more than `maxPanels` (default
+ * {@link MESH_FROM_HULL_MAX_PANELS}) is refused; the mesh built is checked with validatePanelMesh.
  *
  * Frame (CONVENTIONS.md, Frames): the body frame at the reference point — x forward from `originX` (default
  * midships, `midshipBodyOrigin`), y to port, z up from the waterline — rotated by the trim (pitch, positive bow
@@ -15,10 +24,15 @@
  * free surface above the reference point.
  */
 import { VesselHydroError } from '../../errors.js';
-import { bracketIndex } from '../../math/interpolate.js';
 import type { Hull } from '../../ship/Hull.js';
 import type { Ship } from '../../ship/Ship.js';
+import type { WarningHandler } from '../../warnings.js';
+import { sampleSides, waterlineAt, type Condition, type SideGrid } from './hullGrid.js';
 import { meshFromCorners, type PanelMesh } from './panelMesh.js';
+import { validatePanelMesh } from './validate.js';
+
+/** Default largest panel count {@link meshFromHull} builds (hull and lid together, estimated before building) [panels]. */
+export const MESH_FROM_HULL_MAX_PANELS = 200_000;
 
 /** Options of {@link meshFromHull}. */
 export interface MeshFromHullOptions {
@@ -37,40 +51,13 @@ export interface MeshFromHullOptions {
    * as the bottom, its edge on the hull's waterline vertices) for irregular-frequency removal; default false.
    */
   lid?: boolean;
-}
-
-/** What a column of panels is: `x` [m] and the blend t of station columns j and j + 1. */
-interface Column {
-  x: number;
-  j: number;
-  t: number;
-}
-
-/** The hull surface sampled at the mesh's columns and levels, and how a spec-frame point becomes a mesh corner. */
-interface SideGrid {
-  columns: Column[];
-  /** Number of levels (rows of points) per column. */
-  nk: number;
-  /** Height [m above the baseline] of the side point of column c at level k, at `c * nk + k`. */
-  heights: Float64Array;
-  /** Half-breadth [m] of the side point of column c at level k, at `c * nk + k`. */
-  breadths: Float64Array;
-  /** Breadth-wise divisions of the bottom, the end sections and the lid. */
-  nm: number;
-  /** Height of the flat bottom [m above the baseline]. */
-  zBottom: number;
-  originX: number;
-  draft: number;
-  cos: number;
-  sin: number;
-}
-
-/** The floating condition the mesh is made for. */
-interface Condition {
-  hull: Hull;
-  draft: number;
-  trim: number;
-  size: number;
+  /**
+   * Largest number of panels to build [panels], default {@link MESH_FROM_HULL_MAX_PANELS}: the count is estimated
+   * from the panel size before anything is built, and a larger one is refused (`mesh.too-many-panels`).
+   */
+  maxPanels?: number;
+  /** Receives the warnings of the mesh's validation (`mesh.open-edges`); default none. */
+  onWarning?: WarningHandler;
 }
 
 function invalid(field: string, message: string): VesselHydroError {
@@ -80,24 +67,32 @@ function invalid(field: string, message: string): VesselHydroError {
 /**
  * Panels the wetted surface of a hull (or of a `Ship`'s hull) floating at `draft` and `trim` (see the module notes):
  * closed at the bottom and the square ends, open at the waterline, normals out of the hull, symmetric about y = 0,
- * with the interior waterplane as `lid` when asked, in the earth frame of the floating ship (x forward from the reference point, z = 0 the free surface) [m].
+ * with the interior waterplane as `lid` when asked (left out when the waterplane has no area), in the earth frame of
+ * the floating ship (x forward from the reference point, z = 0 the free surface) [m].
  * @throws VesselHydroError `mesh.invalid-option` for a panel size that is not positive, a draft at or below the keel
- *   or above the table of offsets, or a trim that brings the waterline below the keel within the hull's length
+ *   or above the table of offsets, a trim that brings the waterline below the keel within the hull's length, or a
+ *   `maxPanels` that is not a positive number; `mesh.too-many-panels` when the mesh would have more than
+ *   `maxPanels` panels; a `MeshError` (`mesh.empty`, `mesh.dry`, `mesh.zero-area`, `mesh.duplicate-panel`,
+ *   `mesh.not-finite` …) when the table gives no valid mesh at this draft
  */
 export function meshFromHull(source: Ship | Hull, options: MeshFromHullOptions): PanelMesh {
   const condition = checkedCondition(source, options);
   const originX = options.originX ?? 0.5 * condition.hull.loa;
+  if (!Number.isFinite(originX)) throw invalid('originX', `originX must be a finite number of metres from the aft end, got ${originX}.`);
   checkWaterlineAlongHull(condition, originX);
-  const grid = sampleSides(condition, originX);
+  const grid = sampleSides(condition, originX, options.lid === true);
   const corners: number[] = [];
   addSidePanels(grid, corners);
   addBottomPanels(grid, corners);
   addEndPanels(grid, corners);
-  const mesh = meshFromCorners(corners, { name: options.name ?? 'hull', dropDegenerate: true }).mesh;
+  const name = options.name ?? 'hull';
+  const mesh = meshFromCorners(corners, { name, dropDegenerate: true }).mesh;
+  validatePanelMesh(mesh, options.onWarning !== undefined ? { onWarning: options.onWarning } : {});
   if (options.lid !== true) return mesh;
   corners.length = 0;
   addLidPanels(grid, corners);
-  return { ...mesh, lid: meshFromCorners(corners, { name: `${options.name ?? 'hull'} (lid)`, dropDegenerate: true }).mesh };
+  const lid = meshFromCorners(corners, { name: `${name} (lid)`, dropDegenerate: true }).mesh;
+  return lid.panelCount > 0 ? { ...mesh, lid } : mesh;
 }
 
 /** The hull, draft, trim and panel size of the options, checked (draft within the table of offsets). */
@@ -113,12 +108,9 @@ function checkedCondition(source: Ship | Hull, options: MeshFromHullOptions): Co
   const zTop = hull.waterlineZ[hull.waterlineCount - 1]!;
   if (!(draft > zBottom)) throw invalid('draft', `draft ${draft} m is at or below the lowest waterline of the offsets table (${zBottom} m): nothing is wetted.`);
   if (draft > zTop * (1 + 1e-12)) throw invalid('draft', `draft ${draft} m is above the highest waterline of the offsets table (${zTop} m): the hull is unknown there.`);
-  return { hull, draft, trim, size };
-}
-
-/** Height of the (trimmed) waterline [m above the baseline] at x [m from the aft end]. */
-function waterlineAt(draft: number, originX: number, tan: number, x: number): number {
-  return draft + (x - originX) * tan;
+  const maxPanels = options.maxPanels ?? MESH_FROM_HULL_MAX_PANELS;
+  if (!(maxPanels > 0)) throw invalid('maxPanels', `maxPanels must be a positive number of panels, got ${maxPanels}.`);
+  return { hull, draft, trim, size, maxPanels };
 }
 
 /** Throws unless the trimmed waterline stays within the table of offsets at both ends of the hull. */
@@ -134,80 +126,6 @@ function checkWaterlineAlongHull({ hull, draft, trim }: Condition, originX: numb
   }
 }
 
-/** Columns: every station, and between stations at most `size` apart (a repeated station gives two columns). */
-function meshColumns(xs: Float64Array, size: number): Column[] {
-  const nSt = xs.length;
-  const columns: Column[] = [];
-  for (let j = 0; j < nSt - 1; j++) {
-    const dx = xs[j + 1]! - xs[j]!;
-    const n = dx > 0 ? Math.max(1, Math.ceil(dx / size - 1e-9)) : 1;
-    for (let k = 0; k < n; k++) columns.push({ x: xs[j]! + (dx * k) / n, j, t: k / n });
-  }
-  columns.push({ x: xs[nSt - 1]!, j: nSt - 2, t: 1 });
-  return columns;
-}
-
-/** Rows: fractions s of the height from the bottom to the waterline, at every table waterline below the draft. */
-function meshFractions(zs: Float64Array, draft: number, size: number): number[] {
-  const zBottom = zs[0]!;
-  const levels: number[] = [zBottom];
-  for (let i = 1; i < zs.length; i++) {
-    const top = Math.min(zs[i]!, draft);
-    const bottom = levels[levels.length - 1]!;
-    if (top > bottom) {
-      const n = Math.max(1, Math.ceil((top - bottom) / size - 1e-9));
-      for (let k = 1; k <= n; k++) levels.push(bottom + ((top - bottom) * k) / n);
-    }
-    if (zs[i]! >= draft) break;
-  }
-  const fractions = levels.map((z) => (z - zBottom) / (draft - zBottom));
-  fractions[fractions.length - 1] = 1;
-  return fractions;
-}
-
-/** Half-breadth [m] of station column j of the hull at height z (linear between waterlines; the end rows beyond the table). */
-function stationBreadth(hull: Hull, j: number, z: number): number {
-  const zs = hull.waterlineZ;
-  const hb = hull.halfBreadth;
-  const nSt = hull.stationCount;
-  const nWl = hull.waterlineCount;
-  if (z <= zs[0]!) return hb[j]!;
-  if (z >= zs[nWl - 1]!) return hb[(nWl - 1) * nSt + j]!;
-  const lo = bracketIndex(zs, z);
-  const mu = (z - zs[lo]!) / (zs[lo + 1]! - zs[lo]!);
-  return (1 - mu) * hb[lo * nSt + j]! + mu * hb[(lo + 1) * nSt + j]!;
-}
-
-/** The side points (height, half-breadth) at every column and level, and the breadth-wise division count. */
-function sampleSides({ hull, draft, trim, size }: Condition, originX: number): SideGrid {
-  const zBottom = hull.waterlineZ[0]!;
-  const columns = meshColumns(hull.stationX, size);
-  const fractions = meshFractions(hull.waterlineZ, draft, size);
-  const tan = Math.tan(trim);
-  // Breadths below 1e-9 of the beam are rounding residue of the interpolation: no hull there.
-  const floor = 1e-9 * hull.boa;
-  const nc = columns.length;
-  const nk = fractions.length;
-  const heights = new Float64Array(nc * nk);
-  const breadths = new Float64Array(nc * nk);
-  for (let c = 0; c < nc; c++) {
-    const col = columns[c]!;
-    const zw = waterlineAt(draft, originX, tan, col.x);
-    for (let k = 0; k < nk; k++) {
-      const z = zBottom + fractions[k]! * (zw - zBottom);
-      heights[c * nk + k] = z;
-      const b = (1 - col.t) * stationBreadth(hull, col.j, z) + (col.t > 0 ? col.t * stationBreadth(hull, col.j + 1, z) : 0);
-      breadths[c * nk + k] = b > floor ? b : 0;
-    }
-  }
-  // Breadth-wise divisions of the bottom and the end sections (one count for all, so their edges match).
-  let widest = 0;
-  for (let c = 0; c < nc; c++) widest = Math.max(widest, breadths[c * nk]!);
-  for (const c of [0, nc - 1]) for (let k = 0; k < nk; k++) widest = Math.max(widest, breadths[c * nk + k]!);
-  const nm = Math.max(1, Math.ceil((2 * widest) / size - 1e-9));
-  return { columns, nk, heights, breadths, nm, zBottom, originX, draft, cos: Math.cos(trim), sin: Math.sin(trim) };
-}
-
 /** Appends one corner given in the spec frame to `out`, in the mesh frame; `onWaterline` pins z to 0 exactly. */
 function addCorner(g: SideGrid, x: number, y: number, z: number, onWaterline: boolean, out: number[]): void {
   const xb = x - g.originX;
@@ -215,94 +133,162 @@ function addCorner(g: SideGrid, x: number, y: number, z: number, onWaterline: bo
   out.push(xb * g.cos + zb * g.sin, y, onWaterline ? 0 : -xb * g.sin + zb * g.cos);
 }
 
-/** Appends the side point of column c at level k, on the port (sign 1) or starboard (sign −1) side. */
-function addSidePoint(g: SideGrid, c: number, k: number, sign: number, out: number[]): void {
-  const i = c * g.nk + k;
-  addCorner(g, g.columns[c]!.x, sign * g.breadths[i]!, g.heights[i]!, k === g.nk - 1, out);
+/** Appends side point `ref` (= c·nk + k: column c, level k) on the port (sign 1) or starboard (sign −1) side. */
+function addSidePoint(g: SideGrid, ref: number, sign: number, out: number[]): void {
+  addCorner(g, g.columns[Math.floor(ref / g.nk)]!.x, sign * g.breadths[ref]!, g.heights[ref]!, ref % g.nk === g.nk - 1, out);
 }
 
-/** Appends point m of the nm breadth-wise divisions across column c at level k. */
-function addAcrossPoint(g: SideGrid, c: number, k: number, m: number, out: number[]): void {
-  const i = c * g.nk + k;
-  const b = g.breadths[i]!;
-  addCorner(g, g.columns[c]!.x, -b + (2 * b * m) / g.nm, g.heights[i]!, k === g.nk - 1, out);
+/** Appends point m of the nm breadth-wise divisions of [−e, e] [m] at the column and height of side point `ref`. */
+function addAcrossPoint(g: SideGrid, ref: number, e: number, m: number, out: number[]): void {
+  addCorner(g, g.columns[Math.floor(ref / g.nk)]!.x, -e + (2 * e * m) / g.nm, g.heights[ref]!, ref % g.nk === g.nk - 1, out);
 }
 
-/** Port and starboard side panels, skipping those with no breadth. */
+/** Appends the side points `refs` (3 or 4; a triangle repeats its last) on side `sign`, in this order (port) or reversed (starboard). */
+function addSidePanel(g: SideGrid, refs: readonly number[], sign: number, out: number[]): void {
+  const n = refs.length;
+  for (let k = 0; k < 4; k++) addSidePoint(g, refs[sign > 0 ? Math.min(k, n - 1) : (n - Math.min(k, n - 1)) % n]!, sign, out);
+}
+
+/**
+ * Port and starboard side panels, skipping those with no breadth; a step panel (two corners at one x, or all four
+ * at one height) is split into two triangles where the step changes sign, so that it does not fold.
+ */
 function addSidePanels(g: SideGrid, out: number[]): void {
-  const { nk, breadths } = g;
-  for (let c = 0; c < g.columns.length - 1; c++) {
+  const { nk, breadths: b, heights: h, columns } = g;
+  for (let c = 0; c < columns.length - 1; c++) {
+    const sameX = columns[c]!.x === columns[c + 1]!.x;
     for (let k = 0; k < nk - 1; k++) {
-      if (breadths[c * nk + k]! + breadths[c * nk + k + 1]! + breadths[(c + 1) * nk + k]! + breadths[(c + 1) * nk + k + 1]! === 0) continue; // no breadth: no panel
-      // Port (y = +b): counter-clockwise seen from port.
-      addSidePoint(g, c, k, 1, out);
-      addSidePoint(g, c, k + 1, 1, out);
-      addSidePoint(g, c + 1, k + 1, 1, out);
-      addSidePoint(g, c + 1, k, 1, out);
-      // Starboard (y = −b): the mirror image, order reversed.
-      addSidePoint(g, c, k, -1, out);
-      addSidePoint(g, c + 1, k, -1, out);
-      addSidePoint(g, c + 1, k + 1, -1, out);
-      addSidePoint(g, c, k + 1, -1, out);
-    }
-  }
-}
-
-/** Appends point m across column c of the bottom at the lowest waterline. */
-function addBottomPoint(g: SideGrid, c: number, m: number, out: number[]): void {
-  const b = g.breadths[c * g.nk]!;
-  addCorner(g, g.columns[c]!.x, -b + (2 * b * m) / g.nm, g.zBottom, false, out);
-}
-
-/** The flat bottom at the lowest waterline, seen from below. */
-function addBottomPanels(g: SideGrid, out: number[]): void {
-  const { nk, nm, breadths } = g;
-  for (let c = 0; c < g.columns.length - 1; c++) {
-    if (breadths[c * nk]! + breadths[(c + 1) * nk]! === 0) continue;
-    for (let m = 0; m < nm; m++) {
-      addBottomPoint(g, c, m, out);
-      addBottomPoint(g, c, m + 1, out);
-      addBottomPoint(g, c + 1, m + 1, out);
-      addBottomPoint(g, c + 1, m, out);
-    }
-  }
-}
-
-/** Square ends (transom aft, a cut-off bow forward), seen from aft and from forward. */
-function addEndPanels(g: SideGrid, out: number[]): void {
-  const { nk, nm, breadths } = g;
-  const last = g.columns.length - 1;
-  for (const [c, aft] of [[0, true], [last, false]] as const) {
-    for (let k = 0; k < nk - 1; k++) {
-      if (breadths[c * nk + k]! + breadths[c * nk + k + 1]! === 0) continue;
-      for (let m = 0; m < nm; m++) {
-        if (aft) {
-          addAcrossPoint(g, c, k, m, out);
-          addAcrossPoint(g, c, k + 1, m, out);
-          addAcrossPoint(g, c, k + 1, m + 1, out);
-          addAcrossPoint(g, c, k, m + 1, out);
-        } else {
-          addAcrossPoint(g, c, k, m, out);
-          addAcrossPoint(g, c, k, m + 1, out);
-          addAcrossPoint(g, c, k + 1, m + 1, out);
-          addAcrossPoint(g, c, k + 1, m, out);
-        }
+      const p00 = c * nk + k, p01 = p00 + 1, p10 = p00 + nk, p11 = p10 + 1;
+      if (b[p00]! + b[p01]! + b[p10]! + b[p11]! === 0) continue; // no breadth: no panel
+      const sameZ = h[p00] === h[p01] && h[p10] === h[p11];
+      if (sameX && sameZ) continue; // a line
+      const d0 = sameX ? b[p10]! - b[p00]! : b[p01]! - b[p00]!;
+      const d1 = sameX ? b[p11]! - b[p01]! : b[p11]! - b[p10]!;
+      if ((sameX || sameZ) && d0 * d1 < 0) {
+        addFoldedStep(g, [p00, p01, p11, p10], sameX, d0 / (d0 - d1), out);
+        continue;
       }
+      // Port (y = +b): counter-clockwise seen from port; starboard (y = −b): the mirror image, order reversed.
+      addSidePanel(g, [p00, p01, p11, p10], 1, out);
+      addSidePanel(g, [p00, p01, p11, p10], -1, out);
+    }
+  }
+}
+
+/**
+ * A step panel (corners p00, p01, p11, p10) whose step changes sign at fraction s — along the levels when `sameX`,
+ * along the columns otherwise — as two triangles meeting at the crossing point, on both sides.
+ */
+function addFoldedStep(g: SideGrid, [p00, p01, p11, p10]: readonly number[], sameX: boolean, s: number, out: number[]): void {
+  const { breadths: b, heights: h, columns, nk } = g;
+  const x0 = columns[Math.floor(p00 / nk)]!.x;
+  const x1 = columns[Math.floor(p10 / nk)]!.x;
+  const [from, to] = sameX ? [p00, p01] : [p00, p10];
+  const x = sameX ? x0 : x0 + s * (x1 - x0);
+  const y = b[from]! + s * (b[to]! - b[from]!);
+  const z = h[from]! + s * (h[to]! - h[from]!);
+  for (const sign of [1, -1]) {
+    const triangles = sameX ? [[p00, -1, p10], [-1, p01, p11]] : [[p00, p01, -1], [-1, p11, p10]];
+    for (const tri of triangles) {
+      const order = sign > 0 ? [0, 1, 2, 2] : [0, 2, 1, 1];
+      for (const k of order) {
+        const ref = tri[k]!;
+        if (ref < 0) addCorner(g, x, sign * y, z, false, out);
+        else addSidePoint(g, ref, sign, out);
+      }
+    }
+  }
+}
+
+/**
+ * One strip of a flat face (the bottom between two columns, an end section between two levels): the side points
+ * `low` and `high` (runs of side points at one x and height, breadth ascending from the one the central panels
+ * span, e) as nm panels across [−e_low, e_low] → [−e_high, e_high], then on each side the margin between e and the
+ * widest point as triangles fanning over the runs, so that every edge meets a step panel's edge. Pattern: (low,
+ * lower y), (low, higher y), (high, higher y), (high, lower y), or the reverse when `reverse`.
+ */
+function addFlatStrip(g: SideGrid, low: readonly number[], high: readonly number[], reverse: boolean, out: number[]): void {
+  const eLow = g.breadths[low[0]!]!;
+  const eHigh = g.breadths[high[0]!]!;
+  const start = out.length;
+  if (eLow + eHigh > 0) {
+    for (let m = 0; m < g.nm; m++) {
+      addAcrossPoint(g, low[0]!, eLow, m, out);
+      addAcrossPoint(g, low[0]!, eLow, m + 1, out);
+      addAcrossPoint(g, high[0]!, eHigh, m + 1, out);
+      addAcrossPoint(g, high[0]!, eHigh, m, out);
+    }
+  }
+  const lastLow = low[low.length - 1]!;
+  for (const sign of [1, -1]) {
+    const triangle = (a: number, b: number, c: number): void => {
+      const refs = sign > 0 ? [a, b, c, c] : [a, c, b, b];
+      for (const ref of refs) addSidePoint(g, ref, sign, out);
+    };
+    for (let q = 0; q + 1 < low.length; q++) triangle(low[q]!, low[q + 1]!, high[0]!);
+    for (let r = 0; r + 1 < high.length; r++) triangle(lastLow, high[r + 1]!, high[r]!);
+  }
+  if (reverse) reverseCorners(out, start);
+}
+
+/** Reverses the corner order of every panel in `out` from index `start` on (12 numbers per panel). */
+function reverseCorners(out: number[], start: number): void {
+  for (let p = start; p < out.length; p += 12) {
+    for (let i = 0; i < 3; i++) {
+      const t = out[p + 3 + i]!;
+      out[p + 3 + i] = out[p + 9 + i]!;
+      out[p + 9 + i] = t;
+    }
+  }
+}
+
+/**
+ * The run of side points at one place ending at `ref` and going back by `stride` while the position is the same
+ * (`same(a, b)`), as the list for {@link addFlatStrip}: breadth ascending to `ref` when the run widens towards it,
+ * else `ref` alone (the narrow end takes the central panels).
+ */
+function run(g: SideGrid, ref: number, stride: number, count: number, same: (a: number, b: number) => boolean): number[] {
+  let end = ref;
+  for (let n = 1; n < count && same(end - stride, ref); n++) end -= stride;
+  if (end === ref || !(g.breadths[ref]! > g.breadths[end]!)) return [ref];
+  const list: number[] = [];
+  for (let r = end; r !== ref + stride; r += stride) list.push(r);
+  return list;
+}
+
+/** The flat bottom at the lowest waterline, seen from below, strip by strip between columns at different x. */
+function addBottomPanels(g: SideGrid, out: number[]): void {
+  const { nk, columns, breadths } = g;
+  const nc = columns.length;
+  const sameX = (a: number, b: number): boolean => columns[a / nk]!.x === columns[b / nk]!.x;
+  for (let c = 0; c < nc - 1; c++) {
+    if (columns[c]!.x === columns[c + 1]!.x) continue; // a step: no bottom between
+    if (breadths[c * nk]! + breadths[(c + 1) * nk]! === 0) continue;
+    addFlatStrip(g, run(g, c * nk, nk, c + 1, sameX), run(g, (c + 1) * nk, -nk, nc - c - 1, sameX), false, out);
+  }
+}
+
+/** Square ends (transom aft, a cut-off bow forward), seen from aft and from forward, row by row between levels at different heights. */
+function addEndPanels(g: SideGrid, out: number[]): void {
+  const { nk, breadths, heights } = g;
+  const sameZ = (a: number, b: number): boolean => heights[a] === heights[b];
+  for (const [c, aft] of [[0, true], [g.columns.length - 1, false]] as const) {
+    for (let k = 0; k < nk - 1; k++) {
+      const ref = c * nk + k;
+      if (heights[ref] === heights[ref + 1]) continue; // a step: no end section between
+      if (breadths[ref]! + breadths[ref + 1]! === 0) continue;
+      addFlatStrip(g, run(g, ref, 1, k + 1, sameZ), run(g, ref + 1, -1, nk - k - 1, sameZ), aft, out);
     }
   }
 }
 
 /** The lid: the waterplane inside the waterline, seen from above. */
 function addLidPanels(g: SideGrid, out: number[]): void {
-  const { nk, nm, breadths } = g;
+  const { nk, columns, breadths } = g;
   const top = nk - 1;
-  for (let c = 0; c < g.columns.length - 1; c++) {
+  for (let c = 0; c < columns.length - 1; c++) {
+    if (columns[c]!.x === columns[c + 1]!.x) continue;
     if (breadths[c * nk + top]! + breadths[(c + 1) * nk + top]! === 0) continue;
-    for (let m = 0; m < nm; m++) {
-      addAcrossPoint(g, c, top, m, out);
-      addAcrossPoint(g, c + 1, top, m, out);
-      addAcrossPoint(g, c + 1, top, m + 1, out);
-      addAcrossPoint(g, c, top, m + 1, out);
-    }
+    addFlatStrip(g, [c * nk + top], [(c + 1) * nk + top], true, out);
   }
 }

@@ -7,9 +7,13 @@
  * Method: the wetted surface S and the waterplane W (z = 0, normal +z) close the displaced volume, so by the
  * divergence theorem ∫_V ∂f/∂z dV = ∫_S f n_z dS + ∫_W f dA. With f = z·g(x, y) the waterplane term vanishes
  * (z = 0 there): V = ∫_S z n_z dS, V x_B = ∫_S x z n_z dS, V y_B = ∫_S y z n_z dS, V z_B = ½ ∫_S z² n_z dS; with
- * f = g(x, y) the volume term vanishes: ∫_W g dA = −∫_S g n_z dS. Every integrand is a polynomial of degree ≤ 2,
- * integrated exactly on each triangle of the panels (quadrilateral (a, b, c, d) = triangles (a, b, c) and
- * (a, c, d)) by the edge-midpoint rule, so the results are exact for the polyhedron the mesh describes.
+ * f = g(x, y) the volume term vanishes: ∫_W g dA = −∫_S g n_z dS. Each panel is integrated over the bilinear
+ * surface through its four corners (a triangle: one edge collapsed), on which every integrand is a polynomial of
+ * degree ≤ 3 in each surface parameter: the 2 × 2 Gauss rule is exact. The bilinear surface of a quadrilateral does
+ * not depend on where its corner list starts or which way it runs, so a warped panel contributes the same whichever
+ * diagonal a split would take, and a mirror-symmetric mesh gives mirror-symmetric results; for flat panels it is
+ * the polygon itself (the results are exact for the polyhedron), for warped ones the ruled surface between the
+ * corners (exact for a hull whose surface is bilinear between the mesh's rows and columns, as meshFromHull's).
  *
  * Restoring (WAMIT User Manual v7, section 3.1; Capytaine `each_hydrostatic_stiffness`), about the rotation
  * centre r = (x_r, y_r, z_r), with x' = x − x_r, y' = y − y_r on the waterplane:
@@ -42,29 +46,45 @@ interface RawIntegrals {
   wetted: number;
 }
 
-/** Adds the integrals of triangle (i, j, k) (vertex indices) into `r`. */
-function addTriangle(v: Float64Array, i: number, j: number, k: number, r: RawIntegrals): void {
-  const x1 = v[3 * i]!, y1 = v[3 * i + 1]!, z1 = v[3 * i + 2]!;
-  const x2 = v[3 * j]!, y2 = v[3 * j + 1]!, z2 = v[3 * j + 2]!;
-  const x3 = v[3 * k]!, y3 = v[3 * k + 1]!, z3 = v[3 * k + 2]!;
-  // z component of the area vector ½ (p2 − p1) × (p3 − p1).
-  const sz = 0.5 * ((x2 - x1) * (y3 - y1) - (y2 - y1) * (x3 - x1));
-  if (sz === 0) return;
-  // Edge midpoints: the rule (f(m12) + f(m23) + f(m31)) / 3 is exact for polynomials of degree ≤ 2.
-  const mx1 = 0.5 * (x1 + x2), my1 = 0.5 * (y1 + y2), mz1 = 0.5 * (z1 + z2);
-  const mx2 = 0.5 * (x2 + x3), my2 = 0.5 * (y2 + y3), mz2 = 0.5 * (z2 + z3);
-  const mx3 = 0.5 * (x3 + x1), my3 = 0.5 * (y3 + y1), mz3 = 0.5 * (z3 + z1);
-  const w = sz / 3;
-  r.volume += sz * (z1 + z2 + z3) / 3;
-  r.vx += w * (mx1 * mz1 + mx2 * mz2 + mx3 * mz3);
-  r.vy += w * (my1 * mz1 + my2 * mz2 + my3 * mz3);
-  r.vz += 0.5 * w * (mz1 * mz1 + mz2 * mz2 + mz3 * mz3);
-  r.a -= sz;
-  r.ax -= sz * (x1 + x2 + x3) / 3;
-  r.ay -= sz * (y1 + y2 + y3) / 3;
-  r.axx -= w * (mx1 * mx1 + mx2 * mx2 + mx3 * mx3);
-  r.ayy -= w * (my1 * my1 + my2 * my2 + my3 * my3);
-  r.axy -= w * (mx1 * my1 + mx2 * my2 + mx3 * my3);
+// Gauss–Legendre 2-point rule on [0, 1] in each parameter (weight ¼ per point): exact to degree 3 in u and in v.
+const GAUSS_LO = 0.5 - Math.sqrt(3) / 6;
+const GAUSS_HI = 0.5 + Math.sqrt(3) / 6;
+
+/**
+ * Adds the integrals of the panel with corners (i, j, k, l) (vertex indices; a triangle repeats one) into `r`, over
+ * the bilinear surface r(u, v) = (1−u)(1−v) p_i + u(1−v) p_j + uv p_k + (1−u)v p_l, whose area vector
+ * r_u × r_v du dv is linear in u and v: every integrand is of degree ≤ 3 in each, so the 2 × 2 Gauss rule is exact.
+ * The surface is the same whichever corner the list starts at and whichever way it runs (reversed, the normal
+ * flips): no diagonal is chosen. Flat panels and triangles (a collapsed edge) are integrated exactly.
+ */
+function addPanel(v: Float64Array, i: number, j: number, k: number, l: number, r: RawIntegrals): void {
+  const x0 = v[3 * i]!, y0 = v[3 * i + 1]!, z0 = v[3 * i + 2]!;
+  const x1 = v[3 * j]!, y1 = v[3 * j + 1]!, z1 = v[3 * j + 2]!;
+  const x2 = v[3 * k]!, y2 = v[3 * k + 1]!, z2 = v[3 * k + 2]!;
+  const x3 = v[3 * l]!, y3 = v[3 * l + 1]!, z3 = v[3 * l + 2]!;
+  for (let q = 0; q < 4; q++) {
+    const u = q & 1 ? GAUSS_HI : GAUSS_LO;
+    const w = q & 2 ? GAUSS_HI : GAUSS_LO;
+    // r_u = (1−w)(p1 − p0) + w(p2 − p3), r_v = (1−u)(p3 − p0) + u(p2 − p1); only their x, y enter n_z.
+    const ux = (1 - w) * (x1 - x0) + w * (x2 - x3), uy = (1 - w) * (y1 - y0) + w * (y2 - y3);
+    const vx = (1 - u) * (x3 - x0) + u * (x2 - x1), vy = (1 - u) * (y3 - y0) + u * (y2 - y1);
+    const s = 0.25 * (ux * vy - uy * vx); // weight × (r_u × r_v)_z
+    if (s === 0) continue;
+    const c0 = (1 - u) * (1 - w), c1 = u * (1 - w), c2 = u * w, c3 = (1 - u) * w;
+    const x = c0 * x0 + c1 * x1 + c2 * x2 + c3 * x3;
+    const y = c0 * y0 + c1 * y1 + c2 * y2 + c3 * y3;
+    const z = c0 * z0 + c1 * z1 + c2 * z2 + c3 * z3;
+    r.volume += s * z;
+    r.vx += s * x * z;
+    r.vy += s * y * z;
+    r.vz += 0.5 * s * z * z;
+    r.a -= s;
+    r.ax -= s * x;
+    r.ay -= s * y;
+    r.axx -= s * x * x;
+    r.ayy -= s * y * y;
+    r.axy -= s * x * y;
+  }
 }
 
 /** The raw integrals of every panel of `mesh` (see the module notes). */
@@ -72,9 +92,7 @@ function rawIntegrals(mesh: PanelMesh): RawIntegrals {
   const r: RawIntegrals = { volume: 0, vx: 0, vy: 0, vz: 0, a: 0, ax: 0, ay: 0, axx: 0, ayy: 0, axy: 0, wetted: 0 };
   const { panels, vertices } = mesh;
   for (let p = 0; p < mesh.panelCount; p++) {
-    const a = panels[4 * p]!, b = panels[4 * p + 1]!, c = panels[4 * p + 2]!, d = panels[4 * p + 3]!;
-    addTriangle(vertices, a, b, c, r);
-    if (d !== c && d !== a) addTriangle(vertices, a, c, d, r);
+    addPanel(vertices, panels[4 * p]!, panels[4 * p + 1]!, panels[4 * p + 2]!, panels[4 * p + 3]!, r);
     r.wetted += mesh.areas[p]!;
   }
   return r;

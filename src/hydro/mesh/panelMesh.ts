@@ -53,8 +53,10 @@ export function createPanelMesh(vertices: Float64Array, panels: Uint32Array, nam
 
 /**
  * Normal, centroid and area of panel `p`: the area vector is half the cross product of the diagonals (exact for a
- * flat quadrilateral and for a triangle with a repeated vertex); the centroid is the area-weighted centroid of the
- * two triangles (0,1,2) and (0,2,3).
+ * flat quadrilateral and for a triangle with a repeated vertex); the centroid is the mean of the area-weighted
+ * centroids of the two diagonal splits, (0,1,2) + (0,2,3) and (1,2,3) + (1,3,0) — for a flat panel both are its
+ * centroid, for a warped one the mean does not depend on where the vertex list starts or which way it runs, so a
+ * panel and its mirror image (vertex order reversed) have mirror-image centroids, as the solver takes them.
  */
 function panelGeometry(v: Float64Array, panels: Uint32Array, p: number, normals: Float64Array, centroids: Float64Array, areas: Float64Array): void {
   const a = 3 * panels[4 * p]!;
@@ -73,14 +75,16 @@ function panelGeometry(v: Float64Array, panels: Uint32Array, p: number, normals:
     normals[3 * p + 1] = ny / area;
     normals[3 * p + 2] = nz / area;
   }
-  // Triangles (a, b, c) and (a, c, d): their areas weight their centroids.
-  const t1 = triangleArea(v, a, b, c);
-  const t2 = triangleArea(v, a, c, d);
-  const w = t1 + t2;
+  const triangle = d === c || d === a || b === a || b === c;
+  const tABC = triangleArea(v, a, b, c), tACD = triangleArea(v, a, c, d);
+  const tBCD = triangle ? 0 : triangleArea(v, b, c, d), tBDA = triangle ? 0 : triangleArea(v, b, d, a);
+  const w1 = tABC + tACD, w2 = tBCD + tBDA;
   for (let i = 0; i < 3; i++) {
-    const c1 = (v[a + i]! + v[b + i]! + v[c + i]!) / 3;
-    const c2 = (v[a + i]! + v[c + i]! + v[d + i]!) / 3;
-    centroids[3 * p + i] = w > 0 ? (t1 * c1 + t2 * c2) / w : (v[a + i]! + v[b + i]! + v[c + i]! + v[d + i]!) / 4;
+    const pa = v[a + i]!, pb = v[b + i]!, pc = v[c + i]!, pd = v[d + i]!;
+    const s1 = w1 > 0 ? (tABC * (pa + pb + pc) + tACD * (pa + pc + pd)) / (3 * w1) : (pa + pb + pc + pd) / 4;
+    // A triangle (a repeated index) has one split: its centroid.
+    const s2 = triangle ? s1 : w2 > 0 ? (tBCD * (pb + pc + pd) + tBDA * (pb + pd + pa)) / (3 * w2) : (pa + pb + pc + pd) / 4;
+    centroids[3 * p + i] = 0.5 * (s1 + s2);
   }
 }
 
