@@ -1,8 +1,8 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { createPanelMesh, meshHydrostatics, restoringMatrix, validatePanelMesh, weightRestoring, VesselHydroError } from '../../src/index.js';
+import { createPanelMesh, meshHydrostatics, restoringMatrix, validatePanelMesh, weightRestoring, VesselHydroError, type PanelMesh } from '../../src/index.js';
 import { thrown } from '../helpers/thrown.js';
-import { boxMesh, cylinderMesh, hemisphereMesh } from '../helpers/meshes.js';
+import { boxMesh, cylinderMesh, gridMesh, hemisphereMesh } from '../helpers/meshes.js';
 
 const rho = 1025;
 const g = 9.81;
@@ -182,4 +182,69 @@ describe('meshHydrostatics against Capytaine (tests/fixtures/bem/hydrostatics.js
       expect(relativeMatrixError(C, c.hydrostatic_stiffness_centroid)).toBeLessThan(c.name.includes('meshFromHull') ? 0.03 : 0.01);
     });
   }
+});
+
+/** Wigley hull y = ±(B/2)(1 − (2x/L)²)(1 − (z/T)²), nx × nz panels per side: warped quads, symmetric about x = 0 and y = 0. */
+function wigleyMesh(L: number, B: number, T: number, nx: number, nz: number): PanelMesh {
+  const side = (sign: number) => ({
+    ni: nx,
+    nj: nz,
+    at: (i: number, j: number): [number, number, number] => {
+      const x = -L / 2 + (L * i) / nx;
+      const z = -T + (T * j) / nz;
+      return [x, sign * (B / 2) * (1 - (2 * x / L) ** 2) * (1 - (z / T) ** 2), z];
+    },
+  });
+  return gridMesh([side(1), side(-1)], [0, 0, -T / 2], 'wigley');
+}
+
+describe('meshHydrostatics of warped quads: no triangulation diagonal (issue 24)', () => {
+  const L = 100, B = 10, T = 6.25;
+
+  it('a Wigley hull symmetric about x = 0 and y = 0: x_B = y_B = 0, C45 = C46 = C56 = 0 to round-off', () => {
+    const mesh = wigleyMesh(L, B, T, 20, 8);
+    const h = meshHydrostatics(mesh);
+    expect(Math.abs(h.centerOfBuoyancy[0])).toBeLessThan(1e-12 * L);
+    expect(Math.abs(h.centerOfBuoyancy[1])).toBeLessThan(1e-12 * B);
+    const scale = rg * h.volume * L;
+    expect(Math.abs(h.restoring[3]![4]!) / scale).toBeLessThan(1e-12);
+    expect(Math.abs(h.restoring[3]![5]!) / scale).toBeLessThan(1e-12);
+    expect(Math.abs(h.restoring[4]![5]!) / scale).toBeLessThan(1e-12);
+    expect(Math.abs(h.waterplaneCenter[0])).toBeLessThan(1e-12 * L);
+  });
+
+  it('the same panels listed from another corner, or mirrored with their order reversed, give the same integrals', () => {
+    const mesh = wigleyMesh(L, B, T, 12, 5);
+    const h = meshHydrostatics(mesh);
+    const rotated = new Uint32Array(mesh.panels.length);
+    for (let p = 0; p < mesh.panelCount; p++) {
+      const ids = Array.from(mesh.panels.subarray(4 * p, 4 * p + 4));
+      rotated.set(ids[3] === ids[2] ? [ids[1]!, ids[2]!, ids[0]!, ids[0]!] : [ids[1]!, ids[2]!, ids[3]!, ids[0]!], 4 * p);
+    }
+    const r = meshHydrostatics(createPanelMesh(mesh.vertices.slice(), rotated));
+    expect(Math.abs(r.volume / h.volume - 1)).toBeLessThan(1e-13);
+    for (let k = 0; k < 3; k++) expect(Math.abs(r.centerOfBuoyancy[k]! - h.centerOfBuoyancy[k]!)).toBeLessThan(1e-12 * L);
+    expect(Math.abs(r.waterplaneMoments.iyy / h.waterplaneMoments.iyy - 1)).toBeLessThan(1e-13);
+    // Mirrored in x = 0 (x → −x, order reversed to keep the normals out): x_B changes sign, the rest is equal.
+    const mirrored = mesh.vertices.slice();
+    for (let k = 0; k < mesh.vertexCount; k++) mirrored[3 * k] = -mirrored[3 * k]!;
+    const reversed = new Uint32Array(mesh.panels.length);
+    for (let p = 0; p < mesh.panelCount; p++) {
+      const [a, b, c, d] = Array.from(mesh.panels.subarray(4 * p, 4 * p + 4));
+      reversed.set(d === c ? [a!, c!, b!, b!] : [a!, d!, c!, b!], 4 * p);
+    }
+    const m = meshHydrostatics(createPanelMesh(mirrored, reversed));
+    expect(Math.abs(m.volume / h.volume - 1)).toBeLessThan(1e-13);
+    expect(Math.abs(m.centerOfBuoyancy[2] - h.centerOfBuoyancy[2])).toBeLessThan(1e-12 * T);
+  });
+
+  it('converges to the analytic Wigley hull: V = (4/9) L B T, z_B = −3T/8', () => {
+    const errors = [8, 16, 32].map((n) => {
+      const h = meshHydrostatics(wigleyMesh(L, B, T, 2 * n, n));
+      return Math.abs(h.volume / ((4 / 9) * L * B * T) - 1) + Math.abs(h.centerOfBuoyancy[2] / (-3 * T / 8) - 1);
+    });
+    expect(errors[1]!).toBeLessThan(errors[0]! / 3);
+    expect(errors[2]!).toBeLessThan(errors[1]! / 3);
+    expect(errors[2]!).toBeLessThan(2e-3);
+  });
 });

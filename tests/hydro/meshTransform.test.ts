@@ -1,5 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { clipAtWaterline, createPanelMesh, flipNormals, meshFromCorners, meshHydrostatics, meshSymmetry, moveMesh, parseStl, validatePanelMesh, VesselHydroError, type PanelMesh } from '../../src/index.js';
+import { clipAtWaterline, createPanelMesh, flipNormals, meshFromCorners, meshHydrostatics, meshSymmetry, moveMesh, parseGdf, parseStl, validatePanelMesh, VesselHydroError, type PanelMesh } from '../../src/index.js';
+import { mirrorPairs } from '../../src/hydro/bem/symmetry.js';
+import { panelSet } from '../../src/hydro/bem/rankine.js';
 import { thrown } from '../helpers/thrown.js';
 import { boxMesh, cylinderMesh, gridMesh, hemisphereMesh } from '../helpers/meshes.js';
 
@@ -116,5 +118,42 @@ describe('moveMesh and meshSymmetry', () => {
       else corners.push(...c.flat());
     }
     expect(meshSymmetry(meshFromCorners(corners).mesh)).not.toEqual({ x: true, y: true });
+  });
+});
+
+/** A half box (x ∈ [−1, 1], y ∈ [0, 1], z ∈ [−1, 0]) with the bottom corner (1, 1) lowered 0.2 m, as a .gdf with ISY = 1. */
+const warpedHalfBox = [
+  'half box, one bottom corner lowered 0.2 m (ISY = 1)',
+  '1 9.81',
+  '0 1',
+  '4',
+  ...['-1 0 -1', '-1 1 -1', '1 1 -1.2', '1 0 -1'], // bottom, seen from below: warped
+  ...['-1 1 -1', '-1 1 0', '1 1 0', '1 1 -1.2'], // side y = 1
+  ...['1 0 -1', '1 1 -1.2', '1 1 0', '1 0 0'], // end x = 1
+  ...['-1 0 -1', '-1 0 0', '-1 1 0', '-1 1 -1'], // end x = −1
+].join('\n');
+
+describe('meshSymmetry of a mesh parseGdf mirrored itself (issue 24)', () => {
+  it('a warped half box with ISY = 1 is symmetric about y = 0: the public helper, the centroids and the solver agree', () => {
+    const mesh = parseGdf(warpedHalfBox, { fileName: 'half.gdf' });
+    expect(mesh.panelCount).toBe(8);
+    expect(meshSymmetry(mesh)).toEqual({ x: false, y: true });
+    expect(mirrorPairs(panelSet([mesh]))).not.toBeNull();
+    // The warped bottom and its mirror image (vertex order reversed by the mirror): mirror-image centroids.
+    const bottoms = [0, 1, 2, 3, 4, 5, 6, 7].filter((p) => mesh.normals[3 * p + 2]! < -0.9);
+    expect(bottoms.length).toBe(2);
+    const [a, b] = bottoms.map((p) => [mesh.centroids[3 * p]!, mesh.centroids[3 * p + 1]!, mesh.centroids[3 * p + 2]!]);
+    expect(Math.abs(a![0]! - b![0]!) + Math.abs(a![1]! + b![1]!) + Math.abs(a![2]! - b![2]!)).toBeLessThan(1e-12);
+    expect(Math.abs(a![1]!)).toBeGreaterThan(0.4);
+    // And the hydrostatics see it symmetric: y_B = 0, C34 = C56 = 0.
+    const h = meshHydrostatics(mesh);
+    expect(Math.abs(h.centerOfBuoyancy[1])).toBeLessThan(1e-14);
+    expect(Math.abs(h.restoring[2]![3]!) + Math.abs(h.restoring[4]![5]!)).toBeLessThan(1e-9 * h.restoring[2]![2]!);
+  });
+
+  it('moved off the plane, the helper and the solver both say not symmetric', () => {
+    const moved = moveMesh(parseGdf(warpedHalfBox, { fileName: 'half.gdf' }), [0, 0.3, 0]);
+    expect(meshSymmetry(moved).y).toBe(false);
+    expect(mirrorPairs(panelSet([moved]))).toBeNull();
   });
 });
