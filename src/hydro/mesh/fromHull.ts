@@ -69,16 +69,16 @@ function invalid(field: string, message: string): VesselHydroError {
  * closed at the bottom and the square ends, open at the waterline, normals out of the hull, symmetric about y = 0,
  * with the interior waterplane as `lid` when asked (left out when the waterplane has no area), in the earth frame of
  * the floating ship (x forward from the reference point, z = 0 the free surface) [m].
- * @throws VesselHydroError `mesh.invalid-option` for a panel size that is not positive, a draft at or below the keel
+ * @throws VesselHydroError `mesh.invalid-option` for a panel size that is not positive, a draft at (within 1e-6 LOA) or below the keel
  *   or above the table of offsets, a trim that brings the waterline below the keel within the hull's length, or a
- *   `maxPanels` that is not a positive number; `mesh.too-many-panels` when the mesh would have more than
+ *   `maxPanels` that is not a positive number, an `originX` farther than 1e6 LOA from the hull; `mesh.too-many-panels` when the mesh would have more than
  *   `maxPanels` panels; a `MeshError` (`mesh.empty`, `mesh.dry`, `mesh.zero-area`, `mesh.duplicate-panel`,
  *   `mesh.not-finite` …) when the table gives no valid mesh at this draft
  */
 export function meshFromHull(source: Ship | Hull, options: MeshFromHullOptions): PanelMesh {
   const condition = checkedCondition(source, options);
   const originX = options.originX ?? 0.5 * condition.hull.loa;
-  if (!Number.isFinite(originX)) throw invalid('originX', `originX must be a finite number of metres from the aft end, got ${originX}.`);
+  if (!(Math.abs(originX - 0.5 * condition.hull.loa) <= 1e6 * condition.hull.loa)) throw invalid('originX', `originX must be a finite number of metres from the aft end within 1e6 LOA of the hull (the mesh loses its precision farther away), got ${originX}.`);
   checkWaterlineAlongHull(condition, originX);
   const grid = sampleSides(condition, originX, options.lid === true);
   const corners: number[] = [];
@@ -107,6 +107,7 @@ function checkedCondition(source: Ship | Hull, options: MeshFromHullOptions): Co
   const zBottom = hull.waterlineZ[0]!;
   const zTop = hull.waterlineZ[hull.waterlineCount - 1]!;
   if (!(draft > zBottom)) throw invalid('draft', `draft ${draft} m is at or below the lowest waterline of the offsets table (${zBottom} m): nothing is wetted.`);
+  if (!(draft - zBottom > 1e-6 * hull.loa)) throw invalid('draft', `draft ${draft} m is within 1e-6 LOA of the lowest waterline of the offsets table (${zBottom} m): the wetted surface is too thin to mesh.`);
   if (draft > zTop * (1 + 1e-12)) throw invalid('draft', `draft ${draft} m is above the highest waterline of the offsets table (${zTop} m): the hull is unknown there.`);
   const maxPanels = options.maxPanels ?? MESH_FROM_HULL_MAX_PANELS;
   if (!(maxPanels > 0)) throw invalid('maxPanels', `maxPanels must be a positive number of panels, got ${maxPanels}.`);

@@ -238,8 +238,9 @@ export function sampleSides(condition: Condition, originX: number, lid: boolean)
   const nmBound = divisions(2 * maxBreadth(hull, lastRow + 1), size);
   const estimate = 2 * (nc - 1) * (nk - 1) + (lid ? 2 : 1) * (nc - 1) * nmBound + 2 * (nk - 1) * nmBound;
   if (estimate > condition.maxPanels) throw tooMany('panels (estimated)', estimate, condition);
-  // Breadths below 1e-9 of the beam are rounding residue of the interpolation: no hull there.
-  const floor = 1e-9 * hull.boa;
+  // Breadths below 1e-8 of the hull's largest dimension are rounding residue (or a beam too small to mesh: the
+  // two sides would merge into one panel): no hull there.
+  const floor = 1e-8 * Math.max(hull.loa, hull.boa, hull.depth);
   const heights = new Float64Array(nc * nk);
   const breadths = new Float64Array(nc * nk);
   for (let c = 0; c < nc; c++) {
