@@ -247,10 +247,19 @@ describe('meshFromHull refuses what it cannot build (issue 24)', () => {
     expect(thrown(() => meshFromHull(psv, { panelSize: 1, maxPanels: Number.NaN }), VesselHydroError).code).toBe('mesh.invalid-option');
   });
 
-  it('degenerate tables are MeshErrors, not returned meshes: no breadth anywhere (mesh.empty), NaN origin (mesh.invalid-option)', () => {
+  it('degenerate tables are MeshErrors, not returned meshes: no breadth anywhere or a beam of 1e-300 m (mesh.empty); origins beyond 1e6 LOA and drafts within 1e-6 LOA of the keel are mesh.invalid-option', () => {
     const flat = hullOf({ waterlines: [0, 1], stations: [0, 1], table: [[0, 0], [0, 0]] });
     expect(thrown(() => meshFromHull(flat, { draft: 3, panelSize: 1 }), VesselHydroError).code).toBe('mesh.empty');
     const box = hullOf({ waterlines: [0, 1], stations: [0, 1], table: [[1, 1], [1, 1]] });
     expect(thrown(() => meshFromHull(box, { draft: 3, panelSize: 1, originX: Number.NaN }), VesselHydroError).code).toBe('mesh.invalid-option');
+    // originX farther than 1e6 LOA from the hull; a draft within 1e-6 LOA of the keel.
+    expect(thrown(() => meshFromHull(box, { draft: 3, panelSize: 1, originX: 30 + 1.01e6 * 60 }), VesselHydroError).field).toBe('originX');
+    expect(meshFromHull(box, { draft: 3, panelSize: 1, originX: 30 + 0.99e6 * 60 }).panelCount).toBeGreaterThan(0);
+    expect(thrown(() => meshFromHull(box, { draft: 0.99e-6 * 60, panelSize: 1 }), VesselHydroError).field).toBe('draft');
+    expect(meshHydrostatics(meshFromHull(box, { draft: 1.01e-6 * 60 * 100, panelSize: 1 })).volume).toBeCloseTo(60 * 12 * 1.01e-4 * 60, 9);
+    // A beam of 1e-300 m (below 1e-8 of the hull's size): no hull, not two sides merged into duplicate panels.
+    const thin = new Hull({ attributes: { LOA: 60, BOA: 1e-300, Depth: 6 }, halfBreadths: { waterlines: [0, 1], stations: [0, 1], table: [[1, 1], [1, 1]] } });
+    expect(thrown(() => meshFromHull(thin, { draft: 3, panelSize: 1 }), VesselHydroError).code).toBe('mesh.empty');
+    expect(MESH_FROM_HULL_MAX_PANELS).toBe(200_000); // the default docs/MESHES.md gives
   });
 });

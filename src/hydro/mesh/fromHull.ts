@@ -81,6 +81,8 @@ export function meshFromHull(source: Ship | Hull, options: MeshFromHullOptions):
   if (!(Math.abs(originX - 0.5 * condition.hull.loa) <= 1e6 * condition.hull.loa)) throw invalid('originX', `originX must be a finite number of metres from the aft end within 1e6 LOA of the hull (the mesh loses its precision farther away), got ${originX}.`);
   checkWaterlineAlongHull(condition, originX);
   const grid = sampleSides(condition, originX, options.lid === true);
+  const { hull, draft } = condition;
+  if (!(draft - hull.bottomZ > 1e-6 * hull.loa)) throw invalid('draft', `draft ${draft} m is within 1e-6 LOA of the lowest waterline of the offsets table (${hull.bottomZ} m): the wetted surface is too thin to mesh.`);
   const corners: number[] = [];
   addSidePanels(grid, corners);
   addBottomPanels(grid, corners);
@@ -107,7 +109,6 @@ function checkedCondition(source: Ship | Hull, options: MeshFromHullOptions): Co
   const zBottom = hull.waterlineZ[0]!;
   const zTop = hull.waterlineZ[hull.waterlineCount - 1]!;
   if (!(draft > zBottom)) throw invalid('draft', `draft ${draft} m is at or below the lowest waterline of the offsets table (${zBottom} m): nothing is wetted.`);
-  if (!(draft - zBottom > 1e-6 * hull.loa)) throw invalid('draft', `draft ${draft} m is within 1e-6 LOA of the lowest waterline of the offsets table (${zBottom} m): the wetted surface is too thin to mesh.`);
   if (draft > zTop * (1 + 1e-12)) throw invalid('draft', `draft ${draft} m is above the highest waterline of the offsets table (${zTop} m): the hull is unknown there.`);
   const maxPanels = options.maxPanels ?? MESH_FROM_HULL_MAX_PANELS;
   if (!(maxPanels > 0)) throw invalid('maxPanels', `maxPanels must be a positive number of panels, got ${maxPanels}.`);
