@@ -230,11 +230,11 @@ function addFlatStrip(g: SideGrid, low: readonly number[], high: readonly number
     for (let q = 0; q + 1 < low.length; q++) triangle(low[q]!, low[q + 1]!, high[0]!);
     for (let r = 0; r + 1 < high.length; r++) triangle(lastLow, high[r + 1]!, high[r]!);
   }
-  if (reverse) reverseCorners(out, start);
+  if (reverse) reverseCorners(start, out);
 }
 
-/** Reverses the corner order of every panel in `out` from index `start` on (12 numbers per panel). */
-function reverseCorners(out: number[], start: number): void {
+/** Reverses the corner order of every panel in `out` from index `start` on (12 numbers per panel); returns `out`. */
+function reverseCorners(start: number, out: number[]): number[] {
   for (let p = start; p < out.length; p += 12) {
     for (let i = 0; i < 3; i++) {
       const t = out[p + 3 + i]!;
@@ -242,6 +242,7 @@ function reverseCorners(out: number[], start: number): void {
       out[p + 9 + i] = t;
     }
   }
+  return out;
 }
 
 /**
