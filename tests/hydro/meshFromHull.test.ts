@@ -208,6 +208,23 @@ describe('meshFromHull follows the offsets table, steps included (issue 24)', ()
     }
   });
 
+  it('a ship-like hull with a Vessel.js keel row (the psv with a zero row at a repeated bottom waterline): the volume of the table at 4, 2, 1 and 0.5 m panels (a mesh sampling rows by height alone lost the flat bottom)', () => {
+    const psv = load('specs/psv.json').structure.hull;
+    const spec = psv.toSpec();
+    // The table with its nulls resolved (fractions of BOA/2), so that the zero row below changes no column.
+    const rows = Array.from({ length: psv.waterlineCount }, (_, i) => Array.from(psv.halfBreadth.subarray(i * psv.stationCount, (i + 1) * psv.stationCount), (b) => b / (psv.boa / 2)));
+    const stepped = new Hull({ ...spec, halfBreadths: { waterlines: [0, ...spec.halfBreadths.waterlines], stations: spec.halfBreadths.stations, table: [rows[0]!.map(() => 0), ...rows] } });
+    const ref = hullHydrostatics(stepped, 5.8);
+    expect(ref.volume).toBeCloseTo(hullHydrostatics(psv, 5.8).volume, 6); // the keel row adds no volume
+    for (const panelSize of [4, 2, 1, 0.5]) {
+      const { mesh, warnings } = meshed(stepped, { draft: 5.8, panelSize });
+      expect(warnings).toEqual([]);
+      const h = meshHydrostatics(mesh);
+      expect(Math.abs(h.volume / ref.volume - 1)).toBeLessThan(1e-9);
+      expect(Math.abs(h.centerOfBuoyancy[2] + 5.8 - ref.kb)).toBeLessThan(1e-9 * 5.8);
+    }
+  });
+
   it('steps that change sign along the hull (a repeated waterline and a repeated station whose faces cross): closed, valid, volume exact', () => {
     const crossing = hullOf({ waterlines: [0, 0.4, 0.4, 1], stations: [0, 0.5, 0.5, 1], table: [[0.2, 0.4, 0.9, 0.3], [0.3, 0.8, 0.5, 0.4], [0.8, 0.5, 0.6, 0.6], [0.9, 0.9, 0.9, 0.8]] });
     for (const draft of [1.5, 4]) {
