@@ -105,8 +105,11 @@ async function main() {
       return [c.hs, c.tp, c.headingDeg, (r.maxHawserTension / 1e3).toFixed(1), (r.maxFenderLoad / 1e3).toFixed(1), (allowed / 1e3).toFixed(0), r.maxHawserTension <= allowed ? 1 : 0, (r.elapsedMs / 1000).toFixed(2)].join(',');
     });
     const csv = `${header}\n${rows.join('\n')}\n`;
-    if (options.out) writeFileSync(options.out, csv);
-    process.stdout.write(csv);
+    // The CSV goes to the --out file when one is given, else to stdout (never both: stdout stays free for pipes).
+    if (options.out) {
+      writeFileSync(options.out, csv);
+      process.stderr.write(`wrote ${options.out} (${cells.length} cells)\n`);
+    } else process.stdout.write(csv);
     process.stderr.write(`done in ${((Date.now() - started) / 1000).toFixed(1)} s\n`);
   } finally {
     cleanup();
@@ -116,7 +119,7 @@ async function main() {
 function readmeText() {
   return 'Usage: node tools/operability.mjs [--hs 1,2,3,4] [--tp 8,10,12,14] [--heading 150,180,210] [--duration 10800] [--workers N]\n' +
     '  [--seed 1] [--spreading 0] [--memory state-space|convolution] [--no-drift] [--no-mooring] [--no-hawsers] [--no-fenders] [--out table.csv]\n' +
-    'Largest hawser tension and fender load per cell of time-domain runs of the operations page case; CSV on stdout.\n';
+    'Largest hawser tension and fender load per cell of time-domain runs of the operations page case; CSV to the --out file, else on stdout.\n';
 }
 
 if (isMainThread) {
