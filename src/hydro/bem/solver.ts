@@ -16,6 +16,7 @@ import { restoringMatrix } from '../mesh/hydrostatics.js';
 import { bemWave, incidentWaveInto, modeIntegralsInto, radiationRhsInto, type BemWave, type IncidentWave } from './assembly.js';
 import { farFieldDrift } from './drift.js';
 import { InfluenceSystem } from './influenceSystem.js';
+import { addedMassLimits } from './limits.js';
 import { bemPanels, rigidModes, type BemPanels } from './panels.js';
 import { sortedDistinct, validateBemInput } from './validate.js';
 
@@ -62,7 +63,13 @@ export interface BemOptions {
    * system only: the loads sit on body 0's DOFs (moments about the earth origin). Default false.
    */
   meanDrift?: boolean;
-  /** Called after setup and after each period with (done, total) steps. */
+  /**
+   * Also solve the ω = 0 and ω = ∞ limits (limits.ts: Rankine source with a positive or negative image across z = 0):
+   * `db.addedMassZeroFrequency` and `db.addedMassInfiniteFrequency` [kg, kg·m, kg·m²], written by `writeWamit` as the
+   * PER = −1 and PER = 0 rows; at finite depth only A(∞) (A₃₃(0) is not finite there). Default false.
+   */
+  frequencyLimits?: boolean;
+  /** Called after setup, after each period and after the limits (with `frequencyLimits`) with (done, total) steps. */
   onProgress?: (done: number, total: number) => void;
 }
 
@@ -86,7 +93,7 @@ export function solveBem(bodies: readonly BemBody[], options: BemOptions): Hydro
   const nDof = 6 * bodies.length;
   const nP = periods.length;
   const nH = headings.length;
-  const total = nP + 1;
+  const total = nP + 1 + (options.frequencyLimits ? 1 : 0);
   const solver = new PeriodSolver(bodies, headings, { depth, rho, irregularFrequencyRemoval: options.irregularFrequencyRemoval !== false, keepSources: options.meanDrift === true });
   options.onProgress?.(1, total);
 
@@ -110,6 +117,8 @@ export function solveBem(bodies: readonly BemBody[], options: BemOptions): Hydro
     }
     options.onProgress?.(ip + 2, total);
   }
+  const limits = options.frequencyLimits ? addedMassLimits(bodies, rho, depth) : null;
+  if (limits) options.onProgress?.(total, total);
 
   return new HydroDatabase({
     periods,
@@ -119,6 +128,7 @@ export function solveBem(bodies: readonly BemBody[], options: BemOptions): Hydro
     damping,
     excitation,
     restoring,
+    ...(limits && { addedMassZeroFrequency: limits.zero, addedMassInfiniteFrequency: limits.infinite }),
     ...(drift && { meanDrift: { values: drift, method: 'far-field' as const } }),
     bodies: bodies.map(hydroBody),
   });
