@@ -1,31 +1,35 @@
 /**
- * The `vessel-hydro` command (package.json `bin`): `vessel-hydro bem mesh.gdf --periods … --headings … --out …`
- * solves the panel-method problem with `solveBem` on every core (worker_threads, the periods split over the
- * workers), merges the parts into one HydroDatabase and writes the WAMIT files and a `.gdf` copy of the mesh.
- * Progress goes to stderr; errors name the file and line where the reader found them.
+ * The `vessel-hydro` command (package.json `bin`): `vessel-hydro bem a.gdf [b.gdf …] --periods … --headings … --out …`
+ * solves the panel-method problem of the bodies with `solveBem` on every core (worker_threads, the periods split
+ * over the workers; the ω = 0 / ∞ limits on the worker with the fewest periods), merges the parts into one
+ * HydroDatabase and writes the WAMIT files, with mass properties the `.4` RAOs and the `.mmx` matrices, and a `.gdf`
+ * copy of each mesh. Progress (a bar over all problems) and warnings go to stderr; errors name the file and line once.
  */
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdirSync, writeFileSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { basename, extname, join } from 'node:path';
 import { Worker, parentPort, workerData } from 'node:worker_threads';
+import packageJson from '../package.json' with { type: 'json' };
 import {
   createPanelMesh,
   databaseData,
   databaseTransferables,
   mergeByPeriod,
-  parseGdf,
-  parseNemohMesh,
-  parseStl,
-  rigidBodyMassMatrix,
   solveBem,
   splitInterleaved,
   VesselHydroError,
   writeGdf,
   writeWamit,
   type DatabaseData,
+  type HydroDatabase,
   type PanelMesh,
 } from '../src/index.js';
-import { parseBemArguments, USAGE, type BemArguments } from './args.js';
+import { parseBemArguments, USAGE, USAGE_HINT, type BemArguments } from './args.js';
+import { bemBodyOf, externalMatrices, floatingWarnings, loadBodies, motionFiles, type LoadedBody } from './bodies.js';
+import { ProgressPrinter } from './progress.js';
+
+/** The package version (package.json, inlined by the build). */
+export const VERSION: string = packageJson.version;
 
 /** A mesh as arrays (vertices [m], 4 indices per panel), with its lid panels when the file has them. */
 interface MeshArrays {
@@ -35,13 +39,18 @@ interface MeshArrays {
   lid: { vertices: Float64Array; panels: Uint32Array } | null;
 }
 
+/** A body as a worker receives it: the mesh as arrays and the mass properties. */
+type WorkerBody = Omit<LoadedBody, 'bytes' | 'meshFile' | 'mesh'> & { mesh: MeshArrays };
+
 /** What the main thread sends each worker. */
 interface WorkerJob {
   vesselHydroBem: true;
-  mesh: MeshArrays;
+  bodies: WorkerBody[];
   args: BemArguments;
   /** Indices into `args.periods` this worker solves. */
   periodIndices: number[];
+  /** Whether this worker also solves the ω = 0 / ∞ limits. */
+  limits: boolean;
 }
 
 type WorkerMessage = { type: 'progress'; done: number; total: number } | { type: 'result'; data: DatabaseData } | { type: 'error'; message: string };
@@ -55,16 +64,6 @@ export interface CliStreams {
 }
 
 const DEG = Math.PI / 180;
-
-/** Reads a mesh file by its extension (.gdf, Nemoh .dat, ASCII or binary .stl); errors carry the file name and line. */
-function readMesh(path: string, bytes: Buffer): PanelMesh {
-  const ext = extname(path).toLowerCase();
-  const fileName = basename(path);
-  if (ext === '.gdf') return parseGdf(bytes.toString('utf8'), { fileName });
-  if (ext === '.dat') return parseNemohMesh(bytes.toString('utf8'), { fileName });
-  if (ext === '.stl') return parseStl(new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength), { fileName });
-  throw new VesselHydroError('cli.bad-argument', `${fileName}: unknown mesh type "${ext}"; give a WAMIT .gdf, a Nemoh .dat or an .stl file.`, { field: 'mesh', fileName });
-}
 
 function meshArrays(mesh: PanelMesh): MeshArrays {
   return {
@@ -81,28 +80,15 @@ function meshFromArrays(m: MeshArrays): PanelMesh {
 }
 
 /**
- * The solver's body from the arguments: named after the mesh file (without extension), mass properties about the
- * rotation centre when given.
+ * The solver's body of a loaded body (named after its mesh file, mass properties when given).
  * @internal exported for tests
  */
-export function bodyOf(mesh: PanelMesh, args: BemArguments): Parameters<typeof solveBem>[0][number] {
-  const body: Parameters<typeof solveBem>[0][number] = { mesh, rotationCenter: args.rotationCenter, name: basename(args.mesh, extname(args.mesh)) };
-  if (args.mass !== undefined && args.cg) {
-    body.mass = args.mass;
-    body.centerOfGravity = args.cg;
-    if (args.gyration) {
-      const c = args.rotationCenter;
-      body.massMatrix = rigidBodyMassMatrix({ mass: args.mass, cog: [args.cg[0] - c[0], args.cg[1] - c[1], args.cg[2] - c[2]], radiiOfGyration: args.gyration });
-    }
-  }
-  return body;
-}
+export const bodyOf = bemBodyOf;
 
 /** Solves the job's periods (inside a worker, or in-process for one thread). */
 function solveJob(job: WorkerJob, onProgress: (done: number, total: number) => void): DatabaseData {
-  const mesh = meshFromArrays(job.mesh);
   const args = job.args;
-  const db = solveBem([bodyOf(mesh, args)], {
+  const db = solveBem(job.bodies.map((b) => bemBodyOf({ ...b, mesh: meshFromArrays(b.mesh) })), {
     periods: job.periodIndices.map((i) => args.periods[i]!),
     headings: args.headingsDeg.map((h) => h * DEG),
     depth: args.depth,
@@ -110,6 +96,7 @@ function solveJob(job: WorkerJob, onProgress: (done: number, total: number) => v
     g: args.g,
     irregularFrequencyRemoval: args.lid,
     meanDrift: args.drift,
+    frequencyLimits: job.limits,
     onProgress,
   });
   return databaseData(db);
@@ -128,22 +115,36 @@ export function runWorker(): void {
   }
 }
 
-/** An error as one line: `file:line:column: message` when the error knows where. */
+/**
+ * An error as one line, the file named once: `file:line:column: reason [code]` when the error knows where (a reader's
+ * own `file, line N:` prefix of the message is dropped, since the location leads already).
+ */
 export function describeError(e: unknown): string {
   if (e instanceof VesselHydroError) {
-    const where = e.fileName ? `${e.fileName}${e.line !== undefined ? `:${e.line}${e.column !== undefined ? `:${e.column}` : ''}` : ''}: ` : '';
-    return `${where}${e.message} [${e.code}]`;
+    if (!e.fileName) return `${e.message} [${e.code}]`;
+    const line = e.line !== undefined && e.line > 0 ? `:${e.line}${e.column !== undefined ? `:${e.column}` : ''}` : '';
+    const escaped = e.fileName.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
+    const reason = e.message.replace(new RegExp(`^${escaped}(, line \\d+)?: `), '');
+    return `${e.fileName}${line}: ${reason} [${e.code}]`;
   }
   return e instanceof Error ? e.message : String(e);
 }
 
-/** Runs the workers and merges their parts; rejects with the first worker's error. */
-function solveInWorkers(args: BemArguments, mesh: MeshArrays, threads: number, workerUrl: URL, progress: (done: number, total: number) => void): Promise<DatabaseData[]> {
+/** Steps a worker reports through solveBem's onProgress: setup, one per period, one for the limits. */
+function stepsOf(periodCount: number, limits: boolean): number {
+  return periodCount + 1 + (limits ? 1 : 0);
+}
+
+/**
+ * Runs the workers and merges their parts; rejects with the first worker's error. `progress(done)` gets the problems
+ * (periods and limits) finished over all workers; the last worker (fewest periods) solves the limits.
+ */
+function solveInWorkers(args: BemArguments, bodies: WorkerBody[], threads: number, workerUrl: URL, progress: (done: number) => void): Promise<DatabaseData[]> {
   const groups = splitInterleaved(args.periods.length, threads);
+  const limitsOn = groups.map((_, k) => args.limits && k === groups.length - 1);
+  // problems finished per worker: its steps minus the setup step
   const done = new Array<number>(groups.length).fill(0);
-  const totals = new Array<number>(groups.length).fill(0);
   const workers: Worker[] = [];
-  const report = (): void => progress(done.reduce((a, b) => a + b, 0), totals.reduce((a, b) => a + b, 0));
   return new Promise<DatabaseData[]>((resolve, reject) => {
     const results = new Array<DatabaseData | undefined>(groups.length);
     let remaining = groups.length;
@@ -155,14 +156,13 @@ function solveInWorkers(args: BemArguments, mesh: MeshArrays, threads: number, w
       reject(new Error(message));
     };
     groups.forEach((periodIndices, k) => {
-      const job: WorkerJob = { vesselHydroBem: true, mesh, args, periodIndices };
+      const job: WorkerJob = { vesselHydroBem: true, bodies, args, periodIndices, limits: limitsOn[k]! };
       const worker = new Worker(workerUrl, { workerData: job });
       workers.push(worker);
       worker.on('message', (m: WorkerMessage) => {
         if (m.type === 'progress') {
-          done[k] = m.done;
-          totals[k] = m.total;
-          report();
+          done[k] = Math.max(0, Math.min(m.done, stepsOf(periodIndices.length, limitsOn[k]!)) - 1);
+          progress(done.reduce((a, b) => a + b, 0));
         } else if (m.type === 'error') fail(m.message);
         else {
           results[k] = m.data;
@@ -178,22 +178,23 @@ function solveInWorkers(args: BemArguments, mesh: MeshArrays, threads: number, w
   });
 }
 
-/** Progress printer: one updating line on a terminal, otherwise a line every 10 %. */
-function progressPrinter(streams: CliStreams, started: number): (done: number, total: number) => void {
-  let lastTenth = -1;
-  return (done, total) => {
-    if (total <= 0) return;
-    const fraction = done / total;
-    const text = `vessel-hydro bem: ${(100 * fraction).toFixed(0)} % (${done}/${total} problems, ${((performance.now() - started) / 1000).toFixed(1)} s)`;
-    if (streams.stderrIsTTY) streams.stderr(`\r${text}${done === total ? '\n' : ''}`);
-    else {
-      const tenth = Math.floor(10 * fraction);
-      if (tenth > lastTenth) {
-        lastTenth = tenth;
-        streams.stderr(`${text}\n`);
-      }
-    }
+/** Writes the output files of the run into `args.out`; returns their paths. */
+function writeOutputs(args: BemArguments, bodies: readonly LoadedBody[], db: HydroDatabase, motion: { '4': string; mmx: string } | null): string[] {
+  const name = args.name ?? bodies.map((b) => b.name).join('+');
+  mkdirSync(args.out, { recursive: true });
+  const written: string[] = [];
+  const write = (file: string, content: string | Buffer): void => {
+    const path = join(args.out, file);
+    writeFileSync(path, content);
+    written.push(path);
   };
+  for (const [ext, text] of Object.entries(writeWamit(db, { rho: args.rho, g: args.g })) as [string, string | undefined][]) if (text !== undefined) write(`${name}.${ext}`, text);
+  if (motion) {
+    write(`${name}.4`, motion['4']);
+    write(`${name}.mmx`, motion.mmx);
+  }
+  for (const b of bodies) write(`${bodies.length === 1 ? name : b.name}.gdf`, extname(b.meshFile).toLowerCase() === '.gdf' ? b.bytes : writeGdf(b.mesh));
+  return written;
 }
 
 /** `vessel-hydro bem …`: returns the exit code (0 done, 1 failed, 2 bad arguments). */
@@ -202,39 +203,33 @@ export async function runBem(argv: readonly string[], workerUrl: URL, streams: C
   try {
     args = parseBemArguments(argv);
   } catch (e) {
-    streams.stderr(`${describeError(e)}\n\n${USAGE}`);
+    streams.stderr(`${describeError(e)}\n${USAGE_HINT}`);
     return 2;
   }
   const started = performance.now();
+  let clock: ReturnType<typeof setInterval> | undefined;
   try {
-    let bytes: Buffer;
-    try {
-      bytes = readFileSync(args.mesh);
-    } catch (e) {
-      throw new VesselHydroError('cli.file', `${args.mesh}: cannot read the mesh file (${e instanceof Error ? e.message : String(e)}).`, { fileName: args.mesh, cause: e });
-    }
-    const mesh = readMesh(args.mesh, bytes); // errors with file and line before any worker starts
+    const bodies = loadBodies(args); // errors with file and line before any worker starts
+    const external = externalMatrices(args);
     const threads = Math.min(args.threads ?? availableParallelism(), args.periods.length);
-    streams.stderr(`vessel-hydro bem: ${basename(args.mesh)}, ${mesh.panelCount} panels, ${args.periods.length} periods × ${args.headingsDeg.length} headings on ${threads} thread${threads === 1 ? '' : 's'}\n`);
-    const parts = await solveInWorkers(args, meshArrays(mesh), threads, workerUrl, progressPrinter(streams, started));
-    const db = mergeByPeriod(parts);
-    const name = args.name ?? basename(args.mesh, extname(args.mesh));
-    mkdirSync(args.out, { recursive: true });
-    const files = writeWamit(db, { rho: args.rho, g: args.g });
-    const written: string[] = [];
-    for (const [ext, text] of Object.entries(files) as [string, string | undefined][]) {
-      if (text === undefined) continue;
-      const path = join(args.out, `${name}.${ext}`);
-      writeFileSync(path, text);
-      written.push(path);
-    }
-    const gdfPath = join(args.out, `${name}.gdf`);
-    writeFileSync(gdfPath, extname(args.mesh).toLowerCase() === '.gdf' ? bytes : writeGdf(mesh));
-    written.push(gdfPath);
-    streams.stdout(`${written.join('\n')}\n`);
+    const panels = bodies.map((b) => b.mesh.panelCount).reduce((a, b) => a + b, 0);
+    const what = bodies.length === 1 ? basename(args.bodies[0]!.mesh) : `${bodies.length} bodies (${bodies.map((b) => b.name).join(', ')})`;
+    const limits = args.limits ? (args.depth === Infinity ? ' + the ω = 0 and ω = ∞ limits' : ' + the ω = ∞ limit') : '';
+    streams.stderr(`vessel-hydro bem: ${what}, ${panels} panels, ${args.periods.length} periods × ${args.headingsDeg.length} headings${limits} on ${threads} thread${threads === 1 ? '' : 's'}\n`);
+    const printer = new ProgressPrinter(streams.stderr, streams.stderrIsTTY, args.periods.length + (args.limits ? 1 : 0), () => performance.now(), started);
+    printer.update(0);
+    if (streams.stderrIsTTY) clock = setInterval(() => printer.tick(), 1000);
+    const workerBodies = bodies.map(({ bytes: _bytes, meshFile: _file, mesh, ...rest }) => ({ ...rest, mesh: meshArrays(mesh) }));
+    const db = mergeByPeriod(await solveInWorkers(args, workerBodies, threads, workerUrl, (done) => printer.update(done)));
+    clearInterval(clock);
+    for (const warning of floatingWarnings(bodies, db.restoring, external.stiffness, args.rho, args.g)) streams.stderr(`vessel-hydro bem: warning: ${warning}\n`);
+    const motion = motionFiles(bodies, db, external);
+    if (!motion && bodies.some((b) => b.mass !== undefined)) streams.stderr('vessel-hydro bem: no .4 / .mmx: give every body\'s mass matrix (--gyration or --mass-matrix) for the RAOs.\n');
+    streams.stdout(`${writeOutputs(args, bodies, db, motion).join('\n')}\n`);
     streams.stderr(`vessel-hydro bem: done in ${((performance.now() - started) / 1000).toFixed(1)} s\n`);
     return 0;
   } catch (e) {
+    clearInterval(clock);
     streams.stderr(`vessel-hydro bem: ${describeError(e)}\n`);
     return 1;
   }
@@ -243,6 +238,10 @@ export async function runBem(argv: readonly string[], workerUrl: URL, streams: C
 /** Entry of the `bin` script: `vessel-hydro <command> …`. */
 export async function run(argv: readonly string[], workerUrl: URL, streams: CliStreams): Promise<number> {
   const [command, ...rest] = argv;
+  if (command === '--version' || command === '-v' || (command === 'bem' && rest.includes('--version'))) {
+    streams.stdout(`${VERSION}\n`);
+    return 0;
+  }
   if (command === 'bem') {
     if (rest.includes('--help') || rest.includes('-h')) {
       streams.stdout(USAGE);
@@ -254,6 +253,6 @@ export async function run(argv: readonly string[], workerUrl: URL, streams: CliS
     streams.stdout(USAGE);
     return command === undefined ? 2 : 0;
   }
-  streams.stderr(`vessel-hydro: unknown command "${command}".\n\n${USAGE}`);
+  streams.stderr(`vessel-hydro: unknown command "${command}" (commands: bem).\n${USAGE_HINT}`);
   return 2;
 }

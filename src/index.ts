@@ -280,7 +280,7 @@ export {
   type WamitHstData,
   type WamitOptions,
 } from './io/wamit.js';
-export { writeWamit, type WriteWamitOptions, type WrittenWamitFiles } from './io/wamitWrite.js';
+export { writeWamit, writeWamit4, writeWamitMmx, type MmxMatrices, type WriteWamitOptions, type WrittenWamitFiles } from './io/wamitWrite.js';
 
 // --- motion models (one contract): closed form, RAO-driven, Fossen, Cummins with radiation memory; response statistics ---
 export { CumminsModel } from './motion/cummins/model.js';

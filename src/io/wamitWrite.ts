@@ -9,6 +9,8 @@ import { VesselHydroError } from '../errors.js';
 import { defaultEnvironment } from '../environment/environment.js';
 import type { HydroDatabase } from '../hydro/database.js';
 import { isRotationalDof } from '../hydro/dofs.js';
+import type { RaoTable } from '../hydro/raoTable.js';
+import type { ReadonlyMatrix } from '../math/matrix.js';
 
 /** Options of {@link writeWamit}. */
 export interface WriteWamitOptions {
@@ -120,4 +122,54 @@ export function writeWamit(db: HydroDatabase, options: WriteWamitOptions = {}): 
     out['8'] = `${eight.join('\n')}\n`;
   }
   return out;
+}
+
+/**
+ * Writes a `.4` motion-RAO file (PER BETA I |ξ̄| phase Re Im, WAMIT manual 4.4) of `raos` [m/m, rad/m, e^{+iωt}],
+ * nondimensional with `ulen` (ξ̄ = ξ Lⁿ, n = 0 translations, 1 rotations); `parseWamit4` with the same ULEN reads it back.
+ * @throws VesselHydroError `wamit.invalid-option` for a `ulen` that is not a positive finite number
+ */
+export function writeWamit4(raos: RaoTable, options: Pick<WriteWamitOptions, 'ulen'> = {}): string {
+  const ulen = options.ulen ?? 1;
+  if (!(ulen > 0) || !Number.isFinite(ulen)) throw new VesselHydroError('wamit.invalid-option', `writeWamit4: option ulen must be a positive finite number, got ${ulen}.`, { field: 'ulen' });
+  const deg = (rad: number): number => (rad * 180) / Math.PI;
+  const rows: string[] = [];
+  for (let ip = 0; ip < raos.periods.length; ip++) {
+    for (let ih = 0; ih < raos.headings.length; ih++) {
+      for (let i = 0; i < raos.dofCount; i++) {
+        const v = raos.value(ip, ih, i);
+        const scale = isRotationalDof(i) ? ulen : 1;
+        const re = v.re * scale, im = v.im * scale;
+        rows.push(`${key(raos.periods[ip]!)}${key(deg(raos.headings[ih]!))}${dof(i)}${e(Math.hypot(re, im))}${e(deg(Math.atan2(im, re)))}${e(re)}${e(im)}`);
+      }
+    }
+  }
+  return `${rows.join('\n')}\n`;
+}
+
+/** The matrices {@link writeWamitMmx} writes: 6N×6N, SI about each body origin; missing ones are written as zeros. */
+export interface MmxMatrices {
+  /** Rigid-body mass matrix M [kg, kg·m, kg·m²]. */
+  mass: ReadonlyMatrix;
+  /** External damping Bᴱ [N·s/m, N·s, N·m·s]. */
+  externalDamping?: ReadonlyMatrix | null;
+  /** External stiffness Cᴱ [N/m, N, N·m]. */
+  externalStiffness?: ReadonlyMatrix | null;
+}
+
+/**
+ * Writes the mass and external force matrices as a WAMIT `.mmx` "External force matrices" table (WAMIT manual 4.9:
+ * title line `I J Mass Damping Stiffness`, then one dimensional row per nonzero (I, J)); `parseWamitMmx` reads it back.
+ */
+export function writeWamitMmx(matrices: MmxMatrices, title = 'vessel-hydro'): string {
+  const n = matrices.mass.length;
+  const at = (m: ReadonlyMatrix | null | undefined, i: number, j: number): number => m?.[i]?.[j] ?? 0;
+  const rows = [` ${title}: mass and external force matrices (SI, about each body origin)`, '', ' External force matrices:', '     I     J          Mass       Damping     Stiffness'];
+  for (let i = 0; i < n; i++) {
+    for (let j = 0; j < n; j++) {
+      const m = at(matrices.mass, i, j), d = at(matrices.externalDamping, i, j), s = at(matrices.externalStiffness, i, j);
+      if (m !== 0 || d !== 0 || s !== 0) rows.push(`${dof(i)}${dof(j)}${e(m)}${e(d)}${e(s)}`);
+    }
+  }
+  return `${rows.join('\n')}\n`;
 }
