@@ -42,7 +42,9 @@ export function readInput(path: string, what: string): Buffer {
   try {
     return readFileSync(path);
   } catch (e) {
-    throw new VesselHydroError('cli.file', `cannot read the ${what} (${e instanceof Error ? e.message : String(e)}).`, { fileName: path, cause: e });
+    // Node's message repeats the path ("ENOENT: no such file or directory, open 'x.gdf'"): keep its first part only
+    const reason = e instanceof Error ? e.message.replace(/, \w+ '.*'$/, '') : String(e);
+    throw new VesselHydroError('cli.file', `cannot read the ${what} (${reason}).`, { fileName: path, cause: e });
   }
 }
 
