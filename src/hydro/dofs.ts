@@ -41,7 +41,7 @@ export function dofIndex(name: DofName, body = 0, bodyCount?: number): number {
   return 6 * body + position;
 }
 
-/** Name of the DOF at 0-based index `dof` within its body (`dofName(9) = 'roll'`); see {@link dofBody}. */
+/** Name of the DOF at 0-based index `dof` within its body (`dofName(9) = 'roll'`); see `dofBody`. */
 export function dofName(dof: number): DofName {
   if (!(Number.isInteger(dof) && dof >= 0)) throw new VesselHydroError('dof.invalid-index', `dofName: dof must be a non-negative integer, got ${dof}.`, { field: 'dof' });
   return DOF_NAMES[dof % 6]!;

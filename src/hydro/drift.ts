@@ -86,7 +86,7 @@ export class DriftLoads {
   readonly dofCount: number;
   /** The mean drift of the sea Σ Aᵢ² D(ωᵢ, βᵢ) per DOF [N, N·m]. */
   readonly mean: Float64Array;
-  /** The drift loads of the last {@link loads} call [N, N·m] (6N). */
+  /** The drift loads of the last `loads` call [N, N·m] (6N). */
   readonly current: Float64Array;
   private readonly model: 'newman' | 'mean';
   private readonly rampDuration: number;

@@ -47,7 +47,7 @@ export function spectralWindow(kind: WindowKind, n: number): Float64Array {
 
 /** Options of a Welch estimate. */
 export interface WelchOptions {
-  /** Samples per segment (default {@link defaultSegmentLength}). */
+  /** Samples per segment (default `defaultSegmentLength`). */
   segmentLength?: number;
   /** Overlap of consecutive segments as a fraction of the segment, in [0, 1) (default 0.5). */
   overlap?: number;

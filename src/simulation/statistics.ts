@@ -17,7 +17,7 @@ import { csvField, csvNumber as fmt } from './csvCells.js';
 import type { ProcessRecorder } from './process.js';
 import { StreamingStatistics, type ChannelSummary } from './streamingStatistics.js';
 
-/** Options of {@link channelStatistics} and {@link recorderStatistics}. */
+/** Options of `channelStatistics` and {@link recorderStatistics}. */
 export interface ChannelStatisticsOptions {
   /** Limit for {@link ChannelStatistics.timeAboveLimit} (the channel's unit); default +∞ (no time above). */
   limit?: number;

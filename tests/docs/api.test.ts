@@ -178,6 +178,19 @@ describe('the HTML reference', () => {
     return out;
   };
 
+  it('builds without a warning; the scene classes document their own members and link three.js\'s base classes to threejs.org', () => {
+    // typedoc.json and tools/docs/typedoc-plugin.mjs: members inherited from three.js are left out (some 600 warnings
+    // about @types/three's comments before), our own comments link only documented names
+    expect(api.app.logger.warningCount).toBe(0);
+    expect(api.app.logger.errorCount).toBe(0);
+    const ship = child(THREE, 'ShipObject');
+    const members = (ship.children ?? []).map((c) => c.name);
+    expect(members).toContain('dispose');
+    for (const inherited of ['add', 'remove', 'traverse', 'quaternion', 'DEFAULT_UP']) expect(members).not.toContain(inherited);
+    const page = readFileSync(join(html, 'classes', 'vessel-hydro_three.ShipObject.html'), 'utf8');
+    expect(page).toMatch(/href="https:\/\/threejs\.org\/docs\/[^"]*"[^>]*>Group</);
+  });
+
   it('has a page per module, a search index, and one page or anchor for every documented name', () => {
     expect(existsSync(join(html, 'index.html'))).toBe(true);
     expect(existsSync(join(html, 'modules', 'vessel-hydro.html'))).toBe(true);

@@ -80,11 +80,11 @@ export interface BargeHydrostatics {
 export interface BargeCoefficients {
   /** Rigid-body mass matrix M_RB about the body origin (Fossen 2011, eq. 3.44). */
   mass: number[][];
-  /** Added-mass estimate M_A (diagonal; see {@link bargeAddedMass}). */
+  /** Added-mass estimate M_A (diagonal; see `bargeAddedMass`). */
   addedMass: number[][];
   /** Damping B from `dampingRatios` and `damping`. */
   damping: number[][];
-  /** Hydrostatic and gravitational restoring C (see {@link bargeRestoring}). */
+  /** Hydrostatic and gravitational restoring C (see `bargeRestoring`). */
   restoring: number[][];
   /** The floating condition behind them. */
   hydrostatics: BargeHydrostatics;
@@ -302,7 +302,7 @@ export interface ShipCoefficients extends BargeCoefficients {
  * Time-domain coefficients of a barge-shaped Vessel.js ship (seed paper Sect. 4.5): mass, centre of gravity and
  * inertia from the ship's weights (`ship.massProperties`), restoring from the hull's own hydrostatics at its
  * equilibrium draft (`ship.floatingCondition`: A_wp, ∇, GM_T, GM_L, LCF), added mass estimated for the
- * equivalent box LWL × BWL × T ({@link bargeAddedMass}). About the midship origin on the waterplane; with the
+ * equivalent box LWL × BWL × T (`bargeAddedMass`). About the midship origin on the waterplane; with the
  * centre of flotation x_f from it, C33 = ρgA_wp, C35 = C53 = −ρgA_wp x_f, C44 = ρg∇GM_T,
  * C55 = ρg∇GM_L + ρgA_wp x_f² (Fossen 2011, eq. 7.250: the restoring at the CF moved to the origin). Trim and
  * heel of the floating condition are neglected (coefficients of the upright ship at its mean draft).

@@ -74,7 +74,7 @@ const COEFFICIENT_SLACK = 1e-9;
 
 /**
  * A hull prepared once for repeated evaluation: validated parameters and every wave-independent
- * quantity of the model. Build with {@link prepareJensenHull}; evaluate with {@link jensenResponseInto}.
+ * quantity of the model. Build with {@link prepareJensenHull}; evaluate with `jensenResponseInto`.
  */
 export interface JensenHull {
   /** A copy of the parameters the hull was prepared from. */

@@ -190,7 +190,7 @@ export function jensenDepthWarning(omega: number, env: Environment, onWarning: W
  * Closed-form heave, pitch and roll of a monohull in a regular wave (API.md): complex amplitudes per metre of
  * wave amplitude at the body origin (middle of the waterline length, on the waterplane), e^{+iωt} in the
  * ship's frame at the encounter frequency, phase = lead relative to the wave crest at the body origin.
- * See {@link jensenResponseInto} for the formulas.
+ * See `jensenResponseInto` for the formulas.
  *
  * Known deficiencies, stated by Jensen et al. (2004) from comparisons with strip theory and model tests
  * (seed paper Sect. 3.2), and not corrected here:

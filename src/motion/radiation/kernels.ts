@@ -134,7 +134,7 @@ export class RadiationKernels {
  * Retardation kernels of every DOF pair of `db` (see the module comment: table damping, linear to zero below the
  * table, ω⁻⁴ tail above) and A∞ (database or Ogilvie).
  * @throws VesselHydroError `cummins.too-few-periods`, `cummins.missing-low-frequencies`, `cummins.missing-high-frequencies`
- *   (see {@link radiationSamples}), `cummins.invalid-option` for a bad step or duration
+ *   (see `radiationSamples`), `cummins.invalid-option` for a bad step or duration
  */
 export function radiationKernels(db: HydroDatabase, options: RadiationKernelOptions = {}): RadiationKernels {
   const { timeStep = 0.05, duration = 120, tailExtent = 10 } = options;
