@@ -1,5 +1,6 @@
-// Packs the library as the registry would ship it, installs the tarball into a scratch folder and imports
-// it from plain Node (ESM) and from TypeScript (NodeNext resolution), so users get what the tests exercise.
+// Packs the library as the registry would ship it, installs the tarball into a scratch folder the way the README says
+// (`npm pack`, then `npm install <path>/vessel-hydro-<version>.tgz`; offline, from npm's cache) and imports it from
+// plain Node (ESM) and from TypeScript (NodeNext resolution), so users get what the tests exercise.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, writeFileSync, rmSync, readdirSync, readFileSync, mkdirSync, copyFileSync } from 'node:fs';
@@ -10,6 +11,7 @@ import { join, resolve } from 'node:path';
 
 const root = resolve(import.meta.dirname, '../..');
 let scratch = '';
+let tarballName = '';
 
 function run(cmd: string, args: string[], cwd: string): string {
   return execFileSync(cmd, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, npm_config_audit: 'false', npm_config_fund: 'false' } });
@@ -21,13 +23,27 @@ describe('npm package', () => {
     run('npm', ['pack', '--pack-destination', scratch], root); // prepack builds dist/
     const tarball = readdirSync(scratch).find((f) => f.endsWith('.tgz'));
     if (!tarball) throw new Error('npm pack produced no tarball');
+    tarballName = tarball;
     writeFileSync(join(scratch, 'package.json'), JSON.stringify({ name: 'scratch', version: '1.0.0', type: 'module', private: true }));
     const threeVersion = (JSON.parse(readFileSync(join(root, 'node_modules', 'three', 'package.json'), 'utf8')) as { version: string }).version;
-    run('npm', ['install', '--prefer-offline', '--no-package-lock', join(scratch, tarball), `three@${threeVersion}`], scratch);
+    // the README's command, from the folder that holds the tarball: npm install ./vessel-hydro-<version>.tgz
+    run('npm', ['install', '--offline', '--no-package-lock', `./${tarball}`, `three@${threeVersion}`], scratch);
   }, 300_000);
 
   afterAll(() => {
     if (scratch) rmSync(scratch, { recursive: true, force: true });
+  });
+
+  it('the README\'s install commands name the tarball npm pack writes', () => {
+    const readme = readFileSync(join(root, 'README.md'), 'utf8');
+    const section = readme.split('## Use it as a library')[1] ?? '';
+    const sh = /```sh\n([\s\S]*?)```/.exec(section)?.[1] ?? '';
+    const pkg = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8')) as { name: string; version: string };
+    expect(tarballName).toBe(`${pkg.name}-${pkg.version}.tgz`);
+    expect(sh).toMatch(/npm install && npm pack/);
+    expect(sh).toContain(`npm install ../vessel-hydro/${tarballName}`);
+    expect(readme).toMatch(/not on the npm registry yet/);
+    expect(readdirSync(join(scratch, 'node_modules', 'vessel-hydro')).sort()).toEqual(['LICENSE', 'README.md', 'bin', 'dist', 'package.json']);
   });
 
   it('imports from plain Node ESM, core and ./three', () => {
@@ -87,6 +103,8 @@ describe('npm package', () => {
   it('installs the vessel-hydro command (package.json bin) and runs it', () => {
     const usage = run('npx', ['--no-install', 'vessel-hydro', 'bem', '--help'], scratch);
     expect(usage).toMatch(/^Usage: vessel-hydro bem <mesh\.gdf/);
+    const pkg = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8')) as { version: string };
+    expect(run('npx', ['--no-install', 'vessel-hydro', '--version'], scratch)).toBe(`${pkg.version}\n`);
   });
 
   it('type-checks a TypeScript consumer against the shipped declarations', () => {
