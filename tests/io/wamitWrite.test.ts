@@ -1,6 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { HydroDatabase, parseWamitDrift, readWamit, writeWamit, VesselHydroError, WamitParseError, type WamitFiles } from '../../src/index.js';
+import { HydroDatabase, parseWamit4, parseWamitDrift, parseWamitMmx, raoTableFromWamit4, readWamit, rigidBodyMassMatrix, writeWamit, writeWamit4, writeWamitMmx, VesselHydroError, WamitParseError, type WamitFiles } from '../../src/index.js';
 import { thrown } from '../helpers/thrown.js';
 
 const read = (name: string): WamitFiles => {
@@ -107,5 +107,32 @@ describe('writeWamit', () => {
     expect(thrown(() => writeWamit(db, { ulen: 0 }), VesselHydroError).message).toBe('writeWamit: option ulen must be a positive finite number, got 0.');
     const error = thrown(() => parseWamitDrift('  4.0  0.0  0.0  1  1.0  0.0  1.0\n', { fileName: 'run.8' }), WamitParseError);
     expect(error.message).toBe('run.8, line 1: the last row has 7 columns, expected 8 (PER BETA1 BETA2 I |F| phase Re F Im F): the file looks truncated; export it again or delete the incomplete row.');
+  });
+
+  it('writeWamit4 writes the .4 that parseWamit4 reads back (Capytaine barge RAOs, ULEN 1 and 5)', () => {
+    const parsed = parseWamit4(readFileSync(new URL('../../data/barge/barge.4', import.meta.url), 'utf8'));
+    const table = raoTableFromWamit4(parsed);
+    for (const ulen of [1, 5]) {
+      const back = parseWamit4(writeWamit4(table, { ulen }), { ulen });
+      expect(Array.from(back.periods)).toEqual(Array.from(parsed.periods));
+      expect(relative(back.headings, parsed.headings)).toBeLessThan(1e-9);
+      expect(relative(back.values, parsed.values)).toBeLessThan(1e-6);
+    }
+    expect(thrown(() => writeWamit4(table, { ulen: -1 }), VesselHydroError).code).toBe('wamit.invalid-option');
+  });
+
+  it('writeWamitMmx writes the mass and external matrices that parseWamitMmx reads back, two bodies', () => {
+    const m = rigidBodyMassMatrix({ mass: 2.5e6, cog: [1, 0, -2], radiiOfGyration: [8, 20, 21] });
+    const mass = Array.from({ length: 12 }, (_, i) => Array.from({ length: 12 }, (_, j) => (Math.floor(i / 6) === Math.floor(j / 6) ? m[i % 6]![j % 6]! : 0)));
+    const stiffness = Array.from({ length: 12 }, (_, i) => Array.from({ length: 12 }, (_, j) => (i === j ? 1e5 * (i + 1) : i === j + 6 || j === i + 6 ? -3e4 : 0)));
+    const text = writeWamitMmx({ mass, externalStiffness: stiffness });
+    const back = parseWamitMmx(text, { onWarning: () => { throw new Error('no warning expected: the title line names the columns'); } });
+    for (let i = 0; i < 12; i++) {
+      for (let j = 0; j < 12; j++) {
+        expect(Math.abs(back.mass![i]![j]! - mass[i]![j]!)).toBeLessThanOrEqual(1e-6 * Math.abs(mass[i]![j]!));
+        expect(Math.abs(back.externalStiffness![i]![j]! - stiffness[i]![j]!)).toBeLessThanOrEqual(1e-6 * Math.abs(stiffness[i]![j]!));
+        expect(back.externalDamping![i]![j]).toBe(0);
+      }
+    }
   });
 });
