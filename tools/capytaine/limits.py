@@ -27,14 +27,11 @@ OUT = os.path.join(os.path.dirname(__file__), '..', '..', 'tests', 'fixtures', '
 
 def sphere(radius, centre_z, n_theta, n_phi, lower_half=False):
     """Sphere (or its lower half) of quadrilateral panels on meridians and parallels, normals out of the body."""
-    verts, panels, cache = [], [], {}
+    index, panels = {}, []
 
     def vid(p):
-        key = tuple(np.round(p, 9))
-        if key not in cache:
-            cache[key] = len(verts)
-            verts.append(list(p))
-        return cache[key]
+        # one id per distinct point (rounded to 1e-9 m), in order of first use
+        return index.setdefault(tuple(np.round(p, 9)), len(index))
 
     top = np.pi / 2 if lower_half else np.pi
     for i in range(n_theta):
@@ -53,7 +50,7 @@ def sphere(radius, centre_z, n_theta, n_phi, lower_half=False):
             if len(distinct) == 3:
                 distinct.append(distinct[2])
             panels.append(distinct)
-    return np.array(verts, float), np.array(panels, int)
+    return np.array(list(index), float), np.array(panels, int)
 
 
 def limits(verts, panels, centre, depth, omegas):
