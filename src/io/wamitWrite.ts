@@ -3,7 +3,8 @@
  * forces, `.hst` restoring and, when the database has mean drift, `.8`. The values are made nondimensional as
  * WAMIT does (CONVENTIONS.md, "WAMIT numeric output files"; WAMIT User Manual v7, ch. 4) with ρ, g and the length
  * scale ULEN, so that `readWamit` with the same ρ, g and ULEN reads back the same numbers to print precision
- * (7 significant digits, as WAMIT's E format).
+ * (7 significant digits, as WAMIT's E format). `writeWamit4` writes a RaoTable as `.4`, `writeWamitMmx` the mass and
+ * external matrices as `.mmx`.
  */
 import { VesselHydroError } from '../errors.js';
 import { defaultEnvironment } from '../environment/environment.js';
