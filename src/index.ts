@@ -198,6 +198,7 @@ export {
   type MeshErrorCode,
   meshSize,
   type ValidateMeshOptions,
+  validateLidMesh,
   validatePanelMesh,
 } from './hydro/mesh/validate.js';
 

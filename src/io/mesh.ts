@@ -9,7 +9,7 @@
  * checked by `validatePanelMesh` (with the line of each panel in the file).
  */
 import { meshFromCorners, type PanelMesh } from '../hydro/mesh/panelMesh.js';
-import { flipNormals as flipAll, MeshError, validatePanelMesh } from '../hydro/mesh/validate.js';
+import { flipNormals as flipAll, MeshError, validateLidMesh, validatePanelMesh } from '../hydro/mesh/validate.js';
 import { clipAtWaterline } from '../hydro/mesh/transform.js';
 import type { WarningHandler } from '../warnings.js';
 import { isNumberToken, parseFortranNumber, textLines, WamitParseError, type TextLine } from './text.js';
@@ -24,14 +24,17 @@ export interface MeshReadOptions {
   scale?: number;
   /** Added to every (scaled) vertex [m], e.g. [0, 0, −draft] to bring a file with z from the keel to z = 0 at the waterline; default none. */
   offset?: readonly number[];
-  /** Waterline tolerance of the checks [m] (see `validatePanelMesh`). */
+  /**
+   * Waterline tolerance [m]: a panel with every vertex within it of z = 0 is a lid panel, and hull vertices may reach
+   * it above z = 0; default 1e-4 m, absolute (not relative to the mesh's size).
+   */
   waterlineTolerance?: number;
   /**
    * Keep only the part below z = 0 (`clipAtWaterline`), for a file of the whole hull (an STL of the ship placed at
    * its draft with `offset`); messages then name panels by number, not by line. Default false.
    */
   clipAtWaterline?: boolean;
-  /** Receives legal-but-suspicious findings of the checks (`mesh.open-edges`: a hole or hanging vertices). */
+  /** Receives legal-but-suspicious findings (`mesh.open-edges`: a hole or hanging vertices; `gdf.trailing-zeros`: zeros after the last panel of a `.gdf`, ignored). */
   onWarning?: WarningHandler;
 }
 
@@ -44,45 +47,61 @@ interface RawPanel {
 const GDF = 'gdf.parse';
 
 /**
- * Builds the checked mesh from raw panels: scale and offset, split off panels lying in z = 0 as the lid, merge
- * coincident vertices and put triangles' repeated index last (`meshFromCorners`), flip and clip if asked, validate.
+ * Waterline tolerance of the mesh readers [m], absolute: a panel whose every vertex lies within it of z = 0 is a lid
+ * panel, and a hull vertex up to it above z = 0 still counts as on the waterline. It covers float32 (binary STL)
+ * coordinates moved by an `offset` and files printed with four decimals, and does not depend on the mesh's extent,
+ * so that one corrupted coordinate cannot turn hull panels into lid.
  */
-function buildMesh(raw: readonly RawPanel[], name: string, options: MeshReadOptions, panelWord = 'panel'): PanelMesh {
+const WATERLINE_TOLERANCE = 1e-4;
+/** Largest vertex coordinate the mesh readers accept [m] (after scale and offset): 100 km, beyond any floating body. */
+const COORDINATE_LIMIT = 1e5;
+
+/** Scales and offsets the raw panels in place, checking every coordinate finite and within {@link COORDINATE_LIMIT}. */
+function placeCorners(raw: readonly RawPanel[], name: string, options: MeshReadOptions, panelWord: string): void {
   const scale = options.scale ?? 1;
   if (!(scale > 0) || !Number.isFinite(scale)) throw new WamitParseError(name, 0, `option scale must be a positive finite number, got ${scale}.`, { code: 'mesh.invalid-option', field: 'scale' });
   const offset = options.offset ?? [0, 0, 0];
   if (offset.length !== 3 || !offset.every(Number.isFinite)) throw new WamitParseError(name, 0, `option offset must be three finite numbers [dx, dy, dz] in m, got ${JSON.stringify(offset)}.`, { code: 'mesh.invalid-option', field: 'offset' });
-  let lo = Infinity;
-  let hi = -Infinity;
-  for (const panel of raw) {
+  raw.forEach((panel, p) => {
     for (let k = 0; k < 12; k++) {
       const value = panel.corners[k]! * scale + offset[k % 3]!;
       panel.corners[k] = value;
-      if (Number.isFinite(value)) {
-        lo = Math.min(lo, value);
-        hi = Math.max(hi, value);
-      }
+      if (Number.isFinite(value) && Math.abs(value) <= COORDINATE_LIMIT) continue;
+      const where = `${name}${panel.line > 0 ? `, line ${panel.line}` : ''}: ${panelWord} ${p + 1}, vertex ${Math.floor(k / 3) + 1}`;
+      const location = { fileName: name, panel: p, ...(panel.line > 0 && { line: panel.line }) };
+      if (!Number.isFinite(value)) throw new MeshError('mesh.not-finite', `${where} has ${'xyz'[k % 3]} = ${value}, not a finite number of metres.`, location);
+      throw new MeshError('mesh.out-of-range', `${where} has ${'xyz'[k % 3]} = ${value} m, beyond ±${COORDINATE_LIMIT} m: a corrupted number, or a file in other units (option scale, e.g. 0.001 for millimetres).`, location);
     }
-  }
-  const tolerance = options.waterlineTolerance ?? Math.max(1e-6 * (Number.isFinite(hi - lo) ? hi - lo : 0), 1e-9);
+  });
+}
+
+/**
+ * Builds the checked mesh from raw panels: scale and offset, split off panels lying in z = 0 as the lid, merge
+ * coincident vertices and put triangles' repeated index last (`meshFromCorners`), flip and clip if asked, validate
+ * the hull (`validatePanelMesh`) and the lid (`validateLidMesh`).
+ */
+function buildMesh(raw: readonly RawPanel[], name: string, options: MeshReadOptions, panelWord = 'panel'): PanelMesh {
+  placeCorners(raw, name, options, panelWord);
+  const tolerance = options.waterlineTolerance ?? WATERLINE_TOLERANCE;
+  if (!(tolerance >= 0) || !Number.isFinite(tolerance)) throw new WamitParseError(name, 0, `option waterlineTolerance must be a finite length ≥ 0 in m, got ${tolerance}.`, { code: 'mesh.invalid-option', field: 'waterlineTolerance' });
   // Panels with every vertex in z = 0 are the lid (interior free surface), not wetted hull.
   const hullCorners: number[] = [];
   const hullLines: number[] = [];
   const lidCorners: number[] = [];
+  const lidLines: number[] = [];
   for (const panel of raw) {
     const inWaterplane = panel.corners.every((value, k) => k % 3 !== 2 || Math.abs(value) <= tolerance);
-    if (inWaterplane) lidCorners.push(...panel.corners);
-    else {
-      hullCorners.push(...panel.corners);
-      hullLines.push(panel.line);
-    }
+    (inWaterplane ? lidCorners : hullCorners).push(...panel.corners);
+    (inWaterplane ? lidLines : hullLines).push(panel.line);
   }
   if (hullCorners.length === 0 && lidCorners.length > 0) {
     throw new MeshError('mesh.dry', `${name}: all ${raw.length} ${panelWord}s lie in the waterplane z = 0 (read as the lid); the wetted hull is missing. Check the vertical origin of the file (z = 0 is the free surface, z up; option offset moves it).`, { fileName: name });
   }
   let mesh = meshFromCorners(hullCorners, { name }).mesh;
+  const checks = { fileName: name, panelWord, waterlineTolerance: tolerance, ...(options.onWarning !== undefined && { onWarning: options.onWarning }) };
   if (lidCorners.length > 0) {
-    let lid = meshFromCorners(lidCorners, { name: `${name} (lid)`, dropDegenerate: true }).mesh;
+    let lid = meshFromCorners(lidCorners, { name: `${name} (lid)` }).mesh;
+    validateLidMesh(lid, { ...checks, panelLines: lidLines });
     // The lid's normals point up, out of the fluid below it.
     let up = 0;
     for (let p = 0; p < lid.panelCount; p++) up += lid.normals[3 * p + 2]! * lid.areas[p]!;
@@ -91,7 +110,7 @@ function buildMesh(raw: readonly RawPanel[], name: string, options: MeshReadOpti
   }
   if (options.flipNormals === true) mesh = flipAll(mesh);
   if (options.clipAtWaterline === true) mesh = { ...clipAtWaterline(mesh), ...(mesh.lid !== undefined && { lid: mesh.lid }) };
-  validatePanelMesh(mesh, { fileName: name, ...(options.clipAtWaterline !== true && { panelLines: hullLines }), panelWord, ...(options.waterlineTolerance !== undefined && { waterlineTolerance: options.waterlineTolerance }), ...(options.onWarning !== undefined && { onWarning: options.onWarning }) });
+  validatePanelMesh(mesh, { ...checks, ...(options.clipAtWaterline !== true && { panelLines: hullLines }) });
   return mesh;
 }
 
@@ -119,7 +138,8 @@ function headerNumbers(line: TextLine | undefined, fileName: string, count: numb
 /**
  * Reads a WAMIT low-order geometry file (`.gdf`) into a checked {@link PanelMesh} (earth frame, m; see the module
  * notes). ISX = 1 (x = 0 a plane of symmetry) and ISY = 1 (y = 0) are expanded into full panels; the numbers of the
- * panels may be spread over lines in any way. Interior free-surface panels (all vertices at z = 0) become `mesh.lid`.
+ * panels may be spread over lines in any way; zeros after the last panel (a trailing `0` line) are ignored with a
+ * `gdf.trailing-zeros` warning. Interior free-surface panels (all vertices within 1e-4 m of z = 0) become `mesh.lid`.
  * @throws WamitParseError (`gdf.parse`) for a bad header, a token that is not a number or a panel count that
  *   disagrees with NPAN, naming the line and column; MeshError for a defect of the mesh (zero-area panel, panel above
  *   the waterline, normals into the hull …) naming the line of the panel
@@ -146,12 +166,17 @@ export function parseGdf(text: string, options: MeshReadOptions = {}): PanelMesh
   const raw: RawPanel[] = [];
   let current: number[] = [];
   let startLine = 0;
+  const trailing: number[] = []; // lines of zeros after the last panel (HAMS's marin_semi_low.gdf ends with a `0` line)
   for (let l = 3; l < lines.length; l++) {
     const line = lines[l]!;
     for (let t = 0; t < line.tokens.length; t++) {
       const token = line.tokens[t]!;
       const value = parseFortranNumber(token);
       if (!Number.isFinite(value)) throw new WamitParseError(fileName, line.line, `'${token}' is not a finite number; after NPAN the file holds x y z of four vertices per panel (panel ${raw.length + 1}, vertex ${Math.floor(current.length / 3) + 1}, ${'xyz'[current.length % 3]}).`, { code: GDF, column: line.columns[t]! });
+      if (raw.length === npan && value === 0) {
+        if (trailing[trailing.length - 1] !== line.line) trailing.push(line.line);
+        continue;
+      }
       if (raw.length === npan) throw new WamitParseError(fileName, line.line, `more numbers than NPAN = ${npan} panels (line ${npanLine!.line}) hold: the file has more panels than NPAN says, or NPAN is wrong.`, { code: GDF, column: line.columns[t]! });
       if (current.length === 0) startLine = line.line;
       current.push(value);
@@ -164,6 +189,10 @@ export function parseGdf(text: string, options: MeshReadOptions = {}): PanelMesh
   if (raw.length < npan) {
     const partial = current.length > 0 ? ` and ${current.length} of the 12 numbers of panel ${raw.length + 1} (from line ${startLine}): the file looks truncated` : '';
     throw new WamitParseError(fileName, 0, `NPAN (line ${npanLine!.line}) is ${npan} but the file holds ${raw.length} complete panels${partial}. Fix NPAN or the panel list.`, { code: GDF });
+  }
+  if (trailing.length > 0) {
+    const at = trailing.length === 1 ? `line ${trailing[0]}` : `lines ${trailing[0]}–${trailing[trailing.length - 1]}`;
+    options.onWarning?.({ code: 'gdf.trailing-zeros', message: `${fileName}, ${at}: zeros after the ${npan} panels NPAN announces (line ${npanLine!.line}) are ignored; the file holds ${npan} panels.` });
   }
   const full: RawPanel[] = [...raw];
   if (isx === 1) for (const panel of raw) full.push(mirrored(panel, -1, 1));

@@ -142,7 +142,7 @@ describe('parseGdf errors', () => {
     const text = writeGdf(boxMesh(2, 2, 1, 1)).replace(/^ 1\.00000000E\+0 {2}1\.00000000E\+0  0\.00000000E\+0$/m, ' 1.00000000E+0  1.00000000E+0  2.50000000E-1');
     const error = thrown(() => parseGdf(text, { fileName: 'bad.gdf' }), MeshError);
     expect(error.code).toBe('mesh.above-waterline');
-    expect(error.message).toBe('bad.gdf, line 33: panel 8 reaches z = 0.25 m, above the waterline z = 0 (tolerance 3.09e-6 m). A hull mesh holds the wetted surface only: cut it at z = 0 (read the file with { clipAtWaterline: true } or call clipAtWaterline(mesh); a lid for irregular-frequency removal is given separately), or check the vertical origin of the file.');
+    expect(error.message).toBe('bad.gdf, line 33: panel 8 reaches z = 0.25 m, above the waterline z = 0 (tolerance 1.00e-4 m). A hull mesh holds the wetted surface only: cut it at z = 0 (read the file with { clipAtWaterline: true } or call clipAtWaterline(mesh); a lid for irregular-frequency removal is given separately), or check the vertical origin of the file.');
     // Panel 8 is the first panel (lines 33..36) that has the raised vertex.
     expect(text.split('\n').slice(32, 36).some((line) => line.endsWith('2.50000000E-1'))).toBe(true);
     expect(text.split('\n').slice(4, 32).some((line) => line.endsWith('2.50000000E-1'))).toBe(false);

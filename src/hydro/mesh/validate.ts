@@ -20,7 +20,9 @@ export type MeshErrorCode =
   | 'mesh.inward-normals'
   | 'mesh.inconsistent-normals'
   | 'mesh.duplicate-panel'
-  | 'mesh.overlap';
+  | 'mesh.overlap'
+  | 'mesh.zero-volume'
+  | 'mesh.out-of-range';
 
 /** A defect of a panel mesh: `code` says which, `panel` (0-based) which panel, `fileName` / `line` where. */
 export class MeshError extends VesselHydroError {
@@ -89,7 +91,8 @@ function fail(code: MeshErrorCode, mesh: PanelMesh, p: number | undefined, reaso
  * Checks a wetted-surface mesh (earth frame, z = 0 the free surface, normals out of the body) and throws the first
  * defect found, in this order: no panels (`mesh.empty`), a vertex coordinate that is not finite
  * (`mesh.not-finite`), a panel of zero area (`mesh.zero-area`), a vertex above the waterline beyond the tolerance
- * (`mesh.above-waterline`), no panel below the waterline (`mesh.dry`), normals pointing into the body — the volume
+ * (`mesh.above-waterline`), no panel below the waterline (`mesh.dry`), no volume enclosed with the waterplane — within
+ * 1e-9 of (panel area × mesh size) of zero (`mesh.zero-volume`) — normals pointing into the body — the volume
  * enclosed with the waterplane is negative (`mesh.inward-normals`) — and single panels numbered the other way round
  * from their neighbours across shared edges (`mesh.inconsistent-normals`); a panel given twice
  * (`mesh.duplicate-panel`) is reported before the normals.
@@ -101,6 +104,43 @@ export function validatePanelMesh(mesh: PanelMesh, options: ValidateMeshOptions 
   if (n === 0) fail('mesh.empty', mesh, undefined, 'the mesh has no panels; give the wetted surface of the body as panels below z = 0.', options);
   const v = mesh.vertices;
   const size = meshSize(mesh);
+  checkPanels(mesh, size, word, options);
+  const tolerance = options.waterlineTolerance ?? Math.max(1e-6 * size, 1e-9);
+  let wet = false;
+  for (let p = 0; p < n; p++) {
+    let top = -Infinity;
+    for (let k = 0; k < 4; k++) top = Math.max(top, v[3 * mesh.panels[4 * p + k]! + 2]!);
+    if (top > tolerance) fail('mesh.above-waterline', mesh, p, `${word} ${p + 1} reaches z = ${formatLength(top)} m, above the waterline z = 0 (tolerance ${formatLength(tolerance)} m). A hull mesh holds the wetted surface only: cut it at z = 0 (read the file with { clipAtWaterline: true } or call clipAtWaterline(mesh); a lid for irregular-frequency removal is given separately), or check the vertical origin of the file.`, options);
+    if (mesh.centroids[3 * p + 2]! < -tolerance) wet = true;
+  }
+  if (!wet) fail('mesh.dry', mesh, undefined, `no ${word} lies below the waterline z = 0: the body has no wetted surface. Check the vertical origin (z = 0 is the free surface, z up).`, options);
+  checkDuplicates(mesh, word, options);
+  const volume = meshVolume(mesh);
+  let area = 0;
+  for (let p = 0; p < n; p++) area += mesh.areas[p]!;
+  if (Math.abs(volume) <= ZERO_VOLUME * area * size) {
+    fail('mesh.zero-volume', mesh, undefined, `the ${word}s and the waterplane enclose no volume (${formatVolume(volume)} m³ for ${formatVolume(area)} m² of ${word}s): a wetted hull encloses a displaced volume. Check for missing ${word}s, a plate without thickness, or a corrupted coordinate.`, options);
+  }
+  if (volume < 0) {
+    fail('mesh.inward-normals', mesh, 0, `the normals point into the hull: the volume enclosed by the ${word}s and the waterplane is ${formatVolume(volume)} m³, negative. Number every ${word}'s vertices counter-clockwise seen from the water (normals out of the body), or read the file with { flipNormals: true } or call flipNormals(mesh).`, options);
+  }
+  const { flipped, open } = edgeCheck(mesh, tolerance);
+  if (flipped >= 0) {
+    fail('mesh.inconsistent-normals', mesh, flipped, `${word} ${flipped + 1} is numbered the other way round from its neighbours (its normal points into the hull): reverse the order of its vertices.`, options);
+  }
+  if (open.count > 0 && options.onWarning !== undefined) {
+    const { prefix } = locate(mesh, open.first, options);
+    options.onWarning({ code: 'mesh.open-edges', message: `${prefix}${open.count} ${word} edge(s) below the waterline belong to one ${word} only (the first in ${word} ${open.first + 1}): the mesh has a hole or vertices hanging on another ${word}'s edge. Volume and waterplane assume a surface closed by the waterplane; close the hole or give every ${word} its neighbours' vertices.` });
+  }
+}
+
+/** A volume enclosed with the waterplane within this fraction of (panel area × mesh size) of zero is no volume. */
+const ZERO_VOLUME = 1e-9;
+
+/** Every vertex finite (`mesh.not-finite`) and every panel with an area (`mesh.zero-area`). */
+function checkPanels(mesh: PanelMesh, size: number, word: string, options: ValidateMeshOptions): void {
+  const n = mesh.panelCount;
+  const v = mesh.vertices;
   for (let p = 0; p < n; p++) {
     for (let k = 0; k < 4; k++) {
       const at = 3 * mesh.panels[4 * p + k]!;
@@ -114,17 +154,12 @@ export function validatePanelMesh(mesh: PanelMesh, options: ValidateMeshOptions 
   for (let p = 0; p < n; p++) {
     if (!(mesh.areas[p]! > areaFloor)) fail('mesh.zero-area', mesh, p, `${word} ${p + 1} has zero area (${mesh.areas[p]!.toExponential(2)} m²): its vertices coincide or lie on one line. Remove the ${word} or fix its vertices.`, options);
   }
-  const tolerance = options.waterlineTolerance ?? Math.max(1e-6 * size, 1e-9);
-  let wet = false;
-  for (let p = 0; p < n; p++) {
-    let top = -Infinity;
-    for (let k = 0; k < 4; k++) top = Math.max(top, v[3 * mesh.panels[4 * p + k]! + 2]!);
-    if (top > tolerance) fail('mesh.above-waterline', mesh, p, `${word} ${p + 1} reaches z = ${formatLength(top)} m, above the waterline z = 0 (tolerance ${formatLength(tolerance)} m). A hull mesh holds the wetted surface only: cut it at z = 0 (read the file with { clipAtWaterline: true } or call clipAtWaterline(mesh); a lid for irregular-frequency removal is given separately), or check the vertical origin of the file.`, options);
-    if (mesh.centroids[3 * p + 2]! < -tolerance) wet = true;
-  }
-  if (!wet) fail('mesh.dry', mesh, undefined, `no ${word} lies below the waterline z = 0: the body has no wetted surface. Check the vertical origin (z = 0 is the free surface, z up).`, options);
+}
+
+/** No panel given twice (`mesh.duplicate-panel`). */
+function checkDuplicates(mesh: PanelMesh, word: string, options: ValidateMeshOptions): void {
   const seen = new Map<string, number>();
-  for (let p = 0; p < n; p++) {
+  for (let p = 0; p < mesh.panelCount; p++) {
     const key = Array.from(new Set(mesh.panels.subarray(4 * p, 4 * p + 4))).sort((a, b) => a - b).join(',');
     const first = seen.get(key);
     if (first !== undefined) {
@@ -133,18 +168,32 @@ export function validatePanelMesh(mesh: PanelMesh, options: ValidateMeshOptions 
     }
     seen.set(key, p);
   }
-  const volume = meshVolume(mesh);
-  if (volume < 0) {
-    fail('mesh.inward-normals', mesh, 0, `the normals point into the hull: the volume enclosed by the ${word}s and the waterplane is ${formatVolume(volume)} m³, negative. Number every ${word}'s vertices counter-clockwise seen from the water (normals out of the body), or read the file with { flipNormals: true } or call flipNormals(mesh).`, options);
+}
+
+/**
+ * Checks an interior free-surface lid (panels in z = 0, normals up: `mesh.lid` of a file) as
+ * {@link validatePanelMesh} checks a hull where that applies: panels (`mesh.empty`), finite vertices
+ * (`mesh.not-finite`), panels with an area (`mesh.zero-area`), every vertex within `waterlineTolerance` [m] of z = 0
+ * (`mesh.out-of-range`; default as for the hull), no panel given twice (`mesh.duplicate-panel`), and every panel
+ * numbered the same way round as its neighbours (`mesh.inconsistent-normals`).
+ * @throws MeshError naming the file and the line of the panel (when `panelLines` is given)
+ */
+export function validateLidMesh(lid: PanelMesh, options: ValidateMeshOptions = {}): void {
+  const word = `lid ${options.panelWord ?? 'panel'}`;
+  if (lid.panelCount === 0) fail('mesh.empty', lid, undefined, 'the lid has no panels; leave it out, or give the interior free surface as panels in z = 0.', options);
+  const size = meshSize(lid);
+  checkPanels(lid, size, word, options);
+  const tolerance = options.waterlineTolerance ?? Math.max(1e-6 * size, 1e-9);
+  for (let k = 0; k < lid.vertexCount; k++) {
+    const z = lid.vertices[3 * k + 2]!;
+    if (Math.abs(z) > tolerance) {
+      const p = lid.panels.findIndex((id) => id === k) >> 2;
+      fail('mesh.out-of-range', lid, p, `${word} ${p + 1} has a vertex at z = ${formatLength(z)} m; a lid lies in the waterplane z = 0 (tolerance ${formatLength(tolerance)} m).`, options);
+    }
   }
-  const { flipped, open } = edgeCheck(mesh, tolerance);
-  if (flipped >= 0) {
-    fail('mesh.inconsistent-normals', mesh, flipped, `${word} ${flipped + 1} is numbered the other way round from its neighbours (its normal points into the hull): reverse the order of its vertices.`, options);
-  }
-  if (open.count > 0 && options.onWarning !== undefined) {
-    const { prefix } = locate(mesh, open.first, options);
-    options.onWarning({ code: 'mesh.open-edges', message: `${prefix}${open.count} ${word} edge(s) below the waterline belong to one ${word} only (the first in ${word} ${open.first + 1}): the mesh has a hole or vertices hanging on another ${word}'s edge. Volume and waterplane assume a surface closed by the waterplane; close the hole or give every ${word} its neighbours' vertices.` });
-  }
+  checkDuplicates(lid, word, options);
+  const { flipped } = edgeCheck(lid, tolerance);
+  if (flipped >= 0) fail('mesh.inconsistent-normals', lid, flipped, `${word} ${flipped + 1} is numbered the other way round from its neighbours: reverse the order of its vertices (every lid panel's normal points up, or every one down).`, options);
 }
 
 function formatLength(value: number): string {
