@@ -7,9 +7,11 @@
  * What is an error (the file is refused with a {@link TwinError} naming file, line and column) and what is a
  * warning (reported through `onWarning`, the record keeps what it can, nothing is invented):
  * - errors: no header, a first column that is not the time, an unknown or wrong unit, an unknown or repeated
- *   channel name, a row with the wrong number of cells, a cell that is not a number, a time that is missing,
+ *   channel name, a row with the wrong number of cells, a cell that is not a number, a time that is missing or not
+ *   finite (`Infinity`, `1e999`, `1e307` min),
  *   samples out of time order, two samples at the same time with different values;
- * - warnings: a missing value (empty cell, `NaN`, `Infinity`: kept as NaN, it ends a segment), a repeated sample
+ * - warnings: a missing value (empty cell, `NaN`, `Infinity`, a number that overflows before or after the unit
+ *   conversion: kept as NaN, it ends a segment), a repeated sample
  *   (same time and values: the copy is dropped), a gap (a step longer than `gapTolerance × nominal step`: the
  *   record is split into segments there — never interpolated across), and, with `unknownChannels: 'ignore'`, each
  *   skipped column.
@@ -17,7 +19,7 @@
 import { isNumberToken, parseFortranNumber } from '../io/text.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
 import { ChannelProblem, classifyChannel, splitHeaderCell, unitFactor, unitsOf, type MeasurementChannel } from './channels.js';
-import { DEFAULT_GAP_TOLERANCE, MeasurementRecord, medianStep } from './record.js';
+import { checkGapTolerance, MeasurementRecord, medianStep } from './record.js';
 import { TwinError } from './errors.js';
 
 /** Options of {@link readMeasurementCsv}. */
@@ -112,7 +114,8 @@ class WarningLimiter {
  * Reads a measurement record from CSV text (see the module comment for the format, the errors and the warnings).
  * @throws TwinError with code `twin.csv-empty`, `twin.csv-header`, `twin.unknown-unit`, `twin.wrong-unit`,
  *   `twin.missing-unit`, `twin.unknown-channel`, `twin.duplicate-channel`, `twin.csv-quote`, `twin.csv-columns`,
- *   `twin.csv-number`, `twin.csv-order` or `twin.csv-duplicate`, naming the file, the line and the column
+ *   `twin.csv-number`, `twin.csv-order` or `twin.csv-duplicate`, naming the file, the line and the column; with
+ *   `twin.invalid-option` for a `gapTolerance` that is not a number ≥ 1 or a `nominalStep` that is not positive and finite
  */
 export function readMeasurementCsv(text: string, options: MeasurementCsvOptions = {}): MeasurementRecord {
   return new CsvRecordReader(text, options).read();
@@ -138,7 +141,10 @@ class CsvRecordReader {
   constructor(text: string, private readonly options: MeasurementCsvOptions) {
     this.fileName = options.fileName ?? 'measurement CSV';
     this.warnings = new WarningLimiter(options.onWarning ?? ignoreWarnings, options.maxWarningsPerKind ?? 10, this.fileName);
-    this.gapTolerance = options.gapTolerance ?? DEFAULT_GAP_TOLERANCE;
+    this.gapTolerance = checkGapTolerance(options.gapTolerance, this.fileName);
+    if (options.nominalStep !== undefined && !(options.nominalStep > 0 && Number.isFinite(options.nominalStep))) {
+      throw new TwinError('invalid-option', `${this.fileName}: option nominalStep must be a positive, finite time step in s, got ${options.nominalStep}.`, 'nominalStep');
+    }
     this.lines = text.split(/\r\n|\n|\r/);
     if (this.lines.length > 0 && this.lines[0]!.charCodeAt(0) === 0xfeff) this.lines[0] = this.lines[0]!.slice(1);
   }
@@ -215,7 +221,8 @@ class CsvRecordReader {
     const t = row[0]!.text;
     if (!isNumberToken(t)) fail('csv-number', `the time (column 1) is '${t}', not a number; every sample needs its time.`, row[0]!.column);
     const sampleTime = parseFortranNumber(t) * this.timeScale;
-    const values = this.keep.map((k, c) => this.cellValue(row[k]!, k, channels[c]!.name) * channels[c]!.factor);
+    if (!Number.isFinite(sampleTime)) fail('csv-number', `the time (column 1) '${t}' is ${sampleTime} s, not a finite time; every sample needs its time.`, row[0]!.column);
+    const values = this.keep.map((k, c) => this.cellValue(row[k]!, k, channels[c]!));
     const last = time.length - 1;
     if (last >= 0 && sampleTime <= time[last]!) {
       const here = `${fmtTime(sampleTime)}`;
@@ -232,15 +239,21 @@ class CsvRecordReader {
     values.forEach((v, c) => columns[c]!.push(v));
   }
 
-  /** The value of the cell in column k + 1 (channel `what`), in the file's unit; NaN, with a warning, when missing. */
-  private cellValue(cell: CsvCell, k: number, what: string): number {
+  /**
+   * The value of the cell in column k + 1 of `channel`, in SI; NaN, with a warning, when missing — an empty cell,
+   * `NaN`, `Infinity`, or a number that overflows (`1e999`, or `1e306` kN once in N).
+   */
+  private cellValue(cell: CsvCell, k: number, channel: MeasurementChannel): number {
     const t = cell.text;
-    if (t === '' || /^[+-]?(?:nan|inf|infinity)$/i.test(t)) {
-      this.warnings.warn('twin.missing-value', `${this.fileName}, line ${this.lineNumber}, column ${cell.column} (${what}): ${t === '' ? 'empty cell' : `'${t}'`}, kept as a missing value; the record is split into segments around it, nothing is interpolated.`);
+    const missing = t === '' || /^[+-]?(?:nan|inf|infinity)$/i.test(t);
+    if (!missing && !isNumberToken(t)) this.fail('csv-number', `column ${k + 1} (${channel.name}) is '${t}', not a number.`, cell.column);
+    const value = missing ? NaN : parseFortranNumber(t) * channel.factor;
+    if (!Number.isFinite(value)) {
+      const what = t === '' ? 'empty cell' : missing ? `'${t}'` : `'${t}' overflows (${value} in SI)`;
+      this.warnings.warn('twin.missing-value', `${this.fileName}, line ${this.lineNumber}, column ${cell.column} (${channel.name}): ${what}, kept as a missing value; the record is split into segments around it, nothing is interpolated.`);
       return NaN;
     }
-    if (!isNumberToken(t)) this.fail('csv-number', `column ${k + 1} (${what}) is '${t}', not a number.`, cell.column);
-    return parseFortranNumber(t);
+    return value;
   }
 
   /** Warns of every step longer than `gapTolerance × nominalStep` [s]. */

@@ -17,6 +17,17 @@ import type { MeasurementChannel } from './channels.js';
 /** Default gap tolerance: a step longer than 1.5 × the nominal step is a gap. */
 export const DEFAULT_GAP_TOLERANCE = 1.5;
 
+/**
+ * The gap tolerance of a reader's options (default {@link DEFAULT_GAP_TOLERANCE}): a number ≥ 1 (a step equal to the
+ * nominal step is never a gap; Infinity: no gaps); `where` names the reader in the message.
+ * @throws TwinError `twin.invalid-option` (field `gapTolerance`) for NaN, a number below 1 or a non-number
+ */
+export function checkGapTolerance(gapTolerance: number | undefined, where: string): number {
+  if (gapTolerance === undefined) return DEFAULT_GAP_TOLERANCE;
+  if (!(typeof gapTolerance === 'number' && gapTolerance >= 1)) throw new TwinError('invalid-option', `${where}: option gapTolerance must be a number ≥ 1 (a step longer than gapTolerance × the nominal step is a gap), got ${gapTolerance}.`, 'gapTolerance');
+  return gapTolerance;
+}
+
 /** A run of samples `start ≤ i < end` (indices into the record) at the nominal step with every value finite. */
 export interface RecordSegment {
   /** Index of the first sample. */

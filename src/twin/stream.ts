@@ -28,7 +28,10 @@ import { jsonErrorPosition } from '../io/text.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
 import { CHANNEL_FORMS, ChannelProblem, classifyChannel, splitHeaderCell, unitFactor, unitsOf, type MeasurementChannel } from './channels.js';
 import { ProcessRecorder } from '../simulation/process.js';
-import { DEFAULT_GAP_TOLERANCE, MeasurementRecord, medianStep } from './record.js';
+import { checkGapTolerance, MeasurementRecord, medianStep } from './record.js';
+
+/** Largest buffer a stream keeps [samples]: 1 000 000 (at 100 Hz, 2.8 h), 8 MB per channel. */
+const MAX_CAPACITY = 1_000_000;
 
 /** The part of the browser's WebSocket the stream uses. */
 export interface WebSocketLike {
@@ -66,11 +69,11 @@ export interface MeasurementStreamOptions {
   url: string;
   /** WebSocket constructor; default `globalThis.WebSocket`. */
   WebSocket?: WebSocketConstructor;
-  /** Samples kept in the buffer; default 20 000. */
+  /** Samples kept in the buffer, a whole number from 2 to 1 000 000; default 20 000. */
   capacity?: number;
-  /** A step longer than `gapTolerance × nominal step` is a gap; default 1.5. */
+  /** A step longer than `gapTolerance × nominal step` is a gap: a number ≥ 1; default 1.5. */
   gapTolerance?: number;
-  /** Nominal step [s]; default the header's `nominalStep`, else the median of the session's first 8 steps. */
+  /** Nominal step [s], positive; default the header's `nominalStep`, else the median of the session's first 8 steps. */
   nominalStep?: number;
   /** `error` (default): a header with an unknown channel is refused; `ignore`: that channel is skipped with a warning. */
   unknownChannels?: 'error' | 'ignore';
@@ -82,7 +85,10 @@ export interface MeasurementStreamOptions {
   onSample?: (time: number, values: Float64Array) => void;
   /** Defects in the data (dropped lines and samples, gaps, missing values); the stream goes on. */
   onWarning?: WarningHandler;
-  /** A refused header or a connection that could not be made; the buffer keeps its data. */
+  /**
+   * A refused header, a connection that could not be made, or any error while handling a message (one thrown by
+   * the callbacks too; without `onError` it is thrown); the buffer keeps its data.
+   */
   onError?: (error: TwinError) => void;
   /** The connection state changed; `message` says why. */
   onState?: (state: StreamState, message: string) => void;
@@ -129,11 +135,25 @@ export class MeasurementStream {
   private source = '';
   private scratch = new Float64Array(0);
   private lastGoodTime = NaN;
+  private readonly capacity: number;
+  private readonly gapTolerance: number;
 
-  /** A stream for `options.url`; call {@link connect} to open it. Throws TwinError `twin.no-websocket` when no constructor is available. */
+  /**
+   * A stream for `options.url`; call {@link connect} to open it. Throws TwinError `twin.no-websocket` when no
+   * constructor is available, `twin.invalid-option` for a `capacity`, `gapTolerance` or `nominalStep` out of range.
+   */
   constructor(options: MeasurementStreamOptions) {
     this.options = options;
     this.url = options.url;
+    const capacity = options.capacity ?? 20_000;
+    if (!(Number.isInteger(capacity) && capacity >= 2 && capacity <= MAX_CAPACITY)) {
+      throw new TwinError('invalid-option', `MeasurementStream ${options.url}: option capacity must be a whole number of samples from 2 to ${MAX_CAPACITY}, got ${capacity}.`, 'capacity');
+    }
+    this.capacity = capacity;
+    this.gapTolerance = checkGapTolerance(options.gapTolerance, `MeasurementStream ${options.url}`);
+    if (options.nominalStep !== undefined && !(options.nominalStep > 0 && Number.isFinite(options.nominalStep))) {
+      throw new TwinError('invalid-option', `MeasurementStream ${options.url}: option nominalStep must be a positive, finite time step in s, got ${options.nominalStep}.`, 'nominalStep');
+    }
     const Socket = options.WebSocket ?? (globalThis as { WebSocket?: WebSocketConstructor }).WebSocket;
     if (!Socket) throw new TwinError('no-websocket', 'MeasurementStream: no WebSocket here; pass options.WebSocket (e.g. the ws package in Node).', { field: 'WebSocket' });
     this.Socket = Socket;
@@ -163,7 +183,7 @@ export class MeasurementStream {
     return MeasurementRecord.fromRecorder(this._buffer, {
       ...(lastSeconds !== undefined && { lastSeconds }),
       nominalStep: this._nominalStep,
-      gapTolerance: this.options.gapTolerance ?? DEFAULT_GAP_TOLERANCE,
+      gapTolerance: this.gapTolerance,
       source: this.source || this.url,
     });
   }
@@ -261,7 +281,13 @@ export class MeasurementStream {
         this.drop(`${where}, column ${at.column}: not JSON (${e instanceof Error ? e.message : String(e)}); the line is skipped.`, 'twin.stream-json');
         continue;
       }
-      this.handle(parsed, where);
+      try {
+        this.handle(parsed, where);
+      } catch (e) {
+        if (!this.options.onError) throw e;
+        const error = e instanceof TwinError ? e : new TwinError('stream-error', `${this.url}, ${where}: ${e instanceof Error ? e.message : String(e)}`, { cause: e });
+        this.options.onError(error);
+      }
     }
   }
 
@@ -329,7 +355,7 @@ export class MeasurementStream {
       return;
     }
     const same = channels.length === this.channels.length && channels.every((c, i) => c.name === this.channels[i]!.name && c.factor === this.channels[i]!.factor);
-    if (!same || !this._buffer) this._buffer = new ProcessRecorder({ channels, capacity: this.options.capacity ?? 20_000 });
+    if (!same || !this._buffer) this._buffer = new ProcessRecorder({ channels, capacity: this.capacity });
     this.channels = channels;
     this.keep = keep;
     this.timeScale = tf.factor;
@@ -337,7 +363,9 @@ export class MeasurementStream {
     this.scratch = new Float64Array(channels.length);
     this.sessionSamples = 0;
     this.sessionStart = [];
-    this.headerStep = typeof o.nominalStep === 'number' && o.nominalStep > 0 ? o.nominalStep * tf.factor : NaN;
+    const headerStep = typeof o.nominalStep === 'number' ? o.nominalStep * tf.factor : NaN;
+    this.headerStep = headerStep > 0 && Number.isFinite(headerStep) ? headerStep : NaN;
+    if (o.nominalStep !== undefined && Number.isNaN(this.headerStep)) this.warn({ code: 'twin.stream-header', message: `${this.url}, ${where}: "nominalStep" ${JSON.stringify(o.nominalStep)} is not a positive, finite step; the step is taken from the samples.` });
     this._nominalStep = this.options.nominalStep ?? this.headerStep;
     this.source = typeof o.source === 'string' ? o.source : '';
     this.options.onHeader?.(channels, this.source || this.url);
@@ -363,6 +391,10 @@ export class MeasurementStream {
       return;
     }
     const time = t * this.timeScale;
+    if (!Number.isFinite(time)) {
+      this.drop(`${where}: "t" is ${t}, ${time} s: not a finite time. Dropped.`, 'twin.stream-sample');
+      return;
+    }
     const buffer = this._buffer;
     const last = buffer.lastTime;
     if (this.sessionSamples === 0 && buffer.length > 0 && !(time > last)) {
@@ -377,20 +409,23 @@ export class MeasurementStream {
     const out = this.scratch;
     for (let c = 0; c < this.channels.length; c++) {
       const v = values[this.keep[c]!] as unknown;
-      if (v === null || (typeof v === 'number' && !Number.isFinite(v))) {
-        this.counts.missing++;
-        this.warn({ code: 'twin.missing-value', message: `${this.url}, ${where}: ${this.channels[c]!.name} is missing (${JSON.stringify(v)}), kept as a missing value; the record is split into segments around it.` });
-        out[c] = NaN;
-      } else if (typeof v !== 'number') {
+      if (v !== null && typeof v !== 'number') {
         this.drop(`${where}: ${this.channels[c]!.name} is ${JSON.stringify(v)}, not a number. Dropped.`, 'twin.stream-sample');
         return;
-      } else out[c] = v * this.channels[c]!.factor;
+      }
+      const si = v === null ? NaN : v * this.channels[c]!.factor;
+      if (!Number.isFinite(si)) {
+        // null, or a number that overflows (1e999 in the JSON, or 1e306 kN once in N)
+        this.counts.missing++;
+        this.warn({ code: 'twin.missing-value', message: `${this.url}, ${where}: ${this.channels[c]!.name} is missing (${v === null ? 'null' : `${v}: ${si} in SI`}), kept as a missing value; the record is split into segments around it.` });
+      }
+      out[c] = Number.isFinite(si) ? si : NaN;
     }
     if (!Number.isFinite(this._nominalStep) && this.sessionStart.length < 9) {
       this.sessionStart.push(time);
       if (this.sessionStart.length === 9) this._nominalStep = medianStep(this.sessionStart);
     }
-    const gapTolerance = this.options.gapTolerance ?? DEFAULT_GAP_TOLERANCE;
+    const gapTolerance = this.gapTolerance;
     if (buffer.length > 0 && this.sessionSamples > 0 && Number.isFinite(this._nominalStep) && time - last > gapTolerance * this._nominalStep) {
       this.counts.gaps++;
       this.warn({ code: 'twin.gap', message: `${this.url}, ${where}: gap of ${fmt(time - last)} s after ${fmt(last)} s, ${((time - last) / this._nominalStep).toFixed(1)} × the nominal step ${fmt(this._nominalStep)} s; records split into segments there, nothing is interpolated.` });

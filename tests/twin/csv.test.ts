@@ -212,3 +212,42 @@ describe('readMeasurementCsv: time order, repeats, gaps and missing values', () 
     expect(splitCsvLine('a,"b ""c"", d",e')).toEqual([{ text: 'a', column: 1 }, { text: 'b "c", d', column: 3 }, { text: 'e', column: 16 }]);
   });
 });
+
+describe('readMeasurementCsv: overflow and options (issue 24)', () => {
+  it('a value that overflows (1e999, or 1e306 kN once in N) is a missing value with a warning, as the literal Infinity is', () => {
+    const { record, warnings } = read('time [s],a.heave [m],hawser [kN]\n0,1,1\n1,1e999,1\n2,1,1e306\n3,1,1\n4,1,-1e306\n5,1,1\n');
+    expect(warnings.map((w) => w.message)).toEqual([
+      "ship.csv, line 3, column 3 (a.heave): '1e999' overflows (Infinity in SI), kept as a missing value; the record is split into segments around it, nothing is interpolated.",
+      "ship.csv, line 4, column 5 (hawser): '1e306' overflows (Infinity in SI), kept as a missing value; the record is split into segments around it, nothing is interpolated.",
+      "ship.csv, line 6, column 5 (hawser): '-1e306' overflows (-Infinity in SI), kept as a missing value; the record is split into segments around it, nothing is interpolated.",
+    ]);
+    expect(warnings.every((w) => w.code === 'twin.missing-value')).toBe(true);
+    for (const column of record.values) for (const v of column) expect(Number.isNaN(v) || Number.isFinite(v)).toBe(true);
+    expect(Number.isNaN(record.values[0]![1]!)).toBe(true);
+    expect(Number.isNaN(record.values[1]![2]!)).toBe(true);
+    expect(record.values[1]![0]).toBe(1000); // 1 kN, in range, is kept
+    // 1e305 kN = 1e308 N is finite: kept.
+    expect(read('time [s],hawser [kN]\n0,1e305\n1,1\n').record.values[0]![0]).toBe(1e308);
+  });
+  it('a time that overflows (1e999 s, or 1e307 min once in s) is refused naming line and column', () => {
+    expect(refusal('time [s],a.heave [m]\n0,1\n1e999,1\n')).toEqual(['twin.csv-number', "ship.csv, line 3: the time (column 1) '1e999' is Infinity s, not a finite time; every sample needs its time."]);
+    const e = refused('time [min],a.heave [m]\n0,1\n1e307,1\n');
+    expect([e.code, e.line, e.column]).toEqual(['twin.csv-number', 3, 1]);
+    expect(refusal('time [s],a.heave [m]\n0,1\nInfinity,1\n')[0]).toBe('twin.csv-number');
+  });
+  it('refuses gapTolerance NaN, −1, 0 or 0.5 and nominalStep 0, −1, NaN or Infinity with twin.invalid-option', () => {
+    const text = 'time [s],a.heave [m]\n0,1\n1,1\n';
+    for (const gapTolerance of [Number.NaN, -1, 0, 0.5]) {
+      const e = refused(text, { gapTolerance });
+      expect([e.code, e.field]).toEqual(['twin.invalid-option', 'gapTolerance']);
+      expect(e.message).toBe(`ship.csv: option gapTolerance must be a number ≥ 1 (a step longer than gapTolerance × the nominal step is a gap), got ${gapTolerance}.`);
+    }
+    for (const nominalStep of [0, -1, Number.NaN, Infinity]) {
+      const e = refused(text, { nominalStep });
+      expect([e.code, e.field]).toEqual(['twin.invalid-option', 'nominalStep']);
+    }
+    // The bounds themselves are accepted: gapTolerance 1 and Infinity (no gaps at all).
+    expect(read('time [s],a.heave [m]\n0,1\n1,1\n5,1\n', { gapTolerance: Infinity }).record.segments).toEqual([{ start: 0, end: 3 }]);
+    expect(read('time [s],a.heave [m]\n0,1\n1,1\n2,1\n', { gapTolerance: 1 }).warnings).toEqual([]);
+  });
+});

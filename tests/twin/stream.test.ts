@@ -224,3 +224,62 @@ describe('MeasurementStream: headers, restarts and connection', () => {
     }
   });
 });
+
+describe('MeasurementStream: overflow, options and errors (issue 24)', () => {
+  it('a value that overflows once in SI (1e306 kN) is missing with a warning; t = 1e307 min is dropped', () => {
+    const { stream, socket, warnings, samples } = setup();
+    socket.send(JSON.stringify({ type: 'header', channels: ['time [min]', 'psv.heave [m]', 'hawser [kN]'] }));
+    socket.send(JSON.stringify({ type: 'sample', t: 0, values: [1, 1e306] }));
+    socket.send('{"type":"sample","t":0.5,"values":[1e999,2]}');
+    socket.send(JSON.stringify({ type: 'sample', t: 1e307, values: [1, 2] }));
+    expect(samples.map((s) => s.t)).toEqual([0, 30]);
+    expect(Number.isNaN(samples[0]!.v[1]!)).toBe(true);
+    expect(Number.isNaN(samples[1]!.v[0]!)).toBe(true);
+    expect(samples[1]!.v[1]).toBe(2000);
+    expect(warnings.map((w) => w.message)).toEqual([
+      `${URL}, message 2: hawser is missing (1e+306: Infinity in SI), kept as a missing value; the record is split into segments around it.`,
+      `${URL}, message 3: psv.heave is missing (Infinity: Infinity in SI), kept as a missing value; the record is split into segments around it.`,
+      `${URL}, message 4: "t" is 1e+307, Infinity s: not a finite time. Dropped.`,
+    ]);
+    expect(stream.counts).toMatchObject({ samples: 2, dropped: 1, missing: 2 });
+    expect(stream.lastTime).toBe(30);
+  });
+  it('refuses capacity 1e12, 1.5, 1 and NaN at construction (twin.invalid-option), before any message', () => {
+    for (const capacity of [1e12, 1.5, 1, Number.NaN, 1_000_001]) {
+      const e = (() => {
+        try {
+          new MeasurementStream({ url: URL, WebSocket: FakeSocket, capacity });
+        } catch (error) {
+          return error as VesselHydroError;
+        }
+        throw new Error('accepted');
+      })();
+      expect(e).toBeInstanceOf(VesselHydroError);
+      expect([e.code, e.field]).toEqual(['twin.invalid-option', 'capacity']);
+      expect(e.message).toBe(`MeasurementStream ${URL}: option capacity must be a whole number of samples from 2 to 1000000, got ${capacity}.`);
+    }
+    expect(() => new MeasurementStream({ url: URL, WebSocket: FakeSocket, capacity: 1_000_000 })).not.toThrow();
+    expect(() => new MeasurementStream({ url: URL, WebSocket: FakeSocket, gapTolerance: 0 })).toThrow(/option gapTolerance must be a number ≥ 1/);
+    expect(() => new MeasurementStream({ url: URL, WebSocket: FakeSocket, nominalStep: -1 })).toThrow(/option nominalStep must be a positive, finite time step in s, got -1/);
+  });
+  it('an error while handling a message goes to onError (here one thrown by onSample), and the stream goes on', () => {
+    let calls = 0;
+    const { socket, errors, warnings } = setup({
+      onSample: () => {
+        calls++;
+        if (calls === 1) throw new RangeError('the page failed');
+      },
+    });
+    socket.send(HEADER);
+    socket.send(`${sample(0)}\n${sample(0.5)}`);
+    expect(calls).toBe(2);
+    expect(errors.map((e) => [e.code, e.message])).toEqual([['twin.stream-error', `${URL}, message 2, line 1: the page failed`]]);
+    expect(warnings).toEqual([]);
+  });
+  it('a header nominalStep that overflows in s (1e307 min) or is negative is ignored with a warning', () => {
+    const { stream, socket, warnings } = setup();
+    socket.send(JSON.stringify({ type: 'header', channels: ['time [min]', 'psv.heave [m]'], nominalStep: 1e307 }));
+    expect(Number.isNaN(stream.nominalStep)).toBe(true);
+    expect(warnings.map((w) => w.code)).toEqual(['twin.stream-header']);
+  });
+});
