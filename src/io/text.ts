@@ -136,13 +136,16 @@ export interface TextRow {
   values: number[];
 }
 
+/** Largest DOF index (and DOF count) the readers accept: 600, i.e. 100 bodies of 6 DOFs. */
+export const MAX_DOF_INDEX = 600;
+
 /** Describes the rows a reader expects, for the scanner's messages. */
 export interface RowLayout {
   /** Column names in file order, e.g. `['PER', 'I', 'J', 'A', 'B']`. */
   columns: readonly string[];
   /** Allowed column counts (e.g. `[4, 5]` for `.1` rows with or without damping). */
   counts: readonly number[];
-  /** Zero-based indices of columns that must hold positive integers (DOF indices). */
+  /** Zero-based indices of columns that must hold DOF indices: integers 1 … {@link MAX_DOF_INDEX}. */
   integerColumns?: readonly number[];
   /** Error code of the reader; default `wamit.parse`. */
   code?: string;
@@ -197,8 +200,8 @@ export function parseRow(line: TextLine, fileName: string, layout: RowLayout, is
       const cut = isLast && column === tokens.length - 1 && /^[+-]?[\d.]*[eEdD]?[+-]?$/.test(token) ? ' The file looks truncated in its last row; export it again or delete the incomplete row.' : '';
       fail(`column ${column + 1} (${name}) is '${token}', not a finite number; expected columns ${expected}.${cut}`, line.columns[column]);
     }
-    if (layout.integerColumns?.includes(column) === true && !(Number.isInteger(value) && value >= 1)) {
-      fail(`column ${column + 1} (${name}) is '${token}'; a DOF index must be a positive integer (1..6N).`, line.columns[column]);
+    if (layout.integerColumns?.includes(column) === true && !(Number.isInteger(value) && value >= 1 && value <= MAX_DOF_INDEX)) {
+      fail(`column ${column + 1} (${name}) is '${token}'; a DOF index must be a positive integer (1..6N, at most ${MAX_DOF_INDEX}: 100 bodies).`, line.columns[column]);
     }
     values[column] = value;
   }

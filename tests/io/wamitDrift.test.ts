@@ -108,7 +108,7 @@ describe('WAMIT .8 / .9 mean drift', () => {
     const cases: [string, string, number | undefined][] = [
       [`${good}\n10 0 0 2 1 0 1`, 'drift.8, line 2: the last row has 7 columns, expected 8 (PER BETA1 BETA2 I |F| phase Re F Im F): the file looks truncated; export it again or delete the incomplete row.', undefined],
       [`${good}\n10 0 0 2 1 0 x 0\n${good}`, "drift.8, line 2: column 7 (Re F) is 'x', not a finite number; expected columns PER BETA1 BETA2 I |F| phase Re F Im F.", 14],
-      [`${good}\n10 0 0 1.5 1 0 1 0`, "drift.8, line 2: column 4 (I) is '1.5'; a DOF index must be a positive integer (1..6N).", 8],
+      [`${good}\n10 0 0 1.5 1 0 1 0`, "drift.8, line 2: column 4 (I) is '1.5'; a DOF index must be a positive integer (1..6N, at most 600: 100 bodies).", 8],
       [`${good}\n${good}`, 'drift.8, line 2: duplicate row for PER 10, BETA 0, I 1 (first given on line 1); remove one of them.', undefined],
       [`-1 0 0 1 1 0 1 0`, 'drift.8, line 1: column 1 (PER) is -1; mean drift needs a positive period or frequency.', 1],
       ['title only', 'drift.8: no data rows (PER BETA1 BETA2 I |F| phase Re Im) found; is this a WAMIT .8 or .9 mean drift file?', undefined],

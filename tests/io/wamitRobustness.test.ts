@@ -108,7 +108,7 @@ describe('malformed files: typed errors with file, line and the fix', () => {
     expect(error.message).toBe('WAMIT .hst file, line 2: found 4 columns, expected 3 (I J C). Check that this is the right file type and that no row is split or merged.');
   });
   it('a DOF index that is not a positive integer, and a finite-period row without damping', () => {
-    expect(thrown(() => parseWamitHst('0 1 2\n'), WamitParseError).message).toBe("WAMIT .hst file, line 1: column 1 (I) is '0'; a DOF index must be a positive integer (1..6N).");
+    expect(thrown(() => parseWamitHst('0 1 2\n'), WamitParseError).message).toBe("WAMIT .hst file, line 1: column 1 (I) is '0'; a DOF index must be a positive integer (1..6N, at most 600: 100 bodies).");
     expect(thrown(() => parseWamit1('10 1 1 5\n'), WamitParseError).message).toBe('WAMIT .1 file, line 1: a row at a finite period needs 5 columns (PER I J A B), found 4: the damping B is missing.');
   });
   it('a file without data rows', () => {

@@ -4,7 +4,7 @@
  */
 import type { TransferData } from '../../hydro/grid.js';
 import { scanRows, SortedKeys, WamitParseError } from '../text.js';
-import { dofCountOf, firstColumnKind, isRotation, reportGaps, resolve, toPeriod, type Resolved, type WamitOptions } from './options.js';
+import { checkHeading, dimensional, dofCountOf, firstColumnKind, isRotation, periodOf, reportGaps, resolve, toPeriod, type Resolved, type WamitOptions } from './options.js';
 
 /** Dimensional added mass and damping of a WAMIT `.1` file. Matrices are row-major Float64Array(n·n). */
 export interface Wamit1Data {
@@ -45,7 +45,7 @@ export function parseWamit1(text: string, opts?: WamitOptions): Wamit1Data {
     maxIndex = Math.max(maxIndex, i, j);
     if (first > 0) {
       if (row.values.length < 5) throw new WamitParseError(o.fileName, row.line, `a row at a finite period needs 5 columns (PER I J A B), found 4: the damping B is missing.`);
-      periodsRaw.push(toPeriod(first, kind, o));
+      periodsRaw.push(periodOf(first, kind, row.line, o));
     } else if (first !== 0 && first !== -1) {
       throw new WamitParseError(o.fileName, row.line, `column 1 (PER) is ${first}; it must be positive, or −1 / 0 for the zero- and infinite-frequency limits.`);
     }
@@ -77,7 +77,7 @@ export function parseWamit1(text: string, opts?: WamitOptions): Wamit1Data {
       slot = keys.indexOf(toPeriod(first, kind, o));
       target = addedMass[slot]!;
       const omega = (2 * Math.PI) / periods[slot]!;
-      damping[slot]![i * n + j] = row.values[4]! * scale * omega;
+      damping[slot]![i * n + j] = dimensional(row.values[4]!, scale * omega, row.line, `B(${iRaw},${jRaw})`, o.fileName);
     } else if (limitSlot(first) === 'zero') {
       slot = -1;
       target = zero ??= new Float64Array(n * n);
@@ -89,7 +89,7 @@ export function parseWamit1(text: string, opts?: WamitOptions): Wamit1Data {
     const previous = seen[key]!;
     if (previous !== 0) throw new WamitParseError(o.fileName, row.line, `duplicate row for PER ${first}, I ${iRaw}, J ${jRaw} (first given on line ${previous}); remove one of them.`);
     seen[key] = row.line;
-    target[i * n + j] = aBar * scale;
+    target[i * n + j] = dimensional(aBar, scale, row.line, `A(${iRaw},${jRaw})`, o.fileName);
   }
   if (periods.length === 0 && zero === null && infinite === null) throw new WamitParseError(o.fileName, 0, 'no data rows (PER I J A B) found; is this a WAMIT .1 file?');
   return { periods, dofCount: n, addedMass, damping, addedMassZeroFrequency: zero, addedMassInfiniteFrequency: infinite };
@@ -105,8 +105,8 @@ function parseTransfer(text: string, o: Resolved, scaleOf: (dof: number) => numb
   for (const row of rows) {
     const first = row.values[0]!;
     if (!(first > 0)) throw new WamitParseError(o.fileName, row.line, `column 1 (PER) is ${first}; exciting forces and RAOs need a positive period or frequency.`);
-    periodsRaw.push(toPeriod(first, kind, o));
-    headingsRaw.push(row.values[1]!);
+    periodsRaw.push(periodOf(first, kind, row.line, o));
+    headingsRaw.push(checkHeading(row.values[1]!, row.line, 2, o));
     maxIndex = Math.max(maxIndex, row.values[2]!);
   }
   if (rows.length === 0) throw new WamitParseError(o.fileName, 0, `no data rows (PER BETA I |${valueName}| phase Re Im) found; is this the right file?`);
@@ -127,8 +127,8 @@ function parseTransfer(text: string, o: Resolved, scaleOf: (dof: number) => numb
     if (seenLine[slot] !== 0) throw new WamitParseError(o.fileName, row.line, `duplicate row for PER ${row.values[0]}, BETA ${betaDeg}, I ${iRaw} (first given on line ${seenLine[slot]}); remove one of them.`);
     seenLine[slot] = row.line;
     const scale = scaleOf(dof);
-    values[2 * slot] = re * scale;
-    values[2 * slot + 1] = im * scale;
+    values[2 * slot] = dimensional(re, scale, row.line, `Re ${valueName}`, o.fileName);
+    values[2 * slot + 1] = dimensional(im, scale, row.line, `Im ${valueName}`, o.fileName);
   }
   reportGaps(seenLine, periodKeys.values, headingKeysDeg.values, n, o);
   const headings = Float64Array.from(headingKeysDeg.values, (deg) => (deg * Math.PI) / 180);
@@ -158,15 +158,16 @@ export function parseWamit2(text: string, opts?: WamitOptions): Wamit3Data {
  */
 export function parseWamit4(text: string, opts?: WamitOptions): Wamit4Data {
   const o = resolve(opts, 'WAMIT .4 file');
-  const data = parseTransfer(text, o, (dof) => (isRotation(dof) ? 1 / o.ulen : 1), 'ξ');
-  if (opts?.producer === 'hams') {
-    // HAMS writes i·ξ/(ρg): multiply by −i·ρg, i.e. (re, im) → ρg·(im, −re).
+  const hams = opts?.producer === 'hams';
+  // HAMS writes i·ξ/(ρg): multiply by −i·ρg, i.e. ρg in the scale (checked for overflow per row), then (re, im) → (im, −re).
+  const rhoG = hams ? o.rho * o.g : 1;
+  const data = parseTransfer(text, o, (dof) => (isRotation(dof) ? rhoG / o.ulen : rhoG), 'ξ');
+  if (hams) {
     const v = data.values;
-    const rhoG = o.rho * o.g;
     for (let k = 0; k < v.length; k += 2) {
       const re = v[k]!;
-      v[k] = rhoG * v[k + 1]!;
-      v[k + 1] = -rhoG * re;
+      v[k] = v[k + 1]!;
+      v[k + 1] = -re;
     }
   }
   return data;

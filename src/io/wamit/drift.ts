@@ -1,6 +1,6 @@
 /** WAMIT `.8` / `.9` mean drift readers, dimensional (WAMIT User Manual v7, ch. 4.8–4.9). */
 import { scanRows, SortedKeys, WamitParseError, type TextRow } from '../text.js';
-import { dofCountOf, firstColumnKind, isRotation, reportGaps, resolve, toPeriod, type WamitOptions } from './options.js';
+import { checkHeading, dimensional, dofCountOf, firstColumnKind, isRotation, periodOf, reportGaps, resolve, type WamitOptions } from './options.js';
 
 /** Dimensional mean drift coefficients of a WAMIT `.8` (momentum / far field) or `.9` (pressure) file. */
 export interface WamitDriftData {
@@ -36,12 +36,14 @@ export function parseWamitDrift(text: string, opts?: WamitOptions): WamitDriftDa
   for (const row of rows) {
     const [first, beta1, beta2, dof] = row.values as [number, number, number, number];
     if (!(first > 0)) throw new WamitParseError(o.fileName, row.line, `column 1 (PER) is ${first}; mean drift needs a positive period or frequency.`, { column: 1 });
+    checkHeading(beta1, row.line, 2, o);
+    checkHeading(beta2, row.line, 3, o);
     if (beta1 !== beta2) {
       bidirectionalRows++;
       continue;
     }
     kept.push(row);
-    periodsRaw.push(toPeriod(first, kind, o));
+    periodsRaw.push(periodOf(first, kind, row.line, o));
     maxIndex = Math.max(maxIndex, dof);
   }
   if (kept.length === 0) throw new WamitParseError(o.fileName, 0, `all ${rows.length} rows are bidirectional (BETA1 ≠ BETA2); mean drift needs the unidirectional rows BETA1 = BETA2.`);
@@ -56,7 +58,7 @@ export function parseWamitDrift(text: string, opts?: WamitOptions): WamitDriftDa
     const slot = (periodKeys.indexOf(periodsRaw[r]!) * nH + headingKeys.indexOf(row.values[1]!)) * n + dof;
     if (seenLine[slot] !== 0) throw new WamitParseError(o.fileName, row.line, `duplicate row for PER ${row.values[0]}, BETA ${row.values[1]}, I ${row.values[3]} (first given on line ${seenLine[slot]}); remove one of them.`);
     seenLine[slot] = row.line;
-    values[slot] = row.values[6]! * o.rho * o.g * o.ulen ** (isRotation(dof) ? 2 : 1);
+    values[slot] = dimensional(row.values[6]!, o.rho * o.g * o.ulen ** (isRotation(dof) ? 2 : 1), row.line, 'Re F', o.fileName);
   });
   reportGaps(seenLine, periodKeys.values, headingKeys.values, n, o);
   return { periods: periodKeys.values, headings: Float64Array.from(headingKeys.values, (deg) => (deg * Math.PI) / 180), dofCount: n, values, bidirectionalRows };

@@ -5,8 +5,8 @@
 import { defaultEnvironment } from '../../environment/environment.js';
 import type { ForceMatrices } from '../../hydro/database.js';
 import type { Matrix } from '../../math/matrix.js';
-import { parseFortranNumber, scanRows, textLines, WamitParseError } from '../text.js';
-import { dofCountOf, isRotation, resolve, type WamitOptions } from './options.js';
+import { MAX_DOF_INDEX, parseFortranNumber, scanRows, textLines, WamitParseError } from '../text.js';
+import { dimensional, dofCountOf, isRotation, resolve, type WamitOptions } from './options.js';
 
 /** Mass and external force matrices of one body from a WAMIT `.frc` or `.mmx` file (dimensional, 6×6, SI). */
 export interface WamitForceMatrices extends ForceMatrices {
@@ -54,7 +54,7 @@ export function parseWamitHst(text: string, opts?: WamitOptions): WamitHstData {
     const previous = seen.get(i * n + j);
     if (previous !== undefined) throw new WamitParseError(o.fileName, row.line, `duplicate row for I ${iRaw}, J ${jRaw} (first given on line ${previous}); remove one of them.`);
     seen.set(i * n + j, row.line);
-    restoring[i * n + j] = cBar * o.rho * o.g * o.ulen ** (2 + (isRotation(i) ? 1 : 0) + (isRotation(j) ? 1 : 0));
+    restoring[i * n + j] = dimensional(cBar, o.rho * o.g * o.ulen ** (2 + (isRotation(i) ? 1 : 0) + (isRotation(j) ? 1 : 0)), row.line, `C(${iRaw},${jRaw})`, o.fileName);
   }
   return { dofCount: n, restoring };
 }
@@ -150,7 +150,7 @@ export function parseWamitMmx(text: string, opts?: Pick<WamitOptions, 'fileName'
         i += 6 * (body - 1);
         j += 6 * (body - 1);
       }
-      if (i < 1 || j < 1) throw new WamitParseError(fileName, lineNumber, 'DOF indices I and J must be positive integers (1..6N).');
+      if (i < 1 || j < 1 || i > MAX_DOF_INDEX || j > MAX_DOF_INDEX) throw new WamitParseError(fileName, lineNumber, `DOF indices I and J must be positive integers (1..6N, at most ${MAX_DOF_INDEX}: 100 bodies), got ${i} and ${j}${body > 1 ? ` (body ${body})` : ''}.`);
       rows.push({ line: lineNumber, i, j, entries, order, normalized });
       continue;
     }
@@ -187,7 +187,7 @@ export function parseWamitMmx(text: string, opts?: Pick<WamitOptions, 'fileName'
     row.entries.forEach((value, c) => {
       const which = columns[c]!;
       found[which] = true;
-      matrices[which][row.i - 1]![row.j - 1] = row.normalized ? value * rho * ulen ** k : value;
+      matrices[which][row.i - 1]![row.j - 1] = row.normalized ? dimensional(value, rho * ulen ** k, row.line, `MASS(${row.i},${row.j})/RHO`, fileName) : value;
     });
   }
   if (rows.length === 0) found.mass = true; // a normalized mass table with no rows: the bodies have zero mass

@@ -6,7 +6,7 @@ import { dispersionOmega } from '../../environment/waves.js';
 import { defaultEnvironment } from '../../environment/environment.js';
 import { isRotationalDof } from '../../hydro/dofs.js';
 import { ignoreWarnings, type WarningHandler } from '../../warnings.js';
-import { WamitParseError, type TextRow } from '../text.js';
+import { MAX_DOF_INDEX, WamitParseError, type TextRow } from '../text.js';
 
 /**
  * What the first column of a WAMIT file holds (WAMIT's IPEROUT): period [s], ω [rad/s], f [Hz], wave number k [rad/m]
@@ -79,8 +79,8 @@ export function resolve(opts: WamitOptions | undefined, defaultName: string): Re
     if (!(value > 0) || !Number.isFinite(value)) throw new WamitParseError(fileName, 0, `option ${name} must be a positive finite number, got ${value}.`, { code: 'wamit.invalid-option', field: name });
   }
   const dofCount = opts?.dofCount;
-  if (dofCount !== undefined && !(Number.isInteger(dofCount) && dofCount > 0 && dofCount % 6 === 0)) {
-    throw new WamitParseError(fileName, 0, `option dofCount must be a positive multiple of 6 (6 per body), got ${dofCount}.`, { code: 'wamit.invalid-option', field: 'dofCount' });
+  if (dofCount !== undefined && !(Number.isInteger(dofCount) && dofCount > 0 && dofCount % 6 === 0 && dofCount <= MAX_DOF_INDEX)) {
+    throw new WamitParseError(fileName, 0, `option dofCount must be a positive multiple of 6 (6 per body) up to ${MAX_DOF_INDEX}, got ${dofCount}.`, { code: 'wamit.invalid-option', field: 'dofCount' });
   }
   const depth = opts?.depth ?? Infinity;
   if (!(depth > 0)) throw new WamitParseError(fileName, 0, `option depth must be a positive number of metres (Infinity for deep water), got ${depth}.`, { code: 'wamit.invalid-option', field: 'depth' });
@@ -123,6 +123,40 @@ export function toPeriod(value: number, kind: ColumnKind, o: Resolved): number {
   if (kind === 'omega') return (2 * Math.PI) / value;
   if (kind === 'wavenumber') return (2 * Math.PI) / dispersionOmega(value, o.depth, o.g);
   return 1 / value;
+}
+
+/**
+ * The period [s] of the first-column value of the row on `line` ({@link toPeriod}), checked positive and finite (a
+ * frequency of 1e-320 rad/s would be a period of Infinity).
+ * @throws WamitParseError naming the line
+ */
+export function periodOf(value: number, kind: ColumnKind, line: number, o: Resolved): number {
+  const period = toPeriod(value, kind, o);
+  if (period > 0 && Number.isFinite(period)) return period;
+  throw new WamitParseError(o.fileName, line, `column 1 is ${value} (${kind}), a period of ${period} s: not a positive, finite period.`);
+}
+
+/** Largest |BETA| the readers accept [deg]: WAMIT writes headings from −180° to 360°. */
+const MAX_HEADING_DEG = 360;
+
+/**
+ * A heading BETA [deg] in data column `column` of the row on `line`, checked finite and within ±360°.
+ * @throws WamitParseError naming the line and the column
+ */
+export function checkHeading(deg: number, line: number, column: number, o: Resolved): number {
+  if (Math.abs(deg) <= MAX_HEADING_DEG) return deg;
+  throw new WamitParseError(o.fileName, line, `column ${column} (BETA) is ${deg}°; a wave heading lies within ±${MAX_HEADING_DEG}°.`);
+}
+
+/**
+ * `value × scale`, a file's nondimensional value made dimensional (ρ, g, ULEN powers, ω), checked finite: a value
+ * near the largest double (1e306) or a ULEN whose power overflows is an error naming the line, never Infinity data.
+ * @throws WamitParseError (`wamit.overflow`) naming the file and line
+ */
+export function dimensional(value: number, scale: number, line: number, what: string, fileName: string): number {
+  const product = value * scale;
+  if (Number.isFinite(product)) return product;
+  throw new WamitParseError(fileName, line, `${what} = ${value} is ${product} once dimensional (× ${scale.toPrecision(4)} from ρ, g, ULEN and ω): the value or the length scale ULEN is out of range.`, { code: 'wamit.overflow' });
 }
 
 /**
