@@ -224,6 +224,7 @@ class CsvRecordReader {
     if (!Number.isFinite(sampleTime)) fail('csv-number', `the time (column 1) '${t}' is ${sampleTime} s, not a finite time; every sample needs its time.`, row[0]!.column);
     const values = this.keep.map((k, c) => this.cellValue(row[k]!, k, channels[c]!));
     const last = time.length - 1;
+    if (last >= 0 && !Number.isFinite(sampleTime - time[last]!)) fail('csv-number', `the step from ${fmtTime(time[last]!)} s (line ${rowLines[last]}) to ${fmtTime(sampleTime)} s is not a finite time; check the time column.`, row[0]!.column);
     if (last >= 0 && sampleTime <= time[last]!) {
       const here = `${fmtTime(sampleTime)}`;
       if (sampleTime < time[last]!) {
