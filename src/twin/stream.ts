@@ -30,7 +30,7 @@ import { CHANNEL_FORMS, ChannelProblem, classifyChannel, splitHeaderCell, unitFa
 import { ProcessRecorder } from '../simulation/process.js';
 import { checkGapTolerance, MeasurementRecord, medianStep } from './record.js';
 
-/** Largest buffer a stream keeps [samples]: 1 000 000 (at 100 Hz, 2.8 h), 8 MB per channel. */
+/** Largest buffer a stream keeps [samples]: 1 000 000 (2.8 h at 100 Hz; 8 MB per channel). */
 const MAX_CAPACITY = 1_000_000;
 
 /** The part of the browser's WebSocket the stream uses. */
@@ -391,12 +391,12 @@ export class MeasurementStream {
       return;
     }
     const time = t * this.timeScale;
-    if (!Number.isFinite(time)) {
-      this.drop(`${where}: "t" is ${t}, ${time} s: not a finite time. Dropped.`, 'twin.stream-sample');
-      return;
-    }
     const buffer = this._buffer;
     const last = buffer.lastTime;
+    if (!Number.isFinite(time) || (buffer.length > 0 && !Number.isFinite(time - last))) {
+      this.drop(`${where}: "t" is ${t}, ${time} s: ${Number.isFinite(time) ? `the step from the last sample's ${fmt(last)} s is not finite` : 'not a finite time'}. Dropped.`, 'twin.stream-sample');
+      return;
+    }
     if (this.sessionSamples === 0 && buffer.length > 0 && !(time > last)) {
       // A restarted source (a replay from its start, a logger reset): a new record.
       buffer.clear();

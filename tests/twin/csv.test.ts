@@ -234,6 +234,8 @@ describe('readMeasurementCsv: overflow and options (issue 24)', () => {
     const e = refused('time [min],a.heave [m]\n0,1\n1e307,1\n');
     expect([e.code, e.line, e.column]).toEqual(['twin.csv-number', 3, 1]);
     expect(refusal('time [s],a.heave [m]\n0,1\nInfinity,1\n')[0]).toBe('twin.csv-number');
+    // Two finite times whose step overflows.
+    expect(refusal('time [s],a.heave [m]\n-1e308,1\n1e308,1\n')).toEqual(['twin.csv-number', 'ship.csv, line 3: the step from -1e+308 s (line 2) to 1e+308 s is not a finite time; check the time column.']);
   });
   it('refuses gapTolerance NaN, −1, 0 or 0.5 and nominalStep 0, −1, NaN or Infinity with twin.invalid-option', () => {
     const text = 'time [s],a.heave [m]\n0,1\n1,1\n';

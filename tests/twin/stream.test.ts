@@ -243,6 +243,12 @@ describe('MeasurementStream: overflow, options and errors (issue 24)', () => {
     ]);
     expect(stream.counts).toMatchObject({ samples: 2, dropped: 1, missing: 2 });
     expect(stream.lastTime).toBe(30);
+    // A step from the last sample that overflows is dropped too.
+    socket.send(JSON.stringify({ type: 'header', channels: ['time [s]', 'psv.heave [m]'] }));
+    socket.send(JSON.stringify({ type: 'sample', t: -1.7e308, values: [1] }));
+    socket.send(JSON.stringify({ type: 'sample', t: 1.7e308, values: [1] }));
+    expect(warnings[warnings.length - 1]!.message).toBe(`${URL}, message 7: "t" is 1.7e+308, 1.7e+308 s: the step from the last sample's -1.7e+308 s is not finite. Dropped.`);
+    expect(stream.lastTime).toBe(-1.7e308);
   });
   it('refuses capacity 1e12, 1.5, 1 and NaN at construction (twin.invalid-option), before any message', () => {
     for (const capacity of [1e12, 1.5, 1, Number.NaN, 1_000_001]) {
