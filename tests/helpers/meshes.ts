@@ -89,3 +89,13 @@ export function hemisphereMesh(R: number, nTheta: number, nPhi: number): PanelMe
     'hemisphere',
   );
 }
+
+/** The lines of a Nemoh .dat of `mesh` (ISym = 0): `2 0`, node rows `id x y z` (node k on line k + 1), `0 0 0 0`, panel rows, `0 0 0 0`. */
+export function nemohLines(mesh: PanelMesh): string[] {
+  const lines = ['2 0'];
+  for (let k = 0; k < mesh.vertexCount; k++) lines.push(`${k + 1} ${Array.from(mesh.vertices.subarray(3 * k, 3 * k + 3)).join(' ')}`);
+  lines.push('0 0 0 0');
+  for (let p = 0; p < mesh.panelCount; p++) lines.push(Array.from(mesh.panels.subarray(4 * p, 4 * p + 4), (i) => i + 1).join(' '));
+  lines.push('0 0 0 0');
+  return lines;
+}

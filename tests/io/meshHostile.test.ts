@@ -5,7 +5,7 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { createPanelMesh, meshHydrostatics, MeshError, parseGdf, parseNemohMesh, parseStl, validateLidMesh, validatePanelMesh, WamitParseError, writeGdf, type HydroWarning, type PanelMesh } from '../../src/index.js';
 import { thrown } from '../helpers/thrown.js';
-import { boxMesh } from '../helpers/meshes.js';
+import { boxMesh, nemohLines } from '../helpers/meshes.js';
 
 /** A 2 × 2 grid of lid panels over [x0, x1] × [y0, y1] at height z, normals up. */
 function lidPanels(x0: number, x1: number, y0: number, y1: number, z = 0): number[][] {
@@ -89,11 +89,7 @@ describe('the waterline is judged by an absolute tolerance of 1e-4 m', () => {
   });
   it('a Nemoh node at −5e8 is refused naming the line of the first panel that uses it', () => {
     const box = boxMesh(2, 2, 1, 1);
-    const lines = ['2 0'];
-    for (let k = 0; k < box.vertexCount; k++) lines.push(`${k + 1} ${Array.from(box.vertices.subarray(3 * k, 3 * k + 3)).join(' ')}`);
-    lines.push('0 0 0 0');
-    for (let p = 0; p < box.panelCount; p++) lines.push(Array.from(box.panels.subarray(4 * p, 4 * p + 4), (i) => i + 1).join(' '));
-    lines.push('0 0 0 0');
+    const lines = nemohLines(box);
     const node = 1 + box.panels[0]!; // a node of the first panel (row on line node + 1)
     lines[node] = `${node} 0 0 -5e8`;
     const error = thrown(() => parseNemohMesh(lines.join('\n'), { fileName: 'box.dat' }), MeshError);

@@ -3,7 +3,7 @@
 // TypeError or a NaN volume.
 import { describe, expect, it } from 'vitest';
 import { meshHydrostatics, MeshError, parseGdf, parseNemohMesh, parseStl, validateLidMesh, validatePanelMesh, VesselHydroError, WamitParseError, writeGdf, type PanelMesh } from '../../src/index.js';
-import { boxMesh, cylinderMesh } from '../helpers/meshes.js';
+import { boxMesh, cylinderMesh, nemohLines } from '../helpers/meshes.js';
 import { hostileText, mutate, random, seeded } from '../helpers/fuzz.js';
 
 function check(read: () => ReturnType<typeof parseGdf>, fileName: string): 'read' | 'rejected' {
@@ -35,11 +35,7 @@ describe('mesh readers on corrupted files', () => {
   });
   it('Nemoh .dat: 150 mutations, each read to a valid mesh or rejected with a typed error', () => {
     const mesh = boxMesh(4, 2, 1, 2);
-    const lines = ['2 0'];
-    for (let k = 0; k < mesh.vertexCount; k++) lines.push(`${k + 1} ${Array.from(mesh.vertices.subarray(3 * k, 3 * k + 3)).join(' ')}`);
-    lines.push('0 0 0 0');
-    for (let p = 0; p < mesh.panelCount; p++) lines.push(Array.from(mesh.panels.subarray(4 * p, 4 * p + 4), (i) => i + 1).join(' '));
-    lines.push('0 0 0 0');
+    const lines = nemohLines(mesh);
     const text = lines.join('\n');
     const pick = random(77);
     let rejected = 0;
@@ -107,11 +103,7 @@ describe('mesh readers on hostile values (overflow, NaN, huge coordinates, corru
   });
   it('Nemoh .dat: 200 cases of hostile node coordinates and panel ids, each sane or a typed error', () => {
     const mesh = boxMesh(4, 2, 1, 2);
-    const lines = ['2 0'];
-    for (let k = 0; k < mesh.vertexCount; k++) lines.push(`${k + 1} ${Array.from(mesh.vertices.subarray(3 * k, 3 * k + 3)).join(' ')}`);
-    lines.push('0 0 0 0');
-    for (let p = 0; p < mesh.panelCount; p++) lines.push(Array.from(mesh.panels.subarray(4 * p, 4 * p + 4), (i) => i + 1).join(' '));
-    lines.push('0 0 0 0');
+    const lines = nemohLines(mesh);
     const pick = seeded(5150);
     const counts = { read: 0, rejected: 0 };
     for (let k = 0; k < 200; k++) counts[outcome(() => parseNemohMesh(hostileText(lines.join('\n'), pick), { fileName: 'hostile.dat' }), 'hostile.dat', true)]++;
