@@ -407,20 +407,7 @@ export class MeasurementStream {
       return;
     }
     const out = this.scratch;
-    for (let c = 0; c < this.channels.length; c++) {
-      const v = values[this.keep[c]!] as unknown;
-      if (v !== null && typeof v !== 'number') {
-        this.drop(`${where}: ${this.channels[c]!.name} is ${JSON.stringify(v)}, not a number. Dropped.`, 'twin.stream-sample');
-        return;
-      }
-      const si = v === null ? NaN : v * this.channels[c]!.factor;
-      if (!Number.isFinite(si)) {
-        // null, or a number that overflows (1e999 in the JSON, or 1e306 kN once in N)
-        this.counts.missing++;
-        this.warn({ code: 'twin.missing-value', message: `${this.url}, ${where}: ${this.channels[c]!.name} is missing (${v === null ? 'null' : `${v}: ${si} in SI`}), kept as a missing value; the record is split into segments around it.` });
-      }
-      out[c] = Number.isFinite(si) ? si : NaN;
-    }
+    if (!this.readValues(values, where, out)) return;
     if (!Number.isFinite(this._nominalStep) && this.sessionStart.length < 9) {
       this.sessionStart.push(time);
       if (this.sessionStart.length === 9) this._nominalStep = medianStep(this.sessionStart);
@@ -435,6 +422,27 @@ export class MeasurementStream {
     this.counts.samples++;
     this.lastGoodTime = time;
     this.options.onSample?.(time, out);
+  }
+
+  /**
+   * The sample's values in SI into `out`; a value that is null or not finite once in SI (1e999 in the JSON, 1e306 kN
+   * once in N) is missing (NaN, with a warning). False, with the sample dropped, when a value is not a number.
+   */
+  private readValues(values: readonly unknown[], where: string, out: Float64Array): boolean {
+    for (let c = 0; c < this.channels.length; c++) {
+      const v = values[this.keep[c]!];
+      if (v !== null && typeof v !== 'number') {
+        this.drop(`${where}: ${this.channels[c]!.name} is ${JSON.stringify(v)}, not a number. Dropped.`, 'twin.stream-sample');
+        return false;
+      }
+      const si = v === null ? NaN : v * this.channels[c]!.factor;
+      if (!Number.isFinite(si)) {
+        this.counts.missing++;
+        this.warn({ code: 'twin.missing-value', message: `${this.url}, ${where}: ${this.channels[c]!.name} is missing (${v === null ? 'null' : `${v}: ${si} in SI`}), kept as a missing value; the record is split into segments around it.` });
+      }
+      out[c] = Number.isFinite(si) ? si : NaN;
+    }
+    return true;
   }
 
   /** Time [s] of the last accepted sample (NaN before any). */
