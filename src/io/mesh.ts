@@ -38,10 +38,14 @@ export interface MeshReadOptions {
   onWarning?: WarningHandler;
 }
 
-/** A panel as read: its four corner coordinates (12 numbers) and the 1-based line where it starts (0: none). */
+/**
+ * A panel as read: its four corner coordinates (12 numbers), the 1-based line where it starts (0: none) and, for a
+ * nodes-and-panels file, the line of each corner's node row.
+ */
 interface RawPanel {
   corners: number[];
   line: number;
+  nodeLines?: number[];
 }
 
 const GDF = 'gdf.parse';
@@ -70,7 +74,8 @@ function placeCorners(raw: readonly RawPanel[], name: string, options: MeshReadO
       const where = `${name}${panel.line > 0 ? `, line ${panel.line}` : ''}: ${panelWord} ${p + 1}, vertex ${Math.floor(k / 3) + 1}`;
       const location = { fileName: name, panel: p, ...(panel.line > 0 && { line: panel.line }) };
       if (!Number.isFinite(value)) throw new MeshError('mesh.not-finite', `${where} has ${'xyz'[k % 3]} = ${value}, not a finite number of metres.`, location);
-      throw new MeshError('mesh.out-of-range', `${where} has ${'xyz'[k % 3]} = ${value} m, beyond ±${COORDINATE_LIMIT} m: a corrupted number, or a file in other units (option scale, e.g. 0.001 for millimetres).`, location);
+      const node = panel.nodeLines === undefined ? '' : ` (node row on line ${panel.nodeLines[Math.floor(k / 3)]})`;
+      throw new MeshError('mesh.out-of-range', `${where}${node} has ${'xyz'[k % 3]} = ${value} m, beyond ±${COORDINATE_LIMIT} m: a corrupted number, or a file in other units (option scale, e.g. 0.001 for millimetres).`, location);
     }
   });
 }
@@ -271,6 +276,7 @@ export function parseNemohMesh(text: string, options: MeshReadOptions = {}): Pan
   const [two, isym] = numbersOf(header!, 2, '`2 ISym` (ISym = 0 or 1)') as [number, number];
   if (two !== 2 || (isym !== 0 && isym !== 1)) fail(header!, `the first line reads '${header!.text}'; a Nemoh mesh starts with '2 0' or '2 1' (2, then ISym: 1 when y = 0 is a plane of symmetry).`);
   const nodes = new Map<number, number[]>();
+  const nodeLine = new Map<number, number>();
   let l = 1;
   let closed = false;
   for (; l < lines.length; l++) {
@@ -284,6 +290,7 @@ export function parseNemohMesh(text: string, options: MeshReadOptions = {}): Pan
     if (!(Number.isInteger(id) && id > 0)) fail(line, `node id ${id} must be a positive whole number.`, line.columns[0]);
     if (nodes.has(id)) fail(line, `node ${id} is given twice.`, line.columns[0]);
     nodes.set(id, [x, y, z]);
+    nodeLine.set(id, line.line);
   }
   if (!closed) fail(0, 'the node list is not closed by a row starting with 0 (`0 0. 0. 0.`): the file looks truncated.');
   const raw: RawPanel[] = [];
@@ -302,7 +309,7 @@ export function parseNemohMesh(text: string, options: MeshReadOptions = {}): Pan
       if (node === undefined) fail(line, `node ${id} is not in the node list (${nodes.size} nodes).`, line.columns[k]);
       corners.push(...node!);
     });
-    raw.push({ corners, line: line.line });
+    raw.push({ corners, line: line.line, nodeLines: ids.map((id) => nodeLine.get(id)!) });
   }
   if (!closed) fail(0, 'the panel list is not closed by the row `0 0 0 0`: the file looks truncated.');
   if (l < lines.length) fail(lines[l]!, `unexpected line after the closing '0 0 0 0' row: '${lines[l]!.text}'.`);

@@ -87,7 +87,7 @@ describe('the waterline is judged by an absolute tolerance of 1e-4 m', () => {
     expect(parseGdf(gdf(lift(0.9e-4))).panelCount).toBe(hull.length);
     expect(thrown(() => parseGdf(gdf(lift(2e-4))), MeshError).code).toBe('mesh.above-waterline');
   });
-  it('a Nemoh node at −5e8 is refused naming the line of the first panel that uses it', () => {
+  it('a Nemoh node at −5e8 is refused naming the line of the first panel that uses it and the node row', () => {
     const box = boxMesh(2, 2, 1, 1);
     const lines = nemohLines(box);
     const node = 1 + box.panels[0]!; // a node of the first panel (row on line node + 1)
@@ -95,6 +95,8 @@ describe('the waterline is judged by an absolute tolerance of 1e-4 m', () => {
     const error = thrown(() => parseNemohMesh(lines.join('\n'), { fileName: 'box.dat' }), MeshError);
     expect(error.code).toBe('mesh.out-of-range');
     expect(error.line).toBe(box.vertexCount + 3); // the first panel row
+    const corner = Array.from(box.panels.subarray(0, 4)).indexOf(node - 1) + 1;
+    expect(error.message).toBe(`box.dat, line ${box.vertexCount + 3}: panel 1, vertex ${corner} (node row on line ${node + 1}) has z = -500000000 m, beyond ±100000 m: a corrupted number, or a file in other units (option scale, e.g. 0.001 for millimetres).`);
   });
 });
 
