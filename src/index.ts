@@ -169,6 +169,14 @@ export {
 export { criticalDampingMatrix, naturalPeriod, solveRaos, type SolveRaosOptions } from './hydro/frequency.js';
 export { type AxisLookupOptions, type TransferData, TransferGrid, type TransferGridOptions } from './hydro/grid.js';
 export { blockDiagonal, rigidBodyMassMatrix, type RigidBodyProperties } from './hydro/massMatrix.js';
+export {
+  checkFloatingCondition,
+  type FloatingBodyProperties,
+  type FloatingCheck,
+  type FloatingCheckOptions,
+  FLOATING_ANGLE_TOLERANCE_DEG,
+  FLOATING_MASS_TOLERANCE,
+} from './hydro/floatingCheck.js';
 export { RaoTable, raoTableFromWamit4, type RaoTableOptions } from './hydro/raoTable.js';
 
 // --- hydro: panel meshes, their checks and hydrostatics ---
