@@ -1,11 +1,14 @@
 /**
  * Hull to motions, in the browser: a Vessel.js ship spec (one of specs/ or an upload) is panelled by
- * `meshFromHull` at the chosen draft and panel size (or a WAMIT .gdf is uploaded), drawn as panels, solved by the
- * panel-method solver (`solveBem`) in a small pool of Web Workers (the periods split over them) with progress and
- * Cancel, and shown as A(T), B(T), |X|(T) and the RAOs against period beside the closed form of the same ship
- * (Jensen et al. 2004). The WAMIT files of the result (`writeWamit`) and the mesh (`writeGdf`) can be downloaded.
+ * `meshFromHull` at the chosen draft and panel size (or a WAMIT .gdf is uploaded, and more .gdf bodies beside it),
+ * drawn as panels, solved by the panel-method solver (`solveBem`) in a small pool of Web Workers (the periods split
+ * over them) with progress and Cancel, and shown as A(T), B(T), |X|(T) and the RAOs against period, per body, beside
+ * the closed form of the same ship (Jensen et al. 2004). Each body's mass properties and external stiffness /
+ * damping are inputs; the hydrostatics of its mesh and the floating-condition check (`checkFloatingCondition`) are
+ * shown, with loud warnings when it is unstable or its mass is not ρ∇. The WAMIT files of the result
+ * (`writeWamit`) and the meshes (`writeGdf`) can be downloaded. The URL holds the controls, never the files.
  */
-import { criticalDampingMatrix, solveRaos, type HydroDatabase, type RaoTable } from 'vessel-hydro';
+import { criticalDampingMatrix, parseGdf, solveRaos, type FloatingCheck, type HydroDatabase, type HydroWarning, type RaoTable } from 'vessel-hydro';
 import { PanelMeshObject } from 'vessel-hydro/three';
 import { createLayout } from './shared/page.js';
 import { createViewer } from './shared/viewer.js';
@@ -14,9 +17,12 @@ import { installHook, type VesselHydroHook } from './shared/hook.js';
 import { createPanel, createNote } from './shared/panels.js';
 import { createUpload } from './shared/upload.js';
 import { chartData, DOFS, ResultCharts, type ChartData } from './hullToMotions/charts.js';
-import { buildCase, bundledSource, parseUpload, SPEC_NAMES, type HullCase, type HullSource } from './hullToMotions/hullCase.js';
+import { assumedMassInput, ASSUMED_MASS, buildCase, bundledSource, parseUpload, SPEC_NAMES, type HullCase, type HullSource } from './hullToMotions/hullCase.js';
+import { bodyRequest, floatingCheckOf, massIsDefault, placeBody, systemMatrices, uniqueName, withMassProperties, type PageBody } from './hullToMotions/bodies.js';
+import { BodiesPanel } from './hullToMotions/bodiesPanel.js';
 import { DownloadLinks } from './hullToMotions/downloads.js';
 import { SolveCancelled, SolverPanel, type SolveResult } from './hullToMotions/solverPanel.js';
+import { UPLOADED_LINK_NOTE, URL_NOTE, writePageUrl } from './hullToMotions/urlState.js';
 import './hullToMotions/page.css';
 
 const HEADING_SETS = ['180', '90, 180', '90, 135, 180', '0, 45, 90, 135, 180'] as const;
@@ -39,33 +45,44 @@ type Values = ParamValues<typeof params>;
 /** Parameters that change the mesh; the others change the problems or only the plots. */
 const MESH_PARAMS: readonly string[] = ['hull', 'draft', 'panelSize'];
 const PLOT_PARAMS: readonly string[] = ['dof', 'plotHeadingDeg', 'rollDampingPercent', 'showNormals'];
+/** Parameters that apply to ship specs only (a .gdf is solved as uploaded): disabled and left out of the URL for a .gdf. */
+const SPEC_ONLY_PARAMS = ['draft', 'panelSize'] as const;
 
 const layout = createLayout();
-// The scene is static (one mesh): draw it only when it or the camera changes, so a software-rendered page leaves
+// The scene is static (the meshes): draw it only when it or the camera changes, so a software-rendered page leaves
 // the cores to the solver's workers.
 const viewer = createViewer(layout.viewport, { cameraPosition: [-70, -110, 45], target: [0, 0, -3], onDemand: true });
 document.body.classList.add('vh-htm');
 
-// Left column: title, then the charts.
+// Left column: title, the floating-condition banner, then the charts.
 const title = createPanel('Hull to motions: panel method in the browser');
 title.root.classList.add('vh-hud');
-createNote(title.body, 'Pick a ship spec or upload one (.json) or a WAMIT mesh (.gdf), choose draft and panel size, and solve the radiation and diffraction problem here, in Web Workers (one per core). Dashed red: the closed form of the same ship.');
+createNote(title.body, 'Pick a ship spec or upload one (.json) or a WAMIT mesh (.gdf), more .gdf bodies beside it, enter each body\'s mass properties, and solve the radiation and diffraction problem here, in Web Workers (one per core). Dashed red: the closed form of the same ship.');
 const back = document.createElement('a');
 back.href = './index.html';
 back.className = 'vh-back';
 back.textContent = '← all examples';
 title.body.appendChild(back);
+const banner = document.createElement('div');
+banner.className = 'vh-panel vh-htm-banner';
+banner.dataset.testid = 'floating-banner';
+banner.setAttribute('role', 'alert');
+banner.hidden = true;
 const charts = new ResultCharts();
 layout.column.classList.add('vh-htm-left');
-layout.column.append(title.root, charts.element);
+layout.column.append(title.root, banner, charts.element);
 
-// Right: GUI, then the mesh, solver and download panels.
+// Right: GUI, then the mesh, bodies, solver and download panels.
 const side = document.createElement('div');
 side.className = 'vh-htm-side';
 const meshPanel = createPanel('Mesh');
 const meshInfo = document.createElement('div');
 meshInfo.dataset.testid = 'mesh-info';
-meshPanel.body.appendChild(meshInfo);
+const linkNote = document.createElement('div');
+linkNote.className = 'vh-htm-note';
+linkNote.dataset.testid = 'url-note';
+linkNote.textContent = URL_NOTE;
+meshPanel.body.append(meshInfo);
 const sources = new Map<string, HullSource>();
 let uploaded: HullSource | undefined;
 const upload = createUpload({
@@ -76,28 +93,57 @@ const upload = createUpload({
     const source = parseUpload(text, fileName); // throws with file, line / JSON path: the previous case stays
     const built = buildCase(source, controls.params.draft, controls.params.panelSize); // a spec must also mesh
     uploaded = source;
-    await controls.set({ hull: 'uploaded' });
+    if (controls.params.hull === 'uploaded') await controls.refresh(['hull']);
+    else await controls.set({ hull: 'uploaded' });
     return `${fileName}: ${built.mesh.panelCount} panels.`;
   },
 });
-meshPanel.body.appendChild(upload.element);
+meshPanel.body.append(upload.element, linkNote);
+
+/** Every body: the hull of the controls (when there is one) first, then the extra .gdf bodies. */
+let main: PageBody | undefined;
+let mainSource: HullSource | undefined;
+let extras: PageBody[] = [];
+const allBodies = (): PageBody[] => (main ? [main, ...extras] : [...extras]);
+const bodiesPanel = new BodiesPanel({
+  changed: () => onMassChanged(),
+  moved: (index, offset) => replaceExtra(index, (b) => placeBody({ ...b, offset })),
+  removed: (index) => replaceExtra(index, () => null),
+});
+const bodyUpload = createUpload({
+  label: 'Add another body (.gdf), solved together with the others',
+  accept: ['.gdf'],
+  testId: 'body-upload',
+  onFile: (text, fileName) => addBody(text, fileName),
+});
+bodiesPanel.panel.body.after(bodyUpload.element);
 const solver = new SolverPanel(() => void solve().catch(() => undefined));
+const solverNotes = document.createElement('div');
+solverNotes.dataset.testid = 'solver-warnings';
+const staleNote = document.createElement('div');
+staleNote.className = 'vh-htm-note';
+staleNote.dataset.testid = 'result-note';
+solver.panel.body.append(staleNote, solverNotes);
 const downloads = new DownloadLinks();
-side.append(meshPanel.root, solver.panel.root, downloads.panel.root);
+side.append(meshPanel.root, bodiesPanel.panel.root, solver.panel.root, downloads.panel.root);
 
 let current: HullCase | undefined;
-let meshObject: PanelMeshObject | undefined;
+let meshObjects: PanelMeshObject[] = [];
 let result: ShownResult | undefined;
 let raos: RaoTable | undefined;
 let shown: ChartData | null = null;
+let checks: (FloatingCheck | null)[] = [];
 let frames = 0;
 let viewTime = 0;
 
-function sourceOf(p: Values): HullSource {
-  if (p.hull === 'uploaded') {
-    if (!uploaded) throw new Error('No uploaded hull yet: upload a ship spec (.json) or a mesh (.gdf) first.');
-    return uploaded;
-  }
+interface ShownResult extends SolveResult {
+  /** The bodies solved (their meshes and rotation centres; their mass properties are read at each replot). */
+  bodies: PageBody[];
+  jensen: HullCase['jensen'];
+}
+
+function sourceOf(p: Values): HullSource | undefined {
+  if (p.hull === 'uploaded') return uploaded;
   let s = sources.get(p.hull);
   if (!s) {
     s = bundledSource(p.hull);
@@ -106,22 +152,115 @@ function sourceOf(p: Values): HullSource {
   return s;
 }
 
-/** Rebuilds the mesh and its drawing; a failure keeps the previous case. */
-function remesh(p: Values): void {
-  const next = buildCase(sourceOf(p), p.draft, p.panelSize);
-  current = next;
-  meshObject?.removeFromParent();
-  meshObject?.dispose();
-  meshObject = new PanelMeshObject(next.mesh, { showNormals: p.showNormals });
-  viewer.sync.root.add(meshObject);
-  viewer.requestRender();
-  const r = next.size;
-  viewer.setView([next.center[0] - 0.9 * r, next.center[1] - 1.4 * r, 0.6 * r], [next.center[0], next.center[1], -0.1 * r]);
-  meshInfo.replaceChildren(...next.summary.map((line) => {
+function lines(parent: HTMLElement, texts: readonly string[], className?: string): void {
+  parent.replaceChildren(...texts.map((line) => {
     const d = document.createElement('div');
     d.textContent = line;
+    if (className) d.className = className;
     return d;
   }));
+}
+
+/** Enables the draft and panel-size controls for a ship spec, disables them for a .gdf. */
+function setSpecControls(enabled: boolean): void {
+  for (const c of controls.gui.controllersRecursive()) {
+    if ((SPEC_ONLY_PARAMS as readonly string[]).includes(c.property)) c.enable(enabled);
+  }
+}
+
+/** Rebuilds the hull of the controls; keeps its mass inputs when only the draft or panel size changed. A failure keeps the previous case. */
+function remesh(p: Values): void {
+  const source = sourceOf(p);
+  if (!source) {
+    current = undefined;
+    main = undefined;
+    mainSource = undefined;
+    lines(meshInfo, [UPLOADED_LINK_NOTE], 'vh-htm-warning');
+    meshInfo.dataset.state = 'no-upload';
+    setSpecControls(false);
+    bodiesChanged();
+    return;
+  }
+  const next = buildCase(source, p.draft, p.panelSize);
+  const keep = main && mainSource === source ? { mass: main.mass, external: main.external } : {};
+  current = next;
+  mainSource = source;
+  main = placeBody({ name: uniqueName(next.baseName, extras.map((b) => b.name)), localMesh: next.mesh, defaults: next.defaults, assumed: next.assumed, ...keep });
+  lines(meshInfo, next.summary);
+  delete meshInfo.dataset.state;
+  setSpecControls(next.meshControls);
+  bodiesChanged();
+  const r = next.size;
+  viewer.setView([next.center[0] - 0.9 * r, next.center[1] - 1.4 * r, 0.6 * r], [next.center[0], next.center[1], -0.1 * r]);
+}
+
+/** Adds an uploaded .gdf as another body, beside the others (its position can be edited). */
+function addBody(text: string, fileName: string): string {
+  const localMesh = parseGdf(text, { fileName });
+  const bodies = allBodies();
+  const yMax = Math.max(0, ...bodies.flatMap((b) => yRange(b.mesh)[1]));
+  const [yLo, yHi] = yRange(localMesh);
+  const gap = Math.max(5, 0.5 * (yHi - yLo));
+  const name = uniqueName(fileName.replace(/\.gdf$/i, ''), bodies.map((b) => b.name));
+  const body = placeBody({ name, localMesh, offset: [0, bodies.length > 0 ? yMax + gap - yLo : 0], defaults: assumedMassInput(localMesh), assumed: ASSUMED_MASS });
+  extras = [...extras, body];
+  bodiesChanged();
+  return `${fileName}: ${localMesh.panelCount} panels, body ${allBodies().length} "${name}" at y = ${body.offset[1].toFixed(1)} m (edit its position under Bodies).`;
+}
+
+function yRange(mesh: { vertices: Float64Array; vertexCount: number }): [number, number] {
+  let lo = Infinity, hi = -Infinity;
+  for (let v = 0; v < mesh.vertexCount; v++) {
+    lo = Math.min(lo, mesh.vertices[3 * v + 1]!);
+    hi = Math.max(hi, mesh.vertices[3 * v + 1]!);
+  }
+  return [lo, hi];
+}
+
+/** Replaces (or with null removes) extra body `index` (an index into all bodies). */
+function replaceExtra(index: number, next: (b: PageBody) => PageBody | null): void {
+  const k = index - (main ? 1 : 0);
+  const old = extras[k];
+  if (!old) return;
+  try {
+    const replacement = next(old);
+    extras = replacement ? extras.map((b, i) => (i === k ? replacement : b)) : extras.filter((_, i) => i !== k);
+    bodiesChanged();
+    layout.clearError();
+  } catch (e) {
+    layout.showError(e instanceof Error ? e.message : String(e));
+  }
+}
+
+/** The bodies changed (added, moved, removed, remeshed): redraw them, rebuild their cards, check them. */
+function bodiesChanged(): void {
+  for (const o of meshObjects) {
+    o.removeFromParent();
+    o.dispose();
+  }
+  const bodies = allBodies();
+  meshObjects = bodies.map((b) => new PanelMeshObject(b.mesh, { showNormals: controls.params.showNormals }));
+  for (const o of meshObjects) viewer.sync.root.add(o);
+  viewer.requestRender();
+  bodiesPanel.render(bodies);
+  onMassChanged();
+}
+
+/** Mass properties or external matrices changed: check every body again and replot the last solve with them. */
+function onMassChanged(): void {
+  const bodies = allBodies();
+  checks = bodies.map((b) => {
+    try {
+      return floatingCheckOf(b);
+    } catch {
+      return null; // a mesh without volume: the solver says why when asked
+    }
+  });
+  bodiesPanel.update(checks.filter((c): c is FloatingCheck => c !== null));
+  const loud = bodies.flatMap((b, i) => (checks[i]?.warnings ?? []).map((w) => `${b.name}: ${w.message}`));
+  banner.hidden = loud.length === 0;
+  lines(banner, loud.length === 0 ? [] : ['Floating condition:', ...loud]);
+  replot(controls.params);
 }
 
 function periodsOf(p: Values): number[] {
@@ -135,33 +274,55 @@ function headingsOf(p: Values): number[] {
   return p.headings.split(',').map((h) => (Number(h) * Math.PI) / 180);
 }
 
-/** RAOs of the last result with the roll damping of the controls (external, % of critical), and the charts. */
+/** Whether the bodies shown are those of the last solve (same meshes and positions). */
+function resultIsCurrent(): boolean {
+  const bodies = allBodies();
+  return !!result && result.bodies.length === bodies.length && result.bodies.every((b, i) => b === bodies[i]);
+}
+
+/**
+ * The RAOs of the last result with the bodies' current mass properties and external matrices, plus the roll
+ * damping of the controls (% of critical, each body), and the charts; the WAMIT files offered follow them.
+ */
 function replot(p: Values): void {
-  if (!result || !current) return;
-  const db: HydroDatabase = result.db;
-  const body = result.request.body;
-  const mass = current.massMatrixFor(db.dofCount);
-  const damping = criticalDampingMatrix(db, mass, [0, 0, 0, p.rollDampingPercent, 0, 0]);
-  raos = solveRaos(db, { mass, externalDamping: damping }); // origins: db.bodies (solveBem's rotation centres)
+  staleNote.textContent = !result ? '' : resultIsCurrent()
+    ? 'Mass properties and external matrices apply to this result at once (they do not change the hydrodynamic coefficients).'
+    : 'The bodies changed since this result (mesh, position, a body added or removed): solve again; the plots show the last solve.';
+  if (!result) return;
+  const bodies = result.bodies;
+  const warnings: HydroWarning[] = [...result.warnings];
+  const db: HydroDatabase = withMassProperties(result.db, bodies);
+  const m = systemMatrices(bodies);
+  const percents = bodies.flatMap(() => [0, 0, 0, p.rollDampingPercent, 0, 0]);
+  let damping = m.damping;
+  try {
+    const roll = criticalDampingMatrix(db, m.mass, percents, m.stiffness);
+    damping = damping.map((row, i) => row.map((v, j) => v + roll[i]![j]!));
+  } catch (e) {
+    warnings.push({ code: 'page.roll-damping', message: `roll damping not added: ${e instanceof Error ? e.message : String(e)}` });
+  }
+  raos = solveRaos(db, { mass: m.mass, externalDamping: damping, externalStiffness: m.stiffness, onWarning: (w) => warnings.push(w) }); // origins: the rotation centres
   const target = (p.plotHeadingDeg * Math.PI) / 180;
   let ih = 0;
   for (let i = 1; i < db.headings.length; i++) if (Math.abs(db.headings[i]! - target) < Math.abs(db.headings[ih]! - target)) ih = i;
   const dof = DOFS.indexOf(p.dof as (typeof DOFS)[number]);
-  shown = chartData(db, raos, ih, dof, result.jensen ? result.jensen(p.rollDampingPercent) : null);
+  // The closed form is of the spec's ship alone, with the spec's mass properties and no external matrices.
+  const body = bodies[0]!;
+  const plain = bodies.length === 1 && massIsDefault(body) && [...body.external.stiffness, ...body.external.damping].every((row) => row.every((v) => v === 0));
+  shown = chartData(db, raos, ih, dof, result.jensen && plain ? result.jensen(p.rollDampingPercent) : null);
   charts.show(shown, dof);
+  lines(solverNotes, warnings.map((w) => `${w.code}: ${w.message}`), 'vh-htm-warning');
+  downloads.set(bodies[0]!.name, db, bodies.map((b) => ({ name: b.name, mesh: b.mesh })));
 }
 
-interface ShownResult extends SolveResult {
-  jensen: HullCase['jensen'];
-}
-
-/** Solves the current case in the worker; the plots and downloads change only when it finishes. */
-async function solve(): Promise<{ elapsedMs: number; workerMs: number[]; workers: number; panelCount: number; periods: number }> {
-  const c = current;
-  if (!c) throw new Error('No mesh to solve.');
+/** Solves the current bodies in the workers; the plots and downloads change only when it finishes. */
+async function solve(): Promise<{ elapsedMs: number; workerMs: number[]; workers: number; panelCount: number; periods: number; bodies: number }> {
+  const bodies = allBodies();
+  if (bodies.length === 0) throw new Error('No mesh to solve.');
   const p = controls.params;
-  const request = { body: c.bodyRequest(), periods: periodsOf(p), headings: headingsOf(p), depth: p.depth > 0 ? p.depth : Infinity };
-  const describe = `${c.mesh.panelCount} panels × ${request.periods.length} periods × ${request.headings.length} headings`;
+  const request = { bodies: bodies.map(bodyRequest), periods: periodsOf(p), headings: headingsOf(p), depth: p.depth > 0 ? p.depth : Infinity };
+  const panelCount = bodies.reduce((n, b) => n + b.mesh.panelCount, 0);
+  const describe = `${panelCount} panels${bodies.length > 1 ? ` (${bodies.length} bodies)` : ''} × ${request.periods.length} periods × ${request.headings.length} headings`;
   let r: SolveResult;
   try {
     r = await solver.run(request, describe);
@@ -169,20 +330,20 @@ async function solve(): Promise<{ elapsedMs: number; workerMs: number[]; workers
     if (!(e instanceof SolveCancelled)) layout.showError(e instanceof Error ? e.message : String(e));
     throw e;
   }
-  result = { ...r, jensen: c.jensen };
+  result = { ...r, bodies, jensen: bodies[0] === main ? (current?.jensen ?? null) : null };
   replot(p);
-  downloads.set(c.baseName, r.db, c.mesh);
-  return { elapsedMs: r.elapsedMs, workerMs: r.workerMs, workers: r.workerMs.length, panelCount: c.mesh.panelCount, periods: request.periods.length };
+  return { elapsedMs: r.elapsedMs, workerMs: r.workerMs, workers: r.workerMs.length, panelCount, periods: request.periods.length, bodies: bodies.length };
 }
 
 const controls = createControls(params, {
   title: 'Hull to motions',
   container: layout.right,
+  updateUrl: false, // written below, without the controls that do not apply
   apply: (changed, p) => {
     try {
       if (changed.some((k) => MESH_PARAMS.includes(k as string))) remesh(p);
-      if (changed.includes('showNormals') && meshObject) {
-        meshObject.showNormals = p.showNormals;
+      if (changed.includes('showNormals')) {
+        for (const o of meshObjects) o.showNormals = p.showNormals;
         viewer.requestRender();
       }
       if (changed.some((k) => PLOT_PARAMS.includes(k as string))) replot(p);
@@ -190,20 +351,31 @@ const controls = createControls(params, {
     } catch (e) {
       layout.showError(e instanceof Error ? e.message : String(e));
     }
+    writePageUrl(params, p, current?.meshControls === false || !current ? SPEC_ONLY_PARAMS : []);
   },
 });
 layout.right.appendChild(side);
+
+/** What the hook's `floating()` gives per body. */
+function floatingSummary(): { name: string; volume: number; waterplaneArea: number; gmt: number; gml: number; c33: number; c44: number; c55: number; massRatio: number; warnings: HydroWarning[] }[] {
+  return allBodies().map((b, i) => {
+    const c = checks[i];
+    return c
+      ? { name: b.name, volume: c.hydrostatics.volume, waterplaneArea: c.hydrostatics.waterplaneArea, gmt: c.gmt, gml: c.gml, c33: c.c33, c44: c.c44, c55: c.c55, massRatio: c.massRatio, warnings: c.warnings }
+      : { name: b.name, volume: NaN, waterplaneArea: NaN, gmt: NaN, gml: NaN, c33: NaN, c44: NaN, c55: NaN, massRatio: NaN, warnings: [] };
+  });
+}
 
 const hook: VesselHydroHook<Values> = {
   params: controls.params,
   setParams: (partial) => controls.set(partial),
   // No simulation on this page: the clock is the view's (seconds of frames drawn since load).
   time: () => viewTime,
-  bodies: () => (current ? [{ name: current.baseName, pose: [0, 0, 0, 0, 0, 0] }] : []),
+  bodies: () => allBodies().map((b) => ({ name: b.name, pose: [0, 0, 0, 0, 0, 0] })),
   ready: false,
 };
 Object.assign(hook, {
-  /** Solves the current case (as the Solve button); resolves with the wall time, each worker's time [ms] and the case size. */
+  /** Solves the current bodies (as the Solve button); resolves with the wall time, each worker's time [ms] and the case size. */
   solve: () => solve(),
   /** Cancels a running solve. */
   cancel: () => solver.cancel(),
@@ -213,15 +385,17 @@ Object.assign(hook, {
   solving: () => solver.running,
   /** Workers of the running (or last) solve. */
   workers: () => solver.workerCount,
-  /** The mesh drawn: name, panel count, panels drawn. */
-  mesh: () => (current ? { name: current.baseName, panelCount: current.mesh.panelCount, drawnPanels: meshObject?.panelCount ?? 0 } : null),
+  /** The hull of the controls: name, panel count, panels drawn; null when there is none. */
+  mesh: () => (main ? { name: main.name, panelCount: main.mesh.panelCount, drawnPanels: meshObjects[0]?.panelCount ?? 0 } : null),
+  /** Each body's hydrostatics and floating-condition check (∇ [m³], A_wp [m²], GM [m], C [N/m, N·m/rad], warnings). */
+  floating: () => floatingSummary(),
   /** The curves plotted (plain numbers), or null before the first solve. */
   charts: () => shown,
   /** The WAMIT files of the last result, or null. */
   wamitFiles: () => downloads.files(),
   /** Animation frames run since the page loaded (the main thread keeps running them while it solves). */
   frames: () => frames,
-  /** Scenes drawn since the page loaded (only when the mesh or the camera changed). */
+  /** Scenes drawn since the page loaded (only when the meshes or the camera changed). */
   renders: () => viewer.renderCount,
 });
 installHook(hook);

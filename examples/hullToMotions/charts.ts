@@ -1,7 +1,8 @@
 /**
  * The five result charts of the hull-to-motions page for one DOF and one heading, against wave period: added mass
  * A_ii, radiation damping B_ii, exciting force |X_i|, RAO amplitude and RAO phase, the RAOs side by side with the
- * closed form of the same ship (Jensen et al. 2004: heave, roll and pitch only) where the case has a ship spec.
+ * closed form of the same ship (Jensen et al. 2004: heave, roll and pitch only) where the case has a ship spec;
+ * one curve per body when the page solves several.
  */
 import { cabs, carg, type HydroDatabase, type RaoTable, type TransferFunction } from 'vessel-hydro';
 import { RaoChart, type ChartCurve } from '../imported/raoChart.js';
@@ -11,6 +12,8 @@ export const DOFS = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'] as const;
 
 const BEM = '#1f5fbf';
 const JENSEN = '#c62828';
+/** Colours of the second, third … body's curves. */
+const OTHER_BODIES = ['#2e7d32', '#ef6c00', '#6a1b9a', '#00838f'];
 
 /** Units per DOF: translations, rotations. */
 function units(dof: number): { a: string; b: string; x: string; rao: string; scale: number } {
@@ -19,7 +22,17 @@ function units(dof: number): { a: string; b: string; x: string; rao: string; sca
     : { a: 'kg', b: 'kg/s', x: 'N/m', rao: 'm/m', scale: 1 };
 }
 
-/** What the charts show (plain numbers, also for the page hook). */
+/** One body's curves (DOF `dof` of that body). */
+export interface BodyCurves {
+  name: string;
+  addedMass: number[];
+  damping: number[];
+  excitation: number[];
+  raoAmplitude: number[];
+  raoPhaseDeg: number[];
+}
+
+/** What the charts show (plain numbers, also for the page hook): the first body's curves, and every body's. */
 export interface ChartData {
   periods: number[];
   addedMass: number[];
@@ -27,36 +40,45 @@ export interface ChartData {
   excitation: number[];
   raoAmplitude: number[];
   raoPhaseDeg: number[];
+  /** Every body's curves (the first is the fields above), in the database's body order. */
+  bodies: BodyCurves[];
   /** Closed-form RAO on the same periods, or null when the case has no ship spec or the DOF is not heave/roll/pitch. */
   jensenAmplitude: number[] | null;
   jensenPhaseDeg: number[] | null;
 }
 
-/** Curves of DOF `dof` at heading index `ih` of `db` / `raos`, and the closed form `jensen` when given. */
-export function chartData(db: HydroDatabase, raos: RaoTable, ih: number, dof: number, jensen: TransferFunction | null): ChartData {
-  const n = db.dofCount;
+/** Curves of DOF `dof` of body `body` at heading index `ih`. */
+function bodyCurves(db: HydroDatabase, raos: RaoTable, ih: number, dof: number, body: number, x: Float64Array): BodyCurves {
+  const k = 6 * body + dof;
   const scale = units(dof).scale;
-  const periods = Array.from(db.periods);
-  const out: ChartData = { periods, addedMass: [], damping: [], excitation: [], raoAmplitude: [], raoPhaseDeg: [], jensenAmplitude: null, jensenPhaseDeg: null };
-  const heading = db.headings[ih]!;
-  const withJensen = jensen !== null && dof >= 2 && dof <= 4;
-  if (withJensen) {
-    out.jensenAmplitude = [];
-    out.jensenPhaseDeg = [];
-  }
-  const x = new Float64Array(2 * n);
-  for (let ip = 0; ip < periods.length; ip++) {
-    out.addedMass.push(db.addedMassEntry(ip, dof, dof));
-    out.damping.push(db.dampingEntry(ip, dof, dof));
+  const out: BodyCurves = { name: db.bodies[body]!.name, addedMass: [], damping: [], excitation: [], raoAmplitude: [], raoPhaseDeg: [] };
+  for (let ip = 0; ip < db.periods.length; ip++) {
+    out.addedMass.push(db.addedMassEntry(ip, k, k));
+    out.damping.push(db.dampingEntry(ip, k, k));
     db.excitationInto(ip, ih, x);
-    out.excitation.push(Math.hypot(x[2 * dof]!, x[2 * dof + 1]!));
-    const r = raos.value(ip, ih, dof);
+    out.excitation.push(Math.hypot(x[2 * k]!, x[2 * k + 1]!));
+    const r = raos.value(ip, ih, k);
     out.raoAmplitude.push(cabs(r) * scale);
     out.raoPhaseDeg.push((carg(r) * 180) / Math.PI);
-    if (withJensen) {
+  }
+  return out;
+}
+
+/** Curves of DOF `dof` (0–5) of every body at heading index `ih` of `db` / `raos`, and the closed form `jensen` (of the first body) when given. */
+export function chartData(db: HydroDatabase, raos: RaoTable, ih: number, dof: number, jensen: TransferFunction | null): ChartData {
+  const scale = units(dof).scale;
+  const x = new Float64Array(2 * db.dofCount);
+  const bodies = db.bodies.map((_, b) => bodyCurves(db, raos, ih, dof, b, x));
+  const first = bodies[0]!;
+  const out: ChartData = { periods: Array.from(db.periods), addedMass: first.addedMass, damping: first.damping, excitation: first.excitation, raoAmplitude: first.raoAmplitude, raoPhaseDeg: first.raoPhaseDeg, bodies, jensenAmplitude: null, jensenPhaseDeg: null };
+  if (jensen !== null && dof >= 2 && dof <= 4) {
+    const heading = db.headings[ih]!;
+    out.jensenAmplitude = [];
+    out.jensenPhaseDeg = [];
+    for (let ip = 0; ip < db.periods.length; ip++) {
       const j = jensen(db.omegas[ip]!, heading, dof);
-      out.jensenAmplitude!.push(cabs(j) * scale);
-      out.jensenPhaseDeg!.push((carg(j) * 180) / Math.PI);
+      out.jensenAmplitude.push(cabs(j) * scale);
+      out.jensenPhaseDeg.push((carg(j) * 180) / Math.PI);
     }
   }
   return out;
@@ -92,8 +114,9 @@ export class ResultCharts {
    */
   show(data: ChartData, dof: number): void {
     const u = units(dof);
-    const e = [exponentOf(data.addedMass), exponentOf(data.damping), exponentOf(data.excitation)] as const;
-    const signature = `${dof}|${e.join(',')}`;
+    const all = (pick: (b: BodyCurves) => number[]): number[] => data.bodies.flatMap(pick);
+    const e = [exponentOf(all((b) => b.addedMass)), exponentOf(all((b) => b.damping)), exponentOf(all((b) => b.excitation))] as const;
+    const signature = `${dof}|${e.join(',')}|${data.bodies.length}`;
     if (signature !== this.signature) {
       this.signature = signature;
       const name = DOFS[dof]!;
@@ -115,12 +138,17 @@ export class ResultCharts {
       for (const i of [3, 4, 0, 1, 2]) this.element.appendChild(this.charts[i]!.element);
     }
     const x = data.periods;
-    const one = (y: readonly number[], exponent = 0): ChartCurve[] => [{ label: 'panel method', color: BEM, x, y: exponent === 0 ? y : y.map((v) => v / 10 ** exponent) }];
-    const withJensen = (y: number[], j: number[] | null): ChartCurve[] => (j ? [...one(y), { label: 'closed form (Jensen)', color: JENSEN, dashed: true, x, y: j }] : one(y));
-    this.charts[0]!.setCurves(one(data.addedMass, e[0]));
-    this.charts[1]!.setCurves(one(data.damping, e[1]));
-    this.charts[2]!.setCurves(one(data.excitation, e[2]));
-    this.charts[3]!.setCurves(withJensen(data.raoAmplitude, data.jensenAmplitude));
-    this.charts[4]!.setCurves(withJensen(data.raoPhaseDeg, data.jensenPhaseDeg));
+    // One curve per body (the first in the page's blue, then OTHER_BODIES), named when there are several.
+    const many = data.bodies.length > 1;
+    const perBody = (pick: (b: BodyCurves) => number[], exponent = 0): ChartCurve[] => data.bodies.map((b, i) => {
+      const y = pick(b);
+      return { label: many ? `panel method, ${b.name}` : 'panel method', color: i === 0 ? BEM : OTHER_BODIES[(i - 1) % OTHER_BODIES.length]!, x, y: exponent === 0 ? y : y.map((v) => v / 10 ** exponent) };
+    });
+    const withJensen = (pick: (b: BodyCurves) => number[], j: number[] | null): ChartCurve[] => (j ? [...perBody(pick), { label: many ? `closed form (Jensen), ${data.bodies[0]!.name} alone` : 'closed form (Jensen)', color: JENSEN, dashed: true, x, y: j }] : perBody(pick));
+    this.charts[0]!.setCurves(perBody((b) => b.addedMass, e[0]));
+    this.charts[1]!.setCurves(perBody((b) => b.damping, e[1]));
+    this.charts[2]!.setCurves(perBody((b) => b.excitation, e[2]));
+    this.charts[3]!.setCurves(withJensen((b) => b.raoAmplitude, data.jensenAmplitude));
+    this.charts[4]!.setCurves(withJensen((b) => b.raoPhaseDeg, data.jensenPhaseDeg));
   }
 }

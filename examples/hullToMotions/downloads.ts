@@ -1,6 +1,7 @@
 /**
- * Download links of the hull-to-motions page: the WAMIT files of the last result (`writeWamit`: .1, .3, .hst)
- * and the mesh solved (`writeGdf`), as blob URLs (one link per file; the old URLs are revoked on each result).
+ * Download links of the hull-to-motions page: the WAMIT files of the last result (`writeWamit`: .1, .3, .hst, with
+ * the restoring of the bodies' current mass properties) and each body's mesh as solved (`writeGdf`, earth frame), as
+ * blob URLs (one link per file; the old URLs are revoked on each result).
  */
 import { writeGdf, writeWamit, type HydroDatabase, type PanelMesh } from 'vessel-hydro';
 import { createPanel, type Panel } from '../shared/panels.js';
@@ -21,13 +22,13 @@ export class DownloadLinks {
     this.panel.body.appendChild(this.list);
   }
 
-  /** Replaces the links with the files of `db` and `mesh`, named `<baseName>.<ext>`. */
-  set(baseName: string, db: HydroDatabase, mesh: PanelMesh): void {
+  /** Replaces the links with the files of `db`, named `<baseName>.<ext>`, and one `<name>.gdf` per body mesh. */
+  set(baseName: string, db: HydroDatabase, meshes: readonly { name: string; mesh: PanelMesh }[]): void {
     for (const u of this.urls) URL.revokeObjectURL(u);
     this.urls = [];
     const files: Record<string, string> = {};
     for (const [ext, text] of Object.entries(writeWamit(db)) as [string, string | undefined][]) if (text !== undefined) files[`${baseName}.${ext}`] = text;
-    files[`${baseName}.gdf`] = writeGdf(mesh);
+    for (const { name, mesh } of meshes) files[`${name}.gdf`] = writeGdf(mesh);
     this.texts = files;
     this.list.replaceChildren(...Object.entries(files).map(([name, text]) => {
       const url = URL.createObjectURL(new Blob([text], { type: 'text/plain' }));
@@ -36,7 +37,7 @@ export class DownloadLinks {
       a.href = url;
       a.download = name;
       a.textContent = name;
-      a.dataset.testid = `download-${name.slice(baseName.length + 1)}`;
+      a.dataset.testid = `download-${name.startsWith(`${baseName}.`) ? name.slice(baseName.length + 1) : name}`;
       return a;
     }));
   }

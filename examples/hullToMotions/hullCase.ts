@@ -1,8 +1,9 @@
 /**
  * The case of the hull-to-motions page: where the hull comes from (a bundled spec of specs/, an uploaded Vessel.js
- * spec, or an uploaded WAMIT .gdf), its panel mesh at the chosen draft and panel size (`meshFromHull`), the body the
- * solver gets (freely floating: mass ρ∇ of the mesh, centre of gravity above the centre of buoyancy at the spec's
- * KG, radii of gyration of the spec's weight model), and the closed form of the same ship at the same draft.
+ * spec, or an uploaded WAMIT .gdf), its panel mesh at the chosen draft and panel size (`meshFromHull`), the mass
+ * properties its source gives (a spec: m = ρ∇ of the mesh, centre of gravity above the centre of buoyancy at the
+ * spec's KG, radii of gyration of its weight model; a .gdf has none, so the page assumes some and says so), and the
+ * closed form of the same ship at the same draft.
  */
 import bargeText from '../../specs/barge.json?raw';
 import fpsoText from '../../specs/fpso.json?raw';
@@ -15,21 +16,19 @@ import {
   meshHydrostatics,
   parseGdf,
   parseShipSpec,
-  rigidBodyMassMatrix,
   Ship,
   transferFromJensen,
   VesselHydroError,
   type PanelMesh,
   type TransferFunction,
 } from 'vessel-hydro';
-import type { BodyRequest } from './protocol.js';
 
 /** Ship specs bundled with the page (specs/*.json). */
 export const SPEC_NAMES = ['psv', 'barge', 'fpso', 'suezmax'] as const;
 const SPEC_TEXTS: Record<(typeof SPEC_NAMES)[number], string> = { psv: psvText, barge: bargeText, fpso: fpsoText, suezmax: suezmaxText };
 
 /** Water density [kg/m³] of the page (the solver's default). */
-const RHO = 1025;
+export const RHO = 1025;
 
 /** Where a hull comes from. */
 export type HullSource =
@@ -67,25 +66,37 @@ export function parseUpload(text: string, fileName: string): HullSource {
   return specSource(text, fileName);
 }
 
-/** A meshed case ready to solve. */
+/** Mass properties of a body as the page shows and edits them (mesh frame: the coordinates of the file or spec). */
+export interface MassInput {
+  /** Mass m [kg]. */
+  mass: number;
+  /** Centre of gravity (x, y, z) [m], mesh frame, z = 0 the waterplane. */
+  cog: [number, number, number];
+  /** Radii of gyration (k_xx, k_yy, k_zz) about the centre of gravity [m]. */
+  radii: [number, number, number];
+}
+
+/** A meshed hull with the mass properties its source gives (or the page assumes). */
 export interface HullCase {
   /** Base name of downloaded files. */
   baseName: string;
   mesh: PanelMesh;
-  /** Lines describing the mesh and the body. */
+  /** Lines describing the mesh. */
   summary: string[];
   /** Centre of the mesh's bounding box [m] and its largest extent [m] (for the camera). */
   center: [number, number, number];
   size: number;
-  /** The solver's body (fresh copies of the arrays, which the worker message transfers). */
-  bodyRequest(): BodyRequest;
-  /** The 6×6 (6N×6N) rigid-body mass matrix about the rotation centre [kg, kg·m, kg·m²]. */
-  massMatrixFor(dofCount: number): number[][];
-  /** Closed-form transfer function of the same ship at the same draft, for a roll damping [% critical]; null for a .gdf. */
+  /** Mass properties of the source (a spec's weight model), or the page's assumption for a .gdf (see `assumed`). */
+  defaults: MassInput;
+  /** Why the defaults are assumed (a .gdf carries no mass), or null when they come from the spec. */
+  assumed: string | null;
+  /** Whether the draft and panel-size controls apply (ship specs; a .gdf is solved as uploaded). */
+  meshControls: boolean;
+  /** Closed-form transfer function of the same ship at the same draft (spec mass properties), for a roll damping [% critical]; null for a .gdf. */
   jensen: ((rollDampingPercent: number) => TransferFunction) | null;
 }
 
-function bounds(mesh: PanelMesh): { center: [number, number, number]; size: number } {
+function bounds(mesh: PanelMesh): { lo: number[]; hi: number[]; center: [number, number, number]; size: number } {
   const lo = [Infinity, Infinity, Infinity];
   const hi = [-Infinity, -Infinity, -Infinity];
   for (let v = 0; v < mesh.vertexCount; v++) {
@@ -95,7 +106,7 @@ function bounds(mesh: PanelMesh): { center: [number, number, number]; size: numb
       hi[i] = Math.max(hi[i]!, x);
     }
   }
-  return { center: [0.5 * (lo[0]! + hi[0]!), 0.5 * (lo[1]! + hi[1]!), 0.5 * (lo[2]! + hi[2]!)], size: Math.max(hi[0]! - lo[0]!, hi[1]! - lo[1]!, hi[2]! - lo[2]!) };
+  return { lo, hi, center: [0.5 * (lo[0]! + hi[0]!), 0.5 * (lo[1]! + hi[1]!), 0.5 * (lo[2]! + hi[2]!)], size: Math.max(hi[0]! - lo[0]!, hi[1]! - lo[1]!, hi[2]! - lo[2]!) };
 }
 
 /** Default panel size [m]: L / 20 (a few hundred panels, a solve of seconds). */
@@ -105,71 +116,53 @@ function autoPanelSize(ship: Ship): number {
 }
 
 /**
- * Meshes `source` at `draftInput` [m] (0: the design draft) with panels of about `panelSizeInput` [m] (0: auto) and
- * builds the body: freely floating, m = ρ∇ of the mesh, centre of gravity at (x_B, y_B, KG − T), rotation centre
- * (x_B, y_B, 0) on the waterplane; for a .gdf, the centre of gravity is put at (x_B, y_B, 0) and the radii of
- * gyration at 0.35 B, 0.25 L, 0.25 L (the file carries no mass properties).
+ * The mass properties the page assumes for a mesh without any (a .gdf): m = ρ∇, the centre of gravity on the
+ * waterplane above the centre of buoyancy, radii of gyration 0.35 B, 0.25 L, 0.25 L. Shown as assumed and editable;
+ * for a deep body (a spar, a semisubmersible) this is statically unstable, which the page says.
+ */
+export function assumedMassInput(mesh: PanelMesh): MassInput {
+  const hydro = meshHydrostatics(mesh, { rho: RHO });
+  const b = bounds(mesh);
+  const length = b.hi[0]! - b.lo[0]!;
+  const breadth = b.hi[1]! - b.lo[1]!;
+  const [xb, yb] = hydro.centerOfBuoyancy;
+  return { mass: RHO * hydro.volume, cog: [xb, yb, 0], radii: [0.35 * breadth, 0.25 * length, 0.25 * length] };
+}
+
+/** Text of the assumption {@link assumedMassInput} makes. */
+export const ASSUMED_MASS = 'the file carries no mass properties: assumed m = ρ∇, centre of gravity on the waterplane above B, radii of gyration 0.35 B, 0.25 L, 0.25 L; enter the body\'s own';
+
+/**
+ * Meshes `source` at `draftInput` [m] (0: the design draft) with panels of about `panelSizeInput` [m] (0: auto),
+ * with its mass properties: a spec's (m = ρ∇ of the mesh, centre of gravity above the centre of buoyancy at the
+ * spec's KG, radii of gyration of its weight model), or for a .gdf those of {@link assumedMassInput}, marked as
+ * assumed (the draft and panel size do not apply to a .gdf).
  * @throws the mesher's error for a draft or panel size it cannot mesh
  */
 export function buildCase(source: HullSource, draftInput: number, panelSizeInput: number): HullCase {
-  let mesh: PanelMesh;
-  let kg = 0;
-  let draft = 0;
-  let radii: [number, number, number];
-  let jensen: HullCase['jensen'] = null;
   const summary: string[] = [];
+  let mesh: PanelMesh;
+  let defaults: MassInput;
+  let jensen: HullCase['jensen'] = null;
   if (source.kind === 'spec') {
-    draft = draftInput > 0 ? draftInput : source.designDraft;
+    const draft = draftInput > 0 ? draftInput : source.designDraft;
     const panelSize = panelSizeInput > 0 ? panelSizeInput : autoPanelSize(source.ship);
     mesh = meshFromHull(source.ship, { draft, panelSize });
-    kg = source.kg;
-    radii = source.radii;
     const hs = hullHydrostatics(source.ship.structure.hull, draft);
-    const gmt = hs.kb + hs.bmt - kg;
+    const gmt = hs.kb + hs.bmt - source.kg;
     const fc = { lwl: hs.lwl, bwl: hs.bwl, draft, cb: hs.cb, cwp: hs.cwp, gmt };
     jensen = gmt > 0 ? (percent) => transferFromJensen(jensenParamsFromFloatingCondition(fc, { criticalDampingPercent: percent })) : null;
+    const hydro = meshHydrostatics(mesh, { rho: RHO });
+    const [xb, yb] = hydro.centerOfBuoyancy;
+    defaults = { mass: RHO * hydro.volume, cog: [xb, yb, source.kg - draft], radii: [...source.radii] };
     summary.push(`${source.name}: draft ${draft.toFixed(2)} m${draftInput > 0 ? '' : ' (design)'}, panel size ${panelSize.toFixed(1)} m${panelSizeInput > 0 ? '' : ' (auto)'}`);
-    summary.push(`KG ${kg.toFixed(2)} m, GMt ${gmt.toFixed(2)} m (offsets)${gmt > 0 ? '' : ': unstable, no closed form'}`);
+    summary.push(`KG ${source.kg.toFixed(2)} m, GMt ${gmt.toFixed(2)} m (offsets)${gmt > 0 ? '' : ': unstable, no closed form'}`);
   } else {
     mesh = source.mesh;
-    const b = bounds(mesh);
-    const extent = [0, 1].map((i) => {
-      let lo = Infinity;
-      let hi = -Infinity;
-      for (let v = 0; v < mesh.vertexCount; v++) {
-        lo = Math.min(lo, mesh.vertices[3 * v + i]!);
-        hi = Math.max(hi, mesh.vertices[3 * v + i]!);
-      }
-      return hi - lo;
-    });
-    radii = [0.35 * extent[1]!, 0.25 * extent[0]!, 0.25 * extent[0]!];
-    summary.push(`${source.name}.gdf as uploaded (${b.size.toFixed(1)} m long at most); centre of gravity on the waterplane, radii of gyration 0.35 B, 0.25 L`);
+    defaults = assumedMassInput(mesh);
+    summary.push(`${source.name}.gdf as uploaded (${bounds(mesh).size.toFixed(1)} m long at most): the draft and panel-size controls do not apply`);
   }
-  const hydro = meshHydrostatics(mesh, { rho: RHO });
-  const [xb, yb] = hydro.centerOfBuoyancy;
-  const mass = RHO * hydro.volume;
-  const cg: [number, number, number] = source.kind === 'spec' ? [xb, yb, kg - draft] : [xb, yb, 0];
-  const rotationCenter: [number, number, number] = [xb, yb, 0];
-  const massMatrix = rigidBodyMassMatrix({ mass, cog: [cg[0] - rotationCenter[0], cg[1] - rotationCenter[1], cg[2] - rotationCenter[2]], radiiOfGyration: radii });
-  summary.unshift(`${mesh.panelCount} panels${mesh.lid ? ` (+ ${mesh.lid.panelCount} lid)` : ''}, ∇ = ${hydro.volume.toFixed(0)} m³, m = ρ∇ = ${(mass / 1e3).toFixed(0)} t`);
+  summary.unshift(`${mesh.panelCount} panels${mesh.lid ? ` (+ ${mesh.lid.panelCount} lid)` : ''}`);
   const { center, size } = bounds(mesh);
-  return {
-    baseName: source.name,
-    mesh,
-    summary,
-    center,
-    size,
-    bodyRequest: () => ({
-      name: source.name,
-      vertices: Float64Array.from(mesh.vertices),
-      panels: Uint32Array.from(mesh.panels),
-      ...(mesh.lid ? { lid: { vertices: Float64Array.from(mesh.lid.vertices), panels: Uint32Array.from(mesh.lid.panels) } } : {}),
-      rotationCenter,
-      mass,
-      centerOfGravity: cg,
-      massMatrix: massMatrix.map((row) => [...row]),
-    }),
-    massMatrixFor: () => massMatrix.map((row) => [...row]),
-    jensen,
-  };
+  return { baseName: source.name, mesh, summary, center, size, defaults, assumed: source.kind === 'gdf' ? ASSUMED_MASS : null, meshControls: source.kind === 'spec', jensen };
 }

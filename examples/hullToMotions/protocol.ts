@@ -3,7 +3,7 @@
  * transfers its part as plain typed arrays (`databaseData`; structured clone keeps no class); the page merges the
  * parts into one HydroDatabase with `mergeByPeriod`, as the `vessel-hydro bem` command merges its worker threads'.
  */
-import { mergeByPeriod, type DatabaseData, type HydroDatabase } from 'vessel-hydro';
+import { mergeByPeriod, type DatabaseData, type HydroDatabase, type HydroWarning } from 'vessel-hydro';
 
 /** One body of the request: the mesh as arrays plus the solver's body options (earth frame, metres, kg). */
 export interface BodyRequest {
@@ -21,7 +21,8 @@ export interface BodyRequest {
 /** What the page asks the workers to solve. */
 export interface SolveRequest {
   id: number;
-  body: BodyRequest;
+  /** The bodies, solved together (interaction included). */
+  bodies: BodyRequest[];
   /** Periods [s], ascending (all of the run; each worker solves those of `periodIndices`). */
   periods: number[];
   /** Headings [rad]. */
@@ -39,7 +40,7 @@ export interface WorkerJob {
 /** What the worker posts back. */
 export type SolveMessage =
   | { type: 'progress'; id: number; done: number; total: number }
-  | { type: 'result'; id: number; data: DatabaseData; elapsedMs: number }
+  | { type: 'result'; id: number; data: DatabaseData; elapsedMs: number; warnings: HydroWarning[] }
   | { type: 'error'; id: number; message: string };
 
 /** The database again, from the parts the workers solved (each on some of the periods), sorted by period. */

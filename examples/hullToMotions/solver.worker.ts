@@ -4,35 +4,39 @@
  * each period and transfers its part of the coefficients back (`databaseData`). The page cancels a run by
  * terminating the workers (the solver is one synchronous call).
  */
-import { createPanelMesh, databaseData, databaseTransferables, solveBem } from 'vessel-hydro';
+import { createPanelMesh, databaseData, databaseTransferables, solveBem, type BemOptions, type HydroWarning, type WarningHandler } from 'vessel-hydro';
 import type { SolveMessage, WorkerJob } from './protocol.js';
 
 /** Solves the periods of one job, posting progress and the result (or the error's message) through `post`. */
 export function runJob(job: WorkerJob, post: (message: SolveMessage, transfer?: ArrayBuffer[]) => void): void {
   const started = performance.now();
   const request = job.request;
+  const warnings: HydroWarning[] = [];
   try {
-    const b = request.body;
-    const hull = createPanelMesh(b.vertices, b.panels, b.name);
-    const mesh = b.lid ? { ...hull, lid: createPanelMesh(b.lid.vertices, b.lid.panels, `${b.name} lid`) } : hull;
-    const db = solveBem(
-      [{
+    const bodies = request.bodies.map((b) => {
+      const hull = createPanelMesh(b.vertices, b.panels, b.name);
+      const mesh = b.lid ? { ...hull, lid: createPanelMesh(b.lid.vertices, b.lid.panels, `${b.name} lid`) } : hull;
+      return {
+        name: b.name,
         mesh,
         rotationCenter: b.rotationCenter,
         ...(b.mass !== undefined ? { mass: b.mass } : {}),
         ...(b.centerOfGravity ? { centerOfGravity: b.centerOfGravity } : {}),
         ...(b.massMatrix ? { massMatrix: b.massMatrix } : {}),
-      }],
-      {
-        periods: job.periodIndices.map((i) => request.periods[i]!),
-        headings: request.headings,
-        depth: request.depth,
-        // one message per step: the set-up, then each period
-        onProgress: (done, total) => post({ type: 'progress', id: request.id, done, total }),
-      },
-    );
+      };
+    });
+    // The solver's warnings (e.g. panels coarse for the shortest wave) go back with the result, for the page to show.
+    const options: BemOptions & { onWarning?: WarningHandler } = {
+      periods: job.periodIndices.map((i) => request.periods[i]!),
+      headings: request.headings,
+      depth: request.depth,
+      // one message per step: the set-up, then each period
+      onProgress: (done, total) => post({ type: 'progress', id: request.id, done, total }),
+      onWarning: (w) => warnings.push({ code: w.code, message: w.message }),
+    };
+    const db = solveBem(bodies, options);
     const data = databaseData(db);
-    post({ type: 'result', id: request.id, data, elapsedMs: performance.now() - started }, databaseTransferables(data));
+    post({ type: 'result', id: request.id, data, elapsedMs: performance.now() - started, warnings }, databaseTransferables(data));
   } catch (e) {
     post({ type: 'error', id: request.id, message: e instanceof Error ? e.message : String(e) });
   }

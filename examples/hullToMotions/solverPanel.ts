@@ -6,7 +6,7 @@
  * (`mergeByPeriod`, as the `vessel-hydro bem` command merges its worker threads'). A new run or Cancel terminates
  * every worker of the running one, so nothing of it arrives.
  */
-import { splitInterleaved, type DatabaseData, type HydroDatabase } from 'vessel-hydro';
+import { splitInterleaved, type DatabaseData, type HydroDatabase, type HydroWarning } from 'vessel-hydro';
 import { createPanel, type Panel } from '../shared/panels.js';
 import { databaseFromParts, type SolveMessage, type SolveRequest, type WorkerJob } from './protocol.js';
 
@@ -30,6 +30,8 @@ export interface SolveResult {
   /** Time each worker spent in its solve (set-up and its periods) [ms]. */
   workerMs: number[];
   request: SolveRequest;
+  /** The solver's warnings (`onWarning`), each once however many workers reported it. */
+  warnings: HydroWarning[];
 }
 
 /** Raised (as the rejection of {@link SolverPanel.run}) when a run is cancelled or superseded. */
@@ -100,6 +102,7 @@ export class SolverPanel {
     const totals = groups.map((g) => g.length + 1);
     const parts = new Array<DatabaseData | undefined>(groups.length);
     const workerMs = groups.map(() => 0);
+    const warnings = new Map<string, HydroWarning>();
     let remaining = groups.length;
     const on = `${workers.length} worker${workers.length === 1 ? '' : 's'}`;
     this.progress.value = 0;
@@ -130,6 +133,7 @@ export class SolverPanel {
           } else {
             parts[w] = m.data;
             workerMs[w] = m.elapsedMs;
+            for (const warning of m.warnings) warnings.set(`${warning.code}\n${warning.message}`, warning);
             worker.terminate();
             if (--remaining > 0) return;
             let db: HydroDatabase;
@@ -142,7 +146,7 @@ export class SolverPanel {
             const elapsedMs = performance.now() - this.started;
             this.progress.value = 1;
             this.finish(`Solved ${describe} in ${(elapsedMs / 1000).toFixed(1)} s on ${on}.`);
-            resolve({ db, elapsedMs, workerMs, request: full });
+            resolve({ db, elapsedMs, workerMs, request: full, warnings: [...warnings.values()] });
           }
         };
         worker.onerror = (e) => {
