@@ -22,12 +22,15 @@ export interface BodiesPanelEvents {
 const STIFFNESS_UNITS = ['N/m', 'N/m', 'N/m', 'N·m/rad', 'N·m/rad', 'N·m/rad'];
 const DAMPING_UNITS = ['N·s/m', 'N·s/m', 'N·s/m', 'N·m·s/rad', 'N·m·s/rad', 'N·m·s/rad'];
 
-/** `x` with 4 significant digits (exponent form from 10⁶ and below 10⁻³). */
-export function formatNumber(x: number): string {
+/** `x` with `digits` significant digits (default 4; exponent form from 10⁶ and below 10⁻³). */
+export function formatNumber(x: number, digits = 4): string {
   const a = Math.abs(x);
   if (!Number.isFinite(x)) return String(x);
-  return a !== 0 && (a >= 1e6 || a < 1e-3) ? x.toExponential(3) : String(Number(x.toPrecision(4)));
+  return a !== 0 && (a >= 1e6 || a < 1e-3) ? x.toExponential(digits - 1) : String(Number(x.toPrecision(digits)));
 }
+
+/** Significant digits an input shows: enough that reading it back changes a value by at most 10⁻⁶ of itself. */
+const INPUT_DIGITS = 7;
 
 function el<K extends keyof HTMLElementTagNameMap>(tag: K, text?: string, className?: string): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);
@@ -41,7 +44,7 @@ function numberField(grid: HTMLElement, label: string, unit: string, value: numb
   const input = el('input');
   input.type = 'text';
   input.inputMode = 'decimal';
-  input.value = formatNumber(value);
+  input.value = formatNumber(value, INPUT_DIGITS);
   input.dataset.testid = testid;
   input.setAttribute('aria-label', `${label} [${unit}]`);
   input.addEventListener('change', () => {
@@ -94,7 +97,7 @@ class BodyCard {
         return true;
       }));
     }
-    const reset = el('button', 'Mass properties of the source');
+    const reset = el('button', body.assumed ? 'Reset to the assumed values' : 'Reset to the spec\'s values');
     reset.type = 'button';
     reset.dataset.testid = `${id}-reset`;
     reset.addEventListener('click', () => {
@@ -155,7 +158,7 @@ class BodyCard {
 
   private syncInputs(): void {
     for (const [input, value] of this.fields) {
-      input.value = formatNumber(value());
+      input.value = formatNumber(value(), INPUT_DIGITS);
       input.classList.remove('vh-invalid');
     }
   }

@@ -115,6 +115,11 @@ function autoPanelSize(ship: Ship): number {
   return Math.max(0.2, Math.round((loa / 20) * 10) / 10);
 }
 
+/** `x` [m], or 0 when it is round-off (below 10⁻⁹ of `size` [m]): the centre of buoyancy of a symmetric mesh. */
+function roundOff(x: number, size: number): number {
+  return Math.abs(x) < 1e-9 * size ? 0 : x;
+}
+
 /**
  * The mass properties the page assumes for a mesh without any (a .gdf): m = ρ∇, the centre of gravity on the
  * waterplane above the centre of buoyancy, radii of gyration 0.35 B, 0.25 L, 0.25 L. Shown as assumed and editable;
@@ -125,8 +130,8 @@ export function assumedMassInput(mesh: PanelMesh): MassInput {
   const b = bounds(mesh);
   const length = b.hi[0]! - b.lo[0]!;
   const breadth = b.hi[1]! - b.lo[1]!;
-  const [xb, yb] = hydro.centerOfBuoyancy;
-  return { mass: RHO * hydro.volume, cog: [xb, yb, 0], radii: [0.35 * breadth, 0.25 * length, 0.25 * length] };
+  const [xb, yb] = hydro.centerOfBuoyancy.map((c) => roundOff(c, length));
+  return { mass: RHO * hydro.volume, cog: [xb!, yb!, 0], radii: [0.35 * breadth, 0.25 * length, 0.25 * length] };
 }
 
 /** Text of the assumption {@link assumedMassInput} makes. */
@@ -153,8 +158,9 @@ export function buildCase(source: HullSource, draftInput: number, panelSizeInput
     const fc = { lwl: hs.lwl, bwl: hs.bwl, draft, cb: hs.cb, cwp: hs.cwp, gmt };
     jensen = gmt > 0 ? (percent) => transferFromJensen(jensenParamsFromFloatingCondition(fc, { criticalDampingPercent: percent })) : null;
     const hydro = meshHydrostatics(mesh, { rho: RHO });
-    const [xb, yb] = hydro.centerOfBuoyancy;
-    defaults = { mass: RHO * hydro.volume, cog: [xb, yb, source.kg - draft], radii: [...source.radii] };
+    const size = bounds(mesh).size;
+    const [xb, yb] = hydro.centerOfBuoyancy.map((c) => roundOff(c, size));
+    defaults = { mass: RHO * hydro.volume, cog: [xb!, yb!, source.kg - draft], radii: [...source.radii] };
     summary.push(`${source.name}: draft ${draft.toFixed(2)} m${draftInput > 0 ? '' : ' (design)'}, panel size ${panelSize.toFixed(1)} m${panelSizeInput > 0 ? '' : ' (auto)'}`);
     summary.push(`KG ${source.kg.toFixed(2)} m, GMt ${gmt.toFixed(2)} m (offsets)${gmt > 0 ? '' : ': unstable, no closed form'}`);
   } else {

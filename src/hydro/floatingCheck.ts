@@ -150,7 +150,7 @@ export function checkFloatingCondition(mesh: PanelMesh, body: Readonly<FloatingB
     result.warnings.push(warning);
     options.onWarning?.(warning);
   };
-  addStabilityWarnings(result, external !== undefined, warn);
+  addStabilityWarnings(result, external !== undefined && external.some((row) => row.some((v) => v !== 0)), warn);
   addBalanceWarnings(result, mass, massTolerance, angleTolerance, warn);
   return result;
 }

@@ -3,6 +3,10 @@
 // Cancel stops a run, ends every worker and keeps the previous results; the plots appear; the downloaded WAMIT
 // files read back (readWamit) to the plotted numbers; the 1,000-panel PSV at 20 periods completes on the worker pool
 // (its time is a benchmark: bench/hull-to-motions-page.bench.ts); a bad upload shows a message and keeps the mesh.
+// Issue 25: an uploaded spar with the assumed mass properties (G on the waterplane) is flagged statically unstable
+// on the page, with its GM against the analytic cylinder's; the mass inputs change the RAOs and the .hst; the draft
+// and panel-size controls are disabled for a .gdf and left out of the URL, and the page says what a link restores;
+// a second uploaded body is solved with the first, with one curve per body (equal by symmetry in head seas).
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
@@ -27,9 +31,30 @@ interface HullHook {
   solving(): boolean;
   workers(): number;
   mesh(): { name: string; panelCount: number; drawnPanels: number } | null;
-  charts(): { periods: number[]; addedMass: number[]; damping: number[]; excitation: number[]; raoAmplitude: number[]; raoPhaseDeg: number[]; jensenAmplitude: number[] | null } | null;
+  floating(): { name: string; volume: number; gmt: number; gml: number; c44: number; c55: number; massRatio: number; warnings: { code: string; message: string }[] }[];
+  charts(): {
+    periods: number[]; addedMass: number[]; damping: number[]; excitation: number[]; raoAmplitude: number[]; raoPhaseDeg: number[]; jensenAmplitude: number[] | null;
+    bodies: { name: string; raoAmplitude: number[]; addedMass: number[] }[];
+  } | null;
   wamitFiles(): Record<string, string> | null;
   frames(): number;
+}
+
+/**
+ * WAMIT .gdf of a vertical cylinder (a spar) of radius R and draft T: n sides, nz rows on the side, nr rings on the
+ * bottom, vertices counter-clockwise seen from the water (normals out of the body).
+ */
+function sparGdf(R: number, T: number, n: number, nz: number, nr: number): string {
+  const at = (r: number, i: number, z: number): string => [r * Math.cos((2 * Math.PI * i) / n), r * Math.sin((2 * Math.PI * i) / n), z].map((c) => c.toFixed(6)).join(' ');
+  const panels: string[][] = [];
+  for (let i = 0; i < n; i++) {
+    for (let k = 0; k < nz; k++) {
+      const z0 = -T + (T * k) / nz, z1 = -T + (T * (k + 1)) / nz;
+      panels.push([at(R, i, z1), at(R, i + 1, z1), at(R, i + 1, z0), at(R, i, z0)]);
+    }
+    for (let r = 0; r < nr; r++) panels.push([at((R * r) / nr, i, -T), at((R * r) / nr, i + 1, -T), at((R * (r + 1)) / nr, i + 1, -T), at((R * (r + 1)) / nr, i, -T)]);
+  }
+  return ['spar', '1 9.81', '0 0', String(panels.length), ...panels.flat()].join('\n') + '\n';
 }
 
 describe('hull-to-motions.html in Chromium', () => {
@@ -221,5 +246,152 @@ describe('hull-to-motions.html in Chromium', () => {
     expect(await page.evaluate(() => (window.vesselHydro as unknown as HullHook).mesh())).toEqual(mesh);
     expect(await page.evaluate(() => window.vesselHydro!.params.hull)).toBe('barge');
     expect(problems).toEqual([]);
+  });
+
+  describe('an uploaded .gdf: mass properties, floating condition, link, several bodies (issue 25)', () => {
+    // A spar R = 5 m, T = 20 m (24 sides: 96 panels). With the assumed G on the waterplane it is statically
+    // unstable: GM = z_B + BM − z_G = −T/2 + R²/(4T) = −9.69 m for the circle; with G at z = −15 m, GM = +5.31 m.
+    const R = 5, T = 20;
+    const gdf = Buffer.from(sparGdf(R, T, 24, 3, 1));
+    const gmAt = (zg: number): number => -T / 2 + R ** 2 / (4 * T) - zg;
+    let spar: Page;
+    const sparProblems: string[] = [];
+    const h = (): HullHook => window.vesselHydro as unknown as HullHook;
+
+    beforeAll(async () => {
+      spar = await context.newPage();
+      watchPageProblems(spar, sparProblems);
+      await spar.goto(`${server.url}hull-to-motions.html?hull=barge&draft=1.5&panelSize=2&periodMin=4&periodMax=24&periodCount=6&headings=180&dof=pitch`);
+      await spar.waitForFunction(() => window.vesselHydro?.ready === true, undefined, { timeout: 30_000 });
+    });
+    afterAll(async () => {
+      await spar?.close();
+    });
+
+    it('an unstable upload shows the warning and what it means; draft and panel size are disabled and left out of the URL', async () => {
+      expect(await spar.locator('[data-testid="floating-banner"]').isHidden()).toBe(true); // the barge floats
+      await spar.locator('[data-testid="hull-upload"]').setInputFiles({ name: 'spar.gdf', mimeType: 'text/plain', buffer: gdf });
+      await expect.poll(() => spar.locator('[data-testid="hull-upload-message"]').textContent()).toMatch(/^spar\.gdf: 96 panels/);
+      const banner = spar.locator('[data-testid="floating-banner"]');
+      expect(await banner.isVisible()).toBe(true);
+      const text = (await banner.textContent())!;
+      expect(text).toMatch(/spar: statically unstable in pitch: GM_L = -9\.\d+ m < 0, C55 = -\d\.\d+e\+8 N·m\/rad ≤ 0 .*the RAOs are not physical/);
+      expect(text).toMatch(/spar: statically unstable in roll: GM_T = -9\.\d+ m < 0/);
+      // The same in the body's card, and the assumption said as such.
+      expect(await spar.locator('[data-testid="body-0-warnings"] [data-code="floating.unstable-pitch"]').count()).toBe(1);
+      expect(await spar.locator('[data-testid="body-0"]').textContent()).toMatch(/Assumed: the file carries no mass properties: assumed m = ρ∇, centre of gravity on the waterplane/);
+      const [f] = await spar.evaluate(() => (window.vesselHydro as unknown as HullHook).floating());
+      // GM against the analytic cylinder (the 24-gon's waterplane inertia is 2.3 % below the circle's: BM within 3 %).
+      expect(Math.abs(f!.gml - gmAt(0))).toBeLessThan(0.03 * (R ** 2 / (4 * T)));
+      expect(Math.abs(f!.gmt - gmAt(0))).toBeLessThan(0.03 * (R ** 2 / (4 * T)));
+      expect(Math.abs(f!.volume / (Math.PI * R * R * T) - 1)).toBeLessThan(0.012);
+      expect(f!.warnings.map((w) => w.code)).toEqual(['floating.unstable-roll', 'floating.unstable-pitch']);
+      // Draft and panel size do not apply to a .gdf: disabled, and not in the URL any more (the link had both).
+      for (const label of ['Draft [m] (0 = design)', 'Panel size [m] (0 = auto)']) {
+        const controller = spar.locator('.lil-controller', { hasText: label });
+        expect(await controller.getAttribute('class'), label).toMatch(/\blil-disabled\b/);
+      }
+      const query = new URL(spar.url()).searchParams;
+      expect(query.get('hull')).toBe('uploaded');
+      expect(query.has('draft')).toBe(false);
+      expect(query.has('panelSize')).toBe(false);
+      expect(query.get('periodCount')).toBe('6');
+      expect(await spar.locator('[data-testid="url-note"]').textContent()).toMatch(/cannot restore uploaded files .*the mass properties, positions and external matrices entered under Bodies, or results .*Draft and panel size apply to ship specs only: for a \.gdf they are disabled and left out of the link\./);
+      for (const [w, hgt] of [[1400, 900], [1280, 800]] as const) {
+        await spar.setViewportSize({ width: w, height: hgt });
+        writeFileSync(resolve(shotsDir, `hull-to-motions-unstable-${w}x${hgt}.png`), await spar.screenshot());
+      }
+      expect(sparProblems).toEqual([]);
+    });
+
+    it('the mass inputs change the result: G at z = −15 m makes the spar stable, the pitch RAO and the .hst follow', async () => {
+      await spar.evaluate(() => (window.vesselHydro as unknown as HullHook).solve());
+      const before = (await spar.evaluate(() => (window.vesselHydro as unknown as HullHook).charts()))!;
+      const cogZ = spar.locator('[data-testid="body-0-cog-z"]');
+      await cogZ.fill('-15');
+      await cogZ.press('Enter');
+      await cogZ.blur();
+      await expect.poll(() => spar.locator('[data-testid="floating-banner"]').isHidden()).toBe(true);
+      const [f] = await spar.evaluate(() => (window.vesselHydro as unknown as HullHook).floating());
+      expect(f!.warnings).toEqual([]);
+      expect(Math.abs(f!.gml - gmAt(-15))).toBeLessThan(0.03 * (R ** 2 / (4 * T)));
+      const after = (await spar.evaluate(() => (window.vesselHydro as unknown as HullHook).charts()))!;
+      expect(after.periods).toEqual(before.periods);
+      // Same hydrodynamic coefficients (no new solve), other RAOs.
+      expect(after.addedMass).toEqual(before.addedMass);
+      const change = Math.max(...after.raoAmplitude.map((v, i) => Math.abs(v - before.raoAmplitude[i]!) / Math.max(v, before.raoAmplitude[i]!)));
+      expect(change).toBeGreaterThan(0.1);
+      // The .hst offered has the restoring of the entered centre of gravity: C55 = ρ g ∇ GM_L > 0.
+      const files = (await spar.evaluate(() => (window.vesselHydro as unknown as HullHook).wamitFiles()))!;
+      const db = readWamit({ '1': files['spar.1'], '3': files['spar.3'], hst: files['spar.hst'] }, { baseName: 'spar' });
+      expect(db.restoring[4]![4]! / (1025 * 9.81 * f!.volume * f!.gml)).toBeCloseTo(1, 3);
+      // A mass 10 % above ρ∇: floating.mass-mismatch, on the page.
+      const mass = spar.locator('[data-testid="body-0-mass"]');
+      const rhoV = (1025 * f!.volume) / 1e3;
+      await mass.fill((1.1 * rhoV).toFixed(1));
+      await mass.blur();
+      await expect.poll(() => spar.locator('[data-testid="floating-banner"]').textContent()).toMatch(/spar: mass \d+ t is 10 % off the displaced mass ρ∇ = \d+ t \(tolerance 2 %\)/);
+      expect(sparProblems).toEqual([]);
+    });
+
+    it('a reloaded link after an upload says that files are not in it, and keeps draft and panel size disabled', async () => {
+      const reloaded = await context.newPage();
+      const reloadProblems: string[] = [];
+      watchPageProblems(reloaded, reloadProblems);
+      try {
+        await reloaded.goto(spar.url());
+        await reloaded.waitForFunction(() => window.vesselHydro?.ready === true, undefined, { timeout: 30_000 });
+        expect(await reloaded.locator('[data-testid="mesh-info"]').textContent()).toBe('This link was made after an upload, and a link cannot carry files: upload the hull again (.json or .gdf) to go on. The link\'s other settings are applied.');
+        expect(await reloaded.locator('[data-testid="page-error"]').isVisible()).toBe(false);
+        expect(await reloaded.evaluate(() => window.vesselHydro!.params.periodCount)).toBe(6);
+        expect(await reloaded.locator('.lil-controller', { hasText: 'Draft [m]' }).getAttribute('class')).toMatch(/\blil-disabled\b/);
+        // Back to a bundled spec: the controls apply again and go back into the URL.
+        await reloaded.evaluate(() => window.vesselHydro!.setParams({ hull: 'barge', draft: 1.5 }));
+        expect(await reloaded.locator('.lil-controller', { hasText: 'Draft [m]' }).getAttribute('class')).not.toMatch(/\blil-disabled\b/);
+        expect(new URL(reloaded.url()).searchParams.get('draft')).toBe('1.5');
+        expect(reloadProblems).toEqual([]);
+      } finally {
+        await reloaded.close();
+      }
+    });
+
+    it('a second uploaded body is solved with the first: one curve per body, equal by symmetry in head seas', async () => {
+      const single = (await spar.evaluate(() => (window.vesselHydro as unknown as HullHook).charts()))!;
+      await spar.evaluate(() => window.vesselHydro!.setParams({ dof: 'heave' }));
+      const alone = (await spar.evaluate(() => (window.vesselHydro as unknown as HullHook).charts()))!;
+      expect(alone.bodies).toHaveLength(1);
+      expect(single.bodies).toHaveLength(1);
+      await spar.locator('[data-testid="body-upload"]').setInputFiles({ name: 'spar.gdf', mimeType: 'text/plain', buffer: gdf });
+      await expect.poll(() => spar.locator('[data-testid="body-upload-message"]').textContent()).toMatch(/^spar\.gdf: 96 panels, body 2 "spar 2" at y = 15\.0 m/);
+      expect(await spar.locator('[data-testid="result-note"]').textContent()).toMatch(/^The bodies changed since this result/);
+      const cogZ = spar.locator('[data-testid="body-1-cog-z"]');
+      await cogZ.fill('-15');
+      await cogZ.blur();
+      // Both bodies with the same mass, ρ∇ (the previous test made body 1 10 % heavier).
+      const [f] = await spar.evaluate(() => (window.vesselHydro as unknown as HullHook).floating());
+      for (const id of ['body-0-mass', 'body-1-mass']) {
+        await spar.locator(`[data-testid="${id}"]`).fill(((1025 * f!.volume) / 1e3).toFixed(3));
+        await spar.locator(`[data-testid="${id}"]`).blur();
+      }
+      await expect.poll(() => spar.locator('[data-testid="floating-banner"]').isHidden()).toBe(true);
+      const r = await spar.evaluate(() => (window.vesselHydro as unknown as HullHook).solve());
+      expect(r.panelCount).toBe(192);
+      const both = (await spar.evaluate(() => (window.vesselHydro as unknown as HullHook).charts()))!;
+      expect(both.bodies.map((b) => b.name)).toEqual(['spar', 'spar 2']);
+      const [a, b] = both.bodies;
+      for (const s of [a!.raoAmplitude, b!.raoAmplitude, a!.addedMass]) expect(s.every(Number.isFinite)).toBe(true);
+      // Mirror symmetry about y = 7.5 m in head seas: the two identical spars move alike (to the solver's round-off
+      // on mirrored panels, 1e-5) …
+      a!.raoAmplitude.forEach((v, i) => expect(Math.abs(v - b!.raoAmplitude[i]!)).toBeLessThan(1e-4 * Math.max(...a!.raoAmplitude)));
+      // … and not as one spar alone (interaction, ten times the symmetry tolerance at least).
+      const interaction = Math.max(...a!.addedMass.map((v, i) => Math.abs(v / alone.addedMass[i]! - 1)));
+      expect(interaction).toBeGreaterThan(1e-3);
+      expect(await spar.locator('[data-testid="chart-rao-amplitude"]').textContent()).toMatch(/panel method, spar 2/);
+      const files = (await spar.evaluate(() => (window.vesselHydro as unknown as HullHook).wamitFiles()))!;
+      expect(Object.keys(files).sort()).toEqual(['spar 2.gdf', 'spar.1', 'spar.3', 'spar.gdf', 'spar.hst']);
+      expect(readWamit({ '1': files['spar.1'], '3': files['spar.3'], hst: files['spar.hst'] }).dofCount).toBe(12);
+      writeFileSync(resolve(shotsDir, 'hull-to-motions-two-bodies.png'), await spar.screenshot());
+      expect(sparProblems).toEqual([]);
+    });
   });
 });
