@@ -19,8 +19,51 @@ import {
   type FloatingCheck,
   type PanelMesh,
 } from 'vessel-hydro';
-import { RHO, type MassInput } from './hullCase.js';
 import type { BodyRequest } from './protocol.js';
+
+/** Water density [kg/m³] of the page (the solver's default). */
+export const RHO = 1025;
+
+/** Mass properties of a body as the page shows and edits them (mesh frame: the coordinates of the file or spec). */
+export interface MassInput {
+  /** Mass m [kg]. */
+  mass: number;
+  /** Centre of gravity (x, y, z) [m], mesh frame, z = 0 the waterplane. */
+  cog: [number, number, number];
+  /** Radii of gyration (k_xx, k_yy, k_zz) about the centre of gravity [m]. */
+  radii: [number, number, number];
+}
+
+/** `x` [m], or 0 when it is round-off (below 10⁻⁹ of `size` [m]): the centre of buoyancy of a symmetric mesh. */
+export function roundOff(x: number, size: number): number {
+  return Math.abs(x) < 1e-9 * size ? 0 : x;
+}
+
+/** Extent (max − min) of the mesh's vertices along axis `axis` (0 = x, 1 = y) [m]. */
+function extent(mesh: PanelMesh, axis: number): number {
+  let lo = Infinity, hi = -Infinity;
+  for (let v = 0; v < mesh.vertexCount; v++) {
+    lo = Math.min(lo, mesh.vertices[3 * v + axis]!);
+    hi = Math.max(hi, mesh.vertices[3 * v + axis]!);
+  }
+  return hi - lo;
+}
+
+/**
+ * The mass properties the page assumes for a mesh without any (a .gdf): m = ρ∇, the centre of gravity on the
+ * waterplane above the centre of buoyancy, radii of gyration 0.35 B, 0.25 L, 0.25 L. Shown as assumed and editable;
+ * for a deep body (a spar, a semisubmersible) this is statically unstable, which the page says.
+ */
+export function assumedMassInput(mesh: PanelMesh): MassInput {
+  const hydro = meshHydrostatics(mesh, { rho: RHO });
+  const length = extent(mesh, 0);
+  const breadth = extent(mesh, 1);
+  const [xb, yb] = hydro.centerOfBuoyancy.map((c) => roundOff(c, length));
+  return { mass: RHO * hydro.volume, cog: [xb!, yb!, 0], radii: [0.35 * breadth, 0.25 * length, 0.25 * length] };
+}
+
+/** Text of the assumption {@link assumedMassInput} makes. */
+export const ASSUMED_MASS = 'the file carries no mass properties: assumed m = ρ∇, centre of gravity on the waterplane above B, radii of gyration 0.35 B, 0.25 L, 0.25 L; enter the body\'s own';
 
 /** External matrices of one body about its rotation centre (6×6) [N/m, N, N·m/rad] and [N·s/m, N·s, N·m·s/rad]. */
 export interface ExternalInput {

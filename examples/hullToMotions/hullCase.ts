@@ -9,6 +9,7 @@ import bargeText from '../../specs/barge.json?raw';
 import fpsoText from '../../specs/fpso.json?raw';
 import psvText from '../../specs/psv.json?raw';
 import suezmaxText from '../../specs/suezmax.json?raw';
+import { roundOff, RHO, assumedMassInput, ASSUMED_MASS, type MassInput } from './bodies.js';
 import {
   hullHydrostatics,
   jensenParamsFromFloatingCondition,
@@ -27,8 +28,6 @@ import {
 export const SPEC_NAMES = ['psv', 'barge', 'fpso', 'suezmax'] as const;
 const SPEC_TEXTS: Record<(typeof SPEC_NAMES)[number], string> = { psv: psvText, barge: bargeText, fpso: fpsoText, suezmax: suezmaxText };
 
-/** Water density [kg/m³] of the page (the solver's default). */
-export const RHO = 1025;
 
 /** Where a hull comes from. */
 export type HullSource =
@@ -64,16 +63,6 @@ export function bundledSource(name: string): HullSource {
 export function parseUpload(text: string, fileName: string): HullSource {
   if (/\.gdf$/i.test(fileName)) return { kind: 'gdf', name: fileName.replace(/\.gdf$/i, ''), mesh: parseGdf(text, { fileName }) };
   return specSource(text, fileName);
-}
-
-/** Mass properties of a body as the page shows and edits them (mesh frame: the coordinates of the file or spec). */
-export interface MassInput {
-  /** Mass m [kg]. */
-  mass: number;
-  /** Centre of gravity (x, y, z) [m], mesh frame, z = 0 the waterplane. */
-  cog: [number, number, number];
-  /** Radii of gyration (k_xx, k_yy, k_zz) about the centre of gravity [m]. */
-  radii: [number, number, number];
 }
 
 /** A meshed hull with the mass properties its source gives (or the page assumes). */
@@ -114,28 +103,6 @@ function autoPanelSize(ship: Ship): number {
   const loa = ship.structure.hull.toSpec().attributes.LOA;
   return Math.max(0.2, Math.round((loa / 20) * 10) / 10);
 }
-
-/** `x` [m], or 0 when it is round-off (below 10⁻⁹ of `size` [m]): the centre of buoyancy of a symmetric mesh. */
-function roundOff(x: number, size: number): number {
-  return Math.abs(x) < 1e-9 * size ? 0 : x;
-}
-
-/**
- * The mass properties the page assumes for a mesh without any (a .gdf): m = ρ∇, the centre of gravity on the
- * waterplane above the centre of buoyancy, radii of gyration 0.35 B, 0.25 L, 0.25 L. Shown as assumed and editable;
- * for a deep body (a spar, a semisubmersible) this is statically unstable, which the page says.
- */
-export function assumedMassInput(mesh: PanelMesh): MassInput {
-  const hydro = meshHydrostatics(mesh, { rho: RHO });
-  const b = bounds(mesh);
-  const length = b.hi[0]! - b.lo[0]!;
-  const breadth = b.hi[1]! - b.lo[1]!;
-  const [xb, yb] = hydro.centerOfBuoyancy.map((c) => roundOff(c, length));
-  return { mass: RHO * hydro.volume, cog: [xb!, yb!, 0], radii: [0.35 * breadth, 0.25 * length, 0.25 * length] };
-}
-
-/** Text of the assumption {@link assumedMassInput} makes. */
-export const ASSUMED_MASS = 'the file carries no mass properties: assumed m = ρ∇, centre of gravity on the waterplane above B, radii of gyration 0.35 B, 0.25 L, 0.25 L; enter the body\'s own';
 
 /**
  * Meshes `source` at `draftInput` [m] (0: the design draft) with panels of about `panelSizeInput` [m] (0: auto),

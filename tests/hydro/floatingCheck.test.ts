@@ -86,6 +86,11 @@ describe('checkFloatingCondition: warnings', () => {
     expect(moored.gmt).toBe(free.gmt); // GM is the hydrostatics' …
     expect(moored.c44).toBeGreaterThan(0); // … the restoring includes the mooring
     expect(moored.warnings).toEqual([]);
+    // Half that mooring is not enough: still unstable, and the message says the external stiffness is included.
+    const weak = external.map((row) => row.map((v) => v / 2.02));
+    const half = checkFloatingCondition(mesh, { mass: rho * Math.PI * R * R * T, centerOfGravity: [0, 0, 0], externalStiffness: weak });
+    expect(half.c44).toBeCloseTo(free.c44 / 2, -3);
+    expect(half.warnings[0]!.message).toMatch(/^statically unstable in roll: GM_T = -9\.6\d m < 0, C44 = -7\.\d\de\+7 N·m\/rad ≤ 0 \(hydrostatics \+ weight \+ external stiffness\);/);
   });
 
   it('a mass 10 % above ρ∇: floating.mass-mismatch with the heave to equilibrium (m − ρ∇) g / C33', () => {
