@@ -190,8 +190,23 @@ function remesh(p: Values): void {
   delete meshInfo.dataset.state;
   setSpecControls(next.meshControls);
   bodiesChanged();
-  const r = next.size;
-  viewer.setView([next.center[0] - 0.9 * r, next.center[1] - 1.4 * r, 0.6 * r], [next.center[0], next.center[1], -0.1 * r]);
+}
+
+/** Points the camera at all the bodies. */
+function frameBodies(bodies: readonly PageBody[]): void {
+  if (bodies.length === 0) return;
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (const { mesh } of bodies) {
+    for (let v = 0; v < mesh.vertexCount; v++) {
+      for (let i = 0; i < 3; i++) {
+        lo[i] = Math.min(lo[i]!, mesh.vertices[3 * v + i]!);
+        hi[i] = Math.max(hi[i]!, mesh.vertices[3 * v + i]!);
+      }
+    }
+  }
+  const c = [0, 1].map((i) => 0.5 * (lo[i]! + hi[i]!));
+  const r = Math.max(...[0, 1, 2].map((i) => hi[i]! - lo[i]!));
+  viewer.setView([c[0]! - 0.9 * r, c[1]! - 1.4 * r, 0.6 * r], [c[0]!, c[1]!, -0.1 * r]);
 }
 
 /** Adds an uploaded .gdf as another body, beside the others (its position can be edited). */
@@ -241,6 +256,7 @@ function bodiesChanged(): void {
   const bodies = allBodies();
   meshObjects = bodies.map((b) => new PanelMeshObject(b.mesh, { showNormals: controls.params.showNormals }));
   for (const o of meshObjects) viewer.sync.root.add(o);
+  frameBodies(bodies);
   viewer.requestRender();
   bodiesPanel.render(bodies);
   onMassChanged();

@@ -7,7 +7,7 @@
 import type { FloatingCheck } from 'vessel-hydro';
 import { createPanel, type Panel } from '../shared/panels.js';
 import { DOFS } from './charts.js';
-import { massIsDefault, parseMatrix, zeroMatrix, type PageBody } from './bodies.js';
+import { massIsDefault, parseMatrix, roundOff, zeroMatrix, type PageBody } from './bodies.js';
 
 /** What the page does when the user edits a body. */
 export interface BodiesPanelEvents {
@@ -166,7 +166,8 @@ class BodyCard {
   /** Shows the check of the body's current mass properties. */
   update(check: FloatingCheck): void {
     const h = check.hydrostatics;
-    const [xb, yb, zb] = h.centerOfBuoyancy;
+    const scale = Math.abs(h.centerOfBuoyancy[2]) + Math.sqrt(h.waterplaneArea);
+    const [xb, yb, zb] = h.centerOfBuoyancy.map((c) => roundOff(c, scale)) as [number, number, number];
     const rows: [string, string][] = [
       ['∇', `${formatNumber(h.volume)} m³ (ρ∇ = ${formatNumber(check.displacedMass / 1e3)} t, m/ρ∇ = ${check.massRatio.toFixed(3)})`],
       ['A_wp', `${formatNumber(h.waterplaneArea)} m²`],

@@ -72,9 +72,6 @@ export interface HullCase {
   mesh: PanelMesh;
   /** Lines describing the mesh. */
   summary: string[];
-  /** Centre of the mesh's bounding box [m] and its largest extent [m] (for the camera). */
-  center: [number, number, number];
-  size: number;
   /** Mass properties of the source (a spec's weight model), or the page's assumption for a .gdf (see `assumed`). */
   defaults: MassInput;
   /** Why the defaults are assumed (a .gdf carries no mass), or null when they come from the spec. */
@@ -85,17 +82,18 @@ export interface HullCase {
   jensen: ((rollDampingPercent: number) => TransferFunction) | null;
 }
 
-function bounds(mesh: PanelMesh): { lo: number[]; hi: number[]; center: [number, number, number]; size: number } {
-  const lo = [Infinity, Infinity, Infinity];
-  const hi = [-Infinity, -Infinity, -Infinity];
-  for (let v = 0; v < mesh.vertexCount; v++) {
-    for (let i = 0; i < 3; i++) {
-      const x = mesh.vertices[3 * v + i]!;
-      lo[i] = Math.min(lo[i]!, x);
-      hi[i] = Math.max(hi[i]!, x);
+/** The largest extent of the mesh's bounding box [m]. */
+function largestExtent(mesh: PanelMesh): number {
+  let size = 0;
+  for (let i = 0; i < 3; i++) {
+    let lo = Infinity, hi = -Infinity;
+    for (let v = 0; v < mesh.vertexCount; v++) {
+      lo = Math.min(lo, mesh.vertices[3 * v + i]!);
+      hi = Math.max(hi, mesh.vertices[3 * v + i]!);
     }
+    size = Math.max(size, hi - lo);
   }
-  return { lo, hi, center: [0.5 * (lo[0]! + hi[0]!), 0.5 * (lo[1]! + hi[1]!), 0.5 * (lo[2]! + hi[2]!)], size: Math.max(hi[0]! - lo[0]!, hi[1]! - lo[1]!, hi[2]! - lo[2]!) };
+  return size;
 }
 
 /** Default panel size [m]: L / 20 (a few hundred panels, a solve of seconds). */
@@ -125,7 +123,7 @@ export function buildCase(source: HullSource, draftInput: number, panelSizeInput
     const fc = { lwl: hs.lwl, bwl: hs.bwl, draft, cb: hs.cb, cwp: hs.cwp, gmt };
     jensen = gmt > 0 ? (percent) => transferFromJensen(jensenParamsFromFloatingCondition(fc, { criticalDampingPercent: percent })) : null;
     const hydro = meshHydrostatics(mesh, { rho: RHO });
-    const size = bounds(mesh).size;
+    const size = largestExtent(mesh);
     const [xb, yb] = hydro.centerOfBuoyancy.map((c) => roundOff(c, size));
     defaults = { mass: RHO * hydro.volume, cog: [xb!, yb!, source.kg - draft], radii: [...source.radii] };
     summary.push(`${source.name}: draft ${draft.toFixed(2)} m${draftInput > 0 ? '' : ' (design)'}, panel size ${panelSize.toFixed(1)} m${panelSizeInput > 0 ? '' : ' (auto)'}`);
@@ -133,9 +131,8 @@ export function buildCase(source: HullSource, draftInput: number, panelSizeInput
   } else {
     mesh = source.mesh;
     defaults = assumedMassInput(mesh);
-    summary.push(`${source.name}.gdf as uploaded (${bounds(mesh).size.toFixed(1)} m long at most): the draft and panel-size controls do not apply`);
+    summary.push(`${source.name}.gdf as uploaded (${largestExtent(mesh).toFixed(1)} m long at most): the draft and panel-size controls do not apply`);
   }
   summary.unshift(`${mesh.panelCount} panels${mesh.lid ? ` (+ ${mesh.lid.panelCount} lid)` : ''}`);
-  const { center, size } = bounds(mesh);
-  return { baseName: source.name, mesh, summary, center, size, defaults, assumed: source.kind === 'gdf' ? ASSUMED_MASS : null, meshControls: source.kind === 'spec', jensen };
+  return { baseName: source.name, mesh, summary, defaults, assumed: source.kind === 'gdf' ? ASSUMED_MASS : null, meshControls: source.kind === 'spec', jensen };
 }

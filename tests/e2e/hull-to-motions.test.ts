@@ -261,7 +261,7 @@ describe('hull-to-motions.html in Chromium', () => {
     beforeAll(async () => {
       spar = await context.newPage();
       watchPageProblems(spar, sparProblems);
-      await spar.goto(`${server.url}hull-to-motions.html?hull=barge&draft=1.5&panelSize=2&periodMin=4&periodMax=24&periodCount=6&headings=180&dof=pitch`);
+      await spar.goto(`${server.url}hull-to-motions.html?hull=barge&draft=1.5&panelSize=2&periodMin=4&periodMax=24&periodCount=4&headings=180&dof=pitch`);
       await spar.waitForFunction(() => window.vesselHydro?.ready === true, undefined, { timeout: 30_000 });
     });
     afterAll(async () => {
@@ -295,7 +295,7 @@ describe('hull-to-motions.html in Chromium', () => {
       expect(query.get('hull')).toBe('uploaded');
       expect(query.has('draft')).toBe(false);
       expect(query.has('panelSize')).toBe(false);
-      expect(query.get('periodCount')).toBe('6');
+      expect(query.get('periodCount')).toBe('4');
       expect(await spar.locator('[data-testid="url-note"]').textContent()).toMatch(/cannot restore uploaded files .*the mass properties, positions and external matrices entered under Bodies, or results .*Draft and panel size apply to ship specs only: for a \.gdf they are disabled and left out of the link\./);
       for (const [w, hgt] of [[1400, 900], [1280, 800]] as const) {
         await spar.setViewportSize({ width: w, height: hgt });
@@ -343,7 +343,7 @@ describe('hull-to-motions.html in Chromium', () => {
         await reloaded.waitForFunction(() => window.vesselHydro?.ready === true, undefined, { timeout: 30_000 });
         expect(await reloaded.locator('[data-testid="mesh-info"]').textContent()).toBe('This link was made after an upload, and a link cannot carry files: upload the hull again (.json or .gdf) to go on. The link\'s other settings are applied.');
         expect(await reloaded.locator('[data-testid="page-error"]').isVisible()).toBe(false);
-        expect(await reloaded.evaluate(() => window.vesselHydro!.params.periodCount)).toBe(6);
+        expect(await reloaded.evaluate(() => window.vesselHydro!.params.periodCount)).toBe(4);
         expect(await reloaded.locator('.lil-controller', { hasText: 'Draft [m]' }).getAttribute('class')).toMatch(/\blil-disabled\b/);
         // Back to a bundled spec: the controls apply again and go back into the URL.
         await reloaded.evaluate(() => window.vesselHydro!.setParams({ hull: 'barge', draft: 1.5 }));
