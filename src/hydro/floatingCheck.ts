@@ -68,14 +68,17 @@ export interface FloatingCheck {
   gml: number;
   /** Restoring (6×6) about the rotation centre: hydrostatics + weight + external stiffness [N/m, N, N·m/rad]. */
   restoring: Matrix;
-  /** Heave, roll and pitch restoring C33 [N/m], C44, C55 [N·m/rad] of {@link restoring}. */
+  /** Heave restoring C33 of {@link restoring} [N/m]. */
   c33: number;
+  /** Roll restoring C44 of {@link restoring} [N·m/rad]. */
   c44: number;
+  /** Pitch restoring C55 of {@link restoring} [N·m/rad]. */
   c55: number;
   /** Linear heave [m] (z up) to the draft where weight and buoyancy balance, (ρ∇ − m) g / C33; NaN when C33 ≤ 0. */
   equilibriumHeave: number;
-  /** Static heel and trim [deg] of the moment of weight and buoyancy over C44 and C55; NaN where that restoring ≤ 0. */
+  /** Static heel [deg]: the heeling moment of weight and buoyancy over C44; NaN when C44 ≤ 0. */
   staticHeelDeg: number;
+  /** Static trim [deg]: the trimming moment of weight and buoyancy over C55; NaN when C55 ≤ 0. */
   staticTrimDeg: number;
   /** Warnings (codes `floating.*`, see the module notes); empty for a sensible floating condition. */
   warnings: HydroWarning[];
