@@ -20,6 +20,7 @@ import {
   type HydroDatabase,
   type PanelMesh,
   type ReadonlyMatrix,
+  type WarningHandler,
 } from '../src/index.js';
 import { parseMatrixText, type BemArguments, type BodyArguments } from './args.js';
 
@@ -48,14 +49,17 @@ export function readInput(path: string, what: string): Buffer {
   }
 }
 
-/** Reads a mesh file by its extension (.gdf, Nemoh .dat, ASCII or binary .stl); errors carry the file name and line. */
-export function readMesh(path: string, bytes: Buffer): PanelMesh {
+/**
+ * Reads a mesh file by its extension (.gdf, Nemoh .dat, ASCII or binary .stl); errors carry the file name and line,
+ * the reader's warnings (e.g. trailing zeros after a .gdf's panels) go to `onWarning`.
+ */
+export function readMesh(path: string, bytes: Buffer, onWarning?: WarningHandler): PanelMesh {
   const ext = extname(path).toLowerCase();
-  const fileName = basename(path);
-  if (ext === '.gdf') return parseGdf(bytes.toString('utf8'), { fileName });
-  if (ext === '.dat') return parseNemohMesh(bytes.toString('utf8'), { fileName });
-  if (ext === '.stl') return parseStl(new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength), { fileName });
-  throw new VesselHydroError('cli.bad-argument', `unknown mesh type "${ext}"; give a WAMIT .gdf, a Nemoh .dat or an .stl file.`, { field: 'mesh', fileName });
+  const options = { fileName: basename(path), ...(onWarning !== undefined && { onWarning }) };
+  if (ext === '.gdf') return parseGdf(bytes.toString('utf8'), options);
+  if (ext === '.dat') return parseNemohMesh(bytes.toString('utf8'), options);
+  if (ext === '.stl') return parseStl(new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength), options);
+  throw new VesselHydroError('cli.bad-argument', `unknown mesh type "${ext}"; give a WAMIT .gdf, a Nemoh .dat or an .stl file.`, { field: 'mesh', fileName: options.fileName });
 }
 
 /**
@@ -84,7 +88,7 @@ function massProperties(b: BodyArguments): Pick<LoadedBody, 'mass' | 'cg' | 'mas
 }
 
 /** Reads every body's mesh and mass properties. @throws VesselHydroError naming the file (and line) of the first bad input, or two meshes of the same name */
-export function loadBodies(args: BemArguments): LoadedBody[] {
+export function loadBodies(args: BemArguments, onWarning?: WarningHandler): LoadedBody[] {
   const names = new Map<string, string>();
   return args.bodies.map((b) => {
     const name = basename(b.mesh, extname(b.mesh));
@@ -92,7 +96,7 @@ export function loadBodies(args: BemArguments): LoadedBody[] {
     if (other !== undefined) throw new VesselHydroError('cli.bad-argument', `two meshes are named "${name}" (${other} and ${b.mesh}); body names come from the file names, so rename one.`, { field: 'mesh' });
     names.set(name, b.mesh);
     const bytes = readInput(b.mesh, 'mesh file');
-    return { name, meshFile: b.mesh, bytes, mesh: readMesh(b.mesh, bytes), rotationCenter: b.rotationCenter, ...massProperties(b) };
+    return { name, meshFile: b.mesh, bytes, mesh: readMesh(b.mesh, bytes, onWarning), rotationCenter: b.rotationCenter, ...massProperties(b) };
   });
 }
 

@@ -209,7 +209,8 @@ export async function runBem(argv: readonly string[], workerUrl: URL, streams: C
   const started = performance.now();
   let clock: ReturnType<typeof setInterval> | undefined;
   try {
-    const bodies = loadBodies(args); // errors with file and line before any worker starts
+    // errors with file and line before any worker starts; the readers' warnings to stderr
+    const bodies = loadBodies(args, (w) => streams.stderr(`vessel-hydro bem: warning: ${w.message}\n`));
     const external = externalMatrices(args);
     const threads = Math.min(args.threads ?? availableParallelism(), args.periods.length);
     const panels = bodies.map((b) => b.mesh.panelCount).reduce((a, b) => a + b, 0);

@@ -95,7 +95,8 @@ const upload = createUpload({
     uploaded = source;
     if (controls.params.hull === 'uploaded') await controls.refresh(['hull']);
     else await controls.set({ hull: 'uploaded' });
-    return `${fileName}: ${built.mesh.panelCount} panels.`;
+    const message = `${fileName}: ${built.mesh.panelCount} panels.`;
+    return source.kind === 'gdf' ? { message, warnings: source.warnings } : message;
   },
 });
 meshPanel.body.append(upload.element, linkNote);
@@ -210,8 +211,9 @@ function frameBodies(bodies: readonly PageBody[]): void {
 }
 
 /** Adds an uploaded .gdf as another body, beside the others (its position can be edited). */
-function addBody(text: string, fileName: string): string {
-  const localMesh = parseGdf(text, { fileName });
+function addBody(text: string, fileName: string): { message: string; warnings: string[] } {
+  const warnings: string[] = [];
+  const localMesh = parseGdf(text, { fileName, onWarning: (w) => warnings.push(w.message) });
   const bodies = allBodies();
   const yMax = Math.max(0, ...bodies.flatMap((b) => yRange(b.mesh)[1]));
   const [yLo, yHi] = yRange(localMesh);
@@ -220,7 +222,7 @@ function addBody(text: string, fileName: string): string {
   const body = placeBody({ name, localMesh, offset: [0, bodies.length > 0 ? yMax + gap - yLo : 0], defaults: assumedMassInput(localMesh), assumed: ASSUMED_MASS });
   extras = [...extras, body];
   bodiesChanged();
-  return `${fileName}: ${localMesh.panelCount} panels, body ${allBodies().length} "${name}" at y = ${body.offset[1].toFixed(1)} m (edit its position under Bodies).`;
+  return { message: `${fileName}: ${localMesh.panelCount} panels, body ${allBodies().length} "${name}" at y = ${body.offset[1].toFixed(1)} m (edit its position under Bodies).`, warnings };
 }
 
 function yRange(mesh: { vertices: Float64Array; vertexCount: number }): [number, number] {

@@ -32,7 +32,7 @@ const SPEC_TEXTS: Record<(typeof SPEC_NAMES)[number], string> = { psv: psvText, 
 /** Where a hull comes from. */
 export type HullSource =
   | { kind: 'spec'; name: string; ship: Ship; designDraft: number; kg: number; radii: [number, number, number] }
-  | { kind: 'gdf'; name: string; mesh: PanelMesh };
+  | { kind: 'gdf'; name: string; mesh: PanelMesh; warnings: string[] };
 
 /** A ship spec as a source: its design draft, KG and radii of gyration (from its weight model). */
 function specSource(text: string, fileName: string): HullSource {
@@ -61,7 +61,11 @@ export function bundledSource(name: string): HullSource {
  * @throws the reader's error (file, line or JSON path) for a bad file
  */
 export function parseUpload(text: string, fileName: string): HullSource {
-  if (/\.gdf$/i.test(fileName)) return { kind: 'gdf', name: fileName.replace(/\.gdf$/i, ''), mesh: parseGdf(text, { fileName }) };
+  if (/\.gdf$/i.test(fileName)) {
+    const warnings: string[] = []; // the reader's (e.g. trailing zeros after the NPAN panels): shown with the upload
+    const mesh = parseGdf(text, { fileName, onWarning: (w) => warnings.push(w.message) });
+    return { kind: 'gdf', name: fileName.replace(/\.gdf$/i, ''), mesh, warnings };
+  }
   return specSource(text, fileName);
 }
 

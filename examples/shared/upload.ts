@@ -16,11 +16,17 @@ export interface UploadOptions {
   accept: readonly string[];
   /** Size limit [bytes]; default {@link MAX_UPLOAD_BYTES}. */
   maxBytes?: number;
-  /** Reads the accepted file; throw to reject it (the message is shown). Return a success message or nothing. */
-  onFile: (text: string, fileName: string) => void | string | Promise<void | string>;
+  /**
+   * Reads the accepted file; throw to reject it (the message is shown). Return a success message, nothing, or
+   * `{ message, warnings }` when the file was read with warnings (shown below the message, in the warning style).
+   */
+  onFile: (text: string, fileName: string) => UploadResult | Promise<UploadResult>;
   /** `data-testid` of the file input; default `upload`. */
   testId?: string;
 }
+
+/** What an upload handler returns: a success message, nothing, or a message with the reader's warnings. */
+export type UploadResult = void | string | { message: string; warnings: readonly string[] };
 
 /** What {@link createUpload} returns. */
 export interface Upload {
@@ -74,6 +80,10 @@ export function createUpload(options: UploadOptions): Upload {
     message.className = 'vh-message vh-ok';
     message.textContent = text;
   };
+  const showWarnings = (text: string, warnings: readonly string[]): void => {
+    message.className = 'vh-message vh-warn';
+    message.textContent = [text, ...warnings.map((w) => `Warning: ${w}`)].join('\n');
+  };
   let last: Promise<void> = Promise.resolve();
   input.addEventListener('change', () => {
     const file = input.files?.[0];
@@ -87,7 +97,8 @@ export function createUpload(options: UploadOptions): Upload {
       try {
         const text = await file.text();
         const ok = await options.onFile(text, file.name);
-        showMessage(typeof ok === 'string' ? ok : `${file.name} loaded.`);
+        if (typeof ok === 'object' && ok.warnings.length > 0) showWarnings(ok.message, ok.warnings);
+        else showMessage(typeof ok === 'string' ? ok : typeof ok === 'object' ? ok.message : `${file.name} loaded.`);
       } catch (e) {
         showError(e instanceof Error ? e.message : String(e));
       } finally {

@@ -248,6 +248,22 @@ describe('hull-to-motions.html in Chromium', () => {
     expect(problems).toEqual([]);
   });
 
+  it('a real third-party .gdf with a trailing zero line (HAMS marin_semi_low.gdf) is accepted with the warning shown (issue 25)', async () => {
+    const hams = readFileSync(resolve(root, 'tests/fixtures/external/hams-marin-semi/marin_semi_low.gdf'));
+    const other = await context.newPage();
+    try {
+      await other.goto(`${server.url}/hull-to-motions.html`);
+      await other.locator('[data-testid="hull-upload"]').setInputFiles({ name: 'marin_semi_low.gdf', mimeType: 'text/plain', buffer: hams });
+      const message = other.locator('[data-testid="hull-upload-message"]');
+      await expect.poll(() => message.textContent(), { timeout: 60_000 }).toMatch(/^marin_semi_low\.gdf: \d+ panels\./);
+      expect(await message.getAttribute('class')).toMatch(/vh-warn/);
+      expect(await message.textContent()).toMatch(/Warning: marin_semi_low\.gdf, .*zeros after the \d+ panels NPAN announces .*are ignored/);
+      expect(await other.evaluate(() => window.vesselHydro!.params.hull)).toBe('uploaded');
+    } finally {
+      await other.close();
+    }
+  }, 120_000);
+
   describe('an uploaded .gdf: mass properties, floating condition, link, several bodies (issue 25)', () => {
     // A spar R = 5 m, T = 20 m (24 sides: 96 panels). With the assumed G on the waterplane it is statically
     // unstable: GM = z_B + BM − z_G = −T/2 + R²/(4T) = −9.69 m for the circle; with G at z = −15 m, GM = +5.31 m.
