@@ -14,7 +14,7 @@ import { MooringError } from './errors.js';
 import { formatNumber as fmt } from './format.js';
 import { addPointStiffness, leverJacobian, rotatePoint, rotationZyx } from './pose.js';
 import { zeroMatrix } from '../math/matrix.js';
-import { checkedLaw, type LoadDeflectionTable, type LoadElongationTable, type PiecewiseLinearLaw } from './linkTables.js';
+import { checkedLaw, checkedLinkValue, type LoadDeflectionTable, type LoadElongationTable, type PiecewiseLinearLaw } from './linkTables.js';
 
 /** Input of {@link hawserStiffness}: earth-frame points and body origins at the reference pose [m]. */
 export interface HawserStiffnessOptions {
@@ -52,11 +52,11 @@ export function hawserStiffness(options: Readonly<HawserStiffnessOptions>): numb
   const bodyA = options.bodyA ?? 0;
   const bodyB = options.bodyB ?? 1;
   const bodyCount = options.bodyCount ?? 2;
-  const pretension = options.pretension ?? 0;
+  const pretension = checkedLinkValue(options.pretension ?? 0, 'load', 'pretension', 'hawserStiffness');
   let k = options.stiffness ?? NaN;
   if (options.loadElongation !== undefined) {
     const law = hawserLaw(options.loadElongation, 'hawserStiffness');
-    law.value(law.inverse(Math.max(0, pretension), 'pretension', 'hawserStiffness pretension'));
+    law.value(law.inverse(pretension, 'pretension', 'hawserStiffness pretension'));
     k = law.slope;
   }
   if (!Number.isInteger(bodyCount) || bodyCount < 1) {
@@ -70,12 +70,7 @@ export function hawserStiffness(options: Readonly<HawserStiffnessOptions>): numb
   if (bodyA === bodyB) {
     throw new MooringError('mooring.invalid-input', `hawserStiffness bodyA and bodyB are both ${bodyA}: a hawser connects two different bodies.`, { field: 'bodyB' });
   }
-  if (!(k >= 0) || !Number.isFinite(k)) {
-    throw new MooringError('mooring.invalid-input', `hawserStiffness stiffness must be a finite axial stiffness ≥ 0 N/m, got ${fmt(k)}.`, { field: 'stiffness' });
-  }
-  if (!(pretension >= 0) || !Number.isFinite(pretension)) {
-    throw new MooringError('mooring.invalid-input', `hawserStiffness pretension must be a finite tension ≥ 0 N, got ${fmt(pretension)}.`, { field: 'pretension' });
-  }
+  checkedLinkValue(k, 'stiffness', 'stiffness', 'hawserStiffness');
   const pA = vector3(options.pointA, 'pointA');
   const pB = vector3(options.pointB, 'pointB');
   const leverA = sub3(pA, vector3(options.originA, 'originA'));
@@ -149,7 +144,7 @@ abstract class Link {
   /** Each body's rotation matrix (9 per body) for the evaluation under way ({@link updateRotated}), else null. */
   private givenRotations: Float64Array | null = null;
 
-  protected constructor(options: Readonly<SpringLinkOptions>, kind: string, pretension: number, table: PiecewiseLinearLaw | null) {
+  protected constructor(options: Readonly<SpringLinkOptions>, kind: string, givenPretension: number, table: PiecewiseLinearLaw | null) {
     this.bodyA = options.bodyA ?? 0;
     this.bodyB = options.bodyB ?? 1;
     if (this.bodyA === this.bodyB || !Number.isInteger(this.bodyA) || !Number.isInteger(this.bodyB) || this.bodyA < -1 || this.bodyB < -1) {
@@ -161,21 +156,20 @@ abstract class Link {
     }
     this.pointA = vector3(options.pointA, 'pointA');
     this.pointB = vector3(options.pointB, 'pointB');
+    const pretension = checkedLinkValue(givenPretension, 'load', 'pretension', kind);
     this.table = table;
     this.axialStiffness = table !== null && options.stiffness === undefined ? (table.y[1]! - table.y[0]!) / (table.x[1]! - table.x[0]!) : (options.stiffness ?? NaN);
     if (table !== null && options.stiffness !== undefined) {
       throw new MooringError('mooring.invalid-input', `${kind}: give either stiffness (linear law) or a table, not both.`, { field: 'stiffness' });
     }
-    if (!(this.axialStiffness >= 0) || !Number.isFinite(this.axialStiffness)) {
-      throw new MooringError('mooring.invalid-input', `${kind} stiffness must be a finite axial stiffness ≥ 0 N/m, got ${fmt(this.axialStiffness)}.`, { field: 'stiffness' });
-    }
+    checkedLinkValue(this.axialStiffness, 'stiffness', 'stiffness', kind);
     if (options.freeLength !== undefined) {
-      if (!(options.freeLength >= 0)) {
-        throw new MooringError('mooring.invalid-input', `${kind} freeLength must be ≥ 0 m, got ${fmt(options.freeLength)}.`, { field: 'freeLength' });
-      }
-      this.freeLength = options.freeLength;
+      this.freeLength = checkedLinkValue(options.freeLength, 'length', 'freeLength', kind);
     } else {
       const poses = options.referencePoses ?? new Float64Array(6 * (Math.max(this.bodyA, this.bodyB) + 1));
+      for (let i = 0; i < poses.length; i++) {
+        if (!Number.isFinite(poses[i]!)) throw new MooringError('mooring.invalid-input', `${kind} referencePoses[${i}] is ${String(poses[i])}; reference poses must be finite (m, rad).`, { field: `referencePoses[${i}]` });
+      }
       this.place(poses);
       const slack = pretension > 0 ? (table !== null ? table.inverse(pretension, 'pretension', `${kind} pretension`) : pretension / this.axialStiffness) : 0;
       if (slack >= this.distance) {

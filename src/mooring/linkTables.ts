@@ -73,8 +73,35 @@ export class PiecewiseLinearLaw {
 }
 
 /**
+ * Bounds of every hawser and fender law (tables and linear laws alike), so that a law's value stays a finite number
+ * for any finite stretch a run can reach: loads (table ordinates, pretension) at most 10¹² N and stiffnesses (the
+ * linear law's k, every table segment's slope) at most 10¹² N/m — six orders of magnitude above the largest mooring
+ * ropes and fenders (MBL and rated reactions of 10⁷ N, stiffnesses of 10⁷ N/m). A near-vertical table segment
+ * (two abscissae one rounding step apart) exceeds the slope bound and is refused instead of giving NaN at its knot.
+ */
+export const LINK_LAW_LIMITS: { readonly load: number; readonly stiffness: number } = Object.freeze({ load: 1e12, stiffness: 1e12 });
+
+/**
+ * The one check of a link's scalar options (used by {@link Hawser}, {@link Fender}, `hawserStiffness` and the
+ * tables): `value` must be a finite number ≥ 0 and, for a load [N] or a stiffness [N/m], at most its
+ * {@link LINK_LAW_LIMITS} bound; a length [m] only finite and ≥ 0.
+ * @throws MooringError `mooring.invalid-input` with `field` = `name`
+ * @internal
+ */
+export function checkedLinkValue(value: unknown, kind: 'load' | 'stiffness' | 'length', name: string, owner: string): number {
+  const unit = kind === 'load' ? 'N' : kind === 'stiffness' ? 'N/m' : 'm';
+  const what = kind === 'load' ? 'tension' : kind === 'stiffness' ? 'axial stiffness' : 'length';
+  const limit = kind === 'length' ? Infinity : LINK_LAW_LIMITS[kind];
+  const v = typeof value === 'number' ? value : NaN;
+  if (!(v >= 0) || !Number.isFinite(v)) throw new MooringError('mooring.invalid-input', `${owner} ${name} must be a finite ${what} ≥ 0 ${unit}, got ${typeof value === 'number' ? fmt(value) : String(value)}.`, { field: name });
+  if (v > limit) throw new MooringError('mooring.invalid-input', `${owner} ${name} ${v.toExponential(3)} ${unit} is above the bound of ${limit.toExponential(0)} ${unit} (LINK_LAW_LIMITS: six orders of magnitude above real ropes and fenders); check the units.`, { field: name });
+  return v;
+}
+
+/**
  * Checks a table and returns its law: at least two points, finite numbers, the first point (0, 0), abscissae
- * strictly increasing, ordinates never decreasing and not all zero.
+ * strictly increasing, ordinates never decreasing and not all zero, no ordinate above {@link LINK_LAW_LIMITS}`.load`
+ * and no segment steeper than {@link LINK_LAW_LIMITS}`.stiffness` (a near-vertical step).
  * @throws MooringError `mooring.invalid-table` whose `field` names the table column and index, e.g. `loadElongation.tension[3]`
  * @internal
  */
@@ -99,6 +126,9 @@ export function checkedLaw(xs: readonly number[] | undefined, ys: readonly numbe
   for (let i = 1; i < x.length; i++) {
     if (!(x[i]! > x[i - 1]!)) fail(`${xField}[${i}]`, `${names.x} must be strictly increasing, but [${i}] = ${fmt(x[i]!)} ${names.xUnit} follows [${i - 1}] = ${fmt(x[i - 1]!)} ${names.xUnit}.`);
     if (y[i]! < y[i - 1]!) fail(`${yField}[${i}]`, `${names.y} must not decrease (the table is not monotonic): [${i}] = ${fmt(y[i]!)} ${names.yUnit} is below [${i - 1}] = ${fmt(y[i - 1]!)} ${names.yUnit}.`);
+    if (y[i]! > LINK_LAW_LIMITS.load) fail(`${yField}[${i}]`, `${names.y}[${i}] = ${y[i]!.toExponential(3)} ${names.yUnit} is above the bound of ${LINK_LAW_LIMITS.load.toExponential(0)} N (LINK_LAW_LIMITS); check the units.`);
+    const slope = (y[i]! - y[i - 1]!) / (x[i]! - x[i - 1]!);
+    if (!(slope <= LINK_LAW_LIMITS.stiffness)) fail(`${xField}[${i}]`, `the segment from ${names.x} [${i - 1}] = ${String(x[i - 1])} to [${i}] = ${String(x[i])} ${names.xUnit} rises ${fmt(y[i]! - y[i - 1]!)} ${names.yUnit}, a slope of ${slope.toExponential(3)} N/m above the bound of ${LINK_LAW_LIMITS.stiffness.toExponential(0)} N/m (LINK_LAW_LIMITS): a near-vertical step; spread the points or lower the load.`);
   }
   if (!(y[y.length - 1]! > 0)) fail(yField, `every ${names.y} is 0; the table carries no load.`);
   return new PiecewiseLinearLaw(Float64Array.from(x), Float64Array.from(y));

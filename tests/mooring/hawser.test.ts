@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { Fender, Hawser, hawserStiffness } from '../../src/mooring/hawser.js';
 import { MooringError } from '../../src/mooring/errors.js';
 import { numericStiffness as centralDifferences } from '../helpers/linkStiffness.js';
+import { thrown } from '../helpers/thrown.js';
 
 /** −∂(loads)/∂poses of a link by central differences (steps 1e-4 m, 1e-7 rad). */
 function numericStiffness(link: Hawser | Fender, poses: readonly number[]): number[][] {
@@ -148,3 +149,54 @@ describe('Hawser and Fender in the time domain', () => {
 function cross(a: number[], b: number[]): number[] {
   return [a[1]! * b[2]! - a[2]! * b[1]!, a[2]! * b[0]! - a[0]! * b[2]!, a[0]! * b[1]! - a[1]! * b[0]!];
 }
+
+// Issue 24: hostile tables and options. Every path (Hawser, Fender, hawserStiffness) uses the one check of
+// linkTables.ts (checkedLaw, checkedLinkValue), so each refuses the same input with the same code and field.
+describe('hostile hawser and fender input is refused, not turned into NaN, 0 or Infinity', () => {
+  const ulp = 2.220446049250313e-16;
+  const earth = { pointA: [0, 0, 0], pointB: [10, 0, 0], bodyA: -1, bodyB: 0 } as const;
+  it('a near-vertical table ([0, 1, 1 + ulp] → [0, 1e5, 1e300]) is refused by Hawser, Fender and hawserStiffness (it gave NaN at the knot)', () => {
+    const steep = { elongation: [0, 1, 1 + ulp], tension: [0, 1e5, 2e5] };
+    const e = thrown(() => new Hawser({ ...earth, loadElongation: steep }), MooringError);
+    expect([e.code, e.field]).toEqual(['mooring.invalid-table', 'loadElongation.elongation[2]']);
+    expect(e.message).toBe('hawser loadElongation: the segment from elongation [1] = 1 to [2] = 1.0000000000000002 m rises 100000 N, a slope of 4.504e+20 N/m above the bound of 1e+12 N/m (LINK_LAW_LIMITS): a near-vertical step; spread the points or lower the load.');
+    const huge = thrown(() => new Hawser({ ...earth, loadElongation: { elongation: [0, 1, 1 + ulp], tension: [0, 1e5, 1e300] } }), MooringError);
+    expect([huge.code, huge.field]).toEqual(['mooring.invalid-table', 'loadElongation.tension[2]']);
+    const viaStiffness = thrown(() => hawserStiffness({ pointA, pointB, originA, originB, loadElongation: steep }), MooringError);
+    expect([viaStiffness.code, viaStiffness.field]).toEqual(['mooring.invalid-table', 'loadElongation.elongation[2]']);
+    const fender = thrown(() => new Fender({ ...earth, freeLength: 12, loadDeflection: { deflection: [0, 1, 1 + ulp], load: [0, 1e5, 2e5] } }), MooringError);
+    expect([fender.code, fender.field]).toEqual(['mooring.invalid-table', 'loadDeflection.deflection[2]']);
+  });
+  it('a steep but representable table still evaluates to finite numbers at and beyond its knots', () => {
+    const hawser = new Hawser({ ...earth, freeLength: 9, loadElongation: { elongation: [0, 1, 1.001], tension: [0, 1e5, 1e8] } });
+    for (const x of [9, 10, 10.001, 10.0005, 1e4]) {
+      hawser.update([x - 10, 0, 0, 0, 0, 0]);
+      expect(Number.isFinite(hawser.tension) && Number.isFinite(hawser.slope), `x = ${x}`).toBe(true);
+    }
+  });
+  it('pretension NaN, −5 or Infinity is refused by Hawser as by hawserStiffness (it was taken as 0)', () => {
+    for (const pretension of [NaN, -5, Infinity]) {
+      const link = thrown(() => new Hawser({ ...earth, stiffness: 1e5, pretension }), MooringError);
+      const matrix = thrown(() => hawserStiffness({ pointA, pointB, originA, originB, stiffness: 1e5, pretension }), MooringError);
+      expect([link.code, link.field]).toEqual(['mooring.invalid-input', 'pretension']);
+      expect([matrix.code, matrix.field]).toEqual(['mooring.invalid-input', 'pretension']);
+      expect(link.message).toBe(`hawser pretension must be a finite tension ≥ 0 N, got ${String(pretension)}.`);
+      expect(matrix.message).toBe(`hawserStiffness pretension must be a finite tension ≥ 0 N, got ${String(pretension)}.`);
+    }
+  });
+  it('a fender or hawser freeLength of Infinity or NaN is refused (a fender gave force Infinity)', () => {
+    for (const freeLength of [Infinity, NaN, -1]) {
+      const fender = thrown(() => new Fender({ ...earth, stiffness: 1e5, freeLength }), MooringError);
+      expect([fender.code, fender.field, fender.message]).toEqual(['mooring.invalid-input', 'freeLength', `fender freeLength must be a finite length ≥ 0 m, got ${String(freeLength)}.`]);
+      const hawser = thrown(() => new Hawser({ ...earth, stiffness: 1e5, freeLength, tensionOnly: false }), MooringError);
+      expect([hawser.code, hawser.field]).toEqual(['mooring.invalid-input', 'freeLength']);
+    }
+  });
+  it('stiffness and loads above LINK_LAW_LIMITS and non-finite reference poses are refused with their field', () => {
+    expect(thrown(() => new Hawser({ ...earth, stiffness: 1e300 }), MooringError).field).toBe('stiffness');
+    expect(thrown(() => hawserStiffness({ pointA, pointB, originA, originB, stiffness: 1e13 }), MooringError).field).toBe('stiffness');
+    expect(thrown(() => new Hawser({ ...earth, stiffness: 1e5, pretension: 1e13 }), MooringError).field).toBe('pretension');
+    expect(thrown(() => new Fender({ ...earth, loadDeflection: { deflection: [0, 1], load: [0, 1e13] } }), MooringError).field).toBe('loadDeflection.load[1]');
+    expect(thrown(() => new Hawser({ ...earth, stiffness: 1e5, referencePoses: [0, NaN, 0, 0, 0, 0] }), MooringError).field).toBe('referencePoses[1]');
+  });
+});
