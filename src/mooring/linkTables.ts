@@ -77,7 +77,9 @@ export class PiecewiseLinearLaw {
  * for any finite stretch a run can reach: loads (table ordinates, pretension) at most 10¹² N and stiffnesses (the
  * linear law's k, every table segment's slope) at most 10¹² N/m — six orders of magnitude above the largest mooring
  * ropes and fenders (MBL and rated reactions of 10⁷ N, stiffnesses of 10⁷ N/m). A near-vertical table segment
- * (two abscissae one rounding step apart) exceeds the slope bound and is refused instead of giving NaN at its knot.
+ * (two abscissae one rounding step apart) exceeds the slope bound and is refused instead of giving NaN at its knot
+ * (docs/COUPLINGS.md).
+ * @internal
  */
 export const LINK_LAW_LIMITS: { readonly load: number; readonly stiffness: number } = Object.freeze({ load: 1e12, stiffness: 1e12 });
 
@@ -94,7 +96,7 @@ export function checkedLinkValue(value: unknown, kind: 'load' | 'stiffness' | 'l
   const limit = kind === 'length' ? Infinity : LINK_LAW_LIMITS[kind];
   const v = typeof value === 'number' ? value : NaN;
   if (!(v >= 0) || !Number.isFinite(v)) throw new MooringError('mooring.invalid-input', `${owner} ${name} must be a finite ${what} ≥ 0 ${unit}, got ${typeof value === 'number' ? fmt(value) : String(value)}.`, { field: name });
-  if (v > limit) throw new MooringError('mooring.invalid-input', `${owner} ${name} ${v.toExponential(3)} ${unit} is above the bound of ${limit.toExponential(0)} ${unit} (LINK_LAW_LIMITS: six orders of magnitude above real ropes and fenders); check the units.`, { field: name });
+  if (v > limit) throw new MooringError('mooring.invalid-input', `${owner} ${name} ${v.toExponential(3)} ${unit} is above the bound of ${limit.toExponential(0)} ${unit} (the bound of every link law, docs/COUPLINGS.md); check the units.`, { field: name });
   return v;
 }
 
@@ -126,9 +128,9 @@ export function checkedLaw(xs: readonly number[] | undefined, ys: readonly numbe
   for (let i = 1; i < x.length; i++) {
     if (!(x[i]! > x[i - 1]!)) fail(`${xField}[${i}]`, `${names.x} must be strictly increasing, but [${i}] = ${fmt(x[i]!)} ${names.xUnit} follows [${i - 1}] = ${fmt(x[i - 1]!)} ${names.xUnit}.`);
     if (y[i]! < y[i - 1]!) fail(`${yField}[${i}]`, `${names.y} must not decrease (the table is not monotonic): [${i}] = ${fmt(y[i]!)} ${names.yUnit} is below [${i - 1}] = ${fmt(y[i - 1]!)} ${names.yUnit}.`);
-    if (y[i]! > LINK_LAW_LIMITS.load) fail(`${yField}[${i}]`, `${names.y}[${i}] = ${y[i]!.toExponential(3)} ${names.yUnit} is above the bound of ${LINK_LAW_LIMITS.load.toExponential(0)} N (LINK_LAW_LIMITS); check the units.`);
+    if (y[i]! > LINK_LAW_LIMITS.load) fail(`${yField}[${i}]`, `${names.y}[${i}] = ${y[i]!.toExponential(3)} ${names.yUnit} is above the bound of ${LINK_LAW_LIMITS.load.toExponential(0)} N (the bound of every link law, docs/COUPLINGS.md); check the units.`);
     const slope = (y[i]! - y[i - 1]!) / (x[i]! - x[i - 1]!);
-    if (!(slope <= LINK_LAW_LIMITS.stiffness)) fail(`${xField}[${i}]`, `the segment from ${names.x} [${i - 1}] = ${String(x[i - 1])} to [${i}] = ${String(x[i])} ${names.xUnit} rises ${fmt(y[i]! - y[i - 1]!)} ${names.yUnit}, a slope of ${slope.toExponential(3)} N/m above the bound of ${LINK_LAW_LIMITS.stiffness.toExponential(0)} N/m (LINK_LAW_LIMITS): a near-vertical step; spread the points or lower the load.`);
+    if (!(slope <= LINK_LAW_LIMITS.stiffness)) fail(`${xField}[${i}]`, `the segment from ${names.x} [${i - 1}] = ${String(x[i - 1])} to [${i}] = ${String(x[i])} ${names.xUnit} rises ${fmt(y[i]! - y[i - 1]!)} ${names.yUnit}, a slope of ${slope.toExponential(3)} N/m above the bound of ${LINK_LAW_LIMITS.stiffness.toExponential(0)} N/m (the bound of every link law, docs/COUPLINGS.md): a near-vertical step; spread the points or lower the load.`);
   }
   if (!(y[y.length - 1]! > 0)) fail(yField, `every ${names.y} is 0; the table carries no load.`);
   return new PiecewiseLinearLaw(Float64Array.from(x), Float64Array.from(y));

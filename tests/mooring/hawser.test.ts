@@ -159,7 +159,7 @@ describe('hostile hawser and fender input is refused, not turned into NaN, 0 or 
     const steep = { elongation: [0, 1, 1 + ulp], tension: [0, 1e5, 2e5] };
     const e = thrown(() => new Hawser({ ...earth, loadElongation: steep }), MooringError);
     expect([e.code, e.field]).toEqual(['mooring.invalid-table', 'loadElongation.elongation[2]']);
-    expect(e.message).toBe('hawser loadElongation: the segment from elongation [1] = 1 to [2] = 1.0000000000000002 m rises 100000 N, a slope of 4.504e+20 N/m above the bound of 1e+12 N/m (LINK_LAW_LIMITS): a near-vertical step; spread the points or lower the load.');
+    expect(e.message).toBe('hawser loadElongation: the segment from elongation [1] = 1 to [2] = 1.0000000000000002 m rises 100000 N, a slope of 4.504e+20 N/m above the bound of 1e+12 N/m (the bound of every link law, docs/COUPLINGS.md): a near-vertical step; spread the points or lower the load.');
     const huge = thrown(() => new Hawser({ ...earth, loadElongation: { elongation: [0, 1, 1 + ulp], tension: [0, 1e5, 1e300] } }), MooringError);
     expect([huge.code, huge.field]).toEqual(['mooring.invalid-table', 'loadElongation.tension[2]']);
     const viaStiffness = thrown(() => hawserStiffness({ pointA, pointB, originA, originB, loadElongation: steep }), MooringError);
@@ -192,7 +192,7 @@ describe('hostile hawser and fender input is refused, not turned into NaN, 0 or 
       expect([hawser.code, hawser.field]).toEqual(['mooring.invalid-input', 'freeLength']);
     }
   });
-  it('stiffness and loads above LINK_LAW_LIMITS and non-finite reference poses are refused with their field', () => {
+  it('stiffness and loads above the 1e12 bound of docs/COUPLINGS.md and non-finite reference poses are refused with their field', () => {
     expect(thrown(() => new Hawser({ ...earth, stiffness: 1e300 }), MooringError).field).toBe('stiffness');
     expect(thrown(() => hawserStiffness({ pointA, pointB, originA, originB, stiffness: 1e13 }), MooringError).field).toBe('stiffness');
     expect(thrown(() => new Hawser({ ...earth, stiffness: 1e5, pretension: 1e13 }), MooringError).field).toBe('pretension');
