@@ -26,6 +26,8 @@ import { WaveExcitation } from './excitation.js';
 import { DatabaseFrame } from './frame.js';
 import { ConvolutionMemory, StateSpaceRealisation, inverseInertia, radiationMemory } from './memory.js';
 import { fail, readQuadratic, readSettings, readSquare, type CumminsModelOptions } from './options.js';
+import { checkCumminsDatabase } from './databaseChecks.js';
+import { ignoreWarnings } from '../../warnings.js';
 
 /**
  * N floating bodies in the time domain with radiation memory (module comment; docs/TIME_DOMAIN.md), implementing the
@@ -102,6 +104,7 @@ export class CumminsModel implements MotionModel {
     this.dofCount = n;
     this.bodyCount = n / 6;
     const settings = readSettings(options);
+    checkCumminsDatabase(db, settings.memory, options.onWarning ?? ignoreWarnings);
     this.timeStep = settings.timeStep;
     this.memory = settings.memory;
     this.loads = settings.loads;

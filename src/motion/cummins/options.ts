@@ -11,6 +11,7 @@ import type { IrregularSea } from '../../environment/irregular.js';
 import type { BodyPlacement, LoadFunction, MotionModel } from '../model.js';
 import type { RadiationFitOptions } from '../radiation/fitOptions.js';
 import type { RadiationStateSpace } from '../radiation/stateSpace.js';
+import { kernelSampleCount } from '../radiation/kernels.js';
 import type { CumminsModel } from './model.js';
 
 /** Options of {@link CumminsModel} (API.md). */
@@ -39,13 +40,16 @@ export interface CumminsModelOptions {
    * `regularWaveForces` ramp (not from the time of a `reset`); default 0 (no ramp).
    */
   rampDuration?: number;
-  /** Fixed integration step [s]; default 0.05. */
+  /** Fixed integration step [s], at least 1e-6 s; default 0.05. */
   timeStep?: number;
   /** Options of the state-space fit (tolerance, order, A∞ source, non-passive entries). */
   fit?: RadiationFitOptions;
   /** A fitted radiation model of this database to reuse (e.g. across the runs of an operability study). */
   radiation?: RadiationStateSpace;
-  /** Length of the convolution [s] (memory `'convolution'`); default 120 s. */
+  /**
+   * Length of the convolution [s] (memory `'convolution'`); default 120 s. Its kernels (kernelDuration / timeStep
+   * samples × 36N² entries) may hold at most 2·10⁷ values (160 MB), else `cummins.invalid-option`.
+   */
   kernelDuration?: number;
   /** Where the database frame sits in the earth frame (x, y, z and heading of its origin); default the earth origin. */
   placement?: BodyPlacement;
@@ -53,9 +57,12 @@ export interface CumminsModelOptions {
   initialState?: { pose: ArrayLike<number>; velocity?: ArrayLike<number> };
   /** A state beyond these is a diverged run: translations [m] (default 10 000) and roll/pitch [rad] (default π/2). */
   divergenceLimits?: { translation?: number; rotation?: number };
-  /** Receives `cummins.period-extrapolated` and `cummins.heading-gap` (once per model) for wave components off the database's grid. */
+  /** Receives `cummins.period-extrapolated` and `cummins.heading-gap` (once per model) for wave components off the database's grid, and `cummins.negative-damping` (at construction) for diagonal damping below zero at some periods. */
   onWarning?: WarningHandler;
 }
+
+/** Smallest integration step [s] a {@link CumminsModel} accepts (smaller ones could not finish a run; 1 µs). */
+export const MIN_TIME_STEP = 1e-6;
 
 /** Throws the model's option error for `field`. */
 export function fail(field: string, message: string): never {
@@ -94,6 +101,9 @@ export interface CumminsSettings {
 export function readSettings(options: CumminsModelOptions): CumminsSettings {
   const { timeStep = 0.05, rampDuration = 0, memory = 'state-space', kernelDuration = 120 } = options;
   if (!(timeStep > 0) || !Number.isFinite(timeStep)) fail('timeStep', `timeStep must be a positive number of seconds, got ${timeStep}.`);
+  if (timeStep < MIN_TIME_STEP) fail('timeStep', `timeStep ${timeStep} s is below the smallest step of ${MIN_TIME_STEP} s (wave and body periods are tenths of a second and more); use a step of about a twentieth of the shortest period.`);
+  if (!(kernelDuration > 0) || !Number.isFinite(kernelDuration)) fail('kernelDuration', `kernelDuration must be a positive number of seconds, got ${kernelDuration}.`);
+  if (memory === 'convolution') kernelSampleCount(kernelDuration, timeStep, options.database.dofCount, 'CumminsModel', { duration: 'kernelDuration', timeStep: 'timeStep' });
   if (!(rampDuration >= 0) || !Number.isFinite(rampDuration)) fail('rampDuration', `rampDuration must be a finite number of seconds ≥ 0, got ${rampDuration}.`);
   if (memory !== 'state-space' && memory !== 'convolution') fail('memory', `memory must be 'state-space' or 'convolution', got '${String(memory)}'.`);
   const loads = options.loads ?? [];

@@ -123,6 +123,8 @@ function entryData(ctx: EntrywiseContext, i: number, j: number): { data: FitData
   const sB = scales.damping[eij]!;
   const sA = scales.addedMass[eij]!;
   const data: FitData = { w: new Float64Array(count), fre: new Float64Array(count), fim: new Float64Array(count), weightRe: new Float64Array(count), weightIm: new Float64Array(count) };
+  // No damping in the entry (nor in its DOFs' diagonals): K_ij ≡ 0 exactly (a causal kernel with B ≡ 0 is zero), negligible.
+  if (!(sB > 0)) return { data, largest: 0 };
   let largest = 0;
   for (let k = 0; k < count; k++) {
     const w = samples.omega[k]!;

@@ -54,6 +54,8 @@ import { RadiationStateSpace, type RadiationFitDiagnostics } from './stateSpace.
 export function fitRadiationStateSpace(db: HydroDatabase, options: RadiationFitOptions = {}): RadiationStateSpace {
   const form = options.form ?? 'auto';
   if (form !== 'auto' && form !== 'entrywise' && form !== 'matrix') throw new VesselHydroError('cummins.invalid-option', `fitRadiationStateSpace: form must be 'auto', 'entrywise' or 'matrix', got '${String(form)}'.`, { field: 'form' });
+  const none = withoutRadiation(db, options);
+  if (none) return none;
   let entrywiseError: VesselHydroError | null = null;
   if (form === 'entrywise' || (form === 'auto' && db.dofCount <= 6)) {
     try {
@@ -71,6 +73,19 @@ export function fitRadiationStateSpace(db: HydroDatabase, options: RadiationFitO
     if (entrywiseError && error instanceof VesselHydroError && error.code === 'cummins.fit-error') throw entrywiseError;
     throw error;
   }
+}
+
+/**
+ * The exact model of a database without radiation damping (every entry zero at every period, e.g. a body that makes
+ * no waves): no memory at all (K ≡ 0, no states), A∞ as for any fit; null when some damping is not zero. Fitting
+ * zero would divide by the zero scales of the table.
+ */
+function withoutRadiation(db: HydroDatabase, options: RadiationFitOptions): RadiationStateSpace | null {
+  const samples = radiationSamples(db);
+  if (samples.damping.some((matrix) => matrix.some((v) => v !== 0))) return null;
+  const tolerance = checkedTolerance(options.tolerance);
+  const { source, infinity } = fitTable(db, options);
+  return withDiagnostics(new RadiationStateSpace(samples.dofCount, infinity, source, [], tolerance, Float64Array.from(samples.omega)), samples, null);
 }
 
 /**

@@ -31,6 +31,29 @@ export interface RadiationKernelOptions {
   addedMassInfinity?: 'database' | 'ogilvie';
 }
 
+/**
+ * Largest number of kernel values (samples × 6N × 6N) a {@link radiationKernels} call stores: 2·10⁷ doubles, 160 MB —
+ * a 120 s kernel of a 12-DOF pair at a 1 ms step. Beyond it the arrays would not fit (a bare RangeError) or take
+ * minutes to fill.
+ * @internal
+ */
+export const KERNEL_VALUE_LIMIT = 2e7;
+
+/**
+ * The number of kernel samples of `duration` [s] at `timeStep` [s] for `dofCount` DOFs, checked against
+ * {@link KERNEL_VALUE_LIMIT}; `fields` name the two options in the error.
+ * @throws VesselHydroError `cummins.invalid-option` (field: the duration's) when the kernels would exceed the limit
+ * @internal
+ */
+export function kernelSampleCount(duration: number, timeStep: number, dofCount: number, owner: string, fields: { duration: string; timeStep: string }): number {
+  const samples = Math.round(duration / timeStep) + 1;
+  const values = samples * dofCount * dofCount;
+  if (!(values <= KERNEL_VALUE_LIMIT)) {
+    throw new VesselHydroError('cummins.invalid-option', `${owner}: ${fields.duration} ${duration} s at ${fields.timeStep} ${timeStep} s needs ${samples.toExponential(2)} kernel samples × ${dofCount * dofCount} entries = ${values.toExponential(2)} values (${((8 * values) / 1e6).toExponential(2)} MB), above the bound of ${KERNEL_VALUE_LIMIT.toExponential(0)} values (160 MB); shorten ${fields.duration} (the radiation memory of a hull dies out within minutes), lengthen ${fields.timeStep}, or use the state-space memory.`, { field: fields.duration });
+  }
+  return samples;
+}
+
 /** The frequency axis of the kernel integral: 0, the table, and the geometric ω⁻⁴ tail. */
 interface DampingAxis {
   omega: Float64Array;
@@ -133,17 +156,19 @@ export class RadiationKernels {
 /**
  * Retardation kernels of every DOF pair of `db` (see the module comment: table damping, linear to zero below the
  * table, ω⁻⁴ tail above) and A∞ (database or Ogilvie).
- * @throws VesselHydroError `cummins.too-few-periods`, `cummins.missing-low-frequencies`, `cummins.missing-high-frequencies`
- *   (see {@link radiationSamples}), `cummins.invalid-option` for a bad step or duration
+ * @throws VesselHydroError `cummins.too-few-periods`, `cummins.invalid-database`, `cummins.negative-damping`,
+ *   `cummins.missing-low-frequencies`, `cummins.missing-high-frequencies` (see {@link radiationSamples}),
+ *   `cummins.invalid-option` for a bad step or duration, or kernels of more than 2·10⁷ values (160 MB)
  */
 export function radiationKernels(db: HydroDatabase, options: RadiationKernelOptions = {}): RadiationKernels {
   const { timeStep = 0.05, duration = 120, tailExtent = 10 } = options;
   if (!(timeStep > 0) || !Number.isFinite(timeStep)) throw new VesselHydroError('cummins.invalid-option', `radiationKernels: timeStep must be a positive number of seconds, got ${timeStep}.`, { field: 'timeStep' });
   if (!(duration > timeStep) || !Number.isFinite(duration)) throw new VesselHydroError('cummins.invalid-option', `radiationKernels: duration must be a finite number of seconds longer than timeStep, got ${duration}.`, { field: 'duration' });
   if (!(tailExtent > 1) || !Number.isFinite(tailExtent)) throw new VesselHydroError('cummins.invalid-option', `radiationKernels: tailExtent must be a finite multiple > 1 of the highest frequency, got ${tailExtent}.`, { field: 'tailExtent' });
+  const count = kernelSampleCount(duration, timeStep, db.dofCount, 'radiationKernels', { duration: 'duration', timeStep: 'timeStep' });
   const samples = radiationSamples(db);
   const n = samples.dofCount;
-  const values = kernelValues(samples, dampingAxis(samples.omega, tailExtent), timeStep, Math.round(duration / timeStep) + 1);
+  const values = kernelValues(samples, dampingAxis(samples.omega, tailExtent), timeStep, count);
   const fromDatabase = db.addedMassInfiniteFrequencyFlat;
   const wanted = options.addedMassInfinity ?? (fromDatabase ? 'database' : 'ogilvie');
   if (wanted === 'database' && !fromDatabase) {

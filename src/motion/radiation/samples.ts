@@ -23,9 +23,11 @@ const MIN_FREQUENCIES = 8;
 
 /**
  * The database's damping and added mass in ascending frequency, checked for what a kernel needs: at least
- * {@link MIN_FREQUENCIES} periods, and a band that holds the damping peak of every DOF that has damping
- * (a peak at the band's end means the low or the high frequencies are missing).
- * @throws VesselHydroError `cummins.too-few-periods`, `cummins.missing-low-frequencies`, `cummins.missing-high-frequencies`
+ * {@link MIN_FREQUENCIES} periods, finite added mass and damping (A∞ and A(0) too), no DOF whose damping is negative
+ * throughout, and a band that holds the damping peak of every DOF that has damping (a peak at the band's end means
+ * the low or the high frequencies are missing).
+ * @throws VesselHydroError `cummins.too-few-periods`, `cummins.invalid-database`, `cummins.negative-damping`,
+ *   `cummins.missing-low-frequencies`, `cummins.missing-high-frequencies`
  * @internal
  */
 export function radiationSamples(db: HydroDatabase): RadiationSamples {
@@ -42,9 +44,56 @@ export function radiationSamples(db: HydroDatabase): RadiationSamples {
     omega[k] = db.omegas[ip]!;
     damping.push(db.dampingRowMajor(ip));
     addedMass.push(db.addedMassRowMajor(ip));
+    checkFinite(db, damping[k]!, ip, 'damping');
+    checkFinite(db, addedMass[k]!, ip, 'addedMass');
   }
-  for (let d = 0; d < n; d++) checkDampingPeak(db, damping, d);
+  for (const [flat, name] of [[db.addedMassInfiniteFrequencyFlat, 'addedMassInfiniteFrequency'], [db.addedMassZeroFrequencyFlat, 'addedMassZeroFrequency']] as const) if (flat) checkFinite(db, flat, -1, name);
+  for (let d = 0; d < n; d++) {
+    checkDampingSign(db, damping, d);
+    checkDampingPeak(db, damping, d);
+  }
   return { dofCount: n, omega, damping, addedMass };
+}
+
+/**
+ * Throws `cummins.invalid-database` for the first non-finite entry of the n×n matrix `values` (row-major) of period
+ * index `ip` (−1 for a matrix without a period, A∞ or A(0)), naming the period and the DOF pair: the kernels and
+ * fits would otherwise drop the entry or turn the whole model into NaN.
+ */
+function checkFinite(db: HydroDatabase, values: Float64Array, ip: number, name: string): void {
+  const n = db.dofCount;
+  for (let e = 0; e < n * n; e++) {
+    if (Number.isFinite(values[e]!)) continue;
+    const i = Math.floor(e / n);
+    const j = e - i * n;
+    const where = ip >= 0 ? ` at period ${db.periods[ip]!.toPrecision(6)} s (period index ${ip})` : '';
+    throw new VesselHydroError('cummins.invalid-database', `CumminsModel: ${name} ${dofLabel(i, n)} – ${dofLabel(j, n)}${where} is ${values[e]}; every added-mass and damping entry must be a finite number (check the file or the solver run the database came from).`, { field: ip >= 0 ? `database.${name}[${ip}][${i}][${j}]` : `database.${name}[${i}][${j}]` });
+  }
+}
+
+/**
+ * Throws `cummins.negative-damping` when the diagonal damping of DOF `d` is mostly negative: below zero at more than
+ * half of the periods where it is not zero, and more negative than it is ever positive. The fluid would then feed
+ * energy into the motion over the band, a sign error of the table (e.g. the e^{−iωt} convention of another program
+ * read as WAMIT's), not the isolated negative values a BEM solver gives near irregular frequencies (the state-space
+ * fit takes those as zero, see fit.ts; `CumminsModel` warns about them).
+ */
+function checkDampingSign(db: HydroDatabase, damping: Float64Array[], d: number): void {
+  const n = db.dofCount;
+  let positive = 0;
+  let negative = 0;
+  let below = 0;
+  let nonzero = 0;
+  for (const matrix of damping) {
+    const value = matrix[d * n + d]!;
+    positive = Math.max(positive, value);
+    negative = Math.max(negative, -value);
+    if (value < 0) below++;
+    if (value !== 0) nonzero++;
+  }
+  if (2 * below > nonzero && negative > positive) {
+    throw new VesselHydroError('cummins.negative-damping', `CumminsModel: the radiation damping of ${dofLabel(d, n)} is negative at ${below} of the database's ${damping.length} periods (down to ${(-negative).toExponential(3)}, at most ${positive.toExponential(3)} above zero); radiation damping is not negative over the band: check the sign convention of the file (WAMIT e^{+iωt}, CONVENTIONS.md).`, { field: `database.damping[${d}][${d}]` });
+  }
 }
 
 /** Throws when the diagonal damping of DOF `d` peaks at either end of the table (the band misses its peak). */
