@@ -445,6 +445,7 @@ export { type CsvCell, type MeasurementCsvOptions, readMeasurementCsv } from './
 export { TwinError } from './twin/errors.js';
 export {
   type DirectionalEstimate,
+  type DroppedChannel,
   estimateSeaState,
   type MotionRecord,
   type SeaStateDiagnostics,

@@ -78,12 +78,13 @@ describe('standard errors', () => {
   const seeds = Array.from({ length: 16 }, (_, i) => 11 * (i + 1));
   const FACTOR = 1.6;
   const COMPONENTS = 6000;
-  type Name = 'hs' | 'tp' | 'heading';
+  type Name = 'hs' | 'tp' | 'heading' | 'gamma';
   type Ratios = Record<Name, { ratio: number; scatter: number; reported: number }>;
   /** Scatter of the estimates over the seeds / mean reported σ, for one sea [Hs m, Tp s, heading °, s]. */
-  const scatterRatios = ([hs, tp, hdg, s]: readonly [number, number, number, number]): Ratios => {
-    const values = { hs: [] as number[], tp: [] as number[], heading: [] as number[] };
-    const reported = { hs: 0, tp: 0, heading: 0 };
+  const scatterRatios = ([hs, tp, hdg, s]: readonly [number, number, number, number]): Ratios & { gammaMean: number; smallestTpError: number } => {
+    const values = { hs: [] as number[], tp: [] as number[], heading: [] as number[], gamma: [] as number[] };
+    const reported = { hs: 0, tp: 0, heading: 0, gamma: 0 };
+    let smallestTpError = Infinity;
     for (const seed of seeds) {
       const record = synthesizeMeasurements(table, { hs, tp, heading: hdg * DEG, spreading: s, seed, components: COMPONENTS });
       const { heave, roll, pitch } = record.channels;
@@ -91,16 +92,19 @@ describe('standard errors', () => {
       values.hs.push(e.hs);
       values.tp.push(e.tp);
       values.heading.push(e.heading);
-      for (const k of ['hs', 'tp', 'heading'] as const) reported[k] += e.uncertainty[k] / seeds.length;
+      values.gamma.push(e.gamma);
+      smallestTpError = Math.min(smallestTpError, e.uncertainty.tp);
+      for (const k of ['hs', 'tp', 'heading', 'gamma'] as const) reported[k] += e.uncertainty[k] / seeds.length;
     }
     const scatter = (x: number[]): number => {
       const m = x.reduce((a, b) => a + b, 0) / x.length;
       return Math.sqrt(x.reduce((a, b) => a + (b - m) ** 2, 0) / (x.length - 1));
     };
     const entry = (k: Name) => ({ ratio: scatter(values[k]) / reported[k], scatter: scatter(values[k]), reported: reported[k] });
-    const ratios = { hs: entry('hs'), tp: entry('tp'), heading: entry('heading') };
-    report(`Hs ${hs} m, Tp ${tp} s, β ${hdg}°, s ${s}: scatter / reported σ over ${seeds.length} seeds: Hs ${ratios.hs.ratio.toFixed(2)}, Tp ${ratios.tp.ratio.toFixed(2)}, β₀ ${ratios.heading.ratio.toFixed(2)}`);
-    return ratios;
+    const ratios = { hs: entry('hs'), tp: entry('tp'), heading: entry('heading'), gamma: entry('gamma') };
+    const gammaMean = values.gamma.reduce((a, b) => a + b, 0) / seeds.length;
+    report(`Hs ${hs} m, Tp ${tp} s, β ${hdg}°, s ${s}: scatter / reported σ over ${seeds.length} seeds: Hs ${ratios.hs.ratio.toFixed(2)}, Tp ${ratios.tp.ratio.toFixed(2)}, β₀ ${ratios.heading.ratio.toFixed(2)}, γ ${ratios.gamma.ratio.toFixed(2)} (mean γ ${gammaMean.toFixed(2)} ± ${ratios.gamma.reported.toFixed(2)} for 3.3)`);
+    return { ...ratios, gammaMean, smallestTpError };
   };
   const within = (ratios: Ratios, name: Name): void => {
     const { ratio, scatter, reported } = ratios[name];
@@ -114,11 +118,17 @@ describe('standard errors', () => {
     [2, 8, 60, 10],
   ];
   for (const sea of SEAS) {
-    it(`Hs ${sea[0]} m, Tp ${sea[1]} s, β ${sea[2]}°, s ${sea[3]}: the reported σ(Hs), σ(Tp) and σ(β₀) match the scatter of the estimates over 16 independent seas within a factor 1.6`, () => {
+    it(`Hs ${sea[0]} m, Tp ${sea[1]} s, β ${sea[2]}°, s ${sea[3]}: the reported σ(Hs), σ(Tp), σ(β₀) and σ(γ) match the scatter of the estimates over 16 independent seas within a factor 1.6; γ = 3.3 is recovered within 3 σ of the mean; σ(Tp) is not 0.0`, () => {
       const ratios = scatterRatios(sea);
       within(ratios, 'hs');
       within(ratios, 'tp');
       within(ratios, 'heading');
+      // Issue 25: γ 5.0 ± 0.5 was shown for a γ = 3.3 recording. The mean of 16 estimates scatters by σ(γ)/4 about
+      // the truth when the estimate is unbiased and σ(γ) right (the γ prior pulls towards 3.3, the truth here, so
+      // this bounds the bias of the fit, not of the prior); σ(Tp) of a 20-minute record is over 0.05 s, not "± 0.0".
+      within(ratios, 'gamma');
+      expect(Math.abs(ratios.gammaMean - 3.3)).toBeLessThan((3 * ratios.gamma.reported) / Math.sqrt(seeds.length));
+      expect(ratios.smallestTpError).toBeGreaterThan(0.05);
     }, 300_000);
   }
 });
@@ -159,8 +169,8 @@ describe('bad input', () => {
     expect(refusal({ time, channels: {} })).toEqual(['twin.no-channels', 'estimateSeaState: the record has no channels; give at least one of surge, sway, heave, roll, pitch, yaw (m, rad).']);
     expect(refusal({ time, channels: { heel: wave } as never })).toEqual(['twin.unknown-channel', "estimateSeaState: unknown channel 'heel'; the channels are surge, sway, heave, roll, pitch, yaw (m, rad)."]);
   });
-  it('a channel that does not vary in the band (a dead sensor)', () => {
-    expect(refusal({ time, channels: { heave: wave, roll: time.map(() => 0) } })).toEqual(['twin.flat-channel', 'estimateSeaState: channel roll does not vary in the wave band (its spectrum is zero up to 3.49 rad/s encounter frequency); drop the channel or check its sensor.']);
+  it('a record whose only channel does not vary in the band (a linear drift, which the detrend removes): twin.no-usable-channel', () => {
+    expect(refusal({ time, channels: { heave: time.map((t) => 0.01 * t) } })).toEqual(['twin.no-usable-channel', 'estimateSeaState: no channel can be used: channel heave does not vary in the wave band (its spectrum is zero, to round-off of its values, up to 3.49 rad/s encounter frequency). Check the sensors or give other channels.']);
   });
   it('a transfer table without the needed DOF, a body it does not have', () => {
     const e = thrown(() => estimateSeaState({ time, channels: { heave: wave, yaw: wave } }, table), TwinError);

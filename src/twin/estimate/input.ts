@@ -28,6 +28,18 @@ export interface EstimateSettings extends ShapeBounds {
   omegaMax: number;
 }
 
+/** Largest |speed| {@link estimateSeaState} accepts [m/s] (the encounter-frequency map of the fit grows with it). */
+export const MAX_SPEED = 50;
+
+/** A bounds option [lo, hi] with finite lo < hi (lo > `floor`, or ≥ 1 for γ), or its default. */
+function checkedRange(range: readonly [number, number] | undefined, fallback: readonly [number, number], floor: number, field: string, unit: string): readonly [number, number] {
+  if (range === undefined) return fallback;
+  const [lo, hi] = Array.isArray(range) ? range : [NaN, NaN];
+  const low = floor === 1 ? lo! >= 1 : lo! > floor;
+  if (!(low && hi! > lo! && Number.isFinite(hi!))) throw new TwinError('invalid-option', `${WHERE}: ${field} must be [min, max] with ${floor === 1 ? '1 ≤' : `${floor} <`} min < max, finite${unit === '-' ? '' : ` (${unit})`}, got ${JSON.stringify(range)}.`, field);
+  return [lo!, hi!];
+}
+
 /** Checks the sample times: finite, ascending, evenly spaced, long enough; returns the mean step Δt [s]. */
 function checkTimes(time: ArrayLike<number>, options: SeaStateEstimateOptions): number {
   const n = time.length;
@@ -39,6 +51,7 @@ function checkTimes(time: ArrayLike<number>, options: SeaStateEstimateOptions): 
     if (Math.abs(step - dt) > 0.01 * dt) throw new TwinError('uneven-time', `${WHERE}: the time step between samples ${i - 1} and ${i} is ${step} s but the mean step is ${dt.toPrecision(6)} s; the spectral analysis needs evenly spaced samples (resample or split the record at the gap).`, `time[${i}]`);
   }
   const minimum = options.minimumDuration ?? 300;
+  if (!(minimum >= 0) || !Number.isFinite(minimum)) throw new TwinError('invalid-option', `${WHERE}: minimumDuration must be a finite number of seconds ≥ 0, got ${minimum}.`, 'minimumDuration');
   const span = n > 1 ? time[n - 1]! - time[0]! : 0;
   if (!(span >= minimum) || n < 64) throw new TwinError('window-too-short', `${WHERE}: the record spans ${span} s (${n} samples); at least ${minimum} s and 64 samples are needed for a spectral estimate (options.minimumDuration).`, 'time');
   return dt;
@@ -87,11 +100,17 @@ export function checkRecord(record: MotionRecord, transfer: RaoTable, options: S
 /**
  * The options with their defaults; waves shorter than the table's shortest period are taken to cause no response
  * (the band is cut there, not extrapolated).
- * @throws TwinError `twin.invalid-option` for a non-finite speed or a band outside (0, the table's highest frequency)
+ * @throws TwinError `twin.invalid-option` for a speed that is not finite or beyond ±{@link MAX_SPEED} m/s, a band outside
+ *   (0, the table's highest frequency), a bad encounterMax, γ prior or bounds range
  */
 export function checkSettings(transfer: RaoTable, options: SeaStateEstimateOptions): EstimateSettings {
   const speed = options.speed ?? 0;
   if (!Number.isFinite(speed)) throw new TwinError('invalid-option', `${WHERE}: speed must be finite in m/s, got ${speed}.`, 'speed');
+  if (Math.abs(speed) > MAX_SPEED) throw new TwinError('invalid-option', `${WHERE}: speed ${speed} m/s is beyond ±${MAX_SPEED} m/s (97 knots, faster than any ship whose motions RAOs describe); give the speed in m/s.`, 'speed');
+  const encounterMax = options.encounterMax ?? 3.5;
+  if (!(encounterMax > 0) || !Number.isFinite(encounterMax)) throw new TwinError('invalid-option', `${WHERE}: encounterMax must be a positive frequency in rad/s, got ${encounterMax}.`, 'encounterMax');
+  const prior = options.gammaPrior;
+  if (prior && !(prior.mean >= 1 && Number.isFinite(prior.mean) && prior.sigmaLn > 0 && Number.isFinite(prior.sigmaLn))) throw new TwinError('invalid-option', `${WHERE}: gammaPrior must be { mean ≥ 1, sigmaLn > 0 } (finite) or null, got { mean: ${prior.mean}, sigmaLn: ${prior.sigmaLn} }.`, 'gammaPrior');
   const [omegaMin, omegaWanted] = options.omegaRange ?? [0.2, 2.5];
   const omegaTop = (2 * Math.PI) / transfer.periods[0]!;
   const omegaMax = Math.min(omegaWanted, omegaTop);
@@ -101,9 +120,9 @@ export function checkSettings(transfer: RaoTable, options: SeaStateEstimateOptio
     environment: options.environment ?? defaultEnvironment,
     omegaMin,
     omegaMax,
-    tpRange: options.tpRange ?? [3, 25],
-    gammaRange: options.gammaRange ?? [1, 7],
-    spreadingRange: options.spreadingRange ?? [0.5, 40],
+    tpRange: checkedRange(options.tpRange, [3, 25], 0, 'tpRange', 's'),
+    gammaRange: checkedRange(options.gammaRange, [1, 7], 1, 'gammaRange', '-'),
+    spreadingRange: checkedRange(options.spreadingRange, [0.5, 40], 0, 'spreadingRange', '-'),
     gammaPrior: options.gammaPrior === undefined ? { mean: 3.3, sigmaLn: 0.3 } : options.gammaPrior,
   };
 }
