@@ -76,24 +76,24 @@ export class PiecewiseLinearLaw {
  * Bounds of every hawser and fender law (tables and linear laws alike), so that a law's value stays a finite number
  * for any finite stretch a run can reach: loads (table ordinates, pretension) at most 10¹² N and stiffnesses (the
  * linear law's k, every table segment's slope) at most 10¹² N/m — six orders of magnitude above the largest mooring
- * ropes and fenders (MBL and rated reactions of 10⁷ N, stiffnesses of 10⁷ N/m). A near-vertical table segment
+ * ropes and fenders (MBL and rated reactions of 10⁷ N, stiffnesses of 10⁷ N/m) — and free lengths at most 10⁵ m. A near-vertical table segment
  * (two abscissae one rounding step apart) exceeds the slope bound and is refused instead of giving NaN at its knot
  * (docs/COUPLINGS.md).
  * @internal
  */
-export const LINK_LAW_LIMITS: { readonly load: number; readonly stiffness: number } = Object.freeze({ load: 1e12, stiffness: 1e12 });
+export const LINK_LAW_LIMITS: { readonly load: number; readonly stiffness: number; readonly length: number } = Object.freeze({ load: 1e12, stiffness: 1e12, length: 1e5 });
 
 /**
  * The one check of a link's scalar options (used by {@link Hawser}, {@link Fender}, `hawserStiffness` and the
- * tables): `value` must be a finite number ≥ 0 and, for a load [N] or a stiffness [N/m], at most its
- * {@link LINK_LAW_LIMITS} bound; a length [m] only finite and ≥ 0.
+ * tables): `value` must be a finite number ≥ 0 and at most its {@link LINK_LAW_LIMITS} bound (load [N], stiffness
+ * [N/m] or length [m]).
  * @throws MooringError `mooring.invalid-input` with `field` = `name`
  * @internal
  */
 export function checkedLinkValue(value: unknown, kind: 'load' | 'stiffness' | 'length', name: string, owner: string): number {
   const unit = kind === 'load' ? 'N' : kind === 'stiffness' ? 'N/m' : 'm';
   const what = kind === 'load' ? 'tension' : kind === 'stiffness' ? 'axial stiffness' : 'length';
-  const limit = kind === 'length' ? Infinity : LINK_LAW_LIMITS[kind];
+  const limit = LINK_LAW_LIMITS[kind];
   const v = typeof value === 'number' ? value : NaN;
   if (!(v >= 0) || !Number.isFinite(v)) throw new MooringError('mooring.invalid-input', `${owner} ${name} must be a finite ${what} ≥ 0 ${unit}, got ${typeof value === 'number' ? fmt(value) : String(value)}.`, { field: name });
   if (v > limit) throw new MooringError('mooring.invalid-input', `${owner} ${name} ${v.toExponential(3)} ${unit} is above the bound of ${limit.toExponential(0)} ${unit} (the bound of every link law, docs/COUPLINGS.md); check the units.`, { field: name });

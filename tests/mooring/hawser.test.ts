@@ -192,11 +192,12 @@ describe('hostile hawser and fender input is refused, not turned into NaN, 0 or 
       expect([hawser.code, hawser.field]).toEqual(['mooring.invalid-input', 'freeLength']);
     }
   });
-  it('stiffness and loads above the 1e12 bound of docs/COUPLINGS.md and non-finite reference poses are refused with their field', () => {
+  it('stiffness and loads above the 1e12 bound, a free length above 1e5 m (a fender force of Infinity) and non-finite reference poses are refused with their field', () => {
     expect(thrown(() => new Hawser({ ...earth, stiffness: 1e300 }), MooringError).field).toBe('stiffness');
     expect(thrown(() => hawserStiffness({ pointA, pointB, originA, originB, stiffness: 1e13 }), MooringError).field).toBe('stiffness');
     expect(thrown(() => new Hawser({ ...earth, stiffness: 1e5, pretension: 1e13 }), MooringError).field).toBe('pretension');
     expect(thrown(() => new Fender({ ...earth, loadDeflection: { deflection: [0, 1], load: [0, 1e13] } }), MooringError).field).toBe('loadDeflection.load[1]');
     expect(thrown(() => new Hawser({ ...earth, stiffness: 1e5, referencePoses: [0, NaN, 0, 0, 0, 0] }), MooringError).field).toBe('referencePoses[1]');
+    expect(thrown(() => new Fender({ ...earth, stiffness: 1e5, freeLength: 1.7976931348623157e308 }), MooringError).message).toBe('fender freeLength 1.798e+308 m is above the bound of 1e+5 m (the bound of every link law, docs/COUPLINGS.md); check the units.');
   });
 });
