@@ -71,6 +71,23 @@ describe('zero damping is handled exactly: no memory, no fit', () => {
   }
 });
 
+describe('one DOF without damping (the others with)', () => {
+  for (const form of ['entrywise', 'matrix'] as const) {
+    it(`${form} fit: finite, and the undamped DOF (yaw) moves as x = v₀/ω sin ωt`, () => {
+      const data = smallDatabaseData();
+      for (const b of data.damping) b[35] = 0;
+      for (const a of data.addedMass) a[35] = data.infinity[35]!;
+      const db = smallDatabase(data);
+      const model = new CumminsModel({ database: db, mass: data.mass, radiation: fitRadiationStateSpace(db, { form }) });
+      model.setState({ pose: [0, 0, 0, 0, 0, 0], velocity: [0.1, 0, 0.5, 0.02, 0.01, 0.01] });
+      model.advance(20);
+      expect(Array.from(model.pose).every(Number.isFinite)).toBe(true);
+      const omega = Math.sqrt(data.restoring[35]! / (data.mass[5]![5]! + data.infinity[35]!));
+      expect(Math.abs(model.pose[5]! - (0.01 / omega) * Math.sin(omega * 20))).toBeLessThan(1e-8);
+    });
+  }
+});
+
 describe('negative diagonal damping', () => {
   it('negated at every period: cummins.negative-damping for both memories and the public fits (it was accepted and the decay gained energy)', () => {
     const data = smallDatabaseData();
