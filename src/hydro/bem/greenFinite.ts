@@ -26,6 +26,7 @@
  */
 import type { DeepGreenTable, DeepGreenValues } from './greenDeep.js';
 import { GAUSS_LEGENDRE_8_NODES, GAUSS_LEGENDRE_8_WEIGHTS } from '../../math/gaussLegendre.js';
+import { DEEP_KH } from './deepWater.js';
 import { besselAll, besselJ, EULER, type BesselValues } from './special.js';
 
 /** Correction E and its derivatives with respect to R and the field point's z. */
@@ -121,8 +122,10 @@ export class FiniteDepthGreen {
       this.cn[n - 1] = (4 * k) / (k * h + Math.sin(k * h) * Math.cos(k * h));
     }
     this.s = Math.min(h, 10 / k0);
-    // quadrature nodes on [0, 36/s], pieces of 1.5/h
-    const top = 36 / this.s;
+    // quadrature nodes on [0, 36/s], pieces of 1.5/h. Once k₀h ≥ 19 (e^{−2k₀h} below round-off: k₀ = K and a₀ is
+    // its deep-water value) g beyond μ = 40/h is round-off (its seabed terms are below e^{−μh}, the two pole terms
+    // cancel), so the nodes stop there: at most 27 pieces however large k₀h is.
+    const top = k0 * h >= DEEP_KH ? Math.min(36 / this.s, 40 / h) : 36 / this.s;
     const pieces = Math.max(8, Math.ceil((top * h) / 1.5));
     this.mu = new Float64Array(8 * pieces);
     this.wmu = new Float64Array(8 * pieces);
@@ -135,10 +138,15 @@ export class FiniteDepthGreen {
     }
   }
 
-  /** a₀ (residue of f at k₀) for field and source depths z, ζ ≤ 0. */
+  /**
+   * a₀ (residue of f at k₀) for field and source depths z, ζ ≤ 0, in the form that does not overflow at large k₀h
+   * (cosh k₀(z+h) alone overflows beyond k₀h ≈ 710): 2k₀ e^{k₀(z+ζ)} (1 + e^{−2k₀(z+h)})(1 + e^{−2k₀(ζ+h)}) /
+   * (1 − e^{−4k₀h} + 4k₀h e^{−2k₀h}).
+   */
   private residue(z: number, zeta: number): number {
     const k = this.k0, h = this.depth;
-    return (2 * k * Math.cosh(k * (z + h)) * Math.cosh(k * (zeta + h))) / (Math.sinh(k * h) * Math.cosh(k * h) + k * h);
+    const den = -Math.expm1(-4 * k * h) + 4 * k * h * Math.exp(-2 * k * h);
+    return (2 * k * Math.exp(k * (z + zeta)) * (1 + Math.exp(-2 * k * (z + h))) * (1 + Math.exp(-2 * k * (zeta + h)))) / den;
   }
 
   /** The correction E at horizontal distance R ≥ 0, field depth z and source depth ζ (both in [−h, 0]) into `out`. */
@@ -211,13 +219,13 @@ export class FiniteDepthGreen {
     const K = this.K, k0 = this.k0, h = this.depth;
     const a = z + h, bb = zeta + h;
     const b = this.b;
-    const c0 = k0 / (k0 * h + Math.sinh(k0 * h) * Math.cosh(k0 * h));
-    const chA = Math.cosh(k0 * a), chB = Math.cosh(k0 * bb);
+    // 2π C₀ cosh k₀a cosh k₀b = π a₀ (no overflow at large k₀h)
+    const a0 = this.residue(z, zeta);
     besselAll(k0 * R, b);
-    const amp = 2 * Math.PI * c0 * chA * chB;
+    const amp = Math.PI * a0;
     let re = -amp * b.y0;
     let reR = amp * k0 * b.y1;
-    let reZ = -2 * Math.PI * c0 * k0 * Math.sinh(k0 * a) * chB * b.y0;
+    let reZ = -amp * k0 * Math.tanh(k0 * a) * b.y0;
     for (let n = 0; n < this.kn.length; n++) {
       const k = this.kn[n]!;
       const x = k * R;
@@ -243,7 +251,7 @@ export class FiniteDepthGreen {
     out.re = re;
     out.reR = reR;
     out.reZ = reZ;
-    this.imaginary(R, z, zeta, this.residue(z, zeta), out);
+    this.imaginary(R, z, zeta, a0, out);
   }
 
   /** The integral form at any R (for tests of the two forms against each other). */

@@ -3,9 +3,9 @@
  * removal), lid normals turned down, and the generalized normals of the 6N rigid-body modes on the hull panels.
  * @internal
  */
-import { VesselHydroError } from '../../errors.js';
 import type { PanelMesh } from '../mesh/panelMesh.js';
-import { waterplaneLid } from '../mesh/lid.js';
+import type { WarningHandler } from '../../warnings.js';
+import { bodyLids, loweredLidHeight } from './lids.js';
 import { panelSet, type PanelSet } from './rankine.js';
 import { mirrorPairs } from './symmetry.js';
 
@@ -14,6 +14,7 @@ export interface BemPanelsBody {
   readonly mesh: PanelMesh;
   readonly rotationCenter: readonly number[];
   readonly lid?: PanelMesh;
+  readonly name?: string;
 }
 
 /** The panels of a run: hulls first (body by body), then the lids. */
@@ -25,14 +26,20 @@ export interface BemPanels {
   readonly bodyOf: Int32Array;
 }
 
-/** The panel set of `bodies`, with their lids when `irregularFrequencyRemoval` (lid normals down, lids on z = 0 lowered). */
-export function bemPanels(bodies: readonly BemPanelsBody[], irregularFrequencyRemoval: boolean): BemPanels {
+/**
+ * The panel set of `bodies`, with their lids when `irregularFrequencyRemoval` (lids.ts: lid normals down, lids on
+ * z = 0 lowered, lids outside their body dropped with a warning to `onWarning`).
+ */
+export function bemPanels(bodies: readonly BemPanelsBody[], irregularFrequencyRemoval: boolean, onWarning?: WarningHandler): BemPanels {
   const hulls = bodies.map((b) => b.mesh);
-  const lids = irregularFrequencyRemoval ? lidsOf(bodies) : [];
-  const set = panelSet([...hulls, ...lids]);
+  const lids = irregularFrequencyRemoval ? bodyLids(bodies, onWarning) : [];
+  const set = panelSet([...hulls, ...lids.map((l) => l.mesh)]);
   let hullCount = 0;
   for (const h of hulls) hullCount += h.panelCount;
-  orientLidDown(set, hullCount);
+  const maxLowering = new Float64Array(set.count - hullCount);
+  let q = 0;
+  for (const lid of lids) maxLowering.fill(lid.maxLowering, q, (q += lid.mesh.panelCount));
+  orientLidDown(set, hullCount, maxLowering);
   const bodyOf = new Int32Array(hullCount);
   let p = 0;
   bodies.forEach((b, ib) => {
@@ -74,41 +81,16 @@ export function usesMirrorSymmetry(bodies: readonly BemPanelsBody[], irregularFr
 }
 
 /**
- * The default interior lid of a body: the mesh module's {@link waterplaneLid} with cells of the hull's mean panel
- * size, 1 % of that below z = 0; none for a body that does not pierce the free surface.
- */
-function defaultLid(mesh: PanelMesh): PanelMesh | null {
-  let area = 0;
-  for (let p = 0; p < mesh.panelCount; p++) area += mesh.areas[p]!;
-  const size = Math.sqrt(area / Math.max(1, mesh.panelCount));
-  try {
-    return waterplaneLid(mesh, { panelSize: size, z: -0.01 * size });
-  } catch (error) {
-    if (error instanceof VesselHydroError && error.code === 'mesh.no-waterline') return null;
-    throw error;
-  }
-}
-
-/** The lid of each body that has one: its own `lid`, else its mesh's, else {@link defaultLid}. */
-function lidsOf(bodies: readonly BemPanelsBody[]): PanelMesh[] {
-  const lids: PanelMesh[] = [];
-  for (const b of bodies) {
-    const lid = b.lid ?? b.mesh.lid ?? defaultLid(b.mesh);
-    if (lid && lid.panelCount > 0) lids.push(lid);
-  }
-  return lids;
-}
-
-/**
  * Lid normals point down, into the body's interior (the side where the extended boundary condition ∂φ/∂n = 0 is
  * imposed, as Capytaine's lid_mesh); corners are reversed with the normal so they stay counter-clockwise about it.
- * A lid panel on z = 0 is lowered by 1 % of its radius (its source would otherwise sit on its own image).
+ * A lid panel on z = 0 is lowered by 1 % of its radius (its source would otherwise sit on its own image), at most
+ * by `maxLowering` (per lid panel, lids.ts: a tenth of the body's draft).
  */
-function orientLidDown(set: PanelSet, hullCount: number): void {
+function orientLidDown(set: PanelSet, hullCount: number, maxLowering: Float64Array): void {
   for (let p = hullCount; p < set.count; p++) {
-    // a lid exactly on z = 0 (e.g. read from a .gdf) would put each source on its own image: lower it by 1 % of its size
-    if (set.centroids[3 * p + 2]! > -1e-3 * set.radii[p]!) {
-      const shift = -0.01 * set.radii[p]! - set.centroids[3 * p + 2]!;
+    const z = loweredLidHeight(set.centroids[3 * p + 2]!, set.radii[p]!, maxLowering[p - hullCount]!);
+    if (z !== set.centroids[3 * p + 2]!) {
+      const shift = z - set.centroids[3 * p + 2]!;
       set.centroids[3 * p + 2] = set.centroids[3 * p + 2]! + shift;
       for (let v = 0; v < 4; v++) set.corners[12 * p + 3 * v + 2] = set.corners[12 * p + 3 * v + 2]! + shift;
     }

@@ -16,8 +16,12 @@ import { restoringMatrix } from '../mesh/hydrostatics.js';
 import { bemWave, incidentWaveInto, modeIntegralsInto, radiationRhsInto, type BemWave, type IncidentWave } from './assembly.js';
 import { farFieldDrift } from './drift.js';
 import { InfluenceSystem } from './influenceSystem.js';
+import { bodiesExtent, solverDepth } from './deepWater.js';
+import { checkPeriod, dampingScales, warnCoarseMesh, warnSeabedClearance } from './diagnostics.js';
 import { bemPanels, rigidModes, type BemPanels } from './panels.js';
+import type { PanelSet } from './rankine.js';
 import { sortedDistinct, validateBemInput } from './validate.js';
+import { ignoreWarnings, type WarningHandler } from '../../warnings.js';
 
 /** One body of a {@link solveBem} run. */
 export interface BemBody {
@@ -64,6 +68,12 @@ export interface BemOptions {
   meanDrift?: boolean;
   /** Called after setup and after each period with (done, total) steps. */
   onProgress?: (done: number, total: number) => void;
+  /**
+   * Receives the solver's warnings (docs/BEM.md, "Warnings and errors"): `bem.coarse-mesh` (panels longer than λ/6
+   * at the shortest period), `bem.negative-damping` (naming body, DOF and period), `bem.seabed-clearance` (keel
+   * closer to the seabed than its panel size), `bem.lid-dropped` (an interior lid outside its body). Default: ignored.
+   */
+  onWarning?: WarningHandler;
 }
 
 /**
@@ -79,15 +89,22 @@ export interface BemOptions {
 export function solveBem(bodies: readonly BemBody[], options: BemOptions): HydroDatabase {
   const rho = options.rho ?? 1025;
   const g = options.g ?? 9.81;
-  const depth = options.depth ?? Infinity;
-  validateBemInput(bodies, options, depth);
+  const waterDepth = options.depth ?? Infinity;
+  validateBemInput(bodies, options, waterDepth);
   const periods = sortedDistinct(options.periods, 'bem.invalid-period', 'period', 's', 'periods');
+  // deep water for the panel method: the deep-water Green function (deepWater.ts)
+  const depth = solverDepth(waterDepth, periods[periods.length - 1]!, g, bodiesExtent(bodies.map((b) => b.mesh)));
   const headings = sortedDistinct(options.headings, 'bem.invalid-heading', 'heading', 'rad', 'headings');
   const nDof = 6 * bodies.length;
   const nP = periods.length;
   const nH = headings.length;
   const total = nP + 1;
-  const solver = new PeriodSolver(bodies, headings, { depth, rho, irregularFrequencyRemoval: options.irregularFrequencyRemoval !== false, keepSources: options.meanDrift === true });
+  const onWarning = options.onWarning ?? ignoreWarnings;
+  const names = bodies.map((b, ib) => b.name ?? `body ${ib + 1}`);
+  bodies.forEach((b, ib) => warnSeabedClearance(b.mesh, names[ib]!, depth, onWarning));
+  const solver = new PeriodSolver(bodies, headings, { depth, rho, irregularFrequencyRemoval: options.irregularFrequencyRemoval !== false, keepSources: options.meanDrift === true, onWarning });
+  warnCoarseMesh(solver.panelSet, periods, depth, g, onWarning);
+  const scales = dampingScales(bodies.map((b) => b.mesh), rho);
   options.onProgress?.(1, total);
 
   const restoring = restoringOf(bodies, rho, g);
@@ -104,6 +121,7 @@ export function solveBem(bodies: readonly BemBody[], options: BemOptions): Hydro
     damping.push(b);
     const periodExcitation = excitation.subarray(ip * nH * nDof * 2, (ip + 1) * nH * nDof * 2);
     solver.diffraction(wave, periodExcitation);
+    checkPeriod(periods[ip]!, a, b, periodExcitation, scales, names, onWarning);
     if (drift && mass && nH > 0) {
       const period = new HydroDatabase({ periods: periods.subarray(ip, ip + 1), headings, dofCount: nDof, addedMass: [a], damping: [b], excitation: periodExcitation, restoring });
       solver.meanDrift(wave, solveRaos(period, { mass }), g, drift.subarray(ip * nH * nDof, (ip + 1) * nH * nDof));
@@ -164,8 +182,8 @@ class PeriodSolver {
   private readonly diffractionSources: Float64Array | null;
   private readonly totalSources: Float64Array | null;
 
-  constructor(bodies: readonly BemBody[], headings: Float64Array, options: { depth: number; rho: number; irregularFrequencyRemoval: boolean; keepSources: boolean }) {
-    this.panels = bemPanels(bodies, options.irregularFrequencyRemoval);
+  constructor(bodies: readonly BemBody[], headings: Float64Array, options: { depth: number; rho: number; irregularFrequencyRemoval: boolean; keepSources: boolean; onWarning: WarningHandler }) {
+    this.panels = bemPanels(bodies, options.irregularFrequencyRemoval, options.onWarning);
     const n = this.panels.set.count;
     const hullCount = this.panels.hullCount;
     this.system = new InfluenceSystem(this.panels.set, hullCount, options.depth);
@@ -180,6 +198,11 @@ class PeriodSolver {
     this.radiationSources = options.keepSources ? new Float64Array(this.nDof * 2 * n) : null;
     this.diffractionSources = options.keepSources ? new Float64Array(headings.length * 2 * n) : null;
     this.totalSources = options.keepSources ? new Float64Array(2 * n) : null;
+  }
+
+  /** The hull and lid panels of the run. */
+  get panelSet(): PanelSet {
+    return this.panels.set;
   }
 
   /** Assembles and factors the influence system for `wave`. */

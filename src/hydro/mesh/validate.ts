@@ -242,8 +242,9 @@ function boundingBox(mesh: PanelMesh): number[] {
  * Winding number of point (px, py, pz) (below z = 0) about the volume of `mesh` closed by the waterplane: the solid
  * angles of its triangles and of their mirror images in z = 0 (reversed), over 4π (1 inside, 0 outside, ½ on the
  * surface). Van Oosterom & Strackee (1983) solid angle of a triangle.
+ * @internal
  */
-function windingNumber(mesh: PanelMesh, px: number, py: number, pz: number): number {
+export function windingNumber(mesh: PanelMesh, px: number, py: number, pz: number): number {
   const v = mesh.vertices;
   let total = 0;
   const tri = (i: number, j: number, k: number, mirror: number): number => {
@@ -265,8 +266,8 @@ function windingNumber(mesh: PanelMesh, px: number, py: number, pz: number): num
 
 /**
  * Whether two wetted-surface meshes (earth frame) overlap: their bounding boxes intersect and a panel centroid or
- * vertex of one lies strictly inside the volume of the other (closed by the waterplane). Bodies that only touch
- * (a shared face) do not overlap.
+ * vertex of one, or a point just inside it behind one of its panels, lies strictly inside the volume of the other
+ * (closed by the waterplane): a body given twice overlaps itself. Bodies that only touch (a shared face) do not overlap.
  */
 export function meshBodiesOverlap(a: PanelMesh, b: PanelMesh): boolean {
   return overlapWitness(a, b) !== null;
@@ -282,6 +283,11 @@ function overlapWitness(a: PanelMesh, b: PanelMesh): { inner: 'a' | 'b'; point: 
     const points: number[][] = [];
     for (let p = 0; p < inner.panelCount; p++) points.push([inner.centroids[3 * p]!, inner.centroids[3 * p + 1]!, inner.centroids[3 * p + 2]!]);
     for (let k = 0; k < inner.vertexCount; k++) points.push([inner.vertices[3 * k]!, inner.vertices[3 * k + 1]!, inner.vertices[3 * k + 2]!]);
+    // just inside `inner` behind each panel (normals point into the fluid): inside `outer` too when the two share surface (a body given twice)
+    for (let p = 0; p < inner.panelCount; p++) {
+      const step = 1e-3 * Math.sqrt(inner.areas[p]!);
+      points.push([0, 1, 2].map((c) => inner.centroids[3 * p + c]! - step * inner.normals[3 * p + c]!));
+    }
     for (const [x, y, z] of points) {
       if (x! <= box[0]! || x! >= box[3]! || y! <= box[1]! || y! >= box[4]! || z! <= box[2]! || !(z! < 0)) continue;
       if (windingNumber(outer, x!, y!, z!) > 0.75) return [x!, y!, z!];
