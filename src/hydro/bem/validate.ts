@@ -12,8 +12,7 @@ export function validateBemInput(bodies: readonly BemBody[], options: BemOptions
   validateOptions(options, depth);
   if (options.meanDrift) {
     bodies.forEach((body, ib) => {
-      const m = body.massMatrix;
-      if (!m || m.length !== 6 || m.some((row: readonly number[]) => row.length !== 6 || !row.every(Number.isFinite))) throw new VesselHydroError('bem.invalid-input', `solveBem: meanDrift needs the free-floating motions, so bodies[${ib}].massMatrix must be a 6×6 matrix of finite numbers (kg, kg·m, kg·m² about the rotation centre).`, { field: `bodies[${ib}].massMatrix` });
+      if (!isMatrix6(body?.massMatrix)) throw new VesselHydroError('bem.invalid-input', `solveBem: meanDrift needs the free-floating motions, so bodies[${ib}].massMatrix must be a 6×6 matrix of finite numbers (kg, kg·m, kg·m² about the rotation centre).`, { field: `bodies[${ib}].massMatrix` });
     });
   }
   bodies.forEach((body, ib) => validateBody(body, ib, depth));
@@ -26,9 +25,14 @@ export function validateBemInput(bodies: readonly BemBody[], options: BemOptions
   });
   for (let a = 0; a < bodies.length; a++) {
     for (let b = a + 1; b < bodies.length; b++) {
-      if (meshBodiesOverlap(bodies[a]!.mesh, bodies[b]!.mesh)) throw new VesselHydroError('bem.overlapping-bodies', `solveBem: bodies ${a} (${bodies[a]!.mesh.name ?? 'unnamed'}) and ${b} (${bodies[b]!.mesh.name ?? 'unnamed'}) overlap (a panel centre of one lies inside the other); move them apart.`, { field: 'bodies' });
+      if (meshBodiesOverlap(bodies[a]!.mesh, bodies[b]!.mesh)) throw new VesselHydroError('bem.overlapping-bodies', `solveBem: bodies ${a} (${bodies[a]!.mesh.name ?? 'unnamed'}) and ${b} (${bodies[b]!.mesh.name ?? 'unnamed'}) overlap (a point of one lies inside the other, or the same body is given twice); move them apart.`, { field: 'bodies' });
     }
   }
+}
+
+/** Whether `m` is a 6×6 matrix of finite numbers. */
+function isMatrix6(m: readonly (readonly number[])[] | undefined): boolean {
+  return Array.isArray(m) && m.length === 6 && m.every((row) => Array.isArray(row) && row.length === 6 && row.every(Number.isFinite));
 }
 
 function validateOptions(options: BemOptions, depth: number): void {
@@ -41,13 +45,36 @@ function validateOptions(options: BemOptions, depth: number): void {
     if (!Number.isFinite(b)) throw new VesselHydroError('bem.invalid-heading', `solveBem: headings[${i}] is ${b}; give finite angles in radians.`, { field: `headings[${i}]` });
   });
   if (!(depth > 0)) throw new VesselHydroError('bem.invalid-input', `solveBem: depth is ${depth}; give the water depth in metres (> 0) or Infinity.`, { field: 'depth' });
+  for (const [key, value, unit] of [['rho', options.rho, 'kg/m³'], ['g', options.g, 'm/s²']] as const) {
+    if (value !== undefined && !(value > 0 && Number.isFinite(value))) throw new VesselHydroError('bem.invalid-input', `solveBem: ${key} is ${value}; give a finite value in ${unit} (> 0).`, { field: key });
+  }
   if (options.meanDrift && depth !== Infinity) throw new VesselHydroError('bem.unsupported', `solveBem: far-field mean drift at finite depth (${depth} m) is not implemented; use depth = Infinity for drift.`, { field: 'meanDrift' });
 }
 
+/**
+ * Largest coordinate magnitude [m] of a mesh vertex, rotation centre or centre of gravity (an ocean basin is far
+ * smaller; beyond it moments and their squares lose their digits).
+ */
+export const BEM_COORDINATE_LIMIT = 1e6;
+
+/** Throws `bem.invalid-input` naming `field` unless `point` is [x, y, z] of finite numbers within ±{@link BEM_COORDINATE_LIMIT} m. */
+function checkPoint(point: readonly number[] | undefined, field: string, what: string): void {
+  if (!point || point.length !== 3 || !point.every((c) => Number.isFinite(c) && Math.abs(c) <= BEM_COORDINATE_LIMIT)) {
+    throw new VesselHydroError('bem.invalid-input', `solveBem: ${field} (${what}) must be [x, y, z] in metres, finite and within ±${BEM_COORDINATE_LIMIT} m; got ${JSON.stringify(point)}.`, { field });
+  }
+}
+
 function validateBody(body: BemBody, ib: number, depth: number): void {
+  if (!body || typeof body !== 'object') throw new VesselHydroError('bem.invalid-input', `solveBem: bodies[${ib}] must be an object { mesh, rotationCenter, … }.`, { field: `bodies[${ib}]` });
   const mesh = body.mesh;
-  const name = mesh.name ?? `body ${ib}`;
-  if (!body.rotationCenter || body.rotationCenter.length !== 3 || !body.rotationCenter.every(Number.isFinite)) throw new VesselHydroError('bem.invalid-input', `solveBem: bodies[${ib}].rotationCenter must be [x, y, z] in metres.`, { field: `bodies[${ib}].rotationCenter` });
+  const name = mesh?.name ?? `body ${ib}`;
+  if (!mesh || !(mesh.panelCount >= 0) || !mesh.vertices || !mesh.panels) throw new VesselHydroError('bem.invalid-input', `solveBem: bodies[${ib}].mesh must be a PanelMesh (parseGdf, meshFromHull, createPanelMesh).`, { field: `bodies[${ib}].mesh` });
+  checkPoint(body.rotationCenter, `bodies[${ib}].rotationCenter`, 'the DOF origin');
+  if (body.centerOfGravity !== undefined) checkPoint(body.centerOfGravity, `bodies[${ib}].centerOfGravity`, 'centre of gravity');
+  if (body.massMatrix !== undefined && !isMatrix6(body.massMatrix)) throw new VesselHydroError('bem.invalid-input', `solveBem: bodies[${ib}].massMatrix must be a 6×6 matrix of finite numbers (kg, kg·m, kg·m² about the rotation centre).`, { field: `bodies[${ib}].massMatrix` });
+  if (body.mass !== undefined && !(body.mass > 0 && Number.isFinite(body.mass))) throw new VesselHydroError('bem.invalid-input', `solveBem: bodies[${ib}].mass is ${body.mass}; give a finite mass in kg (> 0), or leave it out for ρV.`, { field: `bodies[${ib}].mass` });
+  const bad = mesh.vertices.findIndex((c) => !(Math.abs(c) <= BEM_COORDINATE_LIMIT));
+  if (bad >= 0) throw new VesselHydroError('bem.invalid-input', `solveBem: ${name}: vertex ${Math.floor(bad / 3) + 1} has coordinate ${mesh.vertices[bad]} m; vertices must be finite and within ±${BEM_COORDINATE_LIMIT} m.`, { field: `bodies[${ib}].mesh`, fileName: name });
   let wetted = 0;
   for (let p = 0; p < mesh.panelCount; p++) {
     const cz = mesh.centroids[3 * p + 2]!;
