@@ -14,6 +14,11 @@ import { rankinePanel, type PanelSet } from './rankine.js';
 /** A field point closer than this many panel radii to the image of a source panel gets the 4×4 Gauss wave term. */
 const NEAR_FACTOR = 3;
 
+/** k × panel radius above which the wave term of a panel near the free surface is integrated on 4×4 Gauss points. */
+export const OSCILLATING_KR = 1;
+/** …while its oscillating part e^{−Y} (Y = −k(z + ζ)) is above e^{−10}. */
+const OSCILLATING_Y = 10;
+
 /** 4×4 Gauss points on [0, 1]. */
 const G4 = GAUSS_LEGENDRE_4_UNIT_NODES;
 const W4 = GAUSS_LEGENDRE_4_UNIT_WEIGHTS;
@@ -62,18 +67,58 @@ function rankineMatrices(set: PanelSet, rows: Int32Array, depth: number): Rankin
   return { s0, k0, img };
 }
 
-/** Pairs (row r of the assembled rows, panel j) where the field point of that row is close to the image of panel j: the wave term is integrated on 4×4 Gauss points. */
+/** 4×4 Gauss points of every panel of a set (bilinear map of the projected quadrilateral), for the wave term. */
+export interface PanelGauss {
+  /** 16 points × 3 coordinates per panel. */
+  points: Float64Array;
+  /** 16 weights per panel, scaled to the exact panel area. */
+  weights: Float64Array;
+}
+
+/** The {@link PanelGauss} points of every panel of `set`. */
+function panelGauss(set: PanelSet): PanelGauss {
+  const n = set.count;
+  const points = new Float64Array(48 * n);
+  const weights = new Float64Array(16 * n);
+  const c = set.corners;
+  const ds = [0, 0, 0];
+  const dt = [0, 0, 0];
+  for (let j = 0; j < n; j++) {
+    const b = 12 * j;
+    // bilinear map of the (projected) quadrilateral; a triangle has corner 3 = corner 2
+    let wsum = 0;
+    for (let u = 0; u < 4; u++) {
+      for (let v = 0; v < 4; v++) {
+        const s = G4[u]!, t = G4[v]!;
+        const w00 = (1 - s) * (1 - t), w10 = s * (1 - t), w11 = s * t, w01 = (1 - s) * t;
+        const at = 48 * j + 3 * (4 * u + v);
+        for (let k = 0; k < 3; k++) {
+          points[at + k] = w00 * c[b + k]! + w10 * c[b + 3 + k]! + w11 * c[b + 6 + k]! + w01 * c[b + 9 + k]!;
+          ds[k] = -(1 - t) * c[b + k]! + (1 - t) * c[b + 3 + k]! + t * c[b + 6 + k]! - t * c[b + 9 + k]!;
+          dt[k] = -(1 - s) * c[b + k]! - s * c[b + 3 + k]! + s * c[b + 6 + k]! + (1 - s) * c[b + 9 + k]!;
+        }
+        const cx = ds[1]! * dt[2]! - ds[2]! * dt[1]!, cy = ds[2]! * dt[0]! - ds[0]! * dt[2]!, cz = ds[0]! * dt[1]! - ds[1]! * dt[0]!;
+        const jac = Math.sqrt(cx * cx + cy * cy + cz * cz);
+        weights[16 * j + 4 * u + v] = W4[u]! * W4[v]! * jac;
+        wsum += W4[u]! * W4[v]! * jac;
+      }
+    }
+    // scale to the exact panel area
+    const scale = wsum > 0 ? set.areas[j]! / wsum : 0;
+    for (let m = 0; m < 16; m++) weights[16 * j + m] = weights[16 * j + m]! * scale;
+  }
+  return { points, weights };
+}
+
+/** Pairs (row r of the assembled rows, panel j) where the field point of that row is close to the image of panel j: the wave term is integrated on panel j's 4×4 Gauss points. */
 export interface NearPairs {
   /** Row index r (into the assembled rows) of each pair. */
   i: Int32Array;
   /** Source panel j of each pair. */
   j: Int32Array;
-  /** 16 points × 3 coordinates and 16 weights (area-scaled) per listed panel j, indexed by pair. */
-  points: Float64Array;
-  weights: Float64Array;
 }
 
-/** The {@link NearPairs} of the assembled `rows` of `set`, with their Gauss points and area-scaled weights. */
+/** The {@link NearPairs} of the assembled `rows` of `set`. */
 function nearPairs(set: PanelSet, rows: Int32Array): NearPairs {
   const n = set.count;
   const is: number[] = [];
@@ -90,38 +135,7 @@ function nearPairs(set: PanelSet, rows: Int32Array): NearPairs {
       }
     }
   }
-  const count = is.length;
-  const points = new Float64Array(48 * count);
-  const weights = new Float64Array(16 * count);
-  const c = set.corners;
-  for (let q = 0; q < count; q++) {
-    const j = js[q]!;
-    const b = 12 * j;
-    // bilinear map of the (projected) quadrilateral; a triangle has corner 3 = corner 2
-    let wsum = 0;
-    for (let u = 0; u < 4; u++) {
-      for (let v = 0; v < 4; v++) {
-        const s = G4[u]!, t = G4[v]!;
-        const w00 = (1 - s) * (1 - t), w10 = s * (1 - t), w11 = s * t, w01 = (1 - s) * t;
-        const at = 48 * q + 3 * (4 * u + v);
-        const ds = [0, 0, 0];
-        const dt = [0, 0, 0];
-        for (let k = 0; k < 3; k++) {
-          points[at + k] = w00 * c[b + k]! + w10 * c[b + 3 + k]! + w11 * c[b + 6 + k]! + w01 * c[b + 9 + k]!;
-          ds[k] = -(1 - t) * c[b + k]! + (1 - t) * c[b + 3 + k]! + t * c[b + 6 + k]! - t * c[b + 9 + k]!;
-          dt[k] = -(1 - s) * c[b + k]! - s * c[b + 3 + k]! + s * c[b + 6 + k]! + (1 - s) * c[b + 9 + k]!;
-        }
-        const cx = ds[1]! * dt[2]! - ds[2]! * dt[1]!, cy = ds[2]! * dt[0]! - ds[0]! * dt[2]!, cz = ds[0]! * dt[1]! - ds[1]! * dt[0]!;
-        const jac = Math.sqrt(cx * cx + cy * cy + cz * cz);
-        weights[16 * q + 4 * u + v] = W4[u]! * W4[v]! * jac;
-        wsum += W4[u]! * W4[v]! * jac;
-      }
-    }
-    // scale to the exact panel area
-    const scale = wsum > 0 ? set.areas[j]! / wsum : 0;
-    for (let m = 0; m < 16; m++) weights[16 * q + m] = weights[16 * q + m]! * scale;
-  }
-  return { i: Int32Array.from(is), j: Int32Array.from(js), points, weights };
+  return { i: Int32Array.from(is), j: Int32Array.from(js) };
 }
 
 /**
@@ -155,6 +169,8 @@ export interface InfluenceGeometry {
   readonly rows: Int32Array;
   readonly rank: RankineMatrices;
   readonly near: NearPairs;
+  /** 4×4 Gauss points of every panel (near pairs, and panels too large for one point at short waves). */
+  readonly gauss: PanelGauss;
   /** Tabulated deep-water wave part, shared by every wavenumber. */
   readonly table: DeepGreenTable;
   /** Water depth h [m] (Infinity for deep water). */
@@ -163,7 +179,7 @@ export interface InfluenceGeometry {
 
 /** The {@link InfluenceGeometry} of the `rows` of `set` at water depth `depth` [m] (Rankine parts and near pairs, once per run). */
 export function influenceGeometry(set: PanelSet, rows: Int32Array, depth: number): InfluenceGeometry {
-  return { set, rows, rank: rankineMatrices(set, rows, depth), near: nearPairs(set, rows), table: new DeepGreenTable(), depth };
+  return { set, rows, rank: rankineMatrices(set, rows, depth), near: nearPairs(set, rows), gauss: panelGauss(set), table: new DeepGreenTable(), depth };
 }
 
 /** S and K of the assembled rows, interleaved complex, row-major rows × n. */
@@ -182,11 +198,30 @@ export function influenceMatricesInto(geometry: InfluenceGeometry, k: number, k0
   return out;
 }
 
+/** Wave term of source panel j on its 4×4 Gauss points (see {@link waveTerm}), added into `acc`. */
+function gaussWaveTerm(table: DeepGreenTable, k: number, px: number, py: number, pz: number, nx: number, ny: number, nz: number, gauss: PanelGauss, j: number, values: DeepGreenValues, acc: Float64Array): void {
+  for (let m = 0; m < 16; m++) {
+    const at = 48 * j + 3 * m;
+    waveTerm(table, k, px, py, pz, nx, ny, nz, gauss.points[at]!, gauss.points[at + 1]!, gauss.points[at + 2]!, gauss.weights[16 * j + m]!, values, acc);
+  }
+}
+
 /**
- * Deep water: the Rankine parts plus the one-point wave term, replaced by the 4×4 Gauss wave term on the near pairs.
+ * Whether the wave term of a source panel of radius `radius` [m] at height `qz` [m] seen from height `pz` [m] needs
+ * Gauss points at K = `k` [1/m]: k × radius > {@link OSCILLATING_KR} (the wave part J0, Y0 turns through more than
+ * about two radians across the panel) while its oscillating part e^{k(z+ζ)} exceeds e^{−{@link OSCILLATING_Y}}.
+ */
+function oscillating(k: number, radius: number, pz: number, qz: number): boolean {
+  return k * radius > OSCILLATING_KR && -k * (pz + qz) < OSCILLATING_Y;
+}
+
+/**
+ * Deep water: the Rankine parts plus the wave term, on one point (the source centroid) or on 4×4 Gauss points for
+ * the near pairs and where one point cannot follow the wave (see {@link oscillating}: coarse panels at short waves,
+ * above all the lid's, which lie in z ≈ 0 where the wave part is largest).
  */
 function assembleDeep(geometry: InfluenceGeometry, k: number, out: InfluenceMatrices): void {
-  const { set, rows, rank, near, table } = geometry;
+  const { set, rows, rank, near, gauss, table } = geometry;
   const kMat = out.k;
   const sMat = out.s;
   const values: DeepGreenValues = { f: 0, fx: 0, j0: 0, j1: 0 };
@@ -202,7 +237,8 @@ function assembleDeep(geometry: InfluenceGeometry, k: number, out: InfluenceMatr
       acc[1] = 0;
       acc[2] = 0;
       acc[3] = 0;
-      waveTerm(table, k, px, py, pz, nx, ny, nz, c[3 * j]!, c[3 * j + 1]!, c[3 * j + 2]!, set.areas[j]!, values, acc);
+      if (oscillating(k, set.radii[j]!, pz, c[3 * j + 2]!)) gaussWaveTerm(table, k, px, py, pz, nx, ny, nz, gauss, j, values, acc);
+      else waveTerm(table, k, px, py, pz, nx, ny, nz, c[3 * j]!, c[3 * j + 1]!, c[3 * j + 2]!, set.areas[j]!, values, acc);
       const at = r * n + j;
       sMat[2 * at] = rank.s0[at]! + acc[0]!;
       sMat[2 * at + 1] = acc[1]!;
@@ -210,22 +246,20 @@ function assembleDeep(geometry: InfluenceGeometry, k: number, out: InfluenceMatr
       kMat[2 * at + 1] = acc[3]!;
     }
   }
-  // Near the free surface, replace the one-point wave term by 4×4 Gauss points.
+  // Near the free surface, replace the one-point wave term by 4×4 Gauss points (unless the loop above used them).
   for (let q = 0; q < near.i.length; q++) {
     const r = near.i[q]!;
     const i = rows[r]!;
     const j = near.j[q]!;
     const px = c[3 * i]!, py = c[3 * i + 1]!, pz = c[3 * i + 2]!;
+    if (oscillating(k, set.radii[j]!, pz, c[3 * j + 2]!)) continue;
     const nx = set.normals[3 * i]!, ny = set.normals[3 * i + 1]!, nz = set.normals[3 * i + 2]!;
     acc[0] = 0;
     acc[1] = 0;
     acc[2] = 0;
     acc[3] = 0;
     waveTerm(table, k, px, py, pz, nx, ny, nz, c[3 * j]!, c[3 * j + 1]!, c[3 * j + 2]!, -set.areas[j]!, values, acc);
-    for (let m = 0; m < 16; m++) {
-      const at = 48 * q + 3 * m;
-      waveTerm(table, k, px, py, pz, nx, ny, nz, near.points[at]!, near.points[at + 1]!, near.points[at + 2]!, near.weights[16 * q + m]!, values, acc);
-    }
+    gaussWaveTerm(table, k, px, py, pz, nx, ny, nz, gauss, j, values, acc);
     const at = r * n + j;
     sMat[2 * at] = sMat[2 * at]! + acc[0]!;
     sMat[2 * at + 1] = sMat[2 * at + 1]! + acc[1]!;
