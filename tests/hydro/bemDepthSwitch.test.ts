@@ -76,6 +76,8 @@ describe('solveBem: deep enough water uses the deep-water Green function', () =>
 
   it('just below the switch the finite-depth solve agrees with deep water within the 1e-6 tolerance; ten times shallower it differs by more', () => {
     const h = deepWaterDepth(4, 9.81, extent);
+    expect(h).toBeGreaterThan(406.5); // docs/BEM.md: 407 m for this box at T = 4 s
+    expect(h).toBeLessThan(407.5);
     const below = solveBem(bodies, { ...options, depth: 0.999 * h });
     expect(below.addedMass(0)).not.toEqual(deep.addedMass(0));
     expect(worstDiagonal(below, deep)).toBeLessThan(DEEP_SEABED_TOLERANCE);

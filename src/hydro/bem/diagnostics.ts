@@ -99,16 +99,23 @@ export function dampingScales(meshes: readonly PanelMesh[], rho: number): Float6
 }
 
 /**
+ * Returns `values`, or throws `bem.non-finite` naming `what` (e.g. "the restoring matrix") when one of them is NaN or infinite.
+ * @throws VesselHydroError `bem.non-finite`
+ */
+export function requireFinite(values: Float64Array, what: string): Float64Array {
+  const bad = values.findIndex((v) => !Number.isFinite(v));
+  if (bad < 0) return values;
+  throw new VesselHydroError('bem.non-finite', `solveBem: ${what} is not finite (${values[bad]} at entry ${bad}); the panel method failed for this input (check the mesh, depth, period, rho and g for extreme values).`, { field: 'periods' });
+}
+
+/**
  * Checks the coefficients of one period [s] (`a`, `b` row-major 6N×6N, `excitation` interleaved): non-finite →
  * error; diagonal damping below −{@link NEGATIVE_DAMPING_TOLERANCE} × scale × ω → one `bem.negative-damping` warning
  * naming each such DOF of the bodies `names`.
  * @throws VesselHydroError `bem.non-finite` naming the period
  */
 export function checkPeriod(period: number, a: Float64Array, b: Float64Array, excitation: Float64Array, scales: Float64Array, names: readonly string[], onWarning: WarningHandler): void {
-  for (const [what, values] of [['added mass', a], ['damping', b], ['exciting force', excitation]] as const) {
-    const bad = values.findIndex((v) => !Number.isFinite(v));
-    if (bad >= 0) throw new VesselHydroError('bem.non-finite', `solveBem: the ${what} at period ${period} s is not finite (${values[bad]}); the panel method failed for this input (check the mesh, depth and period for extreme values).`, { field: 'periods' });
-  }
+  for (const [what, values] of [['added mass', a], ['damping', b], ['exciting force', excitation]] as const) requireFinite(values, `the ${what} at period ${period} s`);
   const nDof = scales.length;
   const omega = (2 * Math.PI) / period;
   const negative: string[] = [];

@@ -17,7 +17,7 @@ import { bemWave, incidentWaveInto, modeIntegralsInto, radiationRhsInto, type Be
 import { farFieldDrift } from './drift.js';
 import { InfluenceSystem } from './influenceSystem.js';
 import { bodiesExtent, solverDepth } from './deepWater.js';
-import { checkPeriod, dampingScales, warnCoarseMesh, warnSeabedClearance } from './diagnostics.js';
+import { checkPeriod, dampingScales, requireFinite, warnCoarseMesh, warnSeabedClearance } from './diagnostics.js';
 import { bemPanels, rigidModes, type BemPanels } from './panels.js';
 import type { PanelSet } from './rankine.js';
 import { sortedDistinct, validateBemInput } from './validate.js';
@@ -107,7 +107,7 @@ export function solveBem(bodies: readonly BemBody[], options: BemOptions): Hydro
   const scales = dampingScales(bodies.map((b) => b.mesh), rho);
   options.onProgress?.(1, total);
 
-  const restoring = restoringOf(bodies, rho, g);
+  const restoring = requireFinite(restoringOf(bodies, rho, g), 'the restoring matrix');
   const addedMass: Float64Array[] = [];
   const damping: Float64Array[] = [];
   const excitation = new Float64Array(nP * nH * nDof * 2);
@@ -124,7 +124,7 @@ export function solveBem(bodies: readonly BemBody[], options: BemOptions): Hydro
     checkPeriod(periods[ip]!, a, b, periodExcitation, scales, names, onWarning);
     if (drift && mass && nH > 0) {
       const period = new HydroDatabase({ periods: periods.subarray(ip, ip + 1), headings, dofCount: nDof, addedMass: [a], damping: [b], excitation: periodExcitation, restoring });
-      solver.meanDrift(wave, solveRaos(period, { mass }), g, drift.subarray(ip * nH * nDof, (ip + 1) * nH * nDof));
+      requireFinite(solver.meanDrift(wave, solveRaos(period, { mass }), g, drift.subarray(ip * nH * nDof, (ip + 1) * nH * nDof)), `the mean drift at period ${periods[ip]} s`);
     }
     options.onProgress?.(ip + 2, total);
   }
