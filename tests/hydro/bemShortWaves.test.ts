@@ -14,6 +14,7 @@ import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { createPanelMesh, meshFromHull, parseShipSpec, Ship, solveBem, type HydroWarning, type PanelMesh } from '../../src/index.js';
 import { NEGATIVE_DAMPING_TOLERANCE, PANELS_PER_WAVELENGTH } from '../../src/hydro/bem/diagnostics.js';
+import { caseBodies, loadCase } from './bemHelpers.js';
 
 const root = resolve(import.meta.dirname, '../..');
 
@@ -80,8 +81,34 @@ describe('solveBem at short waves on coarse panels (HAMS cylinder with its water
   });
 });
 
+describe('the same cylinder and lid against Capytaine (tools/capytaine/hams_cylinder_short_waves.py: Gauss-Legendre 2, exact 2k/r₁)', () => {
+  const c = loadCase('hams_cylinder_short');
+  const db = solveBem(caseBodies(c), { periods: c.periods, headings: [] });
+
+  it('is the HAMS mesh and lid of the fixture folder', () => {
+    expect(c.bodies[0]!.panels).toHaveLength(readPnl('HullMesh.pnl').panelCount);
+    expect(c.bodies[0]!.lidPanels).toHaveLength(readPnl('WaterplaneMesh.pnl').panelCount);
+  });
+
+  // worst difference over T = 0.58, 0.709, 1, 2 s, in % of the DOF's largest |coefficient| over those periods
+  // (one-point wave term before: heave B 30.5 %, roll/pitch B 140 %, heave A 3.1 %)
+  const limits: [string, 'addedMass' | 'damping', number, number][] = [
+    ['surge A', 'addedMass', 0, 2], ['heave A', 'addedMass', 2, 2], ['roll A', 'addedMass', 3, 2],
+    ['surge B', 'damping', 0, 5], ['heave B', 'damping', 2, 2], ['roll B', 'damping', 3, 10],
+  ];
+  for (const [what, key, i, limit] of limits) {
+    it(`${what}: within ${limit} % of its scale`, () => {
+      const ours = (ip: number): number => (key === 'addedMass' ? db.addedMass(ip) : db.damping(ip))[i]![i]!;
+      const ref = (ip: number): number => c[key][ip]![i]![i]!;
+      const scale = Math.max(...c.periods.map((_, ip) => Math.abs(ref(ip))));
+      const worst = Math.max(...c.periods.map((_, ip) => Math.abs(ours(ip) - ref(ip))));
+      expect((100 * worst) / scale).toBeLessThan(limit);
+    });
+  }
+});
+
 describe('solveBem: mesh resolution against the shortest wave (issue 25)', () => {
-  it('the FPSO spec at 15.8 m panels for T = 4 s (λ ≈ 25 m) warns bem.coarse-mesh suggesting panels of at most λ/6; at 4 m panels and T = 12 s it does not', () => {
+  it('the FPSO spec at 15.8 m panels for T = 4 s (λ ≈ 25 m) warns bem.coarse-mesh suggesting panels of at most λ/6; at 8 m panels and T = 12 s it does not', () => {
     const ship = new Ship(parseShipSpec(JSON.parse(readFileSync(resolve(root, 'specs/fpso.json'), 'utf8')), { fileName: 'fpso.json' }));
     const draft = ship.floatingCondition().draft;
     const coarse = meshFromHull(ship, { draft, panelSize: 15.8, name: 'fpso' });
