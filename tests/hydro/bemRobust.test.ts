@@ -49,9 +49,25 @@ describe('solveBem: the interior lid of a shallow body', () => {
     const db = solveBem([{ ...bodies[0]!, lid, name: 'raft' }], { ...options, onWarning });
     const dropped = warnings.filter((w) => w.code === 'bem.lid-dropped');
     expect(dropped).toHaveLength(1);
-    expect(dropped[0]!.message).toMatch(/raft: 100 % of its interior lid/);
+    expect(dropped[0]!.message).toMatch(/raft: 64 of the 64 panels of its interior lid .*100 % of its area.*solved without a lid/);
     expect(db.addedMass(0)).toEqual(noLid.addedMass(0));
     expect(db.damping(0)).toEqual(noLid.damping(0));
+  });
+});
+
+describe('solveBem: a lid reaching beyond its body', () => {
+  it('the lid cells outside the waterline are removed with bem.lid-dropped; the rest solve as the lid of the body alone', () => {
+    const box = boxMesh(4, 4, 1, 2);
+    const { warnings, onWarning } = collect();
+    const wide = solveBem([{ mesh: box, rotationCenter: [0, 0, 0], lid: waterplaneLid(boxMesh(8, 4, 1, 2), { panelSize: 0.5 }) }], { ...options, onWarning });
+    const dropped = warnings.filter((w) => w.code === 'bem.lid-dropped');
+    expect(dropped).toHaveLength(1);
+    expect(dropped[0]!.message).toMatch(/body 1: 64 of the 128 panels .* 50\.0 % of its area.*solved with the other 64/);
+    const own = solveBem([{ mesh: box, rotationCenter: [0, 0, 0], lid: waterplaneLid(box, { panelSize: 0.5 }) }], options);
+    for (const i of [0, 2, 4]) {
+      expect(wide.addedMass(0)[i]![i]! / own.addedMass(0)[i]![i]!).toBeCloseTo(1, 9);
+      expect(wide.damping(0)[i]![i]! / own.damping(0)[i]![i]!).toBeCloseTo(1, 9);
+    }
   });
 });
 

@@ -3,14 +3,15 @@
  * body's own `lid`, else its mesh's, else a {@link waterplaneLid} of the mesh. A lid panel must lie inside the body,
  * above its keel: the default lid and lid panels given on z = 0 are lowered by
  * min({@link LID_DEPTH_FRACTION} × panel size, {@link LID_DRAFT_FRACTION} × draft), so a shallow body keeps its lid
- * between the free surface and the keel; a lid with panels outside the body (a wrong lid, or one below a body too
- * shallow for it) is dropped with a `bem.lid-dropped` warning and the body is solved without one.
+ * between the free surface and the keel. When more than 1 % of a lid's area lies outside the body (a wrong lid, one
+ * below a body too shallow for it, the default lid over a moonpool) its outside panels are removed with a
+ * `bem.lid-dropped` warning (all of them: the body is solved without a lid).
  * @internal
  */
 import { VesselHydroError } from '../../errors.js';
 import type { WarningHandler } from '../../warnings.js';
 import { waterplaneLid } from '../mesh/lid.js';
-import type { PanelMesh } from '../mesh/panelMesh.js';
+import { createPanelMesh, type PanelMesh } from '../mesh/panelMesh.js';
 import { windingNumber } from '../mesh/validate.js';
 import { panelSet } from './rankine.js';
 
@@ -66,22 +67,27 @@ export function loweredLidHeight(z: number, radius: number, maxLowering: number)
   return z > -1e-3 * radius ? -Math.min(LID_DEPTH_FRACTION * radius, maxLowering) : z;
 }
 
-/** The fraction of the area of `lid` (lowered as in the solve) whose panel centres lie outside the body `mesh`. */
-function areaOutside(lid: PanelMesh, mesh: PanelMesh, maxLowering: number): number {
+/** Which panels of `lid` (lowered as in the solve) have their centres outside the body `mesh`, and their share of the lid's area. */
+function panelsOutside(lid: PanelMesh, mesh: PanelMesh, maxLowering: number): { outside: Uint8Array; fraction: number } {
   const set = panelSet([lid]);
-  let outside = 0;
+  const outside = new Uint8Array(set.count);
+  let area = 0;
   let total = 0;
   for (let p = 0; p < set.count; p++) {
     const z = loweredLidHeight(set.centroids[3 * p + 2]!, set.radii[p]!, maxLowering);
     total += set.areas[p]!;
-    if (!(z < 0) || windingNumber(mesh, set.centroids[3 * p]!, set.centroids[3 * p + 1]!, z) < 0.5) outside += set.areas[p]!;
+    if (!(z < 0) || windingNumber(mesh, set.centroids[3 * p]!, set.centroids[3 * p + 1]!, z) < 0.5) {
+      outside[p] = 1;
+      area += set.areas[p]!;
+    }
   }
-  return total > 0 ? outside / total : 0;
+  return { outside, fraction: total > 0 ? area / total : 0 };
 }
 
 /**
- * The lid of each body that has a valid one (see the module notes), in body order; `onWarning` hears of each lid
- * dropped.
+ * The lid of each body that has one (see the module notes), in body order. When more than 1 % of a lid's area lies
+ * outside its body (below the keel, over a moonpool, beyond the waterline) those panels are removed, and `onWarning`
+ * hears of it (`bem.lid-dropped`; a lid with no panel left is dropped).
  */
 export function bodyLids(bodies: readonly LidBody[], onWarning?: WarningHandler): BodyLid[] {
   const lids: BodyLid[] = [];
@@ -90,13 +96,18 @@ export function bodyLids(bodies: readonly LidBody[], onWarning?: WarningHandler)
     const lid = body.lid ?? body.mesh.lid ?? defaultLid(body.mesh, draft);
     if (!lid || lid.panelCount === 0) return;
     const maxLowering = LID_DRAFT_FRACTION * draft;
-    const outside = areaOutside(lid, body.mesh, maxLowering);
-    if (outside > LID_OUTSIDE_AREA) {
-      const name = body.name ?? body.mesh.name ?? `body ${ib + 1}`;
-      onWarning?.({ code: 'bem.lid-dropped', message: `solveBem: ${name}: ${(100 * outside).toPrecision(3)} % of its interior lid (irregular-frequency removal) lies outside the body (below the keel at ${(-draft).toPrecision(4)} m, or beyond the waterline); solved without a lid. Give a lid inside the waterline, just below z = 0 and above the keel, or set irregularFrequencyRemoval: false.` });
+    const { outside, fraction } = panelsOutside(lid, body.mesh, maxLowering);
+    if (fraction <= LID_OUTSIDE_AREA) {
+      lids.push({ mesh: lid, maxLowering });
       return;
     }
-    lids.push({ mesh: lid, maxLowering });
+    const kept: number[] = [];
+    for (let p = 0; p < lid.panelCount; p++) if (!outside[p]) kept.push(...lid.panels.subarray(4 * p, 4 * p + 4));
+    const name = body.name ?? `body ${ib + 1}`;
+    const removed = lid.panelCount - kept.length / 4;
+    const what = kept.length === 0 ? 'solved without a lid' : `solved with the other ${kept.length / 4}`;
+    onWarning?.({ code: 'bem.lid-dropped', message: `solveBem: ${name}: ${removed} of the ${lid.panelCount} panels of its interior lid (irregular-frequency removal), ${(100 * fraction).toPrecision(3)} % of its area, lie outside the body (below the keel at ${(-draft).toPrecision(4)} m, over a moonpool, or beyond the waterline); ${what}. Give a lid inside the waterline, just below z = 0 and above the keel, or set irregularFrequencyRemoval: false.` });
+    if (kept.length > 0) lids.push({ mesh: createPanelMesh(lid.vertices, Uint32Array.from(kept), lid.name), maxLowering });
   });
   return lids;
 }

@@ -71,7 +71,7 @@ export interface BemOptions {
   /**
    * Receives the solver's warnings (docs/BEM.md, "Warnings and errors"): `bem.coarse-mesh` (panels longer than λ/6
    * at the shortest period), `bem.negative-damping` (naming body, DOF and period), `bem.seabed-clearance` (keel
-   * closer to the seabed than its panel size), `bem.lid-dropped` (an interior lid outside its body). Default: ignored.
+   * closer to the seabed than its panel size), `bem.lid-dropped` (interior-lid panels outside their body, removed). Default: ignored.
    */
   onWarning?: WarningHandler;
 }
