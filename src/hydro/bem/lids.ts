@@ -31,6 +31,7 @@ export interface LidBody {
 
 /** The lid of one body, with the largest lowering [m] its panels on z = 0 may get. */
 export interface BodyLid {
+  /** The lid panels (earth frame [m]). */
   readonly mesh: PanelMesh;
   /** {@link LID_DRAFT_FRACTION} × the body's draft [m]. */
   readonly maxLowering: number;
