@@ -222,6 +222,10 @@ function oscillating(k: number, radius: number, pz: number, qz: number): boolean
  */
 function assembleDeep(geometry: InfluenceGeometry, k: number, out: InfluenceMatrices): void {
   const { set, rows, rank, near, gauss, table } = geometry;
+  // no panel is large enough for the Gauss rule at this k: skip the test in the loops (the usual case)
+  let largest = 0;
+  for (let j = 0; j < set.count; j++) largest = Math.max(largest, set.radii[j]!);
+  const coarse = k * largest > OSCILLATING_KR;
   const kMat = out.k;
   const sMat = out.s;
   const values: DeepGreenValues = { f: 0, fx: 0, j0: 0, j1: 0 };
@@ -237,7 +241,7 @@ function assembleDeep(geometry: InfluenceGeometry, k: number, out: InfluenceMatr
       acc[1] = 0;
       acc[2] = 0;
       acc[3] = 0;
-      if (oscillating(k, set.radii[j]!, pz, c[3 * j + 2]!)) gaussWaveTerm(table, k, px, py, pz, nx, ny, nz, gauss, j, values, acc);
+      if (coarse && oscillating(k, set.radii[j]!, pz, c[3 * j + 2]!)) gaussWaveTerm(table, k, px, py, pz, nx, ny, nz, gauss, j, values, acc);
       else waveTerm(table, k, px, py, pz, nx, ny, nz, c[3 * j]!, c[3 * j + 1]!, c[3 * j + 2]!, set.areas[j]!, values, acc);
       const at = r * n + j;
       sMat[2 * at] = rank.s0[at]! + acc[0]!;
@@ -252,7 +256,7 @@ function assembleDeep(geometry: InfluenceGeometry, k: number, out: InfluenceMatr
     const i = rows[r]!;
     const j = near.j[q]!;
     const px = c[3 * i]!, py = c[3 * i + 1]!, pz = c[3 * i + 2]!;
-    if (oscillating(k, set.radii[j]!, pz, c[3 * j + 2]!)) continue;
+    if (coarse && oscillating(k, set.radii[j]!, pz, c[3 * j + 2]!)) continue;
     const nx = set.normals[3 * i]!, ny = set.normals[3 * i + 1]!, nz = set.normals[3 * i + 2]!;
     acc[0] = 0;
     acc[1] = 0;
