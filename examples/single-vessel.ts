@@ -4,6 +4,7 @@ import psvText from '../specs/psv.json?raw';
 import { jensenParamsFromFloatingCondition, JensenVessel, parseShipSpec, RegularWave, scaleShip, Scenario, Ship } from 'vessel-hydro';
 import { derivedBoxes, OceanSurface, ShipObject } from 'vessel-hydro/three';
 import { createCasePage, commonParams } from './shared/casePage.js';
+import { formatNumber } from './shared/format.js';
 
 const DEG = Math.PI / 180;
 const baseSpec = parseShipSpec(JSON.parse(psvText), { fileName: 'specs/psv.json' });
@@ -56,7 +57,7 @@ void createCasePage({
         ctx.viewer.sync.setOcean(ocean);
         status = ctx.hud.addStatus('');
       }
-      status(`LWL ${fc.lwl.toFixed(1)} m, B ${fc.bwl.toFixed(1)} m, T ${fc.draft.toFixed(2)} m, GMt ${fc.gmt.toFixed(2)} m, Δ ${(fc.displacement / 1000).toFixed(0)} t`);
+      status(`LWL ${fc.lwl.toFixed(1)} m, B ${fc.bwl.toFixed(1)} m, T ${fc.draft.toFixed(2)} m, GMt ${fc.gmt.toFixed(2)} m, Δ ${formatNumber(fc.displacement / 1000)} t`);
     }
     vessel!.setWave(wave);
     // The vessel is the motion model (it implements MotionModel): the scenario advances it at every clock step.

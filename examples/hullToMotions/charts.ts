@@ -5,6 +5,7 @@
  */
 import { cabs, carg, type HydroDatabase, type RaoTable, type TransferFunction } from 'vessel-hydro';
 import { RaoChart, type ChartCurve } from '../imported/raoChart.js';
+import { isNumericalZero, sameKindDofs, ZERO_LABEL } from '../shared/numericalZero.js';
 
 /** DOF names in CONVENTIONS.md order. */
 export const DOFS = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'] as const;
@@ -30,6 +31,27 @@ export interface ChartData {
   /** Closed-form RAO on the same periods, or null when the case has no ship spec or the DOF is not heave/roll/pitch. */
   jensenAmplitude: number[] | null;
   jensenPhaseDeg: number[] | null;
+  /**
+   * Whether |X| and the RAO of this DOF are numerical zero (shared/numericalZero.ts): at most 10⁻⁶ of the largest
+   * |X| / RAO amplitude of the same kind of DOF (translations or rotations) at this heading; drawn as zero.
+   */
+  excitationZero: boolean;
+  raoZero: boolean;
+}
+
+/** Largest |X_j| and RAO amplitude [SI / plotted unit] over the DOFs of `dof`'s kind at heading `ih`, all periods. */
+function references(db: HydroDatabase, raos: RaoTable, ih: number, dof: number, scale: number): { excitation: number; rao: number } {
+  const x = new Float64Array(2 * db.dofCount);
+  let excitation = 0;
+  let rao = 0;
+  for (let ip = 0; ip < db.periods.length; ip++) {
+    db.excitationInto(ip, ih, x);
+    for (const j of sameKindDofs(dof)) {
+      excitation = Math.max(excitation, Math.hypot(x[2 * j]!, x[2 * j + 1]!));
+      rao = Math.max(rao, cabs(raos.value(ip, ih, j)) * scale);
+    }
+  }
+  return { excitation, rao };
 }
 
 /** Curves of DOF `dof` at heading index `ih` of `db` / `raos`, and the closed form `jensen` when given. */
@@ -37,7 +59,7 @@ export function chartData(db: HydroDatabase, raos: RaoTable, ih: number, dof: nu
   const n = db.dofCount;
   const scale = units(dof).scale;
   const periods = Array.from(db.periods);
-  const out: ChartData = { periods, addedMass: [], damping: [], excitation: [], raoAmplitude: [], raoPhaseDeg: [], jensenAmplitude: null, jensenPhaseDeg: null };
+  const out: ChartData = { periods, addedMass: [], damping: [], excitation: [], raoAmplitude: [], raoPhaseDeg: [], jensenAmplitude: null, jensenPhaseDeg: null, excitationZero: false, raoZero: false };
   const heading = db.headings[ih]!;
   const withJensen = jensen !== null && dof >= 2 && dof <= 4;
   if (withJensen) {
@@ -59,21 +81,14 @@ export function chartData(db: HydroDatabase, raos: RaoTable, ih: number, dof: nu
       out.jensenPhaseDeg!.push((carg(j) * 180) / Math.PI);
     }
   }
+  const ref = references(db, raos, ih, dof, scale);
+  out.excitationZero = isNumericalZero(out.excitation, ref.excitation);
+  out.raoZero = isNumericalZero(out.raoAmplitude, ref.rao);
   return out;
 }
 
-const SUPERSCRIPT: Record<string, string> = { '-': '⁻', '0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵', '6': '⁶', '7': '⁷', '8': '⁸', '9': '⁹' };
-
-/** Power of 1000 that keeps the largest |value| of `values` below 1000 (0 for an all-zero series). */
-function exponentOf(values: readonly number[]): number {
-  const max = Math.max(0, ...values.map(Math.abs).filter(Number.isFinite));
-  return max > 0 ? 3 * Math.floor(Math.log10(max) / 3) : 0;
-}
-
-/** `unit` with a power-of-ten factor, e.g. `10⁶ kg`. */
-function scaledUnit(unit: string, exponent: number): string {
-  return exponent === 0 ? unit : `10${String(exponent).replace(/./g, (c) => SUPERSCRIPT[c] ?? c)} ${unit}`;
-}
+/** Height of each chart [px]: room for a plot area that the rotated unit label (`[10⁶ kg·m²/s]`) fits beside. */
+const CHART_HEIGHT = 160;
 
 /** The five charts. */
 export class ResultCharts {
@@ -87,13 +102,12 @@ export class ResultCharts {
   }
 
   /**
-   * Shows `data` for DOF `dof`. Coefficients are drawn in powers of 10³ of their SI unit (the axis says which);
-   * the charts are rebuilt when the DOF or a power changes.
+   * Shows `data` for DOF `dof`; the axes print in powers of 10³ of the SI unit where needed (shared/axes.ts). A
+   * numerical-zero |X| or RAO is drawn as zero with a legend saying so, its phase left out (undefined).
    */
   show(data: ChartData, dof: number): void {
     const u = units(dof);
-    const e = [exponentOf(data.addedMass), exponentOf(data.damping), exponentOf(data.excitation)] as const;
-    const signature = `${dof}|${e.join(',')}`;
+    const signature = `${dof}`;
     if (signature !== this.signature) {
       this.signature = signature;
       const name = DOFS[dof]!;
@@ -103,11 +117,11 @@ export class ResultCharts {
       // Shown RAOs first (beside the closed form), then the coefficients; kept in this.charts in the order
       // added mass, damping, exciting force, RAO amplitude, RAO phase.
       this.charts.push(
-        new RaoChart(`Added mass A${ij}(T), ${name}`, scaledUnit(u.a, e[0]), 420, 130),
-        new RaoChart(`Radiation damping B${ij}(T), ${name}`, scaledUnit(u.b, e[1]), 420, 130),
-        new RaoChart(`Exciting force |X${dof + 1}|(T), ${name}`, scaledUnit(u.x, e[2]), 420, 130),
-        new RaoChart(`RAO amplitude, ${name}`, u.rao, 420, 130),
-        new RaoChart(`RAO phase, ${name}`, 'deg', 420, 130),
+        new RaoChart(`Added mass A${ij}(T), ${name}`, u.a, 420, CHART_HEIGHT),
+        new RaoChart(`Radiation damping B${ij}(T), ${name}`, u.b, 420, CHART_HEIGHT),
+        new RaoChart(`Exciting force |X${dof + 1}|(T), ${name}`, u.x, 420, CHART_HEIGHT),
+        new RaoChart(`RAO amplitude, ${name}`, u.rao, 420, CHART_HEIGHT),
+        new RaoChart(`RAO phase, ${name}`, 'deg', 420, CHART_HEIGHT),
       );
       this.charts.forEach((c, i) => {
         c.element.dataset.testid = `chart-${['added-mass', 'damping', 'excitation', 'rao-amplitude', 'rao-phase'][i]}`;
@@ -115,12 +129,15 @@ export class ResultCharts {
       for (const i of [3, 4, 0, 1, 2]) this.element.appendChild(this.charts[i]!.element);
     }
     const x = data.periods;
-    const one = (y: readonly number[], exponent = 0): ChartCurve[] => [{ label: 'panel method', color: BEM, x, y: exponent === 0 ? y : y.map((v) => v / 10 ** exponent) }];
-    const withJensen = (y: number[], j: number[] | null): ChartCurve[] => (j ? [...one(y), { label: 'closed form (Jensen)', color: JENSEN, dashed: true, x, y: j }] : one(y));
-    this.charts[0]!.setCurves(one(data.addedMass, e[0]));
-    this.charts[1]!.setCurves(one(data.damping, e[1]));
-    this.charts[2]!.setCurves(one(data.excitation, e[2]));
-    this.charts[3]!.setCurves(withJensen(data.raoAmplitude, data.jensenAmplitude));
-    this.charts[4]!.setCurves(withJensen(data.raoPhaseDeg, data.jensenPhaseDeg));
+    const zeros = x.map(() => 0);
+    const one = (y: readonly number[], zero = false): ChartCurve[] => [{ label: zero ? `panel method ${ZERO_LABEL}` : 'panel method', color: BEM, x, y: zero ? zeros : y }];
+    const withJensen = (y: readonly number[], j: number[] | null, zero = false): ChartCurve[] => (j ? [...one(y, zero), { label: 'closed form (Jensen)', color: JENSEN, dashed: true, x, y: j }] : one(y, zero));
+    const phase = data.raoZero ? [{ label: 'panel method: phase undefined (amplitude ≈ 0)', color: BEM, x, y: x.map(() => null) }] : one(data.raoPhaseDeg);
+    this.charts[0]!.setCurves(one(data.addedMass));
+    this.charts[1]!.setCurves(one(data.damping));
+    // A zero curve is drawn at the scale of a 1 N/m or 1 m/m (1 deg/m) response, not magnified.
+    this.charts[2]!.setCurves(one(data.excitation, data.excitationZero), data.excitationZero ? 1 : undefined);
+    this.charts[3]!.setCurves(withJensen(data.raoAmplitude, data.jensenAmplitude, data.raoZero), data.raoZero ? 1 : undefined);
+    this.charts[4]!.setCurves(data.jensenPhaseDeg ? [...phase, { label: 'closed form (Jensen)', color: JENSEN, dashed: true, x, y: data.jensenPhaseDeg }] : phase);
   }
 }

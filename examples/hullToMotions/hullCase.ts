@@ -23,6 +23,7 @@ import {
   type TransferFunction,
 } from 'vessel-hydro';
 import type { BodyRequest } from './protocol.js';
+import { formatNumber } from '../shared/format.js';
 
 /** Ship specs bundled with the page (specs/*.json). */
 export const SPEC_NAMES = ['psv', 'barge', 'fpso', 'suezmax'] as const;
@@ -151,7 +152,7 @@ export function buildCase(source: HullSource, draftInput: number, panelSizeInput
   const cg: [number, number, number] = source.kind === 'spec' ? [xb, yb, kg - draft] : [xb, yb, 0];
   const rotationCenter: [number, number, number] = [xb, yb, 0];
   const massMatrix = rigidBodyMassMatrix({ mass, cog: [cg[0] - rotationCenter[0], cg[1] - rotationCenter[1], cg[2] - rotationCenter[2]], radiiOfGyration: radii });
-  summary.unshift(`${mesh.panelCount} panels${mesh.lid ? ` (+ ${mesh.lid.panelCount} lid)` : ''}, ∇ = ${hydro.volume.toFixed(0)} m³, m = ρ∇ = ${(mass / 1e3).toFixed(0)} t`);
+  summary.unshift(`${mesh.panelCount} panels${mesh.lid ? ` (+ ${mesh.lid.panelCount} lid)` : ''}, ∇ = ${formatNumber(hydro.volume)} m³, m = ρ∇ = ${formatNumber(mass / 1e3)} t`);
   const { center, size } = bounds(mesh);
   return {
     baseName: source.name,

@@ -3,7 +3,7 @@
  * the RAO explorer. Rebuilt when the set of curves changes; data-only updates reuse the chart.
  */
 import uPlot from 'uplot';
-import 'uplot/dist/uPlot.min.css';
+import { createChart, readableRange, valueAxis, xAxis } from '../shared/axes.js';
 
 /** One curve of a chart. */
 export interface ChartCurve {
@@ -13,8 +13,8 @@ export interface ChartCurve {
   dashed?: boolean;
   /** Periods [s], ascending. */
   x: readonly number[];
-  /** Values in the chart's unit. */
-  y: readonly number[];
+  /** Values in the chart's unit (null: no value, a gap). */
+  y: readonly (number | null)[];
 }
 
 /** A chart panel with a title and a y unit. */
@@ -22,6 +22,7 @@ export class RaoChart {
   readonly element: HTMLDivElement;
   private plot: uPlot | null = null;
   private signature = '';
+  private floor: number | undefined;
   private readonly body: HTMLDivElement;
 
   constructor(private readonly title: string, private readonly unit: string, private readonly width = 420, private readonly height = 210) {
@@ -34,8 +35,12 @@ export class RaoChart {
     this.element.append(heading, this.body);
   }
 
-  /** Shows `curves` (replacing the previous ones). */
-  setCurves(curves: readonly ChartCurve[]): void {
+  /**
+   * Shows `curves` (replacing the previous ones). `floor` [chart unit] is the smallest y span (see
+   * `readableRange`): give the physical scale of the quantity when a curve may be all zero.
+   */
+  setCurves(curves: readonly ChartCurve[], floor?: number): void {
+    this.floor = floor;
     const joined = uPlot.join(curves.map((c) => [Array.from(c.x), Array.from(c.y)] as uPlot.AlignedData));
     const signature = curves.map((c) => `${c.label}|${c.color}|${c.dashed ? 1 : 0}`).join(';');
     if (this.plot && signature === this.signature) {
@@ -44,16 +49,13 @@ export class RaoChart {
     }
     this.plot?.destroy();
     this.signature = signature;
-    this.plot = new uPlot(
+    this.plot = createChart(
       {
         width: this.width,
         height: this.height,
-        scales: { x: { time: false } },
-        axes: [
-          { label: 'wave period [s]', stroke: '#333', grid: { stroke: '#e4e4e4' } },
-          { label: `[${this.unit}]`, stroke: '#333', grid: { stroke: '#e4e4e4' }, size: 60 },
-        ],
-        legend: { live: false },
+        scales: { x: { time: false }, y: { auto: true, range: (_u, min, max) => readableRange(min, max, 'auto', this.floor) } },
+        axes: [xAxis('wave period [s]'), valueAxis({ unit: this.unit })],
+        legend: { live: false, markers: { dash: (u, i) => (u.series[i]?.dash ? 'dashed' : 'solid') } },
         cursor: { show: false },
         series: [
           { label: 'T [s]' },

@@ -2,8 +2,8 @@
  * Panel of the wave spectrum S_ζ(ω) and the heave, roll and pitch response spectra of body 0 (uPlot, two
  * axes: m²·s and deg²·s), for the sea state the page animates.
  */
-import uPlot from 'uplot';
-import 'uplot/dist/uPlot.min.css';
+import type uPlot from 'uplot';
+import { createChart, readableRange, valueAxis, xAxis } from '../shared/axes.js';
 import { dofChannels, logFrequencies, responseSpectra, type SeaState, type TransferFunction } from 'vessel-hydro';
 import { createPanel, type Panel } from '../shared/panels.js';
 
@@ -14,12 +14,12 @@ function plotOptions(): uPlot.Options {
   return {
     width: 420,
     height: 190,
-    scales: { x: { time: false }, m: { auto: true }, d: { auto: true } },
-    axes: [
-      { label: 'ω [rad/s]', stroke: '#333' },
-      { scale: 'm', label: '[m²·s]', stroke: '#333' },
-      { scale: 'd', label: '[deg²·s]', side: 1, stroke: '#333', grid: { show: false } },
-    ],
+    scales: {
+      x: { time: false },
+      m: { auto: true, range: (_u, _min, max) => readableRange(0, max, 'positive') },
+      d: { auto: true, range: (_u, _min, max) => readableRange(0, max, 'positive') },
+    },
+    axes: [xAxis('ω [rad/s]'), valueAxis({ scale: 'm', unit: 'm²·s' }), valueAxis({ scale: 'd', unit: 'deg²·s', side: 1, grid: false })],
     legend: { live: false },
     cursor: { show: false },
     series: [
@@ -52,6 +52,6 @@ export class SpectraPanel {
       Array.from(r[2]!.density, (v) => v * deg2),
     ];
     if (this.plot) this.plot.setData(data);
-    else this.plot = new uPlot(plotOptions(), data, this.panel.body);
+    else this.plot = createChart(plotOptions(), data, this.panel.body);
   }
 }

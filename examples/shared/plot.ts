@@ -3,9 +3,9 @@
  * the left, second on the right), labelled with the unit; x is simulation time [s]. Redraws at most `hz`
  * times per second from preallocated buffers.
  */
-import uPlot from 'uplot';
-import 'uplot/dist/uPlot.min.css';
+import type uPlot from 'uplot';
 import { VesselHydroError, type ProcessRecorder } from 'vessel-hydro';
+import { createChart, readableRange, valueAxis, xAxis } from './axes.js';
 
 /** One plotted curve. */
 export interface PlotSeries {
@@ -71,14 +71,11 @@ export class LivePlot {
   private createPlot(): uPlot {
     const series = this.series;
     const units = [...new Set(series.map((s) => s.unit))];
-    const axes: uPlot.Axis[] = [{ label: 'time [s]', stroke: '#333', grid: { stroke: '#e4e4e4' } }];
-    units.forEach((u, i) => {
-      axes.push({ scale: u, label: `[${u}]`, side: i === 0 ? 3 : 1, stroke: '#333', space: 24, grid: { show: i === 0, stroke: '#e4e4e4' } });
-    });
+    const axes: uPlot.Axis[] = [xAxis('time [s]'), ...units.map((u, i) => valueAxis({ scale: u, unit: u, side: i === 0 ? 3 : 1, grid: i === 0 }))];
     const scales: uPlot.Scales = { x: { time: false } };
-    const positive = this.options.range === 'positive';
-    for (const u of units) scales[u] = { auto: true, range: (_u, min, max) => (positive ? positiveRange(max) : symmetricRange(min, max)) };
-    return new uPlot({
+    const mode = this.options.range ?? 'symmetric';
+    for (const u of units) scales[u] = { auto: true, range: (_u, min, max) => readableRange(min, max, mode, RANGE_FLOOR) };
+    return createChart({
       width: this.options.width ?? 420,
       height: this.options.height ?? 200,
       scales,
@@ -145,6 +142,25 @@ export class LivePlot {
       }
     }
     this.plot.setData([this.time.subarray(start, this.count), ...this.values.map((v) => v.subarray(start, this.count))]);
+    this.markOverlaps(start);
+  }
+
+  /**
+   * Names in the legend a curve that lies on an earlier one of the same unit (within 10⁻³ of their largest |value|
+   * over the window: under a pixel), e.g. the symmetric mooring lines of a barge in head seas, so that a plot
+   * showing two of four tension curves says why.
+   */
+  private markOverlaps(start: number): void {
+    const labels = this.plot.root.querySelectorAll<HTMLElement>('.u-legend .u-series .u-label');
+    this.series.forEach((s, k) => {
+      let same = -1;
+      for (let j = 0; j < k && same < 0; j++) {
+        if (this.series[j]!.unit === s.unit && sameCurve(this.values[j]!, this.values[k]!, start, this.count)) same = j;
+      }
+      const text = same < 0 ? `${s.label} [${s.unit}]` : `${s.label} [${s.unit}] = ${this.series[same]!.label} (same curve)`;
+      const el = labels[k + labels.length - this.series.length]; // a live legend has a row for x too
+      if (el && el.textContent !== text) el.textContent = text;
+    });
   }
 
   /** The data last drawn, in plotted units (for `window.vesselHydro.series()` and tests). */
@@ -157,13 +173,17 @@ export class LivePlot {
   }
 }
 
-/** A y range from zero to a little above the largest value. */
-function positiveRange(max: number | null): [number, number] {
-  return [0, Math.max(max ?? 0, 1e-3) * 1.15];
+/** Whether `a` and `b` agree over [start, end) within 10⁻³ of their largest |value| (and have samples). */
+function sameCurve(a: Float64Array, b: Float64Array, start: number, end: number): boolean {
+  if (end - start < 2) return false;
+  let scale = 0;
+  let diff = 0;
+  for (let i = start; i < end; i++) {
+    scale = Math.max(scale, Math.abs(a[i]!), Math.abs(b[i]!));
+    diff = Math.max(diff, Math.abs(a[i]! - b[i]!));
+  }
+  return scale > 0 && diff <= 1e-3 * scale;
 }
 
-/** A y range symmetric about zero with a small floor, so a calm sea does not zoom into noise. */
-function symmetricRange(min: number | null, max: number | null): [number, number] {
-  const m = Math.max(Math.abs(min ?? 0), Math.abs(max ?? 0), 1e-3) * 1.1;
-  return [-m, m];
-}
+/** Smallest half-range of a live plot's y axis [plotted unit], so that a calm sea does not zoom into noise. */
+const RANGE_FLOOR = 1e-3;

@@ -4,8 +4,8 @@
  * (and the non-parametric one) in a uPlot chart, and a confidence line (fit residual, heading ambiguity).
  * Updated once per estimation window by the page.
  */
-import uPlot from 'uplot';
-import 'uplot/dist/uPlot.min.css';
+import type uPlot from 'uplot';
+import { createChart, readableRange, valueAxis, xAxis } from '../shared/axes.js';
 import type { SeaStateEstimate } from 'vessel-hydro';
 import { createPanel, type Panel } from '../shared/panels.js';
 
@@ -152,12 +152,12 @@ export class SeaStatePanel {
     }
     const data: uPlot.AlignedData = [omega, fitted, bayes];
     if (!this.plot) {
-      this.plot = new uPlot({
+      this.plot = createChart({
         width: 330,
-        height: 150,
-        scales: { x: { time: false }, y: { auto: true, range: (_u, _min, max) => [0, Math.max(max ?? 0, 1e-6) * 1.1] } },
-        axes: [{ label: 'ω [rad/s]', stroke: '#333' }, { label: 'S(ω) [m²·s]', stroke: '#333', size: 50 }],
-        legend: { live: false },
+        height: 170,
+        scales: { x: { time: false }, y: { auto: true, range: (_u, _min, max) => readableRange(0, max, 'positive', 1e-6) } },
+        axes: [xAxis('ω [rad/s]'), valueAxis({ unit: 'm²·s', quantity: 'S(ω)' })],
+        legend: { live: false, markers: { dash: (u, i) => (u.series[i]?.dash ? 'dashed' : 'solid') } },
         cursor: { show: false },
         series: [
           { label: 'ω [rad/s]' },

@@ -76,6 +76,12 @@ describe('svgPlot', () => {
     expect(svg).toContain('&lt;i&gt;');
     expect(svg).not.toMatch(/style=/);
   });
+  it('raises a TeX-style ^{…} in a title as a superscript instead of printing it', () => {
+    const svg = svgPlot({ title: 'RAO phase (lead, e^{+iωt})', xLabel: 'x', yLabel: 'y', xRange: [0, 1], yRange: [0, 1], series: [] });
+    expect(svg).not.toContain('^{');
+    expect(svg).toContain('(lead, e<tspan dy="-4" font-size="9">+iωt</tspan><tspan dy="4">\u200b</tspan>)</text>');
+    expect(svg).toContain('aria-label="RAO phase (lead, e^(+iωt))"');
+  });
 });
 
 describe('html helpers', () => {

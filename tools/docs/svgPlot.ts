@@ -4,6 +4,14 @@
  */
 import { escapeHtml } from './html.js';
 
+/** `text` escaped for SVG, each TeX-style `^{…}` (e.g. e^{+iωt}) raised as a superscript `<tspan>`. */
+export function svgSuperscripts(text: string): string {
+  return text
+    .split(/(\^\{[^}]*\})/)
+    .map((part) => (/^\^\{[^}]*\}$/.test(part) ? `<tspan dy="-4" font-size="9">${escapeHtml(part.slice(2, -1))}</tspan><tspan dy="4">\u200b</tspan>` : escapeHtml(part)))
+    .join('');
+}
+
 /** One curve or marker set. */
 export interface PlotSeries {
   label: string;
@@ -120,8 +128,8 @@ export function svgPlot(spec: PlotSpec): string {
     }
   }
   const svg =
-    `<svg xmlns="http://www.w3.org/2000/svg" class="plot" viewBox="0 0 ${width} ${height}" width="${width}" height="${height}" role="img" aria-label="${escapeHtml(spec.title)}">` +
-    `<text x="${width / 2}" y="15" text-anchor="middle" font-size="12" font-weight="bold" fill="#111111">${escapeHtml(spec.title)}</text>` +
+    `<svg xmlns="http://www.w3.org/2000/svg" class="plot" viewBox="0 0 ${width} ${height}" width="${width}" height="${height}" role="img" aria-label="${escapeHtml(spec.title.replace(/\^\{([^}]*)\}/g, '^($1)'))}">` +
+    `<text x="${width / 2}" y="15" text-anchor="middle" font-size="12" font-weight="bold" fill="#111111">${svgSuperscripts(spec.title)}</text>` +
     `<g transform="translate(${m.left},${m.top})">${parts.join('')}</g>` +
     `<text x="${m.left + pw / 2}" y="${height - 6}" text-anchor="middle" font-size="11" fill="#111111">${escapeHtml(spec.xLabel)}</text>` +
     `<text transform="translate(12,${m.top + ph / 2}) rotate(-90)" text-anchor="middle" font-size="11" fill="#111111">${escapeHtml(spec.yLabel)}</text>` +
