@@ -14,6 +14,7 @@ import {
   type SeaState,
 } from 'vessel-hydro';
 import { createNote, createPanel, createTable, type Panel } from '../shared/panels.js';
+import { formatNumber } from '../shared/format.js';
 import type { IrregularCase } from './cases.js';
 
 const DEG = Math.PI / 180;
@@ -79,7 +80,7 @@ export class StatisticsPanel {
   /** Computes and shows the statistics of case `c` in `seaState` and `sea`. */
   show(c: IrregularCase, seaState: SeaState, sea: IrregularSea): void {
     this.rows = statisticsRows(c, seaState, sea);
-    const f = (v: number, d = 3): string => (Number.isFinite(v) ? v.toPrecision(d) : '–');
+    const f = (v: number, d = 3): string => (Number.isFinite(v) ? formatNumber(v, d) : '–');
     const label = (name: string): string => name.replace('vertical acceleration', 'vert. acc.').replace('dynamic tension', 'dyn. tension');
     const cells = this.rows.map((s) => [`${label(s.channel)} [${s.unit}]`, f(s.significant), f(s.significantSea), f(s.tz), f(s.mpm3h)]);
     this.panel.body.replaceChildren(createTable(['channel', 'sig. 4√m0', 'sea 4√m0', 'Tz [s]', 'MPM ampl.'], cells, 'statistics'));

@@ -137,6 +137,21 @@ function exponentOfAxis(u: uPlot, axisIdx: number): number {
   return axisExponent(s?.min ?? 0, s?.max ?? 0);
 }
 
+/**
+ * Width of a value axis [CSS px]: tick length (uPlot's 10) + gap + the widest tick text + a little air. It only
+ * grows over a chart's life: uPlot lays the chart out in at most three passes, and an axis whose width went back
+ * and forth between passes (ticks "0" ↔ "0.05") could be left drawn wider than the space it was given.
+ */
+function axisWidth(u: uPlot, values: readonly string[] | null, axisIdx: number): number {
+  const font = (u.axes[axisIdx]!.font as unknown as string[] | undefined)?.[0] ?? '12px sans-serif';
+  const width = Math.ceil(10 + 4 + textWidth(values ?? [], font) + 4);
+  const widths = axisWidths.get(u) ?? [];
+  axisWidths.set(u, widths);
+  widths[axisIdx] = Math.max(widths[axisIdx] ?? 0, width);
+  return widths[axisIdx]!;
+}
+const axisWidths = new WeakMap<uPlot, number[]>();
+
 /** A uPlot value axis (y, left or right) with the readable ticks, label and width described above. */
 export function valueAxis(o: ValueAxisOptions): uPlot.Axis {
   return {
@@ -149,8 +164,7 @@ export function valueAxis(o: ValueAxisOptions): uPlot.Axis {
     gap: 4,
     values: (u, splits, axisIdx, _space, incr) => tickTexts(splits, incr, exponentOfAxis(u, axisIdx)),
     label: (u, axisIdx) => axisLabel(o.unit, exponentOfAxis(u, axisIdx), o.quantity),
-    // tick length (uPlot default 10) + gap + the widest tick text + a little air.
-    size: (u, values, axisIdx) => Math.ceil(10 + 4 + textWidth(values ?? [], (u.axes[axisIdx]!.font as unknown as string[] | undefined)?.[0] ?? '12px sans-serif') + 4),
+    size: axisWidth,
   };
 }
 

@@ -33,7 +33,7 @@ export interface LivePlotOptions {
   hz?: number;
   /** Y ranges symmetric about zero (motions, default) or from zero up (tensions): `'symmetric'` | `'positive'`. */
   range?: 'symmetric' | 'positive';
-  /** Size [px]; default 420 × 200. */
+  /** Size [px]; default 420 × 200; heights below 130 are raised to it (room for three numbered y ticks). */
   width?: number;
   height?: number;
 }
@@ -77,7 +77,7 @@ export class LivePlot {
     for (const u of units) scales[u] = { auto: true, range: (_u, min, max) => readableRange(min, max, mode, RANGE_FLOOR) };
     return createChart({
       width: this.options.width ?? 420,
-      height: this.options.height ?? 200,
+      height: Math.max(this.options.height ?? 200, MIN_HEIGHT),
       scales,
       axes,
       legend: { live: false },
@@ -184,6 +184,9 @@ function sameCurve(a: Float64Array, b: Float64Array, start: number, end: number)
   }
   return scale > 0 && diff <= 1e-3 * scale;
 }
+
+/** Smallest chart height [px]: x axis and its label take 56, which leaves a plot area with three numbered y ticks. */
+const MIN_HEIGHT = 130;
 
 /** Smallest half-range of a live plot's y axis [plotted unit], so that a calm sea does not zoom into noise. */
 const RANGE_FLOOR = 1e-3;

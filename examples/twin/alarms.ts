@@ -8,6 +8,7 @@
  */
 import { dofChannel, evaluateAlarms, jonswapSpectrum, responseStatistics, type AlarmLimit, type MeasurementRecord, type SeaStateEstimate, type TransferFunction } from 'vessel-hydro';
 import { createPanel, createTable, type Panel } from '../shared/panels.js';
+import { formatNumber } from '../shared/format.js';
 
 const DEG = Math.PI / 180;
 
@@ -117,7 +118,7 @@ export class AlarmsPanel {
   }
 
   private render(): void {
-    const f = (x: number, d = 3): string => (Number.isFinite(x) ? x.toPrecision(d) : '–');
+    const f = (x: number, d = 3): string => (Number.isFinite(x) ? formatNumber(x, d) : '–');
     const table = createTable(
       ['channel', 'measured RMS', 'model RMS', 'ratio', 'max |x|'],
       this.rows.map((r) => [`${r.channel} [${r.unit}]`, f(r.measuredRms), f(r.modelRms), f(r.ratio), f(r.max)]),
