@@ -16,6 +16,8 @@ import type { AxisReport, SeriesReport } from '../../examples/shared/axes.js';
 const root = resolve(import.meta.dirname, '../..');
 const shotsDir = resolve(root, 'test-results/screenshots');
 const browser = findChromium();
+/** Screenshots of each page at each size into test-results/screenshots/ (slow on a loaded machine: opt in). */
+const SHOTS = process.env.READABLE_SHOTS === '1';
 const SIZES = [{ width: 1280, height: 800 }, { width: 1400, height: 900 }] as const;
 
 /** The pages with their query (a faster clock so the live plots have data soon) and the simulation time to wait. */
@@ -95,35 +97,37 @@ function checkCharts(charts: MeasuredChart[], where: string): void {
 
 /**
  * Scrolls the left column with the mouse wheel (over one of its panels) until each panel is inside the window;
- * fails if a panel cannot be brought fully into view.
+ * fails if a panel cannot be brought fully into view. One page round trip per step (the renderer is busy drawing).
  */
 async function checkColumnReachable(page: Page, where: string): Promise<void> {
   const viewport = page.viewportSize()!;
-  const count = await page.locator('.vh-left > .vh-panel:visible').count();
-  expect(count, `${where}: panels in the left column`).toBeGreaterThan(0);
-  for (let i = 0; i < count; i++) {
-    const panel = page.locator('.vh-left > .vh-panel:visible').nth(i);
-    for (let step = 0; step < 40; step++) {
-      const r = (await panel.boundingBox())!;
-      if (r.y >= -0.5 && r.y + r.height <= viewport.height + 0.5) break;
+  const state = (i: number): Promise<{ count: number; top: number; bottom: number; title: string; point: { x: number; y: number } | null }> =>
+    page.evaluate((index) => {
+      const column = document.querySelector('.vh-left')!;
+      const panels = [...column.querySelectorAll<HTMLElement>(':scope > .vh-panel')].filter((p) => p.getClientRects().length > 0 && getComputedStyle(p).display !== 'none');
+      const r = panels[index]?.getBoundingClientRect();
       // A point over the column that hits a panel (the gaps between panels let events through to the 3-D view).
-      const point = await page.evaluate(() => {
-        const col = document.querySelector('.vh-left')!.getBoundingClientRect();
-        for (let y = 20; y < innerHeight - 20; y += 10) {
-          const el = document.elementFromPoint(col.left + 30, y);
-          if (el && el.closest('.vh-left') && el.closest('.vh-panel')) return { x: col.left + 30, y };
-        }
-        return null;
-      });
-      expect(point, `${where}: no panel of the left column under the mouse`).not.toBeNull();
-      await page.mouse.move(point!.x, point!.y);
-      await page.mouse.wheel(0, r.y < 0 ? Math.max(-300, r.y - 10) : Math.min(300, r.y + r.height - viewport.height + 10));
-      await page.waitForTimeout(60);
+      const col = column.getBoundingClientRect();
+      let point: { x: number; y: number } | null = null;
+      for (let y = 20; y < innerHeight - 20 && !point; y += 10) {
+        const el = document.elementFromPoint(col.left + 30, y);
+        if (el && el.closest('.vh-left') && el.closest('.vh-panel')) point = { x: col.left + 30, y };
+      }
+      return { count: panels.length, top: r?.top ?? 0, bottom: r?.bottom ?? 0, title: panels[index]?.querySelector('.vh-panel-title, h1')?.textContent ?? '', point };
+    }, i);
+  const first = await state(0);
+  expect(first.count, `${where}: panels in the left column`).toBeGreaterThan(0);
+  for (let i = 0; i < first.count; i++) {
+    let s = await state(i);
+    for (let step = 0; step < 30 && !(s.top >= -0.5 && s.bottom <= viewport.height + 0.5); step++) {
+      expect(s.point, `${where}: no panel of the left column under the mouse`).not.toBeNull();
+      await page.mouse.move(s.point!.x, s.point!.y);
+      await page.mouse.wheel(0, s.top < 0 ? Math.max(-300, s.top - 10) : Math.min(300, s.bottom - viewport.height + 10));
+      await page.waitForTimeout(50);
+      s = await state(i);
     }
-    const r = (await panel.boundingBox())!;
-    const title = await panel.locator('.vh-panel-title').first().textContent().catch(() => '') ?? '';
-    expect(r.y, `${where}: left-column panel ${i} "${title}" cannot be scrolled into view (top ${r.y})`).toBeGreaterThanOrEqual(-0.5);
-    expect(r.y + r.height, `${where}: left-column panel ${i} "${title}" cut off at the bottom (${r.y + r.height} > ${viewport.height})`).toBeLessThanOrEqual(viewport.height + 0.5);
+    expect(s.top, `${where}: left-column panel ${i} "${s.title}" cannot be scrolled into view (top ${s.top})`).toBeGreaterThanOrEqual(-0.5);
+    expect(s.bottom, `${where}: left-column panel ${i} "${s.title}" cut off at the bottom (${s.bottom} > ${viewport.height})`).toBeLessThanOrEqual(viewport.height + 0.5);
   }
 }
 
@@ -167,6 +171,7 @@ describe('readable results on every page (axes, numerical zero, scrolling)', () 
     expect(built, `dist-site/${file} was not built`).toContain(file);
     const page = await context.newPage();
     const problems = watchPageProblems(page, []);
+    page.setDefaultTimeout(60_000);
     await page.setViewportSize(SIZES[0]);
     await page.goto(`${server.url}${file}${query}`);
     await page.waitForFunction(() => window.vesselHydro?.ready === true, undefined, { timeout: 60_000 });
@@ -185,7 +190,7 @@ describe('readable results on every page (axes, numerical zero, scrolling)', () 
         checkCharts(await measureCharts(page), where);
         await checkColumnReachable(page, where);
         await checkGui(page, where);
-        writeFileSync(resolve(shotsDir, `readable-${file.replace(/\.html$/, '')}-${size.width}.png`), await page.screenshot());
+        if (SHOTS) writeFileSync(resolve(shotsDir, `readable-${file.replace(/\.html$/, '')}-${size.width}.png`), await page.screenshot());
       }
       const text = await page.evaluate(() => document.body.innerText);
       expect(text, `${file}: a doubled word in a label`).not.toMatch(/\bfender fender\b|\bline line\b|\bhawser hawser\b/);
@@ -241,7 +246,7 @@ describe('readable results on every page (axes, numerical zero, scrolling)', () 
       await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
       checkCharts(await measureCharts(page), `hull-to-motions (roll) at ${size.width}×${size.height}`);
       await checkColumnReachable(page, `hull-to-motions at ${size.width}×${size.height}`);
-      writeFileSync(resolve(shotsDir, `readable-hull-to-motions-roll-${size.width}.png`), await page.screenshot());
+      if (SHOTS) writeFileSync(resolve(shotsDir, `readable-hull-to-motions-roll-${size.width}.png`), await page.screenshot());
     }
     // Pitch in the same solve is a real response: drawn as computed, no zero note.
     await page.evaluate(() => window.vesselHydro!.setParams({ dof: 'pitch' }));
@@ -252,7 +257,7 @@ describe('readable results on every page (axes, numerical zero, scrolling)', () 
     expect(pitch[0]!.maxAbs).toBeCloseTo(Math.max(...pitchComputed.raoAmplitude), 9);
     expect(pitch[0]!.maxAbs).toBeGreaterThan(0.1); // deg/m
     checkCharts(await measureCharts(page), 'hull-to-motions (pitch) at 1400×900');
-    writeFileSync(resolve(shotsDir, 'readable-hull-to-motions-pitch-1400.png'), await page.screenshot());
+    if (SHOTS) writeFileSync(resolve(shotsDir, 'readable-hull-to-motions-pitch-1400.png'), await page.screenshot());
     expect(problems).toEqual([]);
     await page.close();
   }, 240_000);
