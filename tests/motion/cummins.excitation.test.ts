@@ -65,8 +65,10 @@ describe('CumminsModel excitation off the database grid', () => {
       const warnings: HydroWarning[] = [];
       const model = new CumminsModel({ database: db, mass, radiation, waves: sea, onWarning: (w) => warnings.push(w) });
       model.advance(5);
-      expect(warnings.map((w) => w.code)).toEqual(['cummins.period-extrapolated']);
-      expect(warnings[0]!.message).toMatch(/^CumminsModel: wave period [0-9.]+ s is shorter than the table's shortest period 3 s; the excitation at that period is used \(constant extrapolation\)/);
+      // (the barge's damping is also negative at a few periods: cummins.negative-damping, checked elsewhere)
+      const extrapolated = warnings.filter((w) => w.code !== 'cummins.negative-damping');
+      expect(extrapolated.map((w) => w.code)).toEqual(['cummins.period-extrapolated']);
+      expect(extrapolated[0]!.message).toMatch(/^CumminsModel: wave period [0-9.]+ s is shorter than the table's shortest period 3 s; the excitation at that period is used \(constant extrapolation\)/);
     }
   });
 });
