@@ -15,7 +15,7 @@ import type { TransferData } from '../hydro/grid.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
 import { SortedKeys, WamitParseError } from './text.js';
 import { joinByPeriod } from './joinPeriods.js';
-import type { WamitOptions } from './wamit/options.js';
+import { reportIncomplete, type WamitOptions } from './wamit/options.js';
 import { parseWamit1, parseWamit3, parseWamit4 } from './wamit/coefficients.js';
 import { parseWamitDrift } from './wamit/drift.js';
 import { parseWamitFrc, parseWamitHst, parseWamitMmx, type WamitForceMatrices } from './wamit/matrices.js';
@@ -75,11 +75,15 @@ function wamitBodies(forceMatrices: WamitForceMatrices | null, n: number): Hydro
 /**
  * Assembles a {@link HydroDatabase} from WAMIT files: `.1` (required), exciting forces from `.3`, else `.2`, else
  * `.3fk` + `.3sc` summed (Froude–Krylov plus scattering), `.hst` (zero restoring if absent), optional
- * `.frc` / `.mmx` matrices and an optional `.4` kept as `motionRaos`. Periods present in `.1` but missing from the force file are dropped with a
- * `wamit.period-missing` warning. All files are padded to the largest DOF count found. `bodies` carry the mass
+ * `.frc` / `.mmx` matrices and an optional `.4` kept as `motionRaos`. The files must be complete and share one
+ * grid (docs/CONVENTIONS.md, "Complete WAMIT files"): the same periods in `.1` and the force file, the `.4` on the
+ * force file's periods and headings, exciting forces for every body of the `.1`; otherwise a `wamit.grid-mismatch`
+ * error, or with `incomplete: 'warn'` a `wamit.period-missing` warning and the periods of only one file dropped.
+ * Files are padded to the largest DOF count found. `bodies` carry the mass
  * matrix of the `.frc`/`.mmx` where it gives one; the numeric files hold no names or origins (WAMIT keeps XBODY in
  * the `.cfg`): give those with `db.withBodies([{ name, origin }, …])`.
- * @throws WamitParseError naming the file and line of the first problem
+ * @throws WamitParseError naming the file and line of the first problem, or (`wamit.incomplete`,
+ *   `wamit.grid-mismatch`) the missing entries
  */
 export function readWamit(files: WamitFiles, opts?: ReadWamitOptions): HydroDatabase {
   const base = opts?.baseName ?? 'WAMIT';
@@ -97,16 +101,18 @@ export function readWamit(files: WamitFiles, opts?: ReadWamitOptions): HydroData
   };
   let parsed = parseAll();
   if (parsed.radiation.periods.length === 0) throw new WamitParseError(`${base}.1`, 0, 'the file holds only the ω = 0 and ω = ∞ limit rows (PER −1 and 0) and no finite wave period; export the run again with its wave periods (HAMS: a positive Number_of_frequencies).');
+  const forceName = `${base}.${forceKeys.length === 2 ? '3fk' : forceKeys[0]}`;
+  const check = { fileName: forceName, incomplete: opts?.incomplete ?? 'error', onWarning } as const;
+  checkBodies(parsed.radiation.dofCount, parsed.forces[0]!.dofCount, base, check);
   const n = Math.max(parsed.radiation.dofCount, ...parsed.forces.map((f) => f.dofCount), parsed.hst?.dofCount ?? 0, parsed.raos?.dofCount ?? 0);
   if (parsed.radiation.dofCount !== n || parsed.forces.some((f) => f.dofCount !== n) || (parsed.hst !== null && parsed.hst.dofCount !== n) || (parsed.raos !== null && parsed.raos.dofCount !== n)) parsed = parseAll(n);
   const { radiation, hst } = parsed;
   let force = parsed.forces[0]!;
   if (parsed.forces.length === 2) force = sumTransfers(force, parsed.forces[1]!, `${base}.3sc`);
-  const forceName = `${base}.${forceKeys.length === 2 ? '3fk' : forceKeys[0]}`;
   const joined = joinByPeriod(radiation, force);
-  const missing = joined.missing;
-  if (joined.periods.length === 0) throw new WamitParseError(forceName, 0, `no period of ${base}.1 appears in this file; the two files come from different runs.`);
-  if (missing.length > 0) onWarning({ code: 'wamit.period-missing', message: `${forceName} has no rows for period(s) ${missing.join(', ')} s of ${base}.1; those periods were dropped.` });
+  if (joined.periods.length === 0) throw new WamitParseError(forceName, 0, `no period of ${base}.1 appears in this file; the two files come from different runs.`, { code: 'wamit.grid-mismatch' });
+  checkPeriods(radiation.periods, force.periods, base, check);
+  if (parsed.raos !== null) checkSameGrid(force, parsed.raos, { ...check, fileName: `${base}.4` }, forceName);
   let forceMatrices: WamitForceMatrices | null = null;
   if (files.mmx !== undefined) forceMatrices = parseWamitMmx(files.mmx, { fileName: `${base}.mmx`, dofCount: n, onWarning, ...(opts?.rho !== undefined && { rho: opts.rho }), ...(opts?.ulen !== undefined && { ulen: opts.ulen }) });
   else if (files.frc !== undefined) forceMatrices = parseWamitFrc(files.frc, { fileName: `${base}.frc` });
@@ -162,6 +168,56 @@ function readDrift(files: WamitFiles, opts: ReadWamitOptions | undefined, base: 
     onWarning({ code: 'wamit.rows-missing', message: `${fileName}: ${missing.length} of ${periods.length * nH} (period, heading) pairs of the database have no mean drift rows (${missing.filter((m) => m !== '').join('; ')}${missing.length > 4 ? '; …' : ''}); their drift is taken as zero.` });
   }
   return { values, method: which === '8' ? 'far-field' : 'pressure' };
+}
+
+/** Tolerance of period matching between the files of one run [s] (as joinByPeriod). */
+const PERIOD_MATCH = 1e-5;
+
+type GridCheck = { fileName: string; incomplete: 'error' | 'warn'; onWarning: WarningHandler };
+
+/** `values` as `a, b, c unit` (at most 6 values, then a count). */
+function listSome(values: number[], unit: string): string {
+  return `${values.slice(0, 6).join(', ')}${values.length > 6 ? ` and ${values.length - 6} more` : ''} ${unit}`;
+}
+
+/** The `.1` and the force file must describe the same bodies: a `.1` body without exciting forces is a mismatch. */
+function checkBodies(radiationDofs: number, forceDofs: number, base: string, o: GridCheck): void {
+  if (forceDofs >= radiationDofs) return;
+  const what = `${base}.1 has ${radiationDofs / 6} bodies (${radiationDofs} DOFs) but this file has exciting forces for ${forceDofs / 6} (${forceDofs} DOFs)`;
+  reportIncomplete(o, 'wamit.grid-mismatch', `${what}; the files come from different runs.`, 'wamit.rows-missing', `${o.fileName}: ${what}; the exciting forces of the other bodies are taken as zero.`);
+}
+
+/** Every period of the `.1` must be in the force file and the other way round (within {@link PERIOD_MATCH}). */
+function checkPeriods(radiation: Float64Array, force: Float64Array, base: string, o: GridCheck): void {
+  const forceKeys = new SortedKeys(force);
+  const radiationKeys = new SortedKeys(radiation);
+  const notInForce = Array.from(radiation).filter((p) => forceKeys.indexOf(p, PERIOD_MATCH) < 0);
+  const notInRadiation = Array.from(force).filter((p) => radiationKeys.indexOf(p, PERIOD_MATCH) < 0);
+  if (notInForce.length > 0) {
+    const what = `${o.fileName} has ${force.length} periods and ${base}.1 has ${radiation.length}: no rows for period(s) ${listSome(notInForce, 's')} of ${base}.1`;
+    reportIncomplete(o, 'wamit.grid-mismatch', `${what}; the files come from different runs, or this one is cut. Export them again, or pass incomplete: 'warn' to drop those periods.`, 'wamit.period-missing', `${o.fileName} has no rows for period(s) ${notInForce.join(', ')} s of ${base}.1; those periods were dropped.`);
+  }
+  if (notInRadiation.length > 0) {
+    const what = `${base}.1 has no added mass or damping for period(s) ${listSome(notInRadiation, 's')} of ${o.fileName}`;
+    reportIncomplete({ ...o, fileName: `${base}.1` }, 'wamit.grid-mismatch', `${what}; the files come from different runs, or the .1 is cut. Export them again, or pass incomplete: 'warn' to drop those periods.`, 'wamit.period-missing', `${what}; those periods were dropped.`);
+  }
+}
+
+/** The `.4` must have the periods and headings of the force file. */
+function checkSameGrid(force: TransferData, raos: TransferData, o: GridCheck, forceName: string): void {
+  const found: string[] = [];
+  const compare = (of: Float64Array, inside: Float64Array, tolerance: number, scale: number, what: string, unit: string): void => {
+    const keys = new SortedKeys(inside);
+    const lacking = Array.from(of).filter((v) => keys.indexOf(v, tolerance) < 0).map((v) => Number((v * scale).toPrecision(6)));
+    if (lacking.length > 0) found.push(`${what} ${listSome(lacking, unit)}`);
+  };
+  compare(force.periods, raos.periods, PERIOD_MATCH, 1, `no RAO rows for period(s) of ${forceName}:`, 's');
+  compare(raos.periods, force.periods, PERIOD_MATCH, 1, `period(s) not in ${forceName}:`, 's');
+  compare(force.headings, raos.headings, 1e-6, 180 / Math.PI, `no RAO rows for heading(s) of ${forceName}:`, '°');
+  compare(raos.headings, force.headings, 1e-6, 180 / Math.PI, `heading(s) not in ${forceName}:`, '°');
+  if (found.length === 0) return;
+  const what = `the motion RAOs are on another grid than the exciting forces (${found.join('; ')})`;
+  reportIncomplete(o, 'wamit.grid-mismatch', `${what}; the files come from different runs.`, 'wamit.grid-mismatch', `${o.fileName}: ${what}; motionRaos kept as given.`);
 }
 
 /** a + b on the same grid (Froude–Krylov plus scattering). */

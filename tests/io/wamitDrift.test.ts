@@ -91,7 +91,7 @@ describe('WAMIT .8 / .9 mean drift', () => {
   it('prefers .8 over .9 unless asked, and warns about database pairs without drift rows', () => {
     const text8 = [row(10, 0, 0, 1, 1), row(10, 0, 0, 2, 0), row(10, 0, 0, 6, 0)].join('\n');
     const text9 = [row(10, 0, 0, 1, 2), row(10, 0, 0, 3, 5)].join('\n');
-    const one = ['10 1 1 1 1', '10 2 2 1 1', '10 3 3 1 1', '10 4 4 1 1', '10 5 5 1 1', '10 6 6 1 1', '12 1 1 1 1'].join('\n');
+    const one = [10, 12].flatMap((period) => [1, 2, 3, 4, 5, 6].map((i) => `${period} ${i} ${i} 1 1`)).join('\n');
     const three = ['10 0 1 1 0 1 0', '10 90 1 1 0 1 0', '12 0 1 1 0 1 0', '12 90 1 1 0 1 0'].join('\n');
     const warnings: HydroWarning[] = [];
     const db = readWamit({ '1': one, '3': three, '8': text8, '9': text9 }, { onWarning: (w) => warnings.push(w) });

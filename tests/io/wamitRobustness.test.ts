@@ -209,11 +209,15 @@ describe('a number cut off in the last row and the optional .4 in readWamit', ()
 });
 
 describe('joining files of one run', () => {
-  it('matches periods printed with different precision and drops (with a warning) periods missing from the .3', () => {
+  it('matches periods printed with different precision; periods missing from the .3 are an error, or with incomplete: warn dropped with a warning', () => {
     const rounded = data('fpso', '3').split('\n').map((line) => line.replace(/^\s*(\S+)/, (_, p: string) => ` ${Number(p).toFixed(4)}`)).join('\n');
+    expect(readWamit({ '1': data('fpso', '1'), '3': rounded }).periods.length).toBe(30);
     const withoutLast = rounded.split('\n').filter((line) => !line.trim().startsWith('30.0000')).join('\n');
+    const error = thrown(() => readWamit({ '1': data('fpso', '1'), '3': withoutLast }, { baseName: 'fpso' }), WamitParseError);
+    expect([error.code, error.fileName]).toEqual(['wamit.grid-mismatch', 'fpso.3']);
+    expect(error.message).toMatch(/^fpso\.3: fpso\.3 has 29 periods and fpso\.1 has 30: no rows for period\(s\) 30 s of fpso\.1;/);
     const warnings: HydroWarning[] = [];
-    const db = readWamit({ '1': data('fpso', '1'), '3': withoutLast }, { baseName: 'fpso', onWarning: (w) => warnings.push(w) });
+    const db = readWamit({ '1': data('fpso', '1'), '3': withoutLast }, { baseName: 'fpso', incomplete: 'warn', onWarning: (w) => warnings.push(w) });
     expect(db.periods.length).toBe(29);
     expect(db.periods[28]).toBeLessThan(30);
     expect(warnings).toEqual([{ code: 'wamit.period-missing', message: 'fpso.3 has no rows for period(s) 30 s of fpso.1; those periods were dropped.' }]);

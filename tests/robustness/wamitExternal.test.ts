@@ -148,15 +148,16 @@ describe('HAMS certification cases (WAMIT-format output)', () => {
     expect(() => readWamit({ '1': onlyLimits, '3': external('hams-deepcwind', 'Buoy.3') }, { firstColumn: 'wavenumber' })).toThrow(/only the ω = 0 and ω = ∞ limit rows/);
   });
 
-  it('a heading block missing for one period (rows cut from DeepCwind .3) is zero and reported as wamit.rows-missing', () => {
+  it('a heading block missing for one period (rows cut from DeepCwind .3) is a wamit.incomplete error, or with incomplete: warn zero and reported as wamit.rows-missing', () => {
     const full = external('hams-deepcwind', 'Buoy.3');
     const cut = full.split('\n').filter((line) => !/^\s*1\.000000E\+00\s+9\.000000E\+01\s/.test(line)).join('\n');
     expect(cut.split('\n').length).toBe(full.split('\n').length - 6);
     const quiet: HydroWarning[] = [];
     parseWamit3(full, { onWarning: (w) => quiet.push(w) });
     expect(quiet).toEqual([]);
+    expect(() => parseWamit3(cut)).toThrow(/1 of 15 \(period, heading\) pairs lack rows.*period 1 s, heading 90°: no rows.*looks cut/);
     const warnings: HydroWarning[] = [];
-    const data = parseWamit3(cut, { onWarning: (w) => warnings.push(w) });
+    const data = parseWamit3(cut, { incomplete: 'warn', onWarning: (w) => warnings.push(w) });
     expect(warnings.map((w) => w.code)).toEqual(['wamit.rows-missing']);
     expect(warnings[0]!.message).toMatch(/1 of 15 \(period, heading\) pairs.*period 1 s, heading 90°: no rows/);
     const ip = Array.from(data.periods).indexOf(1);
@@ -166,7 +167,7 @@ describe('HAMS certification cases (WAMIT-format output)', () => {
     // One DOF dropped from one pair is named too.
     const oneDof = full.split('\n').filter((line) => !/^\s*1\.500000E\+00\s+4\.500000E\+01\s+5\s/.test(line)).join('\n');
     const more: HydroWarning[] = [];
-    parseWamit3(oneDof, { onWarning: (w) => more.push(w) });
+    parseWamit3(oneDof, { incomplete: 'warn', onWarning: (w) => more.push(w) });
     expect(more[0]?.message).toMatch(/period 1\.5 s, heading 45°: no rows for I = 5/);
   });
 

@@ -4,7 +4,7 @@
  */
 import type { TransferData } from '../../hydro/grid.js';
 import { scanRows, SortedKeys, WamitParseError } from '../text.js';
-import { dofCountOf, firstColumnKind, isRotation, reportGaps, resolve, toPeriod, type Resolved, type WamitOptions } from './options.js';
+import { checkComplete, dofCountOf, firstColumnKind, isRotation, reportIncomplete, resolve, toPeriod, type Resolved, type WamitOptions } from './options.js';
 
 /** Dimensional added mass and damping of a WAMIT `.1` file. Matrices are row-major Float64Array(n·n). */
 export interface Wamit1Data {
@@ -92,7 +92,33 @@ export function parseWamit1(text: string, opts?: WamitOptions): Wamit1Data {
     target[i * n + j] = aBar * scale;
   }
   if (periods.length === 0 && zero === null && infinite === null) throw new WamitParseError(o.fileName, 0, 'no data rows (PER I J A B) found; is this a WAMIT .1 file?');
+  checkRadiationComplete(seen, periods, n, o);
   return { periods, dofCount: n, addedMass, damping, addedMassZeroFrequency: zero, addedMassInfiniteFrequency: infinite };
+}
+
+/**
+ * Checks that every finite period of a `.1` file has the same (I, J) entries (WAMIT leaves out pairs it did not
+ * compute, the same at every period); the limit rows PER = −1 and 0 are not checked. `seen[((ip + 2)·n + i)·n + j]`
+ * is nonzero where the file has a row.
+ * @throws WamitParseError `wamit.incomplete` naming the first missing entries, unless `o.incomplete` is `warn`
+ */
+function checkRadiationComplete(seen: Int32Array, periods: Float64Array, n: number, o: Resolved): void {
+  const nn = n * n;
+  const expected = new Uint8Array(nn);
+  for (let ip = 0; ip < periods.length; ip++) for (let k = 0; k < nn; k++) if (seen[(ip + 2) * nn + k] !== 0) expected[k] = 1;
+  const wanted = expected.reduce((a, b) => a + b, 0);
+  const gaps: string[] = [];
+  let count = 0;
+  for (let ip = 0; ip < periods.length; ip++) {
+    const lacking: string[] = [];
+    for (let k = 0; k < nn; k++) if (expected[k] === 1 && seen[(ip + 2) * nn + k] === 0) lacking.push(`${Math.floor(k / n) + 1} ${(k % n) + 1}`);
+    if (lacking.length === 0) continue;
+    count++;
+    if (gaps.length < 4) gaps.push(`period ${periods[ip]} s: ${lacking.length === wanted ? 'no rows' : `no rows for (I J) = ${lacking.slice(0, 6).join(', ')}${lacking.length > 6 ? ` and ${lacking.length - 6} more` : ''}`}`);
+  }
+  if (count === 0) return;
+  const what = `${count} of ${periods.length} periods lack (I, J) rows that the other periods have (${gaps.join('; ')}${count > gaps.length ? '; …' : ''})`;
+  reportIncomplete(o, 'wamit.incomplete', `${what}; the file looks cut or damaged. Export it again, or pass incomplete: 'warn' to read the missing values as zero.`, 'wamit.rows-missing', `${o.fileName}: ${what}; those values are taken as zero. Check that the file is complete.`);
 }
 
 /** Shared reader of the 7-column period × heading files (`.2`, `.3`, `.3fk`, `.3sc`, `.4`). */
@@ -130,7 +156,7 @@ function parseTransfer(text: string, o: Resolved, scaleOf: (dof: number) => numb
     values[2 * slot] = re * scale;
     values[2 * slot + 1] = im * scale;
   }
-  reportGaps(seenLine, periodKeys.values, headingKeysDeg.values, n, o);
+  checkComplete(seenLine, periodKeys.values, headingKeysDeg.values, n, o);
   const headings = Float64Array.from(headingKeysDeg.values, (deg) => (deg * Math.PI) / 180);
   return { periods: periodKeys.values, headings, dofCount: n, values };
 }

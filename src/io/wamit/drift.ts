@@ -1,6 +1,6 @@
 /** WAMIT `.8` / `.9` mean drift readers, dimensional (WAMIT User Manual v7, ch. 4.8–4.9). */
 import { scanRows, SortedKeys, WamitParseError, type TextRow } from '../text.js';
-import { dofCountOf, firstColumnKind, isRotation, reportGaps, resolve, toPeriod, type WamitOptions } from './options.js';
+import { checkComplete, dofCountOf, firstColumnKind, isRotation, resolve, toPeriod, type WamitOptions } from './options.js';
 
 /** Dimensional mean drift coefficients of a WAMIT `.8` (momentum / far field) or `.9` (pressure) file. */
 export interface WamitDriftData {
@@ -58,6 +58,6 @@ export function parseWamitDrift(text: string, opts?: WamitOptions): WamitDriftDa
     seenLine[slot] = row.line;
     values[slot] = row.values[6]! * o.rho * o.g * o.ulen ** (isRotation(dof) ? 2 : 1);
   });
-  reportGaps(seenLine, periodKeys.values, headingKeys.values, n, o);
+  checkComplete(seenLine, periodKeys.values, headingKeys.values, n, o);
   return { periods: periodKeys.values, headings: Float64Array.from(headingKeys.values, (deg) => (deg * Math.PI) / 180), dofCount: n, values, bidirectionalRows };
 }

@@ -51,6 +51,14 @@ export interface WamitOptions {
   producer?: 'wamit' | 'hams';
   /** Forces the DOF count (6N) instead of taking it from the largest index in the file. */
   dofCount?: number;
+  /**
+   * What to do with an incomplete file or run (docs/CONVENTIONS.md, "Complete WAMIT files"): a (period, heading,
+   * DOF) entry (`.2`–`.4`, `.8`, `.9`) or (period, I, J) entry (`.1`) that the file has at other periods but not at
+   * this one, or periods / headings / bodies that the files of one run do not share. `error` (default) throws a
+   * `wamit.incomplete` or `wamit.grid-mismatch` WamitParseError naming the missing entries; `warn` reads them as
+   * zero (or drops the periods) with a `wamit.rows-missing` / `wamit.period-missing` warning.
+   */
+  incomplete?: 'error' | 'warn';
   /** Receives legal-but-suspicious findings (detected frequency column, periods missing from a file). */
   onWarning?: WarningHandler;
 }
@@ -66,6 +74,7 @@ export interface Resolved {
   depth: number;
   limitRows: 'wamit' | 'by-value' | undefined;
   dofCount: number | undefined;
+  incomplete: 'error' | 'warn';
   onWarning: WarningHandler;
 }
 
@@ -86,7 +95,9 @@ export function resolve(opts: WamitOptions | undefined, defaultName: string): Re
   if (!(depth > 0)) throw new WamitParseError(fileName, 0, `option depth must be a positive number of metres (Infinity for deep water), got ${depth}.`, { code: 'wamit.invalid-option', field: 'depth' });
   const firstColumn = opts?.firstColumn ?? 'period';
   if (!['period', 'omega', 'hz', 'wavenumber', 'auto'].includes(firstColumn)) throw new WamitParseError(fileName, 0, `option firstColumn must be 'period', 'omega', 'hz', 'wavenumber' or 'auto', got '${String(firstColumn)}'.`, { code: 'wamit.invalid-option', field: 'firstColumn' });
-  return { rho, g, ulen, fileName, firstColumn, depth, limitRows: opts?.limitRows, dofCount, onWarning: opts?.onWarning ?? ignoreWarnings };
+  const incomplete = opts?.incomplete ?? 'error';
+  if (incomplete !== 'error' && incomplete !== 'warn') throw new WamitParseError(fileName, 0, `option incomplete must be 'error' or 'warn', got '${String(incomplete)}'.`, { code: 'wamit.invalid-option', field: 'incomplete' });
+  return { rho, g, ulen, fileName, firstColumn, depth, limitRows: opts?.limitRows, dofCount, incomplete, onWarning: opts?.onWarning ?? ignoreWarnings };
 }
 
 /** True for the rotational DOFs (roll, pitch, yaw of any body). */
@@ -126,27 +137,42 @@ export function toPeriod(value: number, kind: ColumnKind, o: Resolved): number {
 }
 
 /**
- * Warns (`wamit.rows-missing`) when some (period, heading) pairs lack rows for DOFs that other pairs of the file have:
- * a heading block missing for one period, or a DOF dropped from part of the file. Those values stay zero, as the
- * readers promise for missing pairs, but a user should know that the grid is not complete.
+ * Checks that a period × heading file is complete (docs/CONVENTIONS.md, "Complete WAMIT files"): every heading
+ * appears at every period, and at each heading the same DOFs at every period. A DOF may be absent at a heading
+ * throughout (WAMIT leaves out modes it did not compute, and a writer may leave out values zero by symmetry, which
+ * depend on the heading but never on the period); a DOF present at some periods of a heading and not at others
+ * is a cut or damaged file. `seenLine[(ip·nH + ih)·n + dof]` is nonzero where the file has a row.
+ * @throws WamitParseError `wamit.incomplete` naming the first missing entries, unless `o.incomplete` is `warn`
+ *   (then a `wamit.rows-missing` warning, the values staying zero)
  */
-export function reportGaps(seenLine: Int32Array, periods: Float64Array, headingsDeg: Float64Array, n: number, o: Resolved): void {
+export function checkComplete(seenLine: Int32Array, periods: Float64Array, headingsDeg: Float64Array, n: number, o: Resolved): void {
   const nP = periods.length;
   const nH = headingsDeg.length;
-  const present = new Uint8Array(n);
-  for (let slot = 0; slot < seenLine.length; slot++) if (seenLine[slot] !== 0) present[slot % n] = 1;
+  const expected = new Uint8Array(nH * n);
+  for (let slot = 0; slot < seenLine.length; slot++) if (seenLine[slot] !== 0) expected[slot % (nH * n)] = 1;
   const gaps: string[] = [];
   let count = 0;
   for (let ip = 0; ip < nP; ip++) {
     for (let ih = 0; ih < nH; ih++) {
       const lacking: number[] = [];
-      for (let dof = 0; dof < n; dof++) if (present[dof] === 1 && seenLine[(ip * nH + ih) * n + dof] === 0) lacking.push(dof + 1);
+      let wanted = 0;
+      for (let dof = 0; dof < n; dof++) {
+        if (expected[ih * n + dof] !== 1) continue;
+        wanted++;
+        if (seenLine[(ip * nH + ih) * n + dof] === 0) lacking.push(dof + 1);
+      }
       if (lacking.length === 0) continue;
       count++;
-      if (gaps.length < 4) gaps.push(`period ${periods[ip]} s, heading ${headingsDeg[ih]}°: ${lacking.length === present.reduce((a, b) => a + b, 0) ? 'no rows' : `no rows for I = ${lacking.join(', ')}`}`);
+      if (gaps.length < 4) gaps.push(`period ${periods[ip]} s, heading ${headingsDeg[ih]}°: ${lacking.length === wanted ? 'no rows' : `no rows for I = ${lacking.join(', ')}`}`);
     }
   }
-  if (count > 0) {
-    o.onWarning({ code: 'wamit.rows-missing', message: `${o.fileName}: ${count} of ${nP * nH} (period, heading) pairs lack rows that the rest of the file has (${gaps.join('; ')}${count > gaps.length ? '; …' : ''}); those values are taken as zero. Check that the file is complete.` });
-  }
+  if (count === 0) return;
+  const what = `${count} of ${nP * nH} (period, heading) pairs lack rows that the rest of the file has (${gaps.join('; ')}${count > gaps.length ? '; …' : ''})`;
+  reportIncomplete(o, 'wamit.incomplete', `${what}; the file looks cut or damaged. Export it again, or pass incomplete: 'warn' to read the missing values as zero.`, 'wamit.rows-missing', `${o.fileName}: ${what}; those values are taken as zero. Check that the file is complete.`);
+}
+
+/** Throws `errorCode` (file-level WamitParseError) or, with `incomplete: 'warn'`, sends `warningCode`. */
+export function reportIncomplete(o: Pick<Resolved, 'fileName' | 'incomplete' | 'onWarning'>, errorCode: string, reason: string, warningCode: string, warning: string): void {
+  if (o.incomplete === 'warn') o.onWarning({ code: warningCode, message: warning });
+  else throw new WamitParseError(o.fileName, 0, reason, { code: errorCode });
 }
