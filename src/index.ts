@@ -441,7 +441,7 @@ export {
   evaluateAlarms,
   spectralStatistics,
 } from './twin/compare.js';
-export { type CsvCell, type MeasurementCsvOptions, readMeasurementCsv } from './twin/csv.js';
+export { type CsvCell, type DefaultUnits, type MeasurementCsvOptions, readMeasurementCsv } from './twin/csv.js';
 export { TwinError } from './twin/errors.js';
 export {
   type DirectionalEstimate,

@@ -9,11 +9,12 @@
  * - errors: no header, a first column that is not the time, an unknown or wrong unit, an unknown or repeated
  *   channel name, a row with the wrong number of cells, a cell that is not a number, a time that is missing,
  *   samples out of time order, two samples at the same time with different values;
- * - warnings: a missing value (empty cell, `NaN`, `Infinity`: kept as NaN, it ends a segment), a repeated sample
+ * - warnings: a header cell without a unit read in the `units` option's unit, a missing value (empty cell, `NaN`, `Infinity`: kept as NaN, it ends a segment), a repeated sample
  *   (same time and values: the copy is dropped), a gap (a step longer than `gapTolerance × nominal step`: the
  *   record is split into segments there — never interpolated across), and, with `unknownChannels: 'ignore'`, each
  *   skipped column.
  */
+import { DOF_NAMES } from '../hydro/dofs.js';
 import { isNumberToken, parseFortranNumber } from '../io/text.js';
 import { ignoreWarnings, type WarningHandler } from '../warnings.js';
 import { ChannelProblem, classifyChannel, splitHeaderCell, unitFactor, unitsOf, type MeasurementChannel } from './channels.js';
@@ -34,7 +35,22 @@ export interface MeasurementCsvOptions {
   unknownChannels?: 'error' | 'ignore';
   /** Warnings of one kind reported one by one before a summary; default 10. */
   maxWarningsPerKind?: number;
+  /**
+   * Units of the header cells that have none (motion-sensor logs often write `t,heave,roll,pitch`), by quantity:
+   * e.g. `{ time: 's', length: 'm', angle: 'deg' }`. A cell without a unit whose quantity is given here is read in
+   * that unit with a `twin.unit-assumed` warning naming the column; without it (default) such a cell is a
+   * `twin.missing-unit` error. A column without a unit is never taken as a tension (any name with a force unit is one).
+   */
+  units?: DefaultUnits;
+  /**
+   * Body of the columns named by a DOF alone (`heave`, `roll [deg]` become `<body>.heave`, `<body>.roll`); without
+   * it (default) such a column is an unknown channel.
+   */
+  body?: string;
 }
+
+/** Default units of {@link MeasurementCsvOptions.units}: a unit spelling the readers know, per quantity. */
+export type DefaultUnits = Partial<Record<'time' | 'length' | 'angle' | 'acceleration', string>>;
 
 /** One CSV cell: its text (unquoted, trimmed) and 1-based character column. */
 export interface CsvCell {
@@ -83,9 +99,11 @@ export function splitCsvLine(line: string): CsvCell[] | undefined {
   }
 }
 
-/** The time column's header: `time` or `t` with a time unit. */
-function timeFactor(cell: CsvCell, fail: (what: string, reason: string, column: number) => never): number {
-  const { name, unit } = splitHeaderCell(cell.text);
+/** The time column's header: `time` or `t` with a time unit (`assumed` when it has none). */
+function timeFactor(cell: CsvCell, fail: (what: string, reason: string, column: number) => never, assumed: string | undefined): number {
+  const split = splitHeaderCell(cell.text);
+  const name = split.name;
+  const unit = split.unit === undefined || split.unit === '' ? assumed : split.unit;
   if (!/^(?:time|t)$/i.test(name)) fail('csv-header', `column 1 is '${cell.text}'; the first column must be the sample time, e.g. 'time [s]'.`, cell.column);
   const known = unit === undefined ? undefined : unitFactor(unit);
   if (!known || known.quantity !== 'time') fail('unknown-unit', `the time column's unit is '${unit ?? ''}'; use one of ${unitsOf('time').join(', ')} ('time [s]').`, cell.column);
@@ -181,11 +199,23 @@ class CsvRecordReader {
     const { fail, channels } = this;
     this.header = header;
     this.headerLine = this.lineNumber;
-    this.timeScale = timeFactor(header[0]!, fail);
+    const units = checkedUnits(this.options, this.fileName);
+    if (units.time !== undefined && !splitHeaderCell(header[0]!.text).unit) this.warnAssumed(header[0]!, 'time', units.time);
+    this.timeScale = timeFactor(header[0]!, fail, units.time);
     const seen = new Map<string, number>();
     for (let k = 1; k < header.length; k++) {
       const cell = header[k]!;
-      const { name, unit } = splitHeaderCell(cell.text);
+      const split = splitHeaderCell(cell.text);
+      const body = this.options.body;
+      const name = body !== undefined && (DOF_NAMES as readonly string[]).includes(split.name) ? `${body}.${split.name}` : split.name;
+      let unit = split.unit;
+      if (unit === undefined || unit === '') {
+        const assumed = assumedUnit(name, units);
+        if (assumed !== undefined) {
+          unit = assumed;
+          this.warnAssumed(cell, name, assumed);
+        }
+      }
       const previous = seen.get(name);
       if (previous !== undefined) fail('duplicate-channel', `channel '${name}' appears twice (columns ${previous} and ${k + 1}); each channel may appear once.`, cell.column);
       seen.set(name, k + 1);
@@ -201,6 +231,11 @@ class CsvRecordReader {
       this.keep.push(k);
     }
     this.columns.push(...channels.map(() => []));
+  }
+
+  /** Reports that the header cell `cell` (channel `name`) is read in the default unit `unit`. */
+  private warnAssumed(cell: CsvCell, name: string, unit: string): void {
+    this.warnings.warn('twin.unit-assumed', `${this.fileName}, line ${this.lineNumber}, column ${cell.column}: '${cell.text}' has no unit; read as ${name} [${unit}] (the units option).`);
   }
 
   /** One sample row (line `index + 1`): appended, or dropped as a repeat of the previous sample. */
@@ -253,6 +288,28 @@ class CsvRecordReader {
       }
     }
   }
+}
+
+/** The `units` option, each unit checked to be a known spelling of its quantity. */
+function checkedUnits(options: MeasurementCsvOptions, fileName: string): DefaultUnits {
+  const units = options.units ?? {};
+  for (const [quantity, unit] of Object.entries(units) as [keyof DefaultUnits, string | undefined][]) {
+    if (unit === undefined) continue;
+    if (!['time', 'length', 'angle', 'acceleration'].includes(quantity)) throw new TwinError('invalid-option', `${fileName}: option units.${quantity} is not a quantity the units option takes; give time, length, angle or acceleration.`, `units.${quantity}`);
+    if (unitFactor(unit)?.quantity !== quantity) throw new TwinError('invalid-option', `${fileName}: option units.${quantity} is '${unit}'; use one of ${unitsOf(quantity).join(', ')}.`, `units.${quantity}`);
+  }
+  return units;
+}
+
+/** The default unit for the channel `name` (given without a unit), or undefined when `units` has none for it. */
+function assumedUnit(name: string, units: DefaultUnits): string | undefined {
+  for (const quantity of ['length', 'angle', 'acceleration'] as const) {
+    const unit = units[quantity];
+    if (unit === undefined) continue;
+    const channel = classifyChannel(name, unit);
+    if (!(channel instanceof ChannelProblem)) return unit;
+  }
+  return undefined;
 }
 
 /** A time [s] with up to 6 significant digits and no trailing zeros. */

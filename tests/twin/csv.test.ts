@@ -212,3 +212,33 @@ describe('readMeasurementCsv: time order, repeats, gaps and missing values', () 
     expect(splitCsvLine('a,"b ""c"", d",e')).toEqual([{ text: 'a', column: 1 }, { text: 'b "c", d', column: 3 }, { text: 'e', column: 16 }]);
   });
 });
+
+describe('header cells without units (the units and body options)', () => {
+  const bare = 't,heave,roll,pitch\n0,0.5,1,-2\n0.5,0.25,2,-1\n';
+  const explicit = 'time [s],vessel.heave [m],vessel.roll [deg],vessel.pitch [deg]\n0,0.5,1,-2\n0.5,0.25,2,-1\n';
+
+  it('reads t,heave,roll,pitch in the given units, as the same file with units written, with one warning per assumed column', () => {
+    const { record, warnings } = read(bare, { units: { time: 's', length: 'm', angle: 'deg' }, body: 'vessel' });
+    const reference = read(explicit).record;
+    expect(record.channels.map((c) => c.name)).toEqual(['vessel.heave', 'vessel.roll', 'vessel.pitch']);
+    expect(record.values.map((v) => Array.from(v))).toEqual(reference.values.map((v) => Array.from(v)));
+    expect(Array.from(record.time)).toEqual(Array.from(reference.time));
+    expect(warnings.map((w) => w.code)).toEqual(['twin.unit-assumed', 'twin.unit-assumed', 'twin.unit-assumed', 'twin.unit-assumed']);
+    expect(warnings[2]!.message).toBe("ship.csv, line 1, column 9: 'roll' has no unit; read as vessel.roll [deg] (the units option).");
+  });
+
+  it('converts the assumed units to SI (mm, rad, ms) and keeps units written in the header', () => {
+    const { record } = read('t,heave,roll [deg]\n0,500,1\n250,250,2\n', { units: { time: 'ms', length: 'mm', angle: 'rad' }, body: 'b' });
+    expect(Array.from(record.time)).toEqual([0, 0.25]);
+    expect(record.values[0]![0]).toBeCloseTo(0.5, 15);
+    expect(record.values[1]![0]).toBeCloseTo(DEG, 15);
+  });
+
+  it('without the options the bare header is still refused; a unit-less column that is no channel is refused; bad options are errors', () => {
+    expect(refused(bare).code).toBe('twin.unknown-unit'); // the time column 't' has no unit
+    expect(refused(bare, { units: { time: 's', length: 'm', angle: 'deg' } }).code).toBe('twin.missing-unit'); // 'heave' names no body
+    expect(refused('time [s],line 1\n0,1\n', { units: { length: 'm' } }).code).toBe('twin.missing-unit'); // never a tension
+    const bad = refused(bare, { units: { angle: 'm' } });
+    expect([bad.code, bad.message]).toEqual(['twin.invalid-option', "ship.csv: option units.angle is 'm'; use one of rad, deg, °, mrad."]);
+  });
+});
