@@ -108,9 +108,27 @@ function estimateNow(time: number, p: ParamValues<typeof params>): void {
 const connectPanel = new ConnectPanel(source, {
   connect: (url) => source.connect(url),
   disconnect: () => source.disconnect(),
-  loadBundled: () => source.loadCsv(recordingText, BUNDLED),
-  loadCsv: (text, name) => source.loadCsv(text, name),
+  loadBundled: () => {
+    lastUpload = undefined;
+    return source.loadCsv(recordingText, BUNDLED);
+  },
+  loadCsv: (text, name) => {
+    const summary = source.loadCsv(text, name, connectPanel.units());
+    lastUpload = { text, name };
+    return summary;
+  },
+  unitsChanged: () => {
+    // Read the last upload again in the new units (a refused file keeps the current data and says why).
+    if (!lastUpload) return;
+    try {
+      connectPanel.upload.showMessage(source.loadCsv(lastUpload.text, lastUpload.name, connectPanel.units()));
+    } catch (e) {
+      connectPanel.upload.showError(e instanceof Error ? e.message : String(e));
+    }
+  },
 }, startUrl ?? 'ws://127.0.0.1:8765');
+/** The last uploaded CSV, read again when the units of cells without one change. */
+let lastUpload: { text: string; name: string } | undefined;
 source.onChange = () => connectPanel.update();
 
 void createCasePage({
@@ -215,7 +233,13 @@ void createCasePage({
   addPanels(ctx.layout, { right: [seaPanel.panel, alarms.panel] });
   ctx.controls.gui.folders.find((f) => f._title === 'Simulation')?.close();
   source.onNewSource = () => {
+    // A new source: the previous source's estimate (and a window of it still being estimated) is not shown.
     sourceVersion++;
+    lastEstimate = undefined;
+    estimateError = '';
+    estimator.reset();
+    model?.setSea(undefined);
+    seaPanel.clear(`No estimate yet for ${source.label}.`);
     void ctx.controls.refresh(['windowMinutes']).catch(() => undefined);
   };
   if (startUrl) source.connect(startUrl);

@@ -1,10 +1,11 @@
 /**
  * The source panel of the twin page: a WebSocket URL with Connect / Disconnect, a CSV upload, a button for the
- * bundled recording, the source's state and counters, and the latest messages (errors, data defects, states) as
+ * bundled recording, the units of header cells without one, the source's state and counters, and the latest messages (errors, data defects, states) as
  * text. A refused file or header shows its message here and the twin keeps its last good state.
  */
 import { checkUpload, createUpload, type Upload } from '../shared/upload.js';
 import { createPanel, type Panel } from '../shared/panels.js';
+import type { DefaultUnits } from 'vessel-hydro';
 import type { TwinSource } from './source.js';
 
 const SHOWN_MESSAGES = 8;
@@ -16,7 +17,12 @@ export interface ConnectActions {
   disconnect(): void;
   loadBundled(): void;
   loadCsv(text: string, fileName: string): string;
+  /** The units chosen for header cells without one changed. */
+  unitsChanged(): void;
 }
+
+/** Choices of the units selector for header cells without a unit (motion-sensor logs: `t,heave,roll,pitch`). */
+const UNIT_CHOICES = { time: ['s', 'ms'], length: ['m', 'cm', 'mm', 'ft'], angle: ['deg', 'rad'] } as const;
 
 /** The source panel. */
 export class ConnectPanel {
@@ -25,6 +31,7 @@ export class ConnectPanel {
   readonly upload: Upload;
   private readonly state = document.createElement('div');
   private readonly messages = document.createElement('ul');
+  private readonly unitSelects: Record<keyof typeof UNIT_CHOICES, HTMLSelectElement>;
 
   constructor(private readonly source: TwinSource, actions: ConnectActions, defaultUrl: string) {
     const row = document.createElement('div');
@@ -55,7 +62,18 @@ export class ConnectPanel {
     uploadRow.style.gap = '6px';
     uploadRow.style.alignItems = 'center';
     uploadRow.append(this.upload.element, bundled);
-    this.panel.body.append(row, uploadRow, hint, this.state, this.messages);
+    const unitsRow = document.createElement('div');
+    unitsRow.className = 'vh-note';
+    unitsRow.dataset.testid = 'twin-units';
+    unitsRow.append('Columns without units (e.g. t,heave,roll,pitch):');
+    this.unitSelects = { time: unitSelect('time', actions), length: unitSelect('length', actions), angle: unitSelect('angle', actions) };
+    for (const [quantity, select] of Object.entries(this.unitSelects)) {
+      const label = document.createElement('label');
+      label.style.marginLeft = '6px';
+      label.append(`${quantity} `, select);
+      unitsRow.append(label);
+    }
+    this.panel.body.append(row, uploadRow, unitsRow, hint, this.state, this.messages);
     // A CSV dropped anywhere on the page is read like an upload (same checks, same messages).
     document.addEventListener('dragover', (event) => event.preventDefault());
     document.addEventListener('drop', (event) => {
@@ -70,6 +88,11 @@ export class ConnectPanel {
       void file.text().then((text) => this.upload.showMessage(actions.loadCsv(text, file.name))).catch((e: unknown) => this.upload.showError(e instanceof Error ? e.message : String(e)));
     });
     this.update();
+  }
+
+  /** The units chosen for header cells without one. */
+  units(): DefaultUnits {
+    return { time: this.unitSelects.time.value, length: this.unitSelects.length.value, angle: this.unitSelects.angle.value };
   }
 
   /** Redraws the state line and the latest messages. */
@@ -89,6 +112,15 @@ export class ConnectPanel {
     }));
     this.messages.scrollTop = this.messages.scrollHeight;
   }
+}
+
+function unitSelect(quantity: keyof typeof UNIT_CHOICES, actions: ConnectActions): HTMLSelectElement {
+  const select = document.createElement('select');
+  select.dataset.testid = `twin-unit-${quantity}`;
+  select.setAttribute('aria-label', `unit of ${quantity} columns without a unit`);
+  for (const unit of UNIT_CHOICES[quantity]) select.append(new Option(unit, unit));
+  select.addEventListener('change', () => actions.unitsChanged());
+  return select;
 }
 
 function button(text: string, testId: string, onClick: () => void): HTMLButtonElement {

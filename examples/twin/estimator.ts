@@ -14,13 +14,15 @@ export class Estimator {
   private nextId = 1;
   /** Estimates done. */
   completed = 0;
+  /** Requests up to this id belong to a previous source: their replies are dropped. */
+  private droppedUpTo = 0;
 
   constructor(private readonly hull: JensenHullParams, private readonly onEstimate: (e: TwinEstimate) => void, private readonly onError: (message: string) => void) {
     this.worker.onmessage = (event: MessageEvent<EstimateReply>) => {
       const done = this.busy;
       this.busy = undefined;
       const reply = event.data;
-      if (done && reply.id === done.id) {
+      if (done && reply.id === done.id && done.id > this.droppedUpTo) {
         this.completed++;
         if ('error' in reply) this.onError(reply.error);
         else this.onEstimate({ estimate: reply.estimate, from: done.from, to: done.to, elapsedMs: reply.elapsedMs });
@@ -37,6 +39,12 @@ export class Estimator {
   /** True while a window is being estimated. */
   get running(): boolean {
     return this.busy !== undefined;
+  }
+
+  /** Forgets the waiting window and the reply of the running one (the source changed). */
+  reset(): void {
+    this.waiting = undefined;
+    this.droppedUpTo = this.nextId - 1;
   }
 
   /** Estimates `input` (a gap-free window) as soon as the worker is free. */

@@ -8,6 +8,7 @@ import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import type { SeaStateEstimate } from 'vessel-hydro';
 import { createPanel, type Panel } from '../shared/panels.js';
+import { plusMinus } from './format.js';
 
 const DEG = Math.PI / 180;
 
@@ -55,16 +56,24 @@ export class SeaStatePanel {
     this.status.textContent = text;
   }
 
+  /** Forgets the estimate on show (a new source): dashes, an empty dial and spectrum, and `text` as status. */
+  clear(text: string): void {
+    this.values.textContent = 'Hs –\nTp –\nheading –';
+    this.drawDial(undefined);
+    this.plot?.setData([[], [], []]);
+    this.showStatus(text);
+  }
+
   /** Shows an estimate. */
   show(e: TwinEstimate): void {
     const s = e.estimate;
     const u = s.uncertainty;
     const headingDeg = s.heading / DEG;
     this.values.textContent = [
-      `Hs       ${s.hs.toFixed(2)} ± ${u.hs.toFixed(2)} m`,
-      `Tp       ${s.tp.toFixed(1)} ± ${u.tp.toFixed(1)} s`,
-      `γ        ${s.gamma.toFixed(1)} ± ${u.gamma.toFixed(1)}`,
-      `heading  ${headingDeg.toFixed(0)} ± ${(u.heading / DEG).toFixed(0)}°`,
+      `Hs       ${plusMinus(s.hs, u.hs)} m`,
+      `Tp       ${plusMinus(s.tp, u.tp)} s`,
+      `γ        ${plusMinus(s.gamma, u.gamma)}`,
+      `heading  ${plusMinus(headingDeg, u.heading / DEG)}°`,
       `spread s ${s.spreading.toFixed(1)}`,
       ...(s.directional ? [`Bayes    Hs ${s.directional.hs.toFixed(2)} m, Tp ${s.directional.tp.toFixed(1)} s, ${(s.directional.heading / DEG).toFixed(0)}°`] : []),
     ].join('\n');

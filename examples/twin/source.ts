@@ -4,7 +4,7 @@
  * for the measured pose of the first body at a time and for a record of the last window to estimate from.
  * A bad file or a refused header never replaces the current data ("the twin keeps its last good state").
  */
-import { MeasurementRecord, ProcessRecorder, readMeasurementCsv, type HydroWarning, type MeasurementChannel, type StreamCounts, type StreamState } from 'vessel-hydro';
+import { MeasurementRecord, ProcessRecorder, readMeasurementCsv, type DefaultUnits, type HydroWarning, type MeasurementChannel, type StreamCounts, type StreamState } from 'vessel-hydro';
 import type { StreamCommand, StreamEvent } from './stream.worker.js';
 
 /** One line of the page's message list. */
@@ -24,6 +24,11 @@ export interface Arrival {
 const MAX_MESSAGES = 200;
 const DOFS = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'];
 const MAX_ARRIVALS = 200_000;
+
+/** `units` for messages: `time s, length m, angle deg`. */
+function describeUnits(units: DefaultUnits): string {
+  return Object.entries(units).filter(([, unit]) => unit !== undefined).map(([quantity, unit]) => `${quantity} ${unit}`).join(', ');
+}
 
 /**
  * The page side of a live stream: the WebSocket and the library's `MeasurementStream` run in a Web Worker
@@ -129,12 +134,13 @@ export class TwinSource {
   }
 
   /**
-   * Reads a CSV recording; throws (keeping the current source) when it is refused. The warnings are listed;
-   * returns a one-line summary.
+   * Reads a CSV recording; throws (keeping the current source) when it is refused. Header cells without a unit
+   * are read in `units` (columns named by a DOF alone belong to the body `vessel`), each with a warning. The
+   * warnings are listed; returns a one-line summary.
    */
-  loadCsv(text: string, fileName: string): string {
+  loadCsv(text: string, fileName: string, units: DefaultUnits = {}): string {
     const warnings: HydroWarning[] = [];
-    const record = readMeasurementCsv(text, { fileName, onWarning: (w) => warnings.push(w) });
+    const record = readMeasurementCsv(text, { fileName, units, body: 'vessel', onWarning: (w) => warnings.push(w) });
     if (record.bodies.length === 0) throw new Error(`${fileName}: no pose channel (<body>.heave, .roll, .pitch …); the twin needs the motions of a vessel.`);
     const body = record.bodies[0]!;
     if (!body.pose[2] && !body.pose[3] && !body.pose[4]) throw new Error(`${fileName}: body '${body.name}' has none of heave, roll, pitch; the sea state is estimated from those.`);
@@ -143,7 +149,8 @@ export class TwinSource {
     this.record = record;
     this.label = fileName;
     for (const w of warnings) this.say('warning', w.message);
-    const summary = `${fileName}: ${record.length} samples, ${record.duration.toFixed(0)} s at ${(1 / record.nominalStep).toFixed(2)} Hz, ${record.segments.length} segment${record.segments.length === 1 ? '' : 's'}${warnings.length ? `, ${warnings.length} warnings` : ''}.`;
+    const assumed = warnings.filter((w) => w.code === 'twin.unit-assumed').length;
+    const summary = `${fileName}: ${record.length} samples, ${record.duration.toFixed(0)} s at ${(1 / record.nominalStep).toFixed(2)} Hz, ${record.segments.length} segment${record.segments.length === 1 ? '' : 's'}${warnings.length ? `, ${warnings.length} warnings` : ''}${assumed ? ` (${assumed} column${assumed === 1 ? '' : 's'} without units read as ${describeUnits(units)})` : ''}.`;
     this.say('info', summary);
     this.onNewSource();
     return summary;

@@ -111,7 +111,14 @@ describe('twin.html in Chromium', () => {
     expect(Math.abs(estimate!.tp / 9 - 1), JSON.stringify(estimate)).toBeLessThan(0.1);
     const headingError = Math.abs(((estimate!.heading * 180) / Math.PI - 150 + 540) % 360 - 180);
     expect(headingError, JSON.stringify(estimate)).toBeLessThan(15);
-    expect(await page.locator('[data-testid="twin-estimate"]').textContent()).toMatch(/Hs\s+2\.\d\d ± /);
+    const shown = (await page.locator('[data-testid="twin-estimate"]').textContent())!;
+    expect(shown).toMatch(/Hs\s+2\.\d+ ± /);
+    // Tp with its standard error to two significant digits (not "9.0 ± 0.0 s"), the value to the same decimals.
+    const tp = /Tp\s+(\d+\.?\d*) ± (\d+\.?\d*) s/.exec(shown);
+    expect(tp, shown).not.toBeNull();
+    expect(Number(tp![2]), shown).toBeGreaterThan(0);
+    expect(tp![2]!.replace('.', '').replace(/^0+/, '').length, shown).toBe(2);
+    expect(tp![1]!.split('.')[1]?.length ?? 0).toBe(tp![2]!.split('.')[1]?.length ?? 0);
     const bodies = await page.evaluate(() => window.vesselHydro!.bodies());
     expect(bodies.map((b) => b.name)).toEqual(['measured', 'model']);
     await page.waitForFunction(() => window.vesselHydro!.time() > 602);
@@ -151,7 +158,30 @@ describe('twin.html in Chromium', () => {
     expect(await message.textContent()).toBe('gap.csv: 40 samples, 30 s at 2.00 Hz, 2 segments, 1 warnings.');
     const gap = await page.evaluate(() => (window.vesselHydro as unknown as TwinHook).twin.messages().map((m) => m.text));
     expect(gap).toContain('gap.csv, line 22: gap of 10.5 s after 9.5 s (line 21), 21.0 × the nominal step 0.5 s; the record is split into segments there, nothing is interpolated.');
-    expect(await page.evaluate(() => (window.vesselHydro as unknown as TwinHook).twin.estimate())).toEqual(before.estimate);
+    // An accepted file too short to estimate from: the previous file's estimate is gone, not shown as this one's.
+    expect(await page.evaluate(() => (window.vesselHydro as unknown as TwinHook).twin.estimate())).toBeNull();
+    await page.waitForFunction(() => /Waiting for 300 s of data \(have 30 s\)\.$/.test(document.querySelector('[data-testid="twin-estimate-status"]')?.textContent ?? ''));
+    expect(await page.locator('[data-testid="twin-estimate"]').textContent()).toBe('Hs –\nTp –\nheading –');
+    expect(problems).toEqual([]);
+  }, 60_000);
+
+  it('reads a header without units (t,heave,roll,pitch) in the units chosen on the page, and again when they change', async () => {
+    const bare = ['t,heave,roll,pitch', ...Array.from({ length: 40 }, (_, i) => `${0.5 * i},0.5,0.02,-0.01`)].join('\n');
+    await page.locator('[data-testid="twin-upload"]').setInputFiles({ name: 'sensor.csv', mimeType: 'text/csv', buffer: Buffer.from(bare) });
+    await page.waitForFunction(() => (window.vesselHydro as unknown as TwinHook).twin.label() === 'sensor.csv');
+    expect(await page.locator('[data-testid="twin-upload-message"]').textContent()).toBe('sensor.csv: 40 samples, 20 s at 2.00 Hz, 1 segment, 4 warnings (4 columns without units read as time s, length m, angle deg).');
+    const texts = await page.evaluate(() => (window.vesselHydro as unknown as TwinHook).twin.messages().map((m) => m.text));
+    expect(texts).toContain("sensor.csv, line 1, column 9: 'roll' has no unit; read as vessel.roll [deg] (the units option).");
+    const roll = (): Promise<number> => page.evaluate(() => window.vesselHydro!.bodies()[0]!.pose[3]!);
+    await page.waitForFunction((want) => Math.abs(window.vesselHydro!.bodies()[0]!.pose[3]! - want) < 1e-12, (0.02 * Math.PI) / 180);
+    await page.selectOption('[data-testid="twin-unit-angle"]', 'rad');
+    await page.waitForFunction(() => Math.abs(window.vesselHydro!.bodies()[0]!.pose[3]! - 0.02) < 1e-12);
+    expect(await roll()).toBeCloseTo(0.02, 12);
+    expect(await page.locator('[data-testid="twin-upload-message"]').textContent()).toMatch(/read as time s, length m, angle rad\)\.$/);
+    for (const [w, h] of [[1400, 900], [1280, 800]] as const) {
+      await page.setViewportSize({ width: w, height: h });
+      await page.screenshot({ path: resolve(shotsDir, `twin-units-${w}x${h}.png`) });
+    }
     expect(problems).toEqual([]);
   }, 60_000);
 
@@ -204,8 +234,6 @@ describe('twin.html in Chromium', () => {
       for (let i = 11; i < 21; i++) socket.send(JSON.stringify({ t: 0.25 * i, values: [0.5, 2, 1] }));
       setTimeout(() => socket.terminate(), 300);
     });
-    await page.waitForFunction(() => (window.vesselHydro as unknown as TwinHook).twin.estimate() !== null, undefined, { timeout: 90_000 });
-    const estimateBefore = await page.evaluate(() => (window.vesselHydro as unknown as TwinHook).twin.estimate());
     await page.evaluate((url) => (window.vesselHydro as unknown as TwinHook).twin.connect(url), `ws://127.0.0.1:${port}`);
     await page.waitForFunction(() => (window.vesselHydro as unknown as TwinHook).twin.counts().samples >= 20);
     wss.close(); // no reconnection possible now
@@ -217,12 +245,13 @@ describe('twin.html in Chromium', () => {
     expect(messages.some((m) => new RegExp(`^warning: ws://127\\.0\\.0\\.1:${port}, message 12, column \\d+: not JSON \\(.+\\); the line is skipped\\.$`).test(m)), messages.join('\n')).toBe(true);
     expect(messages.some((m) => /connection closed \(code 1006\); reconnecting in 0\.5 s\./.test(m)), messages.join('\n')).toBe(true);
     expect(await page.locator('[data-testid="twin-messages"]').textContent()).toMatch(/reconnecting|could not connect/);
-    // The last good state: the 20 samples stay, the pose is the last sample's, the estimate is kept.
+    // The last good state: the 20 samples stay, the pose is the last sample's; no estimate (20 samples are too few,
+    // and a previous source's estimate is not shown as the stream's).
     expect(await page.evaluate(() => (window.vesselHydro as unknown as TwinHook).twin.recordLength())).toBe(20);
     const pose = await page.evaluate(() => window.vesselHydro!.bodies()[0]!.pose);
     expect(pose[2]).toBeCloseTo(0.5, 12);
     expect(pose[3]).toBeCloseTo((2 * Math.PI) / 180, 12);
-    expect(await page.evaluate(() => (window.vesselHydro as unknown as TwinHook).twin.estimate())).toEqual(estimateBefore);
+    expect(await page.evaluate(() => (window.vesselHydro as unknown as TwinHook).twin.estimate())).toBeNull();
     await page.evaluate(() => (window.vesselHydro as unknown as TwinHook).twin.disconnect());
     expect(problems).toEqual([]);
   }, 60_000);
