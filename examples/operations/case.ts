@@ -98,6 +98,8 @@ export interface Operation {
   sea: IrregularSea;
   /** Bᴱ: viscous roll damping [N·m·s/rad]. */
   externalDamping: number[][];
+  /** Mean drift load of the sea on both ships (12 DOFs: forces [N], moments [N·m]), or null with the drift off. */
+  meanDriftLoad: Float64Array | null;
 }
 
 /** The gap between the two hulls' waterlines: the BEM bodies are boxes, their waterlines rectangles of length × beam. */
@@ -143,19 +145,20 @@ export function buildOperation(c: OperationCase, s: OperationSettings): Operatio
   const sea = operationSea(s);
   const pose = Float64Array.from(REST_POSES);
   pose[7] = pose[7]! + s.suezmaxOffset;
+  const drift = s.drift && c.ships ? driftLoads(c.ships, sea) : null;
   const model = new CumminsModel({
     database: db,
     mass,
     externalDamping,
     memory: s.memory,
     waves: sea,
-    loads: s.drift && c.ships ? [links.coupling.addLoads, driftLoads(c.ships, sea).loads] : [links.coupling.addLoads],
+    loads: drift ? [links.coupling.addLoads, drift.loads] : [links.coupling.addLoads],
     rampDuration: RAMP,
     timeStep: s.timeStep,
     ...(s.memory === 'state-space' ? { radiation: (c.radiation ??= shipsRadiation(c)) } : {}),
     ...(s.suezmaxOffset !== 0 ? { initialState: { pose } } : {}),
   });
-  return { model, links, channels: new OperationChannels(links, BODY_NAMES, hullGap(c.bemCase)), sea, externalDamping };
+  return { model, links, channels: new OperationChannels(links, BODY_NAMES, hullGap(c.bemCase)), sea, externalDamping, meanDriftLoad: drift?.mean ?? null };
 }
 
 /** Options of {@link runOperationCell}. */

@@ -3,8 +3,9 @@
  * RAOs of the 12-DOF side-by-side system with the couplings linearised about rest (`solveRaos` with Cᴱ from
  * `links.ts`), and for the synthesised sea the spectral statistics of each channel (`seaResponseStatistics` of
  * the same components the time domain is driven by): the motions, each hawser's and fender's load as its rest
- * load plus stiffness × elongation, and the gap between the hulls at each fender. Mean values are the rest
- * values: first-order theory has no mean offset.
+ * load plus stiffness × elongation, and the gap between the hulls at each fender. First-order waves have no mean:
+ * the mean of each channel is its rest value plus, with the drift on, the static offset under the mean drift load,
+ * x̄ = (C + Cᴱ)⁻¹ F̄ (hydrostatic restoring plus the couplings linearised at rest; {@link meanOffset}).
  */
 import {
   DOF_NAMES,
@@ -28,6 +29,41 @@ export function linearRaos(bemCase: BemCase, links: OperationLinks, externalDamp
     externalStiffness: linearisedStiffness(links),
     externalDamping,
   });
+}
+
+/** Smallest pivot of {@link meanOffset} relative to the largest diagonal stiffness: below it the system is singular. */
+const SINGULAR = 1e-10;
+
+/**
+ * The static offset x̄ (12 DOFs [m, rad]) under the mean load `meanLoad` (forces [N], moments [N·m]):
+ * (C + Cᴱ) x̄ = F̄, with C the hydrostatic restoring of `bemCase` and Cᴱ the couplings linearised at rest (Gauss
+ * elimination with partial pivoting). Null when that stiffness is singular: without the mooring nothing holds the
+ * ships in surge, sway and yaw, and the drift pushes them away instead of offsetting them.
+ */
+export function meanOffset(bemCase: BemCase, links: OperationLinks, meanLoad: ArrayLike<number>): Float64Array | null {
+  const n = 12;
+  const external = linearisedStiffness(links);
+  const c = bemCase.db.restoring;
+  const a = Array.from({ length: n }, (_, i) => Float64Array.from({ length: n + 1 }, (__, j) => (j === n ? meanLoad[i]! : c[i]![j]! + external[i]![j]!)));
+  let scale = 0;
+  for (let i = 0; i < n; i++) scale = Math.max(scale, Math.abs(a[i]![i]!));
+  for (let k = 0; k < n; k++) {
+    let p = k;
+    for (let i = k + 1; i < n; i++) if (Math.abs(a[i]![k]!) > Math.abs(a[p]![k]!)) p = i;
+    if (!(Math.abs(a[p]![k]!) > SINGULAR * scale)) return null;
+    [a[k], a[p]] = [a[p]!, a[k]!];
+    for (let i = k + 1; i < n; i++) {
+      const f = a[i]![k]! / a[k]![k]!;
+      for (let j = k; j <= n; j++) a[i]![j] = a[i]![j]! - f * a[k]![j]!;
+    }
+  }
+  const x = new Float64Array(n);
+  for (let i = n - 1; i >= 0; i--) {
+    let sum = a[i]![n]!;
+    for (let j = i + 1; j < n; j++) sum -= a[i]![j]! * x[j]!;
+    x[i] = sum / a[i]![i]!;
+  }
+  return x;
 }
 
 /** A linear channel of the prediction with its mean (rest) value. */
@@ -73,18 +109,23 @@ function predictedChannels(links: OperationLinks, bodyNames: readonly string[]):
   return out;
 }
 
-/** The prediction of each channel by name: its rest value and the spectral statistics of its dynamic part (SI). */
+/** The prediction of each channel by name: its mean (rest value plus drift offset) and the spectral statistics of its dynamic part (SI). */
 export type LinearPrediction = Map<string, { mean: number; statistics: ResponseStatistics }>;
 
 /**
- * Linear statistics of every channel in `sea`: the rest value as the mean, and the spectral moments of the
- * dynamic part (`seaResponseStatistics` of the sea's own components), from which the page takes the standard
- * deviation and the most probable largest value for the duration simulated so far.
+ * Linear statistics of every channel in `sea`: the mean (the rest value, plus the channel of the static offset
+ * `offset` when given: {@link meanOffset} of the mean drift load), and the spectral moments of the dynamic part
+ * (`seaResponseStatistics` of the sea's own components), from which the page takes the standard deviation and the
+ * most probable largest value for the duration simulated so far.
  */
-export function linearPrediction(table: RaoTable, links: OperationLinks, bodyNames: readonly string[], sea: IrregularSea): LinearPrediction {
+export function linearPrediction(table: RaoTable, links: OperationLinks, bodyNames: readonly string[], sea: IrregularSea, offset: ArrayLike<number> | null = null): LinearPrediction {
   const predicted = predictedChannels(links, bodyNames);
   const stats = seaResponseStatistics(transferFromRaoTable(table), sea, predicted.map((p) => p.channel), { dofCount: 12 });
   const out: LinearPrediction = new Map();
-  predicted.forEach((p, i) => out.set(p.name, { mean: p.mean, statistics: stats[i]! }));
+  predicted.forEach((p, i) => {
+    let mean = p.mean;
+    if (offset) for (let k = 0; k < 12; k++) mean += p.channel.weights[k]! * offset[k]!;
+    out.set(p.name, { mean, statistics: stats[i]! });
+  });
   return out;
 }

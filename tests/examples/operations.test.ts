@@ -2,7 +2,11 @@
 // built from it (balanced at rest, loads as laid out), the channels read from the poses, the linearisation the
 // frequency-domain prediction uses, and the operability study's grid bookkeeping.
 import { describe, expect, it } from 'vitest';
-import { HullGap, ROPE_CURVES } from '../../src/index.js';
+import { HullGap, ROPE_CURVES, StreamingStatistics } from '../../src/index.js';
+import { buildOperation, operationCase } from '../../examples/operations/case.js';
+import { linearPrediction, linearRaos, meanOffset } from '../../examples/operations/linear.js';
+import { operationScenario } from '../../examples/operations/scenario.js';
+import { operationTexts } from './helpers.js';
 import { COUPLINGS } from '../../examples/imported/design.js';
 import { HAWSER_BREAKING_LOAD } from '../../examples/imported/offloadingState.js';
 import { buildSpreadMooring } from '../../examples/imported/spreadMooring.js';
@@ -13,7 +17,7 @@ import { deflectionAt, fenderLayouts, hawserLayouts, ORIGINS } from '../../examp
 import { buildLinks, linearisedStiffness, REST_POSES } from '../../examples/operations/links.js';
 import { formatStat } from '../../examples/operations/statisticsPanel.js';
 import { allowedTension, cellSettings, extremeOf, splitCells, studyCells } from '../../examples/operations/study.js';
-import { DEFAULT_SETTINGS } from '../../examples/operations/settings.js';
+import { BODY_NAMES, DEFAULT_SETTINGS, TRANSIENT } from '../../examples/operations/settings.js';
 
 const spread = buildSpreadMooring(DEFAULT_MOORING);
 const all = { mooring: true, hawsers: true, fenders: true };
@@ -169,5 +173,44 @@ describe('PhysicsTimer', () => {
     expect(timer.physics.per60HzFrame).toBeCloseTo(1 / 0.05 / 60, 12);
     timer.clear();
     expect(timer.physics.frames).toBe(0);
+  });
+});
+
+describe('mean drift offset of the linear prediction', () => {
+  // The time domain (CumminsModel with Newman slow drift, nonlinear hawsers and fenders) against the frequency-domain
+  // mean x̄ = (C + Cᴱ)⁻¹ F̄. A seeded run of 2400 s after the transient; the slow-drift surge has a standard
+  // deviation of 3.5 m, and the run means fall within 15 % of x̄ (without the offset the prediction is 0). One sea
+  // (of the page's head seas) to keep the test short; seeds 1 and 7 at Hs 2 m agree as well (4–6 % at 2400 s).
+  const c = operationCase(operationTexts().sideBySide, operationTexts().drift);
+  for (const s of [{ ...DEFAULT_SETTINGS, seed: 3, hs: 3 }]) {
+    it(`head seas Hs ${s.hs} m, seed ${s.seed}: the time-domain surge means of both ships within 15 % of the FD offset`, () => {
+      const op = buildOperation(c, s);
+      const x = meanOffset(c.bemCase, op.links, op.meanDriftLoad!)!;
+      const prediction = linearPrediction(linearRaos(c.bemCase, op.links, op.externalDamping), op.links, BODY_NAMES, op.sea, x);
+      expect(prediction.get('FPSO.surge')!.mean).toBe(x[0]);
+      expect(x[0]).toBeLessThan(-1); // pushed down-wave (head seas travel to −x) by more than a metre
+      const statistics = new StreamingStatistics({ channelCount: op.channels.info.length, from: TRANSIENT });
+      const scenario = operationScenario(op, { step: s.timeStep, sinks: [statistics] });
+      scenario.advance(TRANSIENT + 2400);
+      const names = op.channels.info.map((i) => i.name);
+      for (const name of ['FPSO.surge', 'Suezmax.surge']) {
+        const td = statistics.mean(names.indexOf(name));
+        expect(Math.abs(td / prediction.get(name)!.mean - 1), `${name}: TD ${td} m, FD ${prediction.get(name)!.mean} m`).toBeLessThan(0.15);
+      }
+    }, 60_000);
+  }
+
+  it('is the solution of (C + Cᴱ) x̄ = F̄, and null without the mooring (nothing holds the ships against the drift)', () => {
+    const op = buildOperation(c, DEFAULT_SETTINGS);
+    const x = meanOffset(c.bemCase, op.links, op.meanDriftLoad!)!;
+    const k = linearisedStiffness(op.links);
+    for (let i = 0; i < 12; i++) {
+      let f = 0;
+      for (let j = 0; j < 12; j++) f += (c.bemCase.db.restoring[i]![j]! + k[i]![j]!) * x[j]!;
+      expect(Math.abs(f - op.meanDriftLoad![i]!), `row ${i}`).toBeLessThan(1e-6 * Math.max(...Array.from(op.meanDriftLoad!, Math.abs)));
+    }
+    const free = buildOperation(c, { ...DEFAULT_SETTINGS, mooring: false });
+    expect(meanOffset(c.bemCase, free.links, free.meanDriftLoad!)).toBeNull();
+    expect(buildOperation(c, { ...DEFAULT_SETTINGS, drift: false }).meanDriftLoad).toBeNull();
   });
 });
