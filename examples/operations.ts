@@ -12,8 +12,8 @@ import { everySeconds } from './imported/bemCasePage.js';
 import { WATER_DEPTH } from './imported/design.js';
 import { BODY_NAMES, buildOperation, TRANSIENT, type Operation, type OperationCase, type OperationSettings } from './operations/case.js';
 import { loadOperationCase } from './operations/caseData.js';
-import { linearPrediction, linearRaos, type LinearPrediction } from './operations/linear.js';
-import { PhysicsTimer } from './operations/physicsTiming.js';
+import { linearPrediction, linearRaos, meanOffset, type LinearPrediction } from './operations/linear.js';
+import { describePhysicsTiming, PhysicsTimer } from './operations/physicsTiming.js';
 import { operationScenario } from './operations/scenario.js';
 import { OperabilityPanel } from './operations/operabilityPanel.js';
 import { OperationsScene } from './operations/scene.js';
@@ -110,6 +110,13 @@ function predictionNow(): Map<string, ChannelSummary> {
   return out;
 }
 
+/** What the FD mean column holds for this run. */
+function meanNote(drift: boolean, offset: Float64Array | null): string {
+  if (!drift) return 'FD mean = the rest value: first-order waves have no mean (the drift is off).';
+  if (!offset) return 'FD mean = the rest value: without the mooring nothing holds the ships against the mean drift, so the linear prediction has no static offset (the time domain drifts away).';
+  return `FD mean = the rest value plus the static offset under the mean drift load, x̄ = (C + Cᴱ)⁻¹ F̄ with the couplings' stiffness at rest (FPSO surge ${offset[0]!.toFixed(2)} m, Suezmax surge ${offset[6]!.toFixed(2)} m); the time domain has the same mean drift plus its slow part (Newman), so its mean converges slowly (slow-drift periods of minutes), and differs where hawsers or fenders are far from linear.`;
+}
+
 function refreshTable(sc: Scenario | undefined): void {
   if (!sc) return;
   const seconds = recordedTime();
@@ -129,7 +136,8 @@ async function build(changed: readonly (keyof Params)[], p: Values, ctx: Ctx): P
   // Build everything first: an error keeps the previous run and scene.
   const op = buildOperation(opCase, next);
   const raos = linearRaos(opCase.bemCase, op.links, op.externalDamping);
-  const predicted = linearPrediction(raos, op.links, BODY_NAMES, op.sea);
+  const offset = op.meanDriftLoad ? meanOffset(opCase.bemCase, op.links, op.meanDriftLoad) : null;
+  const predicted = linearPrediction(raos, op.links, BODY_NAMES, op.sea, offset);
   const stats = new StreamingStatistics({ channelCount: op.channels.info.length, from: TRANSIENT });
   const clock = { maxSubSteps: Math.ceil(2 / next.timeStep), timeScale: p.timeScale, paused: p.paused };
   const scenario = operationScenario(op, { step: next.timeStep, clock, sinks: [stats], stopOnError: true });
@@ -142,6 +150,7 @@ async function build(changed: readonly (keyof Params)[], p: Values, ctx: Ctx): P
   scene!.setSea(op.sea);
   scene!.setLayout(op.links.lines, op.links.fenderLayouts.map((f) => f.pointA));
   table.setChannels(op.channels.info);
+  table.setMeanNote(meanNote(op.meanDriftLoad !== null, offset));
   operability?.setSettings(next);
   const parts = [p.mooring ? '16 mooring lines' : 'no mooring', p.hawsers ? '4 hawsers' : 'no hawsers', p.fenders ? '4 fenders' : 'no fenders'];
   status!.case(`${p.memory} memory, ${parts.join(', ')}, drift ${p.drift && opCase.ships ? 'on' : 'off'}; Δt = ${next.timeStep} s.`);
@@ -165,7 +174,7 @@ function frame(sc: Scenario, dt: number): void {
   }
   scene.update(sc.time, sc.poses, c.hawsers.length > 0 ? hawserDraw : []);
   if (statusDue(dt)) {
-    status!.physics(`Physics ${timing.per60HzFrame.toFixed(2)} ms per 60 Hz frame (budget ${BUDGET_MS} ms); here ${timing.mean.toFixed(2)} ms per frame, max ${timing.max.toFixed(1)} ms (last ${timing.frames} frames).`);
+    status!.physics(describePhysicsTiming(timing, BUDGET_MS));
     status!.run(sc.failure ? `Stopped: ${sc.failure} Showing the last good state (t = ${sc.time.toFixed(2)} s); change a setting or reset to run again.` : scene.lineError);
   }
   if (tableDue(dt)) refreshTable(sc);

@@ -80,6 +80,7 @@ let endReached = false;
 const ocean = new OceanSurface((x, y, t) => model?.sea?.elevation(x, y, t) ?? 0, { size: 320, segments: 64 });
 
 source.loadCsv(recordingText, BUNDLED);
+seaPanel.clear('Waiting for the first estimate.', BUNDLED);
 
 function estimateNow(time: number, p: ParamValues<typeof params>): void {
   const window = source.window(time, p.windowMinutes * 60);
@@ -111,6 +112,7 @@ const connectPanel = new ConnectPanel(source, {
   loadBundled: () => {
     lastUpload = undefined;
     return source.loadCsv(recordingText, BUNDLED);
+seaPanel.clear('Waiting for the first estimate.', BUNDLED);
   },
   loadCsv: (text, name) => {
     const summary = source.loadCsv(text, name, connectPanel.units());
@@ -239,7 +241,7 @@ void createCasePage({
     estimateError = '';
     estimator.reset();
     model?.setSea(undefined);
-    seaPanel.clear(`No estimate yet for ${source.label}.`);
+    seaPanel.clear(`No estimate yet for ${source.label}.`, source.label);
     void ctx.controls.refresh(['windowMinutes']).catch(() => undefined);
   };
   if (startUrl) source.connect(startUrl);

@@ -1,15 +1,17 @@
 /**
  * Download links of the hull-to-motions page: the WAMIT files of the last result (`writeWamit`: .1, .3, .hst)
- * and the mesh solved (`writeGdf`), as blob URLs (one link per file; the old URLs are revoked on each result).
+ * and the mesh solved (`writeGdf`), as blob URLs (one link per file, `shared/download.ts`; the old URLs are revoked
+ * on each result).
  */
 import { writeGdf, writeWamit, type HydroDatabase, type PanelMesh } from 'vessel-hydro';
+import { DownloadLinkList } from '../shared/download.js';
 import { createPanel, type Panel } from '../shared/panels.js';
 
 /** The download panel. */
 export class DownloadLinks {
   readonly panel: Panel = createPanel('Download (WAMIT format)');
   private readonly list = document.createElement('div');
-  private urls: string[] = [];
+  private readonly links = new DownloadLinkList();
   private texts: Record<string, string> | null = null;
 
   constructor() {
@@ -23,22 +25,11 @@ export class DownloadLinks {
 
   /** Replaces the links with the files of `db` and `mesh`, named `<baseName>.<ext>`. */
   set(baseName: string, db: HydroDatabase, mesh: PanelMesh): void {
-    for (const u of this.urls) URL.revokeObjectURL(u);
-    this.urls = [];
     const files: Record<string, string> = {};
     for (const [ext, text] of Object.entries(writeWamit(db)) as [string, string | undefined][]) if (text !== undefined) files[`${baseName}.${ext}`] = text;
     files[`${baseName}.gdf`] = writeGdf(mesh);
     this.texts = files;
-    this.list.replaceChildren(...Object.entries(files).map(([name, text]) => {
-      const url = URL.createObjectURL(new Blob([text], { type: 'text/plain' }));
-      this.urls.push(url);
-      const a = document.createElement('a');
-      a.href = url;
-      a.download = name;
-      a.textContent = name;
-      a.dataset.testid = `download-${name.slice(baseName.length + 1)}`;
-      return a;
-    }));
+    this.list.replaceChildren(...this.links.replace(Object.entries(files).map(([name, text]) => ({ name, text, testId: `download-${name.slice(baseName.length + 1)}` }))));
   }
 
   /** The texts of the files offered, by file name, or null before the first result. */

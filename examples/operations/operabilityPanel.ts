@@ -8,6 +8,7 @@ import { HAWSER_BREAKING_LOAD } from '../imported/offloadingState.js';
 import { SAFETY_FACTOR, type OperationSettings } from './settings.js';
 import { allowedTension, splitCells, studyCells, type CellResult, type StudyRequest } from './study.js';
 import type { WorkerMessage, WorkerRequest } from './operability.worker.js';
+import { downloadButton, toCsv, type DownloadFile } from '../shared/download.js';
 
 /** The grid of the page's study. */
 export const STUDY_HS = [1, 2, 3, 4];
@@ -72,7 +73,7 @@ export class OperabilityPanel {
     this.progress.dataset.testid = 'operability-progress';
     this.message.dataset.testid = 'operability-message';
     this.message.textContent = `${STUDY_HS.length} Hs × ${STUDY_TP.length} Tp × ${STUDY_HEADINGS_DEG.length} headings with the current settings; allowed tension MBL/${SAFETY_FACTOR} = ${(allowedTension(HAWSER_BREAKING_LOAD, SAFETY_FACTOR) / 1e3).toFixed(0)} kN.`;
-    row.append(this.duration, this.runButton, this.cancelButton);
+    row.append(this.duration, this.runButton, this.cancelButton, downloadButton('CSV', 'operability-csv', () => this.file('csv')), downloadButton('JSON', 'operability-json', () => this.file('json')));
     this.element.append(title, row, this.progress, this.message, this.grid);
     this.runButton.addEventListener('click', () => void this.run(Number(this.duration.value)).catch(() => undefined));
     this.cancelButton.addEventListener('click', () => this.cancel());
@@ -150,6 +151,26 @@ export class OperabilityPanel {
     const cancelled = this.cancelled;
     this.cancelled = undefined;
     cancelled?.();
+  }
+
+  /**
+   * The finished cells of the last study as a CSV or JSON file: heading, Hs, Tp, the largest hawser tension and
+   * fender load [kN] at full precision, and whether the tension is over the allowed one (null before a study).
+   */
+  file(kind: 'csv' | 'json'): DownloadFile | null {
+    const request = this.state_.request;
+    if (!request) return null;
+    const allowed = allowedTension(HAWSER_BREAKING_LOAD, SAFETY_FACTOR);
+    const cells = studyCells(request).flatMap((cell) => {
+      const r = this.state_.results[cell.index];
+      return r ? [{ headingDeg: cell.headingDeg, hs: cell.hs, tp: cell.tp, maxHawserTensionKN: r.maxHawserTension / 1e3, maxFenderLoadKN: r.maxFenderLoad / 1e3, overAllowed: r.maxHawserTension > allowed }] : [];
+    });
+    if (kind === 'csv') {
+      const header = ['heading [deg]', 'Hs [m]', 'Tp [s]', 'max hawser tension [kN]', 'max fender load [kN]', 'over allowed'];
+      return { name: 'operability.csv', type: 'text/csv', text: toCsv(header, cells.map((c) => [c.headingDeg, c.hs, c.tp, c.maxHawserTensionKN, c.maxFenderLoadKN, c.overAllowed ? 'yes' : 'no'])) };
+    }
+    const study = { durationSeconds: request.duration, hs: request.hs, tp: request.tp, headingsDeg: request.headingsDeg, settings: request.base, allowedTensionKN: allowed / 1e3 };
+    return { name: 'operability.json', type: 'application/json', text: `${JSON.stringify({ study, done: cells.length, total: this.state_.total, cells }, null, 1)}\n` };
   }
 
   /** The state for the hook. */

@@ -18,6 +18,17 @@ export interface PhysicsTiming {
    * in real time, whatever the frame rate and speed of this browser (a slow renderer runs more steps per frame).
    */
   per60HzFrame: number;
+  /** Simulated time each frame advanced, mean over the window [s] (the page's speed × the frame's duration). */
+  simulatedPerFrame: number;
+}
+
+/**
+ * The page's line on the physics cost: what is measured (wall time of the model's steps only, not the drawing)
+ * and the two ways of counting it, per 1/60 s of simulated time (the real-time budget) and per drawn frame (which
+ * grows with the speed and with a slow renderer's longer frames).
+ */
+export function describePhysicsTiming(t: PhysicsTiming, budgetMs: number): string {
+  return `Physics (the model's steps, without drawing): ${t.per60HzFrame.toFixed(2)} ms of computing per 1/60 s simulated — real time at 60 frames per second needs under ${budgetMs} ms. In this browser each drawn frame advanced ${t.simulatedPerFrame.toFixed(2)} s of simulated time and took ${t.mean.toFixed(2)} ms of physics (largest ${t.max.toFixed(1)} ms, last ${t.frames} frames).`;
 }
 
 /** Frames the physics timing averages over (about two seconds at 60 frames per second). */
@@ -28,7 +39,7 @@ export class PhysicsTimer {
   private readonly window = new Float64Array(TIMING_FRAMES);
   private readonly simulated = new Float64Array(TIMING_FRAMES);
   private frameCount = 0;
-  private readonly timing: PhysicsTiming = { last: 0, mean: 0, max: 0, frames: 0, per60HzFrame: 0 };
+  private readonly timing: PhysicsTiming = { last: 0, mean: 0, max: 0, frames: 0, per60HzFrame: 0, simulatedPerFrame: 0 };
 
   /** Adds one frame: its physics time [ms] and the simulated time it advanced [s]; returns the timing. */
   frame(ms: number, simulatedSeconds: number): PhysicsTiming {
@@ -50,13 +61,14 @@ export class PhysicsTimer {
     t.max = max;
     t.frames = n;
     t.per60HzFrame = simulated > 0 ? sum / simulated / 60 : 0;
+    t.simulatedPerFrame = simulated / n;
     return t;
   }
 
   /** Forgets every frame. */
   clear(): void {
     this.frameCount = 0;
-    Object.assign(this.timing, { last: 0, mean: 0, max: 0, frames: 0, per60HzFrame: 0 });
+    Object.assign(this.timing, { last: 0, mean: 0, max: 0, frames: 0, per60HzFrame: 0, simulatedPerFrame: 0 });
   }
 
   /** A copy of the timing so far. */

@@ -1,9 +1,10 @@
 /**
  * The running statistics table of the operations page (`data-testid="operations-statistics"`): for every
  * measured channel the time-domain mean, standard deviation, smallest and largest value so far, next to the linear
- * frequency-domain prediction of the same quantity (rest value, standard deviation, most probable smallest and
+ * frequency-domain prediction of the same quantity (rest value plus drift offset, standard deviation, most probable smallest and
  * largest value in the same duration), in the units the page shows. Cells are created once and updated in place.
  */
+import { downloadButton, toCsv, type DownloadFile } from '../shared/download.js';
 import { createPanel, type Panel } from '../shared/panels.js';
 import type { ChannelSummary } from 'vessel-hydro';
 import type { ShownChannel } from './channels.js';
@@ -24,14 +25,20 @@ export class StatisticsPanel {
   readonly panel: Panel;
   private readonly table: HTMLTableElement;
   private readonly note: HTMLDivElement;
+  private readonly meanNote: HTMLDivElement;
   private cells: HTMLTableCellElement[][] = [];
   private channels: readonly ShownChannel[] = [];
+  /** What `show` last put in the table, in the shown units (full precision), for the downloads. */
+  private shown: { seconds: number; rows: { quantity: string; unit: string; td: number[]; fd: number[] }[] } | null = null;
 
   constructor() {
     this.panel = createPanel('Statistics: time domain (TD) vs linear frequency domain (FD)');
     this.panel.root.dataset.testid = 'operations-statistics-panel';
     this.note = document.createElement('div');
     this.note.className = 'ops-note';
+    this.meanNote = document.createElement('div');
+    this.meanNote.className = 'ops-note';
+    this.meanNote.dataset.testid = 'operations-fd-mean-note';
     this.table = document.createElement('table');
     this.table.className = 'ops-table';
     this.table.dataset.testid = 'operations-statistics';
@@ -42,7 +49,10 @@ export class StatisticsPanel {
       head.appendChild(th);
     }
     this.table.createTBody();
-    this.panel.body.append(this.note, this.table);
+    const exports = document.createElement('div');
+    exports.className = 'vh-row';
+    exports.append('Download the table:', downloadButton('CSV', 'operations-statistics-csv', () => this.file('csv')), downloadButton('JSON', 'operations-statistics-json', () => this.file('json')));
+    this.panel.body.append(this.note, this.table, this.meanNote, exports);
   }
 
   /** Rows for `channels` (a new run layout). */
@@ -60,18 +70,36 @@ export class StatisticsPanel {
     });
   }
 
+  /** The line under the table saying what the FD mean holds (rest value, drift offset). */
+  setMeanNote(text: string): void {
+    this.meanNote.textContent = text;
+  }
+
   /** Shows time-domain statistics (by channel index) and the prediction (by channel name) after `seconds` of record. */
   show(timeDomain: readonly (ChannelSummary | undefined)[], prediction: ReadonlyMap<string, ChannelSummary>, seconds: number, text: string): void {
     this.note.textContent = text || `Statistics over ${seconds.toFixed(0)} s after the ramp; FD min, max = most probable extremes in the same time.`;
-    this.channels.forEach((c, i) => {
+    const rows = this.channels.map((c, i) => {
       const td = timeDomain[i];
       const fd = prediction.get(c.name);
       const row = this.cells[i]!;
       const s = c.shownScale;
-      FIELDS.forEach((field, k) => {
-        row[2 + k]!.textContent = formatStat(td && td[field] * s);
-        row[6 + k]!.textContent = formatStat(fd && fd[field] * s);
+      const values = { quantity: c.name, unit: c.shownUnit, td: FIELDS.map((field) => (td ? td[field] * s : NaN)), fd: FIELDS.map((field) => (fd ? fd[field] * s : NaN)) };
+      FIELDS.forEach((_, k) => {
+        row[2 + k]!.textContent = formatStat(values.td[k]);
+        row[6 + k]!.textContent = formatStat(values.fd[k]);
       });
+      return values;
     });
+    this.shown = { seconds, rows };
+  }
+
+  /** The table as last shown, as a CSV or JSON file (values in the shown units at full precision; empty / null for —). */
+  file(kind: 'csv' | 'json'): DownloadFile | null {
+    const shown = this.shown;
+    if (!shown) return null;
+    if (kind === 'csv') return { name: 'operations-statistics.csv', type: 'text/csv', text: toCsv(HEADERS, shown.rows.map((r) => [r.quantity, r.unit, ...r.td, ...r.fd])) };
+    const stat = (v: number[]): Record<string, number | null> => Object.fromEntries(FIELDS.map((f, k) => [f, Number.isFinite(v[k]) ? v[k]! : null]));
+    const rows = shown.rows.map((r) => ({ quantity: r.quantity, unit: r.unit, timeDomain: stat(r.td), prediction: stat(r.fd) }));
+    return { name: 'operations-statistics.json', type: 'application/json', text: `${JSON.stringify({ recordedSeconds: shown.seconds, rows }, null, 1)}\n` };
   }
 }

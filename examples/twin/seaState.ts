@@ -8,6 +8,7 @@ import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import type { SeaStateEstimate } from 'vessel-hydro';
 import { createPanel, type Panel } from '../shared/panels.js';
+import { downloadButton, toCsv, type DownloadFile } from '../shared/download.js';
 import { plusMinus } from './format.js';
 
 const DEG = Math.PI / 180;
@@ -30,6 +31,9 @@ export class SeaStatePanel {
   private readonly dial = document.createElement('canvas');
   private readonly chartBox = document.createElement('div');
   private plot: uPlot | undefined;
+  /** The estimates of the current source, oldest first (the downloads). */
+  private readonly history: TwinEstimate[] = [];
+  private source = '';
 
   constructor() {
     const row = document.createElement('div');
@@ -46,7 +50,10 @@ export class SeaStatePanel {
     row.append(this.values, this.dial);
     this.status.className = 'vh-note';
     this.status.dataset.testid = 'twin-estimate-status';
-    this.panel.body.append(row, this.chartBox, this.status);
+    const exports = document.createElement('div');
+    exports.className = 'vh-row';
+    exports.append('Download the estimates:', downloadButton('CSV', 'twin-estimates-csv', () => this.file('csv')), downloadButton('JSON', 'twin-estimates-json', () => this.file('json')));
+    this.panel.body.append(row, this.chartBox, this.status, exports);
     this.values.textContent = 'Hs –\nTp –\nheading –';
     this.drawDial(undefined);
   }
@@ -56,16 +63,19 @@ export class SeaStatePanel {
     this.status.textContent = text;
   }
 
-  /** Forgets the estimate on show (a new source): dashes, an empty dial and spectrum, and `text` as status. */
-  clear(text: string): void {
+  /** Forgets the estimates (a new source, named `source` in the downloads): dashes, an empty dial and spectrum, and `text` as status. */
+  clear(text: string, source: string): void {
+    this.history.length = 0;
+    this.source = source;
     this.values.textContent = 'Hs –\nTp –\nheading –';
     this.drawDial(undefined);
     this.plot?.setData([[], [], []]);
     this.showStatus(text);
   }
 
-  /** Shows an estimate. */
+  /** Shows an estimate (and keeps it for the downloads). */
   show(e: TwinEstimate): void {
+    this.history.push(e);
     const s = e.estimate;
     const u = s.uncertainty;
     const headingDeg = s.heading / DEG;
@@ -82,6 +92,33 @@ export class SeaStatePanel {
     this.showStatus(`Window ${e.from.toFixed(0)}–${e.to.toFixed(0)} s (${((e.to - e.from) / 60).toFixed(1)} min), ${s.diagnostics.channels.join(' + ')}; fit residual ${(100 * residual).toFixed(0)} %: confidence ${confidence}${s.diagnostics.headingAmbiguous ? ', heading ambiguous (mirror fits as well)' : ''}. ${e.elapsedMs.toFixed(0)} ms.`);
     this.drawDial(s.heading, u.heading);
     this.drawSpectrum(s);
+  }
+
+  /**
+   * The estimates of the current source as a CSV or JSON file: window [s], Hs [m], Tp [s], γ, heading [deg],
+   * spreading s, each with its standard error, the fit residual, at full precision (null before the first).
+   */
+  file(kind: 'csv' | 'json'): DownloadFile | null {
+    if (this.history.length === 0) return null;
+    const rows = this.history.map(({ estimate: s, from, to }) => ({
+      from,
+      to,
+      hs: s.hs,
+      hsSigma: s.uncertainty.hs,
+      tp: s.tp,
+      tpSigma: s.uncertainty.tp,
+      gamma: s.gamma,
+      gammaSigma: s.uncertainty.gamma,
+      headingDeg: s.heading / DEG,
+      headingSigmaDeg: s.uncertainty.heading / DEG,
+      spreading: s.spreading,
+      relativeResidual: s.diagnostics.relativeResidual,
+      headingAmbiguous: s.diagnostics.headingAmbiguous,
+    }));
+    const base = `twin-estimates-${this.source.replace(/\.[^.]*$/, '').replace(/[^\w.-]+/g, '_') || 'source'}`;
+    if (kind === 'json') return { name: `${base}.json`, type: 'application/json', text: `${JSON.stringify({ source: this.source, estimates: rows }, null, 1)}\n` };
+    const header = ['from [s]', 'to [s]', 'Hs [m]', 'Hs sigma [m]', 'Tp [s]', 'Tp sigma [s]', 'gamma', 'gamma sigma', 'heading [deg]', 'heading sigma [deg]', 'spreading s', 'relative residual', 'heading ambiguous'];
+    return { name: `${base}.csv`, type: 'text/csv', text: toCsv(header, rows.map((r) => [r.from, r.to, r.hs, r.hsSigma, r.tp, r.tpSigma, r.gamma, r.gammaSigma, r.headingDeg, r.headingSigmaDeg, r.spreading, r.relativeResidual, r.headingAmbiguous ? 'yes' : 'no'])) };
   }
 
   /** Ship from above, bow up; the arrow is the direction the waves travel to (β counterclockwise from the bow). */

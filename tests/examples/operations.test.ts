@@ -12,7 +12,7 @@ import { HAWSER_BREAKING_LOAD } from '../../examples/imported/offloadingState.js
 import { buildSpreadMooring } from '../../examples/imported/spreadMooring.js';
 import { DEFAULT_MOORING } from '../../examples/imported/design.js';
 import { OperationChannels } from '../../examples/operations/channels.js';
-import { PhysicsTimer, TIMING_FRAMES } from '../../examples/operations/physicsTiming.js';
+import { describePhysicsTiming, PhysicsTimer, TIMING_FRAMES } from '../../examples/operations/physicsTiming.js';
 import { deflectionAt, fenderLayouts, hawserLayouts, ORIGINS } from '../../examples/operations/layout.js';
 import { buildLinks, linearisedStiffness, REST_POSES } from '../../examples/operations/links.js';
 import { formatStat } from '../../examples/operations/statisticsPanel.js';
@@ -168,6 +168,8 @@ describe('PhysicsTimer', () => {
     const t = timer.frame(4, 0.1);
     expect(t).toMatchObject({ last: 4, mean: 3, max: 4, frames: 2 });
     expect(t.per60HzFrame).toBeCloseTo(6 / 0.15 / 60, 12);
+    expect(t.simulatedPerFrame).toBeCloseTo(0.075, 12);
+    expect(describePhysicsTiming(t, 4)).toBe("Physics (the model's steps, without drawing): 0.67 ms of computing per 1/60 s simulated — real time at 60 frames per second needs under 4 ms. In this browser each drawn frame advanced 0.08 s of simulated time and took 3.00 ms of physics (largest 4.0 ms, last 2 frames).");
     for (let k = 0; k < TIMING_FRAMES; k++) timer.frame(1, 0.05);
     expect(timer.physics).toMatchObject({ last: 1, mean: 1, max: 1, frames: TIMING_FRAMES });
     expect(timer.physics.per60HzFrame).toBeCloseTo(1 / 0.05 / 60, 12);
