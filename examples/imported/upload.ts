@@ -83,12 +83,21 @@ export interface UploadResult {
   report: UploadReport;
 }
 
-/** Mass to use when an upload of coefficients brings none: the current case's, if its DOF count matches. */
+/**
+ * Mass to use when an upload of coefficients brings none: the current case's, if its DOF count matches and, when
+ * `restoring` is given, the uploaded `.hst` is the case's body (its heave, roll and pitch restoring within
+ * {@link SAME_BODY_TOLERANCE}); another body's coefficients are refused rather than run with this mass.
+ */
 export interface FallbackMass {
   mass: number[][];
   /** Name of the case it comes from, for the report. */
   caseName: string;
+  /** The case's restoring, row-major 6N×6N [N/m, N, N·m/rad], to tell whether the upload is the same body. */
+  restoring?: ArrayLike<number>;
 }
+
+/** Largest relative difference of C33, C44, C55 for which an uploaded `.hst` is taken as the case's body. */
+export const SAME_BODY_TOLERANCE = 0.02;
 
 /** Options of {@link readUpload}. */
 export interface ReadUploadOptions {
@@ -97,6 +106,8 @@ export interface ReadUploadOptions {
   readRaoTable?: (text: string, fileName: string) => RaoTable;
   rho?: number;
   g?: number;
+  /** Receives the readers' and the RAO table's warnings (e.g. `rao.heading-gap` when a wave heading lies off the data). */
+  onWarning?: (w: { code: string; message: string }) => void;
 }
 
 /**
@@ -133,7 +144,7 @@ export async function readUpload(files: readonly UploadFile[], options: ReadUplo
     const text = await raoFile.text();
     let table: RaoTable;
     if (byKind.has('4')) {
-      table = raoTableFromWamit4(parseWamit4(text, { fileName: raoFile.name }));
+      table = raoTableFromWamit4(parseWamit4(text, { fileName: raoFile.name }), { ...(options.onWarning && { onWarning: options.onWarning }) });
     } else {
       const read = options.readRaoTable ?? ((t: string, fileName: string) => raoTableFromWamit4(parseRaoTable(t, { fileName })));
       table = read(text, raoFile.name);
@@ -159,7 +170,7 @@ async function readCoefficients(byKind: Map<UploadKind, UploadFile>, options: Re
   if (frc) texts.frc = await frc.text();
   const mmx = byKind.get('mmx');
   if (mmx) texts.mmx = await mmx.text();
-  const db = readWamit(texts, { baseName: base, rho: options.rho, g: options.g });
+  const db = readWamit(texts, { baseName: base, rho: options.rho, g: options.g, ...(options.onWarning && { onWarning: options.onWarning }) });
   let mass: number[][] | null = null;
   let massSource = '';
   let bodies: MassPropertiesBody[] | null = null;
@@ -180,8 +191,11 @@ async function readCoefficients(byKind: Map<UploadKind, UploadFile>, options: Re
     mass = db.forceMatrices.mass;
     massSource = (mmx ?? frc)!.name;
   } else if (options.fallbackMass && options.fallbackMass.mass.length === db.dofCount) {
-    mass = options.fallbackMass.mass;
-    massSource = `${options.fallbackMass.caseName} (current case; no mass file uploaded)`;
+    const fallback = options.fallbackMass;
+    const hstName = byKind.get('hst')?.name ?? `${base}.hst`;
+    if (fallback.restoring && hst) checkSameBody(db.restoring, fallback.restoring, db.dofCount, hstName, fallback.caseName);
+    mass = fallback.mass;
+    massSource = `${fallback.caseName} (current case; no mass file uploaded${fallback.restoring && hst ? `, and ${hstName} has its hydrostatics within ${100 * SAME_BODY_TOLERANCE} %` : ''})`;
   }
   if (mass === null) {
     throw uploadError('no-mass-matrix', `${radiation.name}: ${db.dofCount} DOFs but no mass matrix. Add a mass .json (bodies[].mass_matrix, as in data/), a WAMIT .frc or .mmx, or upload the .4 instead.`, radiation.name);
@@ -193,12 +207,31 @@ async function readCoefficients(byKind: Map<UploadKind, UploadFile>, options: Re
     // Without .hst there is no restoring: heave, roll and pitch would drift. Say so rather than animate nonsense.
     throw uploadError('no-hst', `${base}: no .hst file; without hydrostatic restoring heave, roll and pitch have no natural period. Add the .hst file of the same run.`, base);
   }
-  const table = solveRaos(db, { mass });
+  const table = solveRaos(db, { mass, ...(options.onWarning && { onWarning: options.onWarning }) });
   const names = [radiation.name, forces.name, hst.name, ...(json ? [json.name] : []), ...(frc ? [frc.name] : []), ...(mmx ? [mmx.name] : [])];
   const report = describe(names, 'coefficients', table);
   report.massSource = massSource;
   report.summary += `; mass from ${massSource}`;
   return { table, db, bodies, mass, report };
+}
+
+/**
+ * Refuses to run another body's coefficients with the case's mass: the heave, roll and pitch restoring of the
+ * upload (`restoring`) must be the case's within {@link SAME_BODY_TOLERANCE}.
+ * @throws VesselHydroError `upload.mass-not-of-data` naming the differing terms
+ */
+function checkSameBody(restoring: readonly (readonly number[])[], caseRestoring: ArrayLike<number>, n: number, hstName: string, caseName: string): void {
+  const differing: string[] = [];
+  for (let body = 0; body < n / 6; body++) {
+    for (const [dof, label, unit, scale] of [[2, 'C33', 'MN/m', 1e-6], [3, 'C44', 'MN·m/rad', 1e-6], [4, 'C55', 'MN·m/rad', 1e-6]] as const) {
+      const i = 6 * body + dof;
+      const mine = restoring[i]![i]!;
+      const theirs = caseRestoring[i * n + i]!;
+      if (Math.abs(mine - theirs) > SAME_BODY_TOLERANCE * Math.max(Math.abs(theirs), 1e-9)) differing.push(`${label}${n > 6 ? ` of body ${body + 1}` : ''} ${(mine * scale).toPrecision(4)} ${unit} against ${(theirs * scale).toPrecision(4)}`);
+    }
+  }
+  if (differing.length === 0) return;
+  throw uploadError('mass-not-of-data', `${hstName}: these coefficients are of another body than ${caseName} (${differing.join('; ')}), so the current case's mass does not belong to them. Add the body's mass: a .json (bodies[].mass_matrix, as in data/), a WAMIT .frc or .mmx.`, hstName);
 }
 
 function describe(files: string[], source: UploadReport['source'], table: RaoTable): UploadReport {

@@ -4,7 +4,7 @@
  * `.4` reader on the same text, and the exact error texts (file and line).
  */
 import { describe, expect, it } from 'vitest';
-import { formatRaoTable, parseWamit4, raoTableFromWamit4 } from '../../src/index.js';
+import { formatRaoTable, parseWamit4, parseWamitHst, raoTableFromWamit4 } from '../../src/index.js';
 import { VesselHydroError } from '../../src/errors.js';
 import { classifyUpload, readUpload, type UploadFile } from '../../examples/imported/upload.js';
 import { dataText } from './helpers.js';
@@ -107,6 +107,29 @@ describe('readUpload', () => {
     const result = await readUpload(upload, { fallbackMass: { mass: json.bodies[0]!.mass_matrix, caseName: 'fpso' } });
     expect(result.report.massSource).toBe('fpso (current case; no mass file uploaded)');
     await expect(readUpload(upload)).rejects.toThrow('f.1: 6 DOFs but no mass matrix. Add a mass .json (bodies[].mass_matrix, as in data/), a WAMIT .frc or .mmx, or upload the .4 instead.');
+  });
+
+  it('refuses to run another body’s coefficients with the current case’s mass (the .hst is not the case’s), and accepts the case’s own', async () => {
+    const json = JSON.parse(dataText('fpso/fpso.json')) as { bodies: { mass_matrix: number[][] }[] };
+    const fallbackMass = { mass: json.bodies[0]!.mass_matrix, caseName: 'fpso.json', restoring: parseWamitHst(dataText('fpso/fpso.hst')).restoring };
+    const suezmax = [file('s.1', dataText('suezmax/suezmax.1')), file('s.3', dataText('suezmax/suezmax.3')), file('s.hst', dataText('suezmax/suezmax.hst'))];
+    const error = (await readUpload(suezmax, { fallbackMass }).catch((e: unknown) => e)) as VesselHydroError;
+    expect([error.code, error.fileName]).toEqual(['upload.mass-not-of-data', 's.hst']);
+    expect(error.message).toMatch(/^s\.hst: these coefficients are of another body than fpso\.json \(C33 \d+\.?\d* MN\/m against \d+\.?\d*; C44 .*; C55 .*\), so the current case's mass does not belong to them\./);
+    const own = await readUpload([file('f.1', dataText('fpso/fpso.1')), file('f.3', dataText('fpso/fpso.3')), file('f.hst', dataText('fpso/fpso.hst'))], { fallbackMass });
+    expect(own.report.massSource).toBe('fpso.json (current case; no mass file uploaded, and f.hst has its hydrostatics within 2 %)');
+  });
+
+  it('refuses a truncated .3 and a .1 and .3 of different lengths, naming what is missing', async () => {
+    const rows = dataText('fpso/fpso.3').split('\n').filter((l) => l.trim() !== '');
+    const mass = { mass: (JSON.parse(dataText('fpso/fpso.json')) as { bodies: { mass_matrix: number[][] }[] }).bodies[0]!.mass_matrix, caseName: 'fpso.json' };
+    const upload = (three: string) => [file('f.1', dataText('fpso/fpso.1')), file('f.3', three), file('f.hst', dataText('fpso/fpso.hst'))];
+    const cut = (await readUpload(upload(rows.slice(0, 308).join('\n')), { fallbackMass: mass }).catch((e: unknown) => e)) as VesselHydroError;
+    expect([cut.code, cut.fileName]).toEqual(['wamit.incomplete', 'f.3']);
+    expect(cut.message).toMatch(/period 5\.793103 s, heading 15°: no rows for I = 3, 4, 5, 6/);
+    const ten = (await readUpload(upload(rows.slice(0, 1500).join('\n')), { fallbackMass: mass }).catch((e: unknown) => e)) as VesselHydroError;
+    expect([ten.code, ten.fileName]).toEqual(['wamit.grid-mismatch', 'f.3']);
+    expect(ten.message).toMatch(/^f\.3: f\.3 has 10 periods and f\.1 has 30: no rows for period\(s\) 12\.96552, /);
   });
 
   it('rejects unknown types, oversized files and incomplete sets with a clear message', async () => {
