@@ -155,6 +155,44 @@ describe('BEM pages in Chromium', () => {
     await page.close();
   }, 240_000);
 
+  it('fpso.html: truncated, mismatched and other-body WAMIT uploads are refused naming what is missing; a 0°-only .4 at 150° is warned', async () => {
+    const { page, problems } = await open('fpso.html', '?wavePeriod=10&waveHeadingDeg=150');
+    const input = page.locator('[data-testid="bem-upload"]');
+    const message = page.locator('[data-testid="bem-upload-message"]');
+    const data = (name: string, ext: string): string => readFileSync(resolve(root, `data/${name}/${name}.${ext}`), 'utf8');
+    const rows3 = data('fpso', '3').split('\n').filter((l) => l.trim() !== '');
+    const upload = async (files: [string, string][]): Promise<string> => {
+      await page.evaluate(() => document.querySelector('[data-testid="bem-upload-message"]')?.classList.remove('vh-error', 'vh-ok'));
+      await input.setInputFiles(files.map(([name, text]) => ({ name, mimeType: 'text/plain', buffer: Buffer.from(text) })));
+      await page.waitForFunction(() => /vh-(error|ok)/.test(document.querySelector('[data-testid="bem-upload-message"]')?.className ?? ''));
+      return (await message.getAttribute('class'))!.includes('vh-error') ? `error: ${await message.textContent()}` : `ok: ${await message.textContent()}`;
+    };
+    const run = (three: string, name = 'fpso'): [string, string][] => [[`${name}.1`, data(name, '1')], [`${name}.3`, three], [`${name}.hst`, data(name, 'hst')]];
+    // A .3 cut at a row boundary in its third period, and a 10-period .3 with the 30-period .1.
+    expect(await upload(run(rows3.slice(0, 308).join('\n')))).toMatch(/^error: fpso\.3: 24 of 75 \(period, heading\) pairs lack rows .*period 5\.793103 s, heading 15°: no rows for I = 3, 4, 5, 6/);
+    await page.screenshot({ path: resolve(shotsDir, 'bem-fpso-truncated.png') });
+    expect(await upload(run(rows3.slice(0, 1500).join('\n')))).toMatch(/^error: fpso\.3: fpso\.3 has 10 periods and fpso\.1 has 30: no rows for period\(s\) 12\.96552, 13\.86207, .* and 14 more s of fpso\.1/);
+    // The Suezmax's coefficients without a mass file: not run with the FPSO's mass.
+    expect(await upload(run(data('suezmax', '3'), 'suezmax'))).toMatch(/^error: suezmax\.hst: these coefficients are of another body than fpso\.json \(C33 /);
+    expect(await page.evaluate(() => (window.vesselHydro as unknown as { geometry(): string }).geometry())).toBe('case'); // still the bundled data
+    // A .4 with the 0° heading only, shown at 150°: accepted, with a loud heading warning and a stand-in hull.
+    const only0 = data('fpso', '4').split('\n').filter((l) => { const v = l.trim().split(/\s+/); return v.length !== 7 || Number(v[1]) === 0; }).join('\n');
+    expect(await upload([['zero.4', only0]])).toMatch(/^ok: zero\.4: 1 body, 6 DOFs, 30 periods \(4\.00–30\.00 s\), 1 headings \(0°\)/);
+    const warnings = await page.evaluate(() => (window.vesselHydro as unknown as { dataWarnings(): string[] }).dataWarnings());
+    expect(warnings[0]).toBe('RAO table: the table has a single heading 0°, so its RAO is used for the requested 150°. Run the BEM code for that heading.');
+    expect(warnings[1]).toMatch(/^Geometry: the uploaded files carry none/);
+    expect(await page.locator('.vh-status', { hasText: 'single heading' }).textContent()).toMatch(/^⚠ RAO table: the table has a single heading 0°/);
+    await page.evaluate(() => window.vesselHydro!.setParams({ waveHeadingDeg: 0 }));
+    expect(await page.evaluate(() => (window.vesselHydro as unknown as { dataWarnings(): string[] }).dataWarnings())).toEqual([warnings[1]]);
+    for (const [w, h] of [[1400, 900], [1280, 800]] as const) {
+      await page.setViewportSize({ width: w, height: h });
+      await page.evaluate(() => window.vesselHydro!.setParams({ waveHeadingDeg: 150 }));
+      await page.screenshot({ path: resolve(shotsDir, `bem-fpso-warnings-${w}x${h}.png`) });
+    }
+    expect(problems).toEqual([]);
+    await page.close();
+  }, 180_000);
+
   it('rao-explorer.html: toggling mooring changes the roll RAO curve; a mooring slider updates it', async () => {
     const { page, problems } = await open('rao-explorer.html');
     const roll = (label: string): Promise<number[]> =>

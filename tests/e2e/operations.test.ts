@@ -8,6 +8,7 @@ import { mkdirSync, readdirSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { BrowserContext, Page } from 'playwright-core';
 import { findChromium, launchChromium, INSTALL_HINT, builtSite, watchPageProblems } from './browser.js';
+import { downloaded } from './downloads.js';
 import { serveStatic, SITE_CSP, type StaticServer } from './server.js';
 import { pixelStats, thumbnail } from './images.js';
 import type {} from '../../examples/shared/hook.js';
@@ -15,7 +16,8 @@ import { StreamingStatistics } from '../../src/index.js';
 import { buildOperation, operationCase, type OperationCase } from '../../examples/operations/case.js';
 import { operationScenario } from '../../examples/operations/scenario.js';
 import { operationTexts } from '../examples/helpers.js';
-import { STEP, TRANSIENT, type OperationSettings } from '../../examples/operations/settings.js';
+import { BODY_NAMES, STEP, TRANSIENT, type OperationSettings } from '../../examples/operations/settings.js';
+import { linearPrediction, linearRaos, meanOffset } from '../../examples/operations/linear.js';
 import { formatStat } from '../../examples/operations/statisticsPanel.js';
 
 const root = resolve(import.meta.dirname, '../..');
@@ -129,10 +131,40 @@ describe('operations.html in Chromium', () => {
       const shown = op.channels.info[i]!.shownScale;
       expect(row.slice(2, 6)).toEqual([formatStat(statistics.mean(i) * shown), formatStat(statistics.std(i) * shown), formatStat(statistics.min(i) * shown), formatStat(statistics.max(i) * shown)]);
     });
-    // Next to it the linear prediction: the hawser's rest tension, and a dynamic part of the same order.
+    // Next to it the linear prediction: its mean is the rest value plus the static offset under the mean drift load
+    // (the Node computation of the same settings), e.g. the FPSO pushed down-wave; the hawser near its rest tension.
+    const offset = meanOffset(opCase.bemCase, op.links, op.meanDriftLoad!)!;
+    const predicted = linearPrediction(linearRaos(opCase.bemCase, op.links, op.externalDamping), op.links, BODY_NAMES, op.sea, offset);
+    for (const c of state.channels) if (predicted.has(c.name)) expect(c.prediction!.mean, c.name).toBeCloseTo(predicted.get(c.name)!.mean, 6);
+    const surge = state.channels.find((c) => c.name === 'FPSO.surge')!;
+    expect(surge.prediction!.mean).toBeLessThan(-1);
+    expect(table.find((r) => r[0] === 'FPSO.surge')![6]).toBe(formatStat(surge.prediction!.mean));
+    expect(await page.locator('[data-testid="operations-fd-mean-note"]').textContent()).toMatch(/^FD mean = the rest value plus the static offset under the mean drift load, x̄ = \(C \+ Cᴱ\)⁻¹ F̄ .*\(FPSO surge -\d\.\d\d m/);
     const fwd = state.channels.find((c) => c.name === 'hawser fwd breast tension')!;
-    expect(fwd.prediction!.mean).toBeCloseTo(300e3, -3);
+    expect(Math.abs(fwd.prediction!.mean / 300e3 - 1)).toBeLessThan(0.1);
     expect(fwd.timeDomain!.mean / fwd.prediction!.mean).toBeGreaterThan(0.5);
+    // The physics line says what it measures.
+    expect(await page.locator('.vh-status', { hasText: 'Physics' }).textContent()).toMatch(/^Physics \(the model's steps, without drawing\): \d+\.\d\d ms of computing per 1\/60 s simulated — real time at 60 frames per second needs under 4 ms\. In this browser each drawn frame advanced \d+\.\d\d s of simulated time/);
+    // The table downloads as CSV and JSON with the numbers shown (paused: the table stays as it is).
+    const csv = await downloaded(page, 'operations-statistics-csv', 'operations-statistics.csv');
+    const csvRows = csv.trimEnd().split('\n').map((l) => l.split(','));
+    const shownNow = await page.evaluate(() => (window.vesselHydro as unknown as OperationsHook).statisticsTable());
+    expect(csvRows[0]).toEqual(shownNow[0]);
+    expect(csvRows.length).toBe(shownNow.length);
+    csvRows.slice(1).forEach((r, i) => {
+      const shownRow = shownNow[i + 1]!;
+      expect(r.slice(0, 2)).toEqual(shownRow.slice(0, 2));
+      expect(r.slice(2).map((v) => formatStat(v === '' ? NaN : Number(v))), shownRow[0]).toEqual(shownRow.slice(2));
+    });
+    const json = JSON.parse(await downloaded(page, 'operations-statistics-json', 'operations-statistics.json')) as { recordedSeconds: number; rows: { quantity: string; timeDomain: Record<string, number | null>; prediction: Record<string, number | null> }[] };
+    expect(json.recordedSeconds).toBeCloseTo(state.recordedTime, 6);
+    expect(json.rows.map((r) => r.quantity)).toEqual(shownNow.slice(1).map((r) => r[0]));
+    const jsonSurge = json.rows.find((r) => r.quantity === 'FPSO.surge')!;
+    expect(jsonSurge.timeDomain.mean).toBe(Number(csvRows.find((r) => r[0] === 'FPSO.surge')![2]));
+    for (const [w, h] of [[1400, 900], [1280, 800]] as const) {
+      await page.setViewportSize({ width: w, height: h });
+      await page.screenshot({ path: resolve(shotsDir, `operations-${w}x${h}.png`) });
+    }
     const heave = state.channels.find((c) => c.name === 'FPSO.heave')!;
     expect(heave.prediction!.std).toBeGreaterThan(0);
     expect(heave.timeDomain!.std / heave.prediction!.std).toBeGreaterThan(0.5);
@@ -184,6 +216,16 @@ describe('operations.html in Chromium', () => {
     expect(low).toBeGreaterThan(2e5); // at least about the pretension
     expect(high).toBeGreaterThan(low!); // a higher sea pulls harder
     expect(await page.locator('[data-testid="operability-grid-180"] td').count()).toBe(2);
+    // The study downloads as CSV and JSON with the numbers of the grid shown.
+    const csv = (await downloaded(page, 'operability-csv', 'operability.csv')).trimEnd().split('\n').map((l) => l.split(','));
+    expect(csv[0]).toEqual(['heading [deg]', 'Hs [m]', 'Tp [s]', 'max hawser tension [kN]', 'max fender load [kN]', 'over allowed']);
+    const cells = await page.locator('[data-testid="operability-grid-180"] td').allTextContents(); // Hs descending
+    expect(csv.slice(1).map((r) => r.slice(0, 3))).toEqual([['180', '1', '10'], ['180', '3', '10']]);
+    expect(csv.slice(1).map((r) => Number(r[3]!).toFixed(0)).reverse()).toEqual(cells);
+    expect(Number(csv[1]![3]) * 1e3).toBeCloseTo(low!, 3);
+    const studyJson = JSON.parse(await downloaded(page, 'operability-json', 'operability.json')) as { study: { durationSeconds: number; hs: number[] }; done: number; cells: { maxHawserTensionKN: number }[] };
+    expect([studyJson.study.durationSeconds, studyJson.study.hs, studyJson.done]).toEqual([60, [1, 3], 2]);
+    expect(studyJson.cells.map((c) => c.maxHawserTensionKN * 1e3)).toEqual([low, high]);
     writeFileSync(resolve(shotsDir, 'operations-study.png'), await page.screenshot());
     // A long study, cancelled while it runs: it stops and says so.
     const long = page.evaluate(() => (window.vesselHydro as unknown as OperationsHook).runOperability(10800).then(() => 'finished', (e: Error) => e.message));

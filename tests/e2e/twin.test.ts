@@ -11,6 +11,7 @@ import { join, resolve } from 'node:path';
 import type { BrowserContext, Page } from 'playwright-core';
 import { WebSocketServer } from 'ws';
 import { findChromium, launchChromium, INSTALL_HINT, builtSite, watchPageProblems } from './browser.js';
+import { downloaded } from './downloads.js';
 import { serveStatic, SITE_CSP, type StaticServer } from './server.js';
 import { pixelStats, thumbnail } from './images.js';
 import type {} from '../../examples/shared/hook.js';
@@ -119,6 +120,13 @@ describe('twin.html in Chromium', () => {
     expect(Number(tp![2]), shown).toBeGreaterThan(0);
     expect(tp![2]!.replace('.', '').replace(/^0+/, '').length, shown).toBe(2);
     expect(tp![1]!.split('.')[1]?.length ?? 0).toBe(tp![2]!.split('.')[1]?.length ?? 0);
+    // The estimates download as JSON and CSV with the numbers of the hook (and of the panel).
+    const json = JSON.parse(await downloaded(page, 'twin-estimates-json', 'twin-estimates-psv-recording.json')) as { source: string; estimates: { from: number; to: number; hs: number; tp: number; tpSigma: number }[] };
+    expect(json.source).toBe('psv-recording.csv');
+    expect(json.estimates.some((e) => e.hs === estimate!.hs && e.tp === estimate!.tp && e.from === estimate!.from && e.to === estimate!.to), JSON.stringify(json.estimates)).toBe(true);
+    const csv = (await downloaded(page, 'twin-estimates-csv', 'twin-estimates-psv-recording.csv')).trimEnd().split('\n').map((l) => l.split(','));
+    expect(csv[0]!.slice(0, 6)).toEqual(['from [s]', 'to [s]', 'Hs [m]', 'Hs sigma [m]', 'Tp [s]', 'Tp sigma [s]']);
+    expect(csv[1]!.slice(0, 6).map(Number)).toEqual([json.estimates[0]!.from, json.estimates[0]!.to, json.estimates[0]!.hs, expect.any(Number), json.estimates[0]!.tp, json.estimates[0]!.tpSigma]);
     const bodies = await page.evaluate(() => window.vesselHydro!.bodies());
     expect(bodies.map((b) => b.name)).toEqual(['measured', 'model']);
     await page.waitForFunction(() => window.vesselHydro!.time() > 602);
