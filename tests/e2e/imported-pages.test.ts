@@ -179,9 +179,9 @@ describe('BEM pages in Chromium', () => {
     const only0 = data('fpso', '4').split('\n').filter((l) => { const v = l.trim().split(/\s+/); return v.length !== 7 || Number(v[1]) === 0; }).join('\n');
     expect(await upload([['zero.4', only0]])).toMatch(/^ok: zero\.4: 1 body, 6 DOFs, 30 periods \(4\.00–30\.00 s\), 1 headings \(0°\)/);
     const warnings = await page.evaluate(() => (window.vesselHydro as unknown as { dataWarnings(): string[] }).dataWarnings());
-    expect(warnings[0]).toBe('RAO table: the table has a single heading 0°, so its RAO is used for the requested 150°. Run the BEM code for that heading.');
+    expect(warnings[0]).toBe('RAO table: the table has a single heading 0.0°, so its RAO is used for the requested 150.0°. Run the BEM code for that heading.');
     expect(warnings[1]).toMatch(/^Geometry: the uploaded files carry none/);
-    expect(await page.locator('.vh-status', { hasText: 'single heading' }).textContent()).toMatch(/^⚠ RAO table: the table has a single heading 0°/);
+    expect(await page.locator('.vh-status', { hasText: 'single heading' }).textContent()).toMatch(/^⚠ RAO table: the table has a single heading 0\.0°/);
     await page.evaluate(() => window.vesselHydro!.setParams({ waveHeadingDeg: 0 }));
     expect(await page.evaluate(() => (window.vesselHydro as unknown as { dataWarnings(): string[] }).dataWarnings())).toEqual([warnings[1]]);
     for (const [w, h] of [[1400, 900], [1280, 800]] as const) {
