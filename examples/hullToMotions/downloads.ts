@@ -1,16 +1,17 @@
 /**
  * Download links of the hull-to-motions page: the WAMIT files of the last result (`writeWamit`: .1, .3, .hst, with
  * the restoring of the bodies' current mass properties) and each body's mesh as solved (`writeGdf`, earth frame), as
- * blob URLs (one link per file; the old URLs are revoked on each result).
+ * blob URLs (one link per file, `shared/download.ts`; the old URLs are revoked on each result).
  */
 import { writeGdf, writeWamit, type HydroDatabase, type PanelMesh } from 'vessel-hydro';
+import { DownloadLinkList } from '../shared/download.js';
 import { createPanel, type Panel } from '../shared/panels.js';
 
 /** The download panel. */
 export class DownloadLinks {
   readonly panel: Panel = createPanel('Download (WAMIT format)');
   private readonly list = document.createElement('div');
-  private urls: string[] = [];
+  private readonly links = new DownloadLinkList();
   private texts: Record<string, string> | null = null;
 
   constructor() {
@@ -24,22 +25,12 @@ export class DownloadLinks {
 
   /** Replaces the links with the files of `db`, named `<baseName>.<ext>`, and one `<name>.gdf` per body mesh. */
   set(baseName: string, db: HydroDatabase, meshes: readonly { name: string; mesh: PanelMesh }[]): void {
-    for (const u of this.urls) URL.revokeObjectURL(u);
-    this.urls = [];
     const files: Record<string, string> = {};
     for (const [ext, text] of Object.entries(writeWamit(db)) as [string, string | undefined][]) if (text !== undefined) files[`${baseName}.${ext}`] = text;
     for (const { name, mesh } of meshes) files[`${name}.gdf`] = writeGdf(mesh);
     this.texts = files;
-    this.list.replaceChildren(...Object.entries(files).map(([name, text]) => {
-      const url = URL.createObjectURL(new Blob([text], { type: 'text/plain' }));
-      this.urls.push(url);
-      const a = document.createElement('a');
-      a.href = url;
-      a.download = name;
-      a.textContent = name;
-      a.dataset.testid = `download-${name.startsWith(`${baseName}.`) ? name.slice(baseName.length + 1) : name}`;
-      return a;
-    }));
+    const testId = (name: string): string => `download-${name.startsWith(`${baseName}.`) ? name.slice(baseName.length + 1) : name}`;
+    this.list.replaceChildren(...this.links.replace(Object.entries(files).map(([name, text]) => ({ name, text, testId: testId(name) }))));
   }
 
   /** The texts of the files offered, by file name, or null before the first result. */
