@@ -23,6 +23,7 @@ import {
   type DatabaseData,
   type HydroDatabase,
   type PanelMesh,
+  type WarningHandler,
 } from '../src/index.js';
 import { parseBemArguments, USAGE, USAGE_HINT, type BemArguments } from './args.js';
 import { bemBodyOf, externalMatrices, floatingWarnings, loadBodies, motionFiles, type LoadedBody } from './bodies.js';
@@ -53,7 +54,11 @@ interface WorkerJob {
   limits: boolean;
 }
 
-type WorkerMessage = { type: 'progress'; done: number; total: number } | { type: 'result'; data: DatabaseData } | { type: 'error'; message: string };
+type WorkerMessage =
+  | { type: 'progress'; done: number; total: number }
+  | { type: 'warning'; code: string; message: string }
+  | { type: 'result'; data: DatabaseData }
+  | { type: 'error'; message: string };
 
 /** Where the command writes: stderr for progress and errors, stdout for the summary (replaceable in tests). */
 export interface CliStreams {
@@ -86,7 +91,7 @@ function meshFromArrays(m: MeshArrays): PanelMesh {
 export const bodyOf = bemBodyOf;
 
 /** Solves the job's periods (inside a worker, or in-process for one thread). */
-function solveJob(job: WorkerJob, onProgress: (done: number, total: number) => void): DatabaseData {
+function solveJob(job: WorkerJob, onProgress: (done: number, total: number) => void, onWarning: WarningHandler): DatabaseData {
   const args = job.args;
   const db = solveBem(job.bodies.map((b) => bemBodyOf({ ...b, mesh: meshFromArrays(b.mesh) })), {
     periods: job.periodIndices.map((i) => args.periods[i]!),
@@ -98,6 +103,7 @@ function solveJob(job: WorkerJob, onProgress: (done: number, total: number) => v
     meanDrift: args.drift,
     frequencyLimits: job.limits,
     onProgress,
+    onWarning,
   });
   return databaseData(db);
 }
@@ -108,7 +114,11 @@ export function runWorker(): void {
   const port = parentPort;
   if (!port || !job?.vesselHydroBem) return;
   try {
-    const data = solveJob(job, (done, total) => port.postMessage({ type: 'progress', done, total } satisfies WorkerMessage));
+    const data = solveJob(
+      job,
+      (done, total) => port.postMessage({ type: 'progress', done, total } satisfies WorkerMessage),
+      (w) => port.postMessage({ type: 'warning', code: w.code, message: w.message } satisfies WorkerMessage),
+    );
     port.postMessage({ type: 'result', data } satisfies WorkerMessage, databaseTransferables(data));
   } catch (e) {
     port.postMessage({ type: 'error', message: describeError(e) } satisfies WorkerMessage);
@@ -137,9 +147,10 @@ function stepsOf(periodCount: number, limits: boolean): number {
 
 /**
  * Runs the workers and merges their parts; rejects with the first worker's error. `progress(done)` gets the problems
- * (periods and limits) finished over all workers; the last worker (fewest periods) solves the limits.
+ * (periods and limits) finished over all workers; the last worker (fewest periods) solves the limits; the solver's
+ * warnings (coarse mesh, negative damping, seabed clearance …) go to `warn`.
  */
-function solveInWorkers(args: BemArguments, bodies: WorkerBody[], threads: number, workerUrl: URL, progress: (done: number) => void): Promise<DatabaseData[]> {
+function solveInWorkers(args: BemArguments, bodies: WorkerBody[], threads: number, workerUrl: URL, progress: (done: number) => void, warn: WarningHandler): Promise<DatabaseData[]> {
   const groups = splitInterleaved(args.periods.length, threads);
   const limitsOn = groups.map((_, k) => args.limits && k === groups.length - 1);
   // problems finished per worker: its steps minus the setup step
@@ -163,7 +174,8 @@ function solveInWorkers(args: BemArguments, bodies: WorkerBody[], threads: numbe
         if (m.type === 'progress') {
           done[k] = Math.max(0, Math.min(m.done, stepsOf(periodIndices.length, limitsOn[k]!)) - 1);
           progress(done.reduce((a, b) => a + b, 0));
-        } else if (m.type === 'error') fail(m.message);
+        } else if (m.type === 'warning') warn({ code: m.code, message: m.message });
+        else if (m.type === 'error') fail(m.message);
         else {
           results[k] = m.data;
           void worker.terminate();
@@ -221,8 +233,11 @@ export async function runBem(argv: readonly string[], workerUrl: URL, streams: C
     printer.update(0);
     if (streams.stderrIsTTY) clock = setInterval(() => printer.tick(), 1000);
     const workerBodies = bodies.map(({ bytes: _bytes, meshFile: _file, mesh, ...rest }) => ({ ...rest, mesh: meshArrays(mesh) }));
-    const db = mergeByPeriod(await solveInWorkers(args, workerBodies, threads, workerUrl, (done) => printer.update(done)));
+    // the solver's warnings, each once (every worker warns of what it sees), printed after the progress bar
+    const solverWarnings = new Set<string>();
+    const db = mergeByPeriod(await solveInWorkers(args, workerBodies, threads, workerUrl, (done) => printer.update(done), (w) => solverWarnings.add(`${w.message} [${w.code}]`)));
     clearInterval(clock);
+    for (const warning of solverWarnings) streams.stderr(`vessel-hydro bem: warning: ${warning}\n`);
     for (const warning of floatingWarnings(bodies, db.restoring, external.stiffness, args.rho, args.g)) streams.stderr(`vessel-hydro bem: warning: ${warning}\n`);
     const motion = motionFiles(bodies, db, external);
     if (!motion && bodies.some((b) => b.mass !== undefined)) streams.stderr('vessel-hydro bem: no .4 / .mmx: give every body\'s mass matrix (--gyration or --mass-matrix) for the RAOs.\n');

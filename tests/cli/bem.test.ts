@@ -187,4 +187,15 @@ describe('vessel-hydro bem (built command)', () => {
     expect(m.stderr).toMatch(/^vessel-hydro bem: missing\.gdf: cannot read the mesh file \(ENOENT/m);
     expect(m.stderr.match(/missing\.gdf/g)).toHaveLength(1);
   });
+
+  it("passes the solver's warnings on from the workers, each once: a 1 m panel box at T = 1 s (λ = 1.56 m) is too coarse", () => {
+    const r = runCli(['bem', 'box.gdf', '--periods', '1,1.2', '--headings', '0', '--out', 'coarse', '--threads', '2', '--no-limits']);
+    expect(r.status, r.stderr).toBe(0);
+    const warnings = r.stderr.split('\n').filter((l) => l.startsWith('vessel-hydro bem: warning: '));
+    expect(warnings.some((l) => / panels per wavelength|λ\/6/.test(l) && l.endsWith('[bem.coarse-mesh]'))).toBe(true);
+    expect(new Set(warnings).size).toBe(warnings.length);
+    // after the progress bar, not inside it
+    const lines = r.stderr.split('\n');
+    expect(lines.findIndex((l) => l.includes('[bem.coarse-mesh]'))).toBeGreaterThan(lines.findIndex((l) => /100 % 2\/2 problems/.test(l)));
+  }, 300_000);
 });
