@@ -35,6 +35,8 @@ export interface SolveRequest {
 export interface WorkerJob {
   request: SolveRequest;
   periodIndices: number[];
+  /** Whether this worker also solves the ω = 0 and ω = ∞ added mass (`frequencyLimits`; one worker of the pool). */
+  limits: boolean;
 }
 
 /** What the worker posts back. */

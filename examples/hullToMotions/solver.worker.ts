@@ -30,7 +30,9 @@ export function runJob(job: WorkerJob, post: (message: SolveMessage, transfer?: 
       periods: job.periodIndices.map((i) => request.periods[i]!),
       headings: request.headings,
       depth: request.depth,
-      // one message per step: the set-up, then each period
+      // A(0) and A(∞) (written as the .1 rows PER = −1 and 0) on the one worker the page gives them to
+      frequencyLimits: job.limits,
+      // one message per step: the set-up, then each period, then the limits
       onProgress: (done, total) => post({ type: 'progress', id: request.id, done, total }),
       onWarning: (w) => warnings.push({ code: w.code, message: w.message }),
     };

@@ -97,9 +97,11 @@ export class SolverPanel {
     const workers = groups.map(() => new Worker(new URL('./solver.worker.ts', import.meta.url), { type: 'module' }));
     this.workers = workers;
     this.lastWorkerCount = workers.length;
-    // Steps per worker: its set-up, then one per period (solveBem's onProgress).
+    // The last worker (fewest periods) also solves the ω = 0 / ∞ limits, as the command's last thread does.
+    const limitsOn = groups.map((_, w) => w === groups.length - 1);
+    // Steps per worker: its set-up, then one per period, then the limits (solveBem's onProgress).
     const done = groups.map(() => 0);
-    const totals = groups.map((g) => g.length + 1);
+    const totals = groups.map((g, w) => g.length + 1 + (limitsOn[w] ? 1 : 0));
     const parts = new Array<DatabaseData | undefined>(groups.length);
     const workerMs = groups.map(() => 0);
     const warnings = new Map<string, HydroWarning>();
@@ -126,7 +128,7 @@ export class SolverPanel {
             const sumDone = done.reduce((a, b) => a + b, 0);
             const sumTotal = totals.reduce((a, b) => a + b, 0);
             this.progress.value = sumTotal > 0 ? sumDone / sumTotal : 0;
-            const periodsDone = done.reduce((a, d) => a + Math.max(0, d - 1), 0);
+            const periodsDone = done.reduce((a, d, k) => a + Math.min(Math.max(0, d - 1), groups[k]!.length), 0);
             this.status.textContent = `Solving ${describe} on ${on}: ${periodsDone} of ${full.periods.length} periods, ${((performance.now() - this.started) / 1000).toFixed(1)} s`;
           } else if (m.type === 'error') {
             fail(m.message);
@@ -155,7 +157,7 @@ export class SolverPanel {
           this.finish(`Solver worker error: ${e.message}`);
           reject(new Error(e.message));
         };
-        const job: WorkerJob = { request: full, periodIndices: groups[w]! };
+        const job: WorkerJob = { request: full, periodIndices: groups[w]!, limits: limitsOn[w]! };
         worker.postMessage(job);
       });
     });

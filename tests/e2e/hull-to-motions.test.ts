@@ -11,7 +11,7 @@ import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { BrowserContext, Page } from 'playwright-core';
-import { readWamit } from '../../src/index.js';
+import { parseWamit4, parseWamitMmx, readWamit } from '../../src/index.js';
 import { findChromium, launchChromium, INSTALL_HINT, builtSite, watchPageProblems } from './browser.js';
 import { serveStatic, SITE_CSP, type StaticServer } from './server.js';
 import { pixelStats, thumbnail } from './images.js';
@@ -167,9 +167,9 @@ describe('hull-to-motions.html in Chromium', () => {
     expect(problems).toEqual([]);
   });
 
-  it('the downloaded WAMIT files read back to the plotted numbers', async () => {
+  it('the downloaded WAMIT files read back to the plotted numbers; .1 has the ω = 0 / ∞ rows, .4 the RAOs plotted, .mmx the mass', async () => {
     const files: Record<string, string> = {};
-    for (const ext of ['1', '3', 'hst', 'gdf']) {
+    for (const ext of ['1', '3', 'hst', '4', 'mmx', 'gdf']) {
       const link = page.locator(`[data-testid="download-${ext}"]`);
       const [download] = await Promise.all([page.waitForEvent('download'), link.click()]);
       expect(download.suggestedFilename()).toBe(`barge.${ext}`);
@@ -186,6 +186,24 @@ describe('hull-to-motions.html in Chromium', () => {
       expect(Math.hypot(x.re, x.im) / charts!.excitation[i]! - 1).toBeCloseTo(0, 4);
     });
     expect(files.gdf!.split('\n')[3]!.trim()).toMatch(/^\d+/);
+    // A(0) and A(∞) (PER = −1, 0): heave added mass at the limits brackets the finite periods' (deep water, a barge)
+    const a0 = db.addedMassZeroFrequency![2]![2]!;
+    const aInf = db.addedMassInfiniteFrequency![2]![2]!;
+    expect(a0).toBeGreaterThan(0);
+    expect(aInf).toBeGreaterThan(0);
+    // .4: the RAO amplitude plotted (heave, the plotted heading) at every period; .mmx: the mass solveRaos used
+    const four = parseWamit4(files['4']!);
+    const ih = Array.from(four.headings).findIndex((h) => Math.abs(h - Math.PI) < 1e-6);
+    expect(ih).toBeGreaterThanOrEqual(0);
+    charts!.periods.forEach((period, i) => {
+      const at = 2 * ((i * four.headings.length + ih) * four.dofCount + 2);
+      expect(four.periods[i]).toBeCloseTo(period, 4);
+      expect(Math.hypot(four.values[at]!, four.values[at + 1]!) / charts!.raoAmplitude[i]! - 1).toBeCloseTo(0, 4);
+    });
+    // .mmx: the body's mass as the page shows it (m/ρ∇ × ρ∇)
+    const mmx = parseWamitMmx(files.mmx!);
+    const floating = await page.evaluate(() => (window.vesselHydro as unknown as HullHook).floating());
+    expect(mmx.mass![0]![0]! / (floating[0]!.massRatio * 1025 * floating[0]!.volume) - 1).toBeCloseTo(0, 6);
     expect(problems).toEqual([]);
   });
 
@@ -252,7 +270,7 @@ describe('hull-to-motions.html in Chromium', () => {
     const hams = readFileSync(resolve(root, 'tests/fixtures/external/hams-marin-semi/marin_semi_low.gdf'));
     const other = await context.newPage();
     try {
-      await other.goto(`${server.url}/hull-to-motions.html`);
+      await other.goto(`${server.url}hull-to-motions.html`);
       await other.locator('[data-testid="hull-upload"]').setInputFiles({ name: 'marin_semi_low.gdf', mimeType: 'text/plain', buffer: hams });
       const message = other.locator('[data-testid="hull-upload-message"]');
       await expect.poll(() => message.textContent(), { timeout: 60_000 }).toMatch(/^marin_semi_low\.gdf: \d+ panels\./);
@@ -404,7 +422,7 @@ describe('hull-to-motions.html in Chromium', () => {
       expect(interaction).toBeGreaterThan(1e-3);
       expect(await spar.locator('[data-testid="chart-rao-amplitude"]').textContent()).toMatch(/panel method, spar 2/);
       const files = (await spar.evaluate(() => (window.vesselHydro as unknown as HullHook).wamitFiles()))!;
-      expect(Object.keys(files).sort()).toEqual(['spar 2.gdf', 'spar.1', 'spar.3', 'spar.gdf', 'spar.hst']);
+      expect(Object.keys(files).sort()).toEqual(['spar 2.gdf', 'spar.1', 'spar.3', 'spar.4', 'spar.gdf', 'spar.hst', 'spar.mmx']);
       expect(readWamit({ '1': files['spar.1'], '3': files['spar.3'], hst: files['spar.hst'] }).dofCount).toBe(12);
       writeFileSync(resolve(shotsDir, 'hull-to-motions-two-bodies.png'), await spar.screenshot());
       expect(sparProblems).toEqual([]);
