@@ -88,8 +88,10 @@ export class SeaStatePanel {
       ...(s.directional ? [`Bayes    Hs ${s.directional.hs.toFixed(2)} m, Tp ${s.directional.tp.toFixed(1)} s, ${(s.directional.heading / DEG).toFixed(0)}°`] : []),
     ].join('\n');
     const residual = s.diagnostics.relativeResidual;
+    // channels estimateSeaState left out (a dead or stuck sensor, a spike, a wrong unit): said, not hidden
+    const left = s.diagnostics.dropped.length > 0 ? ` Left out: ${s.diagnostics.dropped.map((d) => d.message).join('; ')}.` : '';
     const confidence = residual < 0.25 && !s.diagnostics.headingAmbiguous ? 'good' : residual < 0.5 ? 'fair' : 'poor';
-    this.showStatus(`Window ${e.from.toFixed(0)}–${e.to.toFixed(0)} s (${((e.to - e.from) / 60).toFixed(1)} min), ${s.diagnostics.channels.join(' + ')}; fit residual ${(100 * residual).toFixed(0)} %: confidence ${confidence}${s.diagnostics.headingAmbiguous ? ', heading ambiguous (mirror fits as well)' : ''}. ${e.elapsedMs.toFixed(0)} ms.`);
+    this.showStatus(`Window ${e.from.toFixed(0)}–${e.to.toFixed(0)} s (${((e.to - e.from) / 60).toFixed(1)} min), ${s.diagnostics.channels.join(' + ')}; fit residual ${(100 * residual).toFixed(0)} %: confidence ${confidence}${s.diagnostics.headingAmbiguous ? ', heading ambiguous (mirror fits as well)' : ''}.${left} ${e.elapsedMs.toFixed(0)} ms.`);
     this.drawDial(s.heading, u.heading);
     this.drawSpectrum(s);
   }

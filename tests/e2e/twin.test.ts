@@ -173,6 +173,17 @@ describe('twin.html in Chromium', () => {
     expect(problems).toEqual([]);
   }, 60_000);
 
+  it('a recording with a dead sensor (roll all zero) is estimated from the other channels, and the page says which was left out (issue 24)', async () => {
+    const text = readFileSync(resolve(root, 'data/twin/psv-recording.csv'), 'utf8').split('\n').filter((l) => l !== '' && !l.startsWith('#'));
+    const dead = [text[0]!, ...text.slice(1).map((l) => { const c = l.split(','); c[2] = '0'; return c.join(','); })].join('\n');
+    await page.locator('[data-testid="twin-upload"]').setInputFiles({ name: 'dead-roll.csv', mimeType: 'text/csv', buffer: Buffer.from(dead) });
+    await page.waitForFunction(() => /Left out: channel roll is constant \(all zero\): a dead sensor/.test(document.querySelector('[data-testid="twin-estimate-status"]')?.textContent ?? ''), undefined, { timeout: 90_000 });
+    const status = (await page.locator('[data-testid="twin-estimate-status"]').textContent())!;
+    expect(status).toMatch(/heave \+ pitch/);
+    const estimate = await page.evaluate(() => (window.vesselHydro as unknown as TwinHook).twin.estimate());
+    expect(Number.isFinite(estimate!.hs) && estimate!.hs > 0).toBe(true);
+  }, 120_000);
+
   it('reads a header without units (t,heave,roll,pitch) in the units chosen on the page, and again when they change', async () => {
     const bare = ['t,heave,roll,pitch', ...Array.from({ length: 40 }, (_, i) => `${0.5 * i},0.5,0.02,-0.01`)].join('\n');
     await page.locator('[data-testid="twin-upload"]').setInputFiles({ name: 'sensor.csv', mimeType: 'text/csv', buffer: Buffer.from(bare) });
