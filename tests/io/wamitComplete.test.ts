@@ -5,19 +5,12 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { parseWamit1, parseWamit3, readWamit, WamitParseError, type HydroWarning } from '../../src/index.js';
 import { thrown } from '../helpers/thrown.js';
+import { random } from '../helpers/fuzz.js';
 
 const data = (name: string, ext: string): string => readFileSync(new URL(`../../data/${name}/${name}.${ext}`, import.meta.url), 'utf8');
 const lines = (text: string): string[] => text.split('\n').filter((line) => line.trim() !== '');
 const fpso = { '1': data('fpso', '1'), '3': data('fpso', '3'), hst: data('fpso', 'hst') };
 
-/** Deterministic pseudo-random integers in [0, n) (LCG), so the test is reproducible. */
-function random(seed: number): (n: number) => number {
-  let state = seed;
-  return (n: number) => {
-    state = (state * 1103515245 + 12345) % 2147483648;
-    return state % n;
-  };
-}
 
 describe('truncated WAMIT files', () => {
   it('a .3 cut at a row boundary inside its third period is a wamit.incomplete error naming the period, heading and DOFs', () => {

@@ -5,19 +5,11 @@
 // solve (instant); the few that solve (extreme but valid values) are bounded by the tiny mesh.
 import { describe, expect, it } from 'vitest';
 import { createPanelMesh, solveBem, VesselHydroError, type BemBody, type BemOptions } from '../../src/index.js';
+import { seeded } from '../helpers/fuzz.js';
 import { boxMesh } from '../helpers/meshes.js';
 
 /** Deterministic pseudo-random integers in [0, n) (mulberry32: all bits mixed, so small n are fair), so the test is reproducible. */
-function random(seed: number): (n: number) => number {
-  let state = seed >>> 0;
-  return (n: number) => {
-    state = (state + 0x6d2b79f5) >>> 0;
-    let t = state;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return (((t ^ (t >>> 14)) >>> 0) / 4294967296) * n | 0;
-  };
-}
+const random = seeded;
 
 const mesh = boxMesh(2, 1, 0.5, 1);
 const far = Float64Array.from(mesh.vertices);
