@@ -29,6 +29,9 @@ import { bemBodyOf, externalMatrices, floatingWarnings, loadBodies, motionFiles,
 import { ProgressPrinter } from './progress.js';
 import { CASE_USAGE, isCaseArgv, loadCase, parseCaseArguments } from './bemCase.js';
 import { CONVERT_USAGE, runConvert } from './convert.js';
+import { runStudyMerge } from './studyMerge.js';
+import { runStudyRun, STUDY_USAGE } from './studyRun.js';
+import { runStudyWorker } from './studyWorker.js';
 
 /** The package version (package.json, inlined by the build). */
 export const VERSION: string = packageJson.version;
@@ -112,6 +115,10 @@ function solveJob(job: WorkerJob, onProgress: (done: number, total: number) => v
 
 /** The worker side: call from the `bin` script when it runs as a worker thread. */
 export function runWorker(): void {
+  if ((workerData as { vesselHydroStudy?: boolean } | undefined)?.vesselHydroStudy) {
+    void runStudyWorker();
+    return;
+  }
   const job = workerData as WorkerJob;
   const port = parentPort;
   if (!port || !job?.vesselHydroBem) return;
@@ -252,6 +259,19 @@ export async function runBem(argv: readonly string[], workerUrl: URL, streams: C
   }
 }
 
+/** `vessel-hydro study run|merge …`. */
+async function runStudy(argv: readonly string[], workerUrl: URL, streams: CliStreams): Promise<number> {
+  const [sub, ...rest] = argv;
+  if (sub === undefined || sub === '--help' || sub === '-h' || rest.includes('--help') || rest.includes('-h')) {
+    streams.stdout(STUDY_USAGE);
+    return sub === undefined ? 2 : 0;
+  }
+  if (sub === 'run') return runStudyRun(rest, workerUrl, streams);
+  if (sub === 'merge') return runStudyMerge(rest, streams);
+  streams.stderr(`vessel-hydro study: unknown sub-command "${sub}" (run, merge).\nsee vessel-hydro study --help\n`);
+  return 2;
+}
+
 /** Entry of the `bin` script: `vessel-hydro <command> …`. */
 export async function run(argv: readonly string[], workerUrl: URL, streams: CliStreams): Promise<number> {
   const [command, ...rest] = argv;
@@ -267,10 +287,11 @@ export async function run(argv: readonly string[], workerUrl: URL, streams: CliS
     return runBem(rest, workerUrl, streams);
   }
   if (command === 'convert') return runConvert(rest, streams);
+  if (command === 'study') return runStudy(rest, workerUrl, streams);
   if (command === undefined || command === '--help' || command === '-h' || command === 'help') {
-    streams.stdout(`${USAGE}${CASE_USAGE}\n${CONVERT_USAGE}`);
+    streams.stdout(`${USAGE}${CASE_USAGE}\n${CONVERT_USAGE}\n${STUDY_USAGE}`);
     return command === undefined ? 2 : 0;
   }
-  streams.stderr(`vessel-hydro: unknown command "${command}" (commands: bem, convert).\n${USAGE_HINT}`);
+  streams.stderr(`vessel-hydro: unknown command "${command}" (commands: bem, convert, study).\n${USAGE_HINT}`);
   return 2;
 }

@@ -448,6 +448,28 @@ export {
   type ScenarioRecordOptions,
 } from './simulation/scenario.js';
 export type { Sink, SinkOptions } from './simulation/sink.js';
+// --- simulation/study: batch studies (grid, seeds, shards) and the contract of a kind of study ---
+export type { CellOutput, Study, StudyAxisInfo, StudyCell, StudyColumn, StudyKind, StudyLoadContext } from './simulation/study/kind.js';
+export {
+  axisColumns,
+  bytesDigest,
+  cellCount,
+  cellSeed,
+  type EnvironmentShard,
+  MAX_STUDY_CELLS,
+  parseShard,
+  parseStudy,
+  type ParseStudyOptions,
+  type Shard,
+  shardCells,
+  shardFromEnvironment,
+  shardOf,
+  studyCell,
+  studyCells,
+  textDigest,
+} from './simulation/study/grid.js';
+export { STUDY_KINDS } from './simulation/study/kinds.js';
+export type { StudyTable, StudyTableMetadata } from './simulation/study/table.js';
 export {
   type ChannelStatistics,
   type ChannelStatisticsOptions,

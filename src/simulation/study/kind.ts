@@ -93,15 +93,21 @@ export interface StudyKind<Case = unknown> {
    * `study.invalid` error naming it, e.g. `case.sea.gamma`), so that a bad study fails before any run.
    */
   check(study: Study): void;
-  /** The result columns of every cell (role 'value' and 'go'), in table order. */
-  columns(study: Study): StudyColumn[];
+  /**
+   * The result columns of every cell (role 'value' and 'go'), in table order. `c` is the loaded case, for a kind whose
+   * columns are named after what its files hold (the time-domain kind's channels carry the database's body names):
+   * such a kind may need it, and says so with a `study.invalid` error when it is not given. The machinery asks each
+   * worker, after its load, and keeps the columns in every cell file.
+   */
+  columns(study: Study, c?: Case): StudyColumn[];
   /** Builds the case once per worker (reads its files, fits what every cell shares). */
   load(study: Study, context: StudyLoadContext): Promise<Case>;
   /** Runs one cell of the case; deterministic in (study, cell). */
   run(c: Case, cell: StudyCell, study: Study, onProgress?: (fraction: number) => void): CellOutput | Promise<CellOutput>;
   /**
    * Merges the cells' payloads into files of the kind's own (path relative to the merge's output folder → content),
-   * or undefined when the kind has none. Cells come in index order, all present.
+   * or undefined when the kind has none. Cells come in index order, all present; a cell whose run failed with the case's
+   * error has its NaN values and no payload.
    */
   merge?(study: Study, cells: readonly { cell: StudyCell; output: CellOutput }[]): Record<string, string | Uint8Array> | Promise<Record<string, string | Uint8Array>>;
 }
