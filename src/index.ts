@@ -461,6 +461,17 @@ export {
   StreamingStatistics,
   type StreamingStatisticsOptions,
 } from './simulation/streamingStatistics.js';
+// --- simulation/study: a study's results table (CSV and Parquet writers, the reader of both) ---
+export {
+  checkStudyTable,
+  STUDY_COLUMNS_KEY,
+  STUDY_METADATA_KEY,
+  type StudyTable,
+  type StudyTableMetadata,
+  writeStudyCsv,
+  writeStudyParquet,
+} from './simulation/study/table.js';
+export { readStudyTable, studyColumnRoles } from './simulation/study/tableRead.js';
 
 // --- twin: measurements (records, CSV reader, live stream), sea-state estimation, model against measurement ---
 export {

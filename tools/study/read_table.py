@@ -1,0 +1,84 @@
+"""Reads the study tables vessel-hydro wrote (tests/fixtures/study/ours.parquet and ours.csv, made by
+tools/study/write_tables.mjs) with pandas, pyarrow, polars and DuckDB, the way docs/studies/table.md tells users to,
+and writes what each saw to tests/fixtures/study/read-table.json (per reader and column: the dtype and the values,
+floats as float.hex() so that the Node test compares bits, names as text), and what pandas' default CSV float
+parser makes of the same file (it is not round-trip exact: docs/studies/table.md says to pass float_precision). It also writes pandas.parquet and
+pandas.csv, the same table written by pandas (cell and seed as int64, go as bool, default NaN spelling), for the
+Node test to read with readStudyTable. Run from the repository root after write_tables.mjs:
+  python3 tools/study/read_table.py
+"""
+import json
+import math
+
+import duckdb
+import pandas as pd
+import polars as pl
+import pyarrow
+import pyarrow.parquet as pq
+
+DIR = "tests/fixtures/study"
+
+
+def plain(v):
+    """A cell as JSON: floats as float.hex() (exact bits, nan and inf included), ints and bools as floats, text as is."""
+    if isinstance(v, str):
+        return v
+    if v is None:
+        return None
+    if isinstance(v, bool):
+        return float(v).hex()
+    return float(v).hex()
+
+
+def columns(names, dtypes, values):
+    return {n: {"dtype": str(d), "values": [plain(x) for x in vs]} for n, d, vs in zip(names, dtypes, values)}
+
+
+def read_pandas(path):
+    # float_precision="round_trip": pandas' default CSV float parser can be 1 ulp off (0.30000000000000004).
+    df = pd.read_parquet(path) if path.endswith(".parquet") else pd.read_csv(path, float_precision="round_trip")
+    return columns(list(df.columns), list(df.dtypes), [df[c].tolist() for c in df.columns])
+
+
+def read_polars(path):
+    df = pl.read_parquet(path) if path.endswith(".parquet") else pl.read_csv(path)
+    return columns(df.columns, df.dtypes, [df[c].to_list() for c in df.columns])
+
+
+def read_duckdb(path):
+    rel = duckdb.sql(f"SELECT * FROM '{path}'")
+    rows = rel.fetchall()
+    return columns(rel.columns, rel.types, [[r[i] for r in rows] for i in range(len(rel.columns))])
+
+
+def main():
+    out = {
+        "versions": {"pandas": pd.__version__, "pyarrow": pyarrow.__version__, "polars": pl.__version__, "duckdb": duckdb.__version__},
+        "files": {},
+    }
+    for name in ("ours.parquet", "ours.csv"):
+        path = f"{DIR}/{name}"
+        entry = {"pandas": read_pandas(path), "polars": read_polars(path), "duckdb": read_duckdb(path)}
+        if name.endswith(".csv"):
+            entry["pandas_default_precision"] = columns(*(lambda df: (list(df.columns), list(df.dtypes), [df[c].tolist() for c in df.columns]))(pd.read_csv(path)))
+        if name.endswith(".parquet"):
+            meta = pq.read_metadata(path).metadata or {}
+            entry["metadata"] = {k.decode(): json.loads(v.decode()) for k, v in meta.items() if k.startswith(b"vessel-hydro")}
+            entry["pyarrow_schema"] = [f"{f.name}: {f.type}{'' if f.nullable else ' not null'}" for f in pq.read_schema(path)]
+        out["files"][name] = entry
+    with open(f"{DIR}/read-table.json", "w") as f:
+        json.dump(out, f, indent=1, ensure_ascii=False)
+        f.write("\n")
+
+    # The same table written by pandas: what a user's own post-processing would hand back to the page.
+    df = pd.read_parquet(f"{DIR}/ours.parquet")
+    df["cell"] = df["cell"].astype("int64")
+    df["seed"] = df["seed"].astype("int64")
+    df["go"] = df["go"].astype(bool)
+    df.to_parquet(f"{DIR}/pandas.parquet", index=False)
+    df.to_csv(f"{DIR}/pandas.csv", index=False)
+    assert not any(math.isnan(x) for x in df["seed"])
+
+
+if __name__ == "__main__":
+    main()
