@@ -469,7 +469,6 @@ export {
   textDigest,
 } from './simulation/study/grid.js';
 export { STUDY_KINDS } from './simulation/study/kinds.js';
-export type { StudyTable, StudyTableMetadata } from './simulation/study/table.js';
 export {
   type ChannelStatistics,
   type ChannelStatisticsOptions,
