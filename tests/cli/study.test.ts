@@ -42,7 +42,7 @@ function cellFiles(dir: string): string[] {
   return readdirSync(join(scratch, dir, 'cells')).filter((f) => /^c\d+\.json$/.test(f)).sort();
 }
 
-const GRID = 'seed: 5\naxes:\n  x: [1, 2, 3]\n  label: [a, "b, c"]\n  replication: 4\ncase: { workMs: 20 }\n';
+const GRID = 'name: grid\nseed: 5\naxes:\n  x: [1, 2, 3]\n  label: [a, "b, c"]\n  replication: 4\ncase: { workMs: 20 }\n';
 
 describe('vessel-hydro study (built command)', () => {
   beforeAll(() => {
@@ -65,7 +65,8 @@ describe('vessel-hydro study (built command)', () => {
     for (const dir of ['one', 'four']) {
       const m = runBuilt(scratch, ['study', 'merge', dir, '--out', `${dir}.parquet`, '--out', `${dir}.csv`]);
       expect(m.status, m.stderr).toBe(0);
-      expect(m.stdout.trim().split('\n')).toEqual([`${dir}.parquet`, `${dir}.csv`]);
+      // the kind's own merged file next to the first table
+      expect(m.stdout.trim().split('\n')).toEqual([`${dir}.parquet`, `${dir}.csv`, 'grid/sum.txt']);
     }
     expect(readFileSync(join(scratch, 'four.parquet')).equals(readFileSync(join(scratch, 'one.parquet')))).toBe(true);
     const csv = readFileSync(join(scratch, 'one.csv'), 'utf8');
@@ -80,7 +81,8 @@ describe('vessel-hydro study (built command)', () => {
     expect(lines[0]).toBe('cell,x [m],label,replication,seed,u max [m],v std [N],go');
     expect(lines).toHaveLength(25);
     // row 9: x 2, label a, replication 2 (row-major, first axis slowest), its value the kind's function of its seed
-    expect(lines[10]!.split(',').slice(0, 5)).toEqual(['9', '2', 'a', '2', String(cellSeed(5, 9))]);
+    expect(lines[10]!.split(',').slice(0, 5)).toEqual(['9', '2', '"a"', '2', String(cellSeed(5, 9))]);
+    // names are always quoted (studies/table.md), so a name never reads as a number
     expect(lines[5]).toMatch(/^4,1,"b, c",1,/);
   }, 120_000);
 
@@ -145,7 +147,7 @@ describe('vessel-hydro study (built command)', () => {
 
   it('runs the Slurm recipe with the array variables set, and its merge', async () => {
     study('study.yaml', GRID);
-    const [run, merge] = recipeBlocks('sh');
+    const [run, merge] = recipeBlocks('sh').filter((b) => b.includes('#SBATCH'));
     const line = run!.split('\n').find((l) => l.startsWith('npx vessel-hydro study run'))!;
     const results = await Promise.all([0, 1, 2, 3].map((id) => runRecipeLine(line, { SLURM_ARRAY_TASK_ID: String(id), SLURM_ARRAY_TASK_COUNT: '4', SLURM_ARRAY_TASK_MIN: '0', SLURM_CPUS_PER_TASK: '1' })));
     for (const r of results) expect(r.status, r.stderr).toBe(0);
@@ -202,7 +204,7 @@ describe('vessel-hydro study (built command)', () => {
     expect(merge.stderr).toMatch(/cell 3 \(x 4\): c000003\.json is corrupt \(its index, seed or axis values are not the cell's\)/);
     const rerun = runBuilt(scratch, ['study', 'run', 'small.yaml', '--out', 'corrupt']);
     expect(rerun.status, rerun.stderr).toBe(0);
-    expect(rerun.stderr).toMatch(/warning: c000002\.json \(cell 2\) is corrupt \(not valid JSON[^)]*\); moved aside to c000002\.json\.\d+\.corrupt, the cell runs again/);
+    expect(rerun.stderr).toMatch(/warning: c000002\.json \(cell 2\) is corrupt \(not valid JSON \([^)]*\)\); moved aside to c000002\.json\.\d+\.corrupt, the cell runs again/);
     expect(rerun.stderr).toMatch(/2 done already, 2 to run/);
     expect(readdirSync(cells).filter((f) => f.endsWith('.corrupt'))).toHaveLength(2);
     expect(readFileSync(join(cells, 'c000002.json'), 'utf8').replace(/"elapsedMs":[^,]*,/, '')).toBe(good.replace(/"elapsedMs":[^,]*,/, ''));
@@ -233,8 +235,8 @@ describe('vessel-hydro study (built command)', () => {
     expect(m.status, m.stderr).toBe(0);
     const rows = readFileSync(join(scratch, 'fails/table.csv'), 'utf8').trim().split('\n');
     expect(rows[0]).toBe('cell,x [m],seed,u max [m],v std [N],go,error');
-    expect(rows[2]).toMatch(/^1,2,\d+,NaN,NaN,0,the model diverged at x = 2$/);
-    expect(rows[1]).toMatch(/,$/);
+    expect(rows[2]).toMatch(/^1,2,\d+,NaN,NaN,0,"the model diverged at x = 2"$/);
+    expect(rows[1]).toMatch(/,""$/);
     expect(readFileSync(join(scratch, 'fails/fails/sum.txt'), 'utf8')).toMatch(/^3 cells, sum of u NaN/);
   }, 60_000);
 
