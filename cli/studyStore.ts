@@ -40,9 +40,10 @@ export interface StoredStudy {
   kindModule?: string;
 }
 
-/** A number for JSON: finite numbers as they are (JSON keeps every bit), NaN and ±∞ as strings. */
+/** A number for JSON: finite numbers as they are (JSON keeps every bit), NaN, ±∞ and −0 (which JSON writes as 0) as strings. */
 function encodeNumber(x: number | string): number | string {
-  return typeof x === 'number' && !Number.isFinite(x) ? String(x) : x;
+  if (typeof x !== 'number') return x;
+  return Object.is(x, -0) ? '-0' : Number.isFinite(x) ? x : String(x);
 }
 
 function decodeValue(x: unknown, column: StudyColumn): number | string {
@@ -51,7 +52,7 @@ function decodeValue(x: unknown, column: StudyColumn): number | string {
     return x;
   }
   if (typeof x === 'number') return x;
-  if (x === 'NaN' || x === 'Infinity' || x === '-Infinity') return Number(x);
+  if (x === 'NaN' || x === 'Infinity' || x === '-Infinity' || x === '-0') return Number(x);
   throw new Error(`column "${column.name}" is not a number`);
 }
 
