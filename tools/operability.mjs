@@ -7,13 +7,18 @@
 //   node tools/operability.mjs [--hs 1,2,3,4] [--tp 8,10,12,14] [--heading 150,180,210] [--duration 10800]
 //                              [--workers N] [--seed 1] [--spreading 0] [--memory state-space|convolution]
 //                              [--no-drift] [--no-mooring] [--no-hawsers] [--no-fenders] [--out table.csv]
+//   node tools/operability.mjs --write-kind operations-kind.mjs
+//
+// --write-kind bundles the same case as a study kind (examples/operations/studyKind.ts, its data and the library
+// inlined: one self-contained file) for `vessel-hydro study run` (a study file with `kind: ./operations-kind.mjs`),
+// so the study runs sharded on a cluster (docs/STUDIES.md).
 //
 // The case modules are TypeScript with Vite imports (data files as `?raw`), so the script first bundles
 // examples/operations/node.ts with Vite (SSR build, the package aliases of vite.config.ts) into a temporary
 // folder, which every worker thread imports.
 import { availableParallelism, tmpdir } from 'node:os';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
-import { dirname, join, resolve } from 'node:path';
+import { basename, dirname, join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { Worker, isMainThread, parentPort, workerData } from 'node:worker_threads';
 
@@ -46,6 +51,7 @@ function parseArgs(argv) {
     else if (arg === '--no-mooring') options.settings.mooring = false;
     else if (arg === '--no-hawsers') options.settings.hawsers = false;
     else if (arg === '--no-fenders') options.settings.fenders = false;
+    else if (arg === '--write-kind') options.writeKind = next();
     else if (arg === '--help' || arg === '-h') options.help = true;
     else throw new Error(`unknown option ${arg} (see --help)`);
   }
@@ -72,10 +78,34 @@ async function bundle() {
   return { path: join(outDir, 'node.mjs'), cleanup: () => rmSync(outDir, { recursive: true, force: true }) };
 }
 
+/** Bundles examples/operations/studyKind.ts with everything it imports inlined into the one file `path`. */
+async function writeKind(path) {
+  const { build } = await import('vite');
+  const alias = [
+    { find: /^vessel-hydro\/three$/, replacement: join(root, 'src/three/index.ts') },
+    { find: /^vessel-hydro$/, replacement: join(root, 'src/index.ts') },
+  ];
+  const target = resolve(path);
+  await build({
+    configFile: false,
+    root,
+    // numeric's direct eval is reported for every use; errors only
+    logLevel: 'error',
+    resolve: { alias },
+    ssr: { noExternal: true },
+    build: { ssr: join(root, 'examples/operations/studyKind.ts'), outDir: dirname(target), emptyOutDir: false, minify: false, copyPublicDir: false, rollupOptions: { output: { format: 'es', entryFileNames: basename(target), codeSplitting: false } } },
+  });
+  process.stderr.write(`wrote ${path}: the operations study kind (name it in a study file: kind: ./${basename(target)})\n`);
+}
+
 async function main() {
   const options = parseArgs(process.argv.slice(2));
   if (options.help) {
     process.stdout.write(readmeText());
+    return;
+  }
+  if (options.writeKind) {
+    await writeKind(options.writeKind);
     return;
   }
   const started = Date.now();
@@ -119,6 +149,7 @@ async function main() {
 function readmeText() {
   return 'Usage: node tools/operability.mjs [--hs 1,2,3,4] [--tp 8,10,12,14] [--heading 150,180,210] [--duration 10800] [--workers N]\n' +
     '  [--seed 1] [--spreading 0] [--memory state-space|convolution] [--no-drift] [--no-mooring] [--no-hawsers] [--no-fenders] [--out table.csv]\n' +
+    '       node tools/operability.mjs --write-kind operations-kind.mjs   (the case as a study kind for vessel-hydro study run)\n' +
     'Largest hawser tension and fender load per cell of time-domain runs of the operations page case; CSV to the --out file, else on stdout.\n';
 }
 
