@@ -332,8 +332,8 @@ export async function loadBemCase(study: Study, context: StudyLoadContext): Prom
       try {
         conditions.set(conditionKey(name, draft), 'ship' in source ? specCondition(name, block, source.ship, draft, settings, field, context.onWarning) : meshCondition(name, block, source, draft, settings, field));
       } catch (e) {
-        if (e instanceof VesselHydroError && e.code === 'study.invalid') throw e;
-        throw invalid(field, `hull "${name}"${draft === null ? '' : ` at draft ${draft} m`}: ${e instanceof Error ? e.message : String(e)}${e instanceof VesselHydroError ? ` [${e.code}]` : ''}`, { cause: e });
+        if (!(e instanceof VesselHydroError) || e.code === 'study.invalid') throw e;
+        throw invalid(field, `hull "${name}"${draft === null ? '' : ` at draft ${draft} m`}: ${e.message} [${e.code}]`, { cause: e });
       }
     });
   }

@@ -9,7 +9,8 @@ import { join, resolve } from 'node:path';
 import { bemDatabaseStem, bemStudy, mergeBemCells } from '../../../src/simulation/study/bem.js';
 import { conditionKey, type BemCase } from '../../../src/simulation/study/bemCase.js';
 import { decodeDatabaseData, encodeDatabaseData } from '../../../src/simulation/study/bemPayload.js';
-import type { CellOutput, Study, StudyCell, StudyLoadContext } from '../../../src/simulation/study/kind.js';
+import type { CellOutput, Study, StudyCell } from '../../../src/simulation/study/kind.js';
+import { bemStudyOf, cellsOf, fileContext } from './bemHelpers.js';
 import { databaseData, type DatabaseData } from '../../../src/hydro/databaseParts.js';
 import { solveBem } from '../../../src/hydro/bem/solver.js';
 import { hullHydrostatics } from '../../../src/ship/hydrostatics.js';
@@ -24,41 +25,6 @@ import type { HydroWarning } from '../../../src/warnings.js';
 const root = resolve(import.meta.dirname, '../../..');
 const BARGE = 'specs/barge.json';
 const BOX = 'tests/fixtures/study-bem/box.gdf';
-
-/** A load context over the repository's files (paths relative to its root, as a study file at the root sees them). */
-export function fileContext(files: Record<string, string> = {}, warnings: HydroWarning[] = []): StudyLoadContext {
-  const read = (path: string): Buffer => (path in files ? Buffer.from(files[path]!) : readFileSync(join(root, path)));
-  return {
-    readText: async (path) => read(path).toString('utf8'),
-    readBytes: async (path) => new Uint8Array(read(path)),
-    readDatabase: async () => {
-      throw new Error('not used');
-    },
-    onWarning: (w) => warnings.push(w),
-  };
-}
-
-/** A study as parseStudy gives it. */
-export function bemStudyOf(axes: Record<string, (number | string)[]>, caseBlock: Record<string, unknown>): Study {
-  return { name: 'bem-test', kind: 'bem', seed: 1, axes: Object.entries(axes).map(([name, values]) => ({ name, values })), case: caseBlock, statistics: undefined, criteria: undefined, fileName: 'study.json', digest: 'test' };
-}
-
-/** The cells of a study, row-major over its axes (the first axis slowest). */
-export function cellsOf(study: Study): StudyCell[] {
-  const cells: StudyCell[] = [];
-  const total = study.axes.reduce((n, a) => n * a.values.length, 1);
-  for (let index = 0; index < total; index++) {
-    const values: Record<string, number | string> = {};
-    let rest = index;
-    for (let k = study.axes.length - 1; k >= 0; k--) {
-      const axis = study.axes[k]!;
-      values[axis.name] = axis.values[rest % axis.values.length]!;
-      rest = Math.floor(rest / axis.values.length);
-    }
-    cells.push({ index, values, seed: 1000 + index });
-  }
-  return cells;
-}
 
 async function runAll(study: Study, c: BemCase, cells: readonly StudyCell[]): Promise<Map<number, CellOutput>> {
   const out = new Map<number, CellOutput>();
@@ -108,6 +74,20 @@ describe('bem study: cells merged against one serial solve', () => {
       }
     }
   }, 60_000);
+
+  it('solves each cell with the study\'s whole period range, so finite depth switches to deep water as the serial solve does', async () => {
+    // 500 m is deep water for the box at 3 s alone (deepWaterDepth 379 m) but not with 5 s in the run (749 m)
+    const study = bemStudyOf({ period: [5, 3] }, { hulls: { box: { mesh: BOX } }, headings: [180], depth: 500 });
+    const c = await bemStudy.load(study, fileContext());
+    const cells = cellsOf(study);
+    const db = mergeBemCells(study, inIndexOrder(cells, await runAll(study, c, cells))).get('box')!;
+    const body = c.conditions.get(conditionKey('box', null))!.body;
+    const options = { headings: [Math.PI], depth: 500 };
+    const serial = solveBem([body], { ...options, periods: [3, 5] });
+    expect(bytesOf(databaseData(db)).equals(bytesOf(databaseData(serial)))).toBe(true);
+    const alone = solveBem([body], { ...options, periods: [3] });
+    expect(alone.addedMassAt(3, 'heave', 'heave')).not.toBe(db.addedMassAt(3, 'heave', 'heave'));
+  }, 30_000);
 
   it('reports the cell values from its part of the database (panel count, ρ∇, A33, B33, |X3| at the first heading)', async () => {
     const study = bemStudyOf({ period: [5] }, { hulls: { box: { mesh: BOX } }, headings: [90, 0] });
