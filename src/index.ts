@@ -461,6 +461,9 @@ export {
   StreamingStatistics,
   type StreamingStatisticsOptions,
 } from './simulation/streamingStatistics.js';
+export { bemDatabaseStem, bemStudy, mergeBemCells } from './simulation/study/bem.js';
+export { type BemCase, type BemCondition, bemConditionKey, type BemHullBlock, type BemSettings } from './simulation/study/bemCase.js';
+export { BEM_PAYLOAD_VERSION, decodeDatabaseData, encodeDatabaseData } from './simulation/study/bemPayload.js';
 
 // --- twin: measurements (records, CSV reader, live stream), sea-state estimation, model against measurement ---
 export {

@@ -14,7 +14,7 @@ import { databaseData, mergeByPeriod, type DatabaseData } from '../../hydro/data
 import { solveRaos } from '../../hydro/frequency.js';
 import { writeCapytaineDataset } from '../../io/capytaine.js';
 import { writeWamit, writeWamit4, writeWamitMmx } from '../../io/wamitWrite.js';
-import { bemSettings, conditionKey, invalid, loadBemCase, type BemCase, type BemSettings } from './bemCase.js';
+import { bemSettings, bemConditionKey, invalid, loadBemCase, type BemCase, type BemSettings } from './bemCase.js';
 import { decodeDatabaseData, encodeDatabaseData } from './bemPayload.js';
 import type { CellOutput, Study, StudyCell, StudyColumn, StudyKind } from './kind.js';
 
@@ -54,7 +54,7 @@ function cellCondition(settings: BemSettings, cell: StudyCell): { hull: string; 
 function runBemCell(c: BemCase, cell: StudyCell, onProgress?: (fraction: number) => void): CellOutput {
   const s = c.settings;
   const { hull, draft } = cellCondition(s, cell);
-  const condition = c.conditions.get(conditionKey(hull, draft));
+  const condition = c.conditions.get(bemConditionKey(hull, draft));
   const index = s.periods.indexOf(cell.values.period as number);
   if (!condition || index < 0) throw invalid('cell', `cell ${cell.index} (hull ${hull}, draft ${draft}, period ${cell.values.period}) is not a cell of this study.`);
   const db = solveBem([condition.body], {
@@ -111,7 +111,7 @@ export function mergeBemCells(study: Study, cells: readonly { cell: StudyCell; o
   const groups = new Map<string, { hull: string; draft: number | null; parts: DatabaseData[] }>();
   for (const { cell, output } of cells) {
     const { hull, draft } = cellCondition(s, cell);
-    const key = conditionKey(hull, draft);
+    const key = bemConditionKey(hull, draft);
     if (!output.payload) throw new VesselHydroError('study.corrupt-payload', `cell ${cell.index} (hull ${hull}, draft ${draft}, period ${cell.values.period} s) has no panel-method part; run the study again to redo it.`, { field: 'payload' });
     const group = groups.get(key) ?? { hull, draft, parts: [] };
     group.parts.push(decodeDatabaseData(output.payload));

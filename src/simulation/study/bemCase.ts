@@ -34,15 +34,21 @@ export interface BemHullBlock {
 
 /** The checked settings of a panel-method study (SI; headings in rad, sorted as the solver sorts them). */
 export interface BemSettings {
+  /** The hull blocks by name, checked (`case.hulls`). */
   hulls: Readonly<Record<string, BemHullBlock>>;
   /** Headings as written [deg]. */
   headingsDeg: number[];
   /** Water depth [m] (Infinity for deep water). */
   depth: number;
+  /** Water density [kg/m³] (default 1025). */
   rho: number;
+  /** Gravity [m/s²] (default 9.81). */
   g: number;
+  /** Irregular-frequency removal with an interior lid (default true). */
   irregularFrequencyRemoval: boolean;
+  /** Far-field mean drift (default false; needs every hull's mass properties). */
   meanDrift: boolean;
+  /** The ω = 0 / ∞ added mass, solved by the cell at the shortest period (default false). */
   frequencyLimits: boolean;
   /** The hulls of the study (the `hull` axis, or the case's only hull). */
   hullNames: string[];
@@ -54,9 +60,11 @@ export interface BemSettings {
 
 /** One hull at one draft: the solver's body and what the results table shows of it. */
 export interface BemCondition {
+  /** The hull's name (a key of `case.hulls`; the body's name in the database). */
   hull: string;
   /** Draft [m] (the axis value, or the hull's own). */
   draft: number;
+  /** The solver's body: the mesh at the draft [m], rotation centre at the waterline, mass properties when known. */
   body: BemBody;
   /** Displaced mass ρ∇ of the mesh [kg]. */
   displacement: number;
@@ -64,9 +72,11 @@ export interface BemCondition {
 
 /** The loaded case: settings and every condition (hull × draft) of the study. */
 export interface BemCase {
+  /** The study's checked settings. */
   settings: BemSettings;
-  /** By {@link conditionKey}. */
+  /** By {@link bemConditionKey}. */
   conditions: Map<string, BemCondition>;
+  /** Receives the warnings of the loads and of the cells' solves. */
   onWarning: WarningHandler;
 }
 
@@ -82,8 +92,8 @@ export function invalid(field: string, message: string, extra: { fileName?: stri
   return new VesselHydroError('study.invalid', `${field}: ${message}`, { field, ...extra });
 }
 
-/** Key of a (hull, draft) condition. */
-export function conditionKey(hull: string, draft: number | null): string {
+/** Key of a (hull, draft) condition in `BemCase.conditions` (draft null: the hull at its own draft, without a `draft` axis). */
+export function bemConditionKey(hull: string, draft: number | null): string {
   return `${hull}\u0000${draft ?? ''}`;
 }
 
@@ -330,7 +340,7 @@ export async function loadBemCase(study: Study, context: StudyLoadContext): Prom
     settings.drafts.forEach((draft, i) => {
       const field = draft === null ? `case.hulls.${name}` : `axes.draft[${i}]`;
       try {
-        conditions.set(conditionKey(name, draft), 'ship' in source ? specCondition(name, block, source.ship, draft, settings, field, context.onWarning) : meshCondition(name, block, source, draft, settings, field));
+        conditions.set(bemConditionKey(name, draft), 'ship' in source ? specCondition(name, block, source.ship, draft, settings, field, context.onWarning) : meshCondition(name, block, source, draft, settings, field));
       } catch (e) {
         if (!(e instanceof VesselHydroError) || e.code === 'study.invalid') throw e;
         throw invalid(field, `hull "${name}"${draft === null ? '' : ` at draft ${draft} m`}: ${e.message} [${e.code}]`, { cause: e });

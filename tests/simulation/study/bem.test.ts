@@ -7,12 +7,13 @@ import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { bemDatabaseStem, bemStudy, mergeBemCells } from '../../../src/simulation/study/bem.js';
-import { conditionKey, type BemCase } from '../../../src/simulation/study/bemCase.js';
+import { bemConditionKey, type BemCase } from '../../../src/simulation/study/bemCase.js';
 import { decodeDatabaseData, encodeDatabaseData } from '../../../src/simulation/study/bemPayload.js';
 import type { CellOutput, Study, StudyCell } from '../../../src/simulation/study/kind.js';
 import { bemStudyOf, cellsOf, fileContext } from './bemHelpers.js';
 import { databaseData, type DatabaseData } from '../../../src/hydro/databaseParts.js';
 import { solveBem } from '../../../src/hydro/bem/solver.js';
+import { meshFromHull } from '../../../src/hydro/mesh/fromHull.js';
 import { hullHydrostatics } from '../../../src/ship/hydrostatics.js';
 import { Ship } from '../../../src/ship/Ship.js';
 import { Environment } from '../../../src/environment/environment.js';
@@ -20,7 +21,6 @@ import { parseShipSpec } from '../../../src/io/shipSpec.js';
 import { writeWamit } from '../../../src/io/wamitWrite.js';
 import { readCapytaineDataset } from '../../../src/io/capytaine.js';
 import { VesselHydroError } from '../../../src/errors.js';
-import type { HydroWarning } from '../../../src/warnings.js';
 
 const root = resolve(import.meta.dirname, '../../..');
 const BARGE = 'specs/barge.json';
@@ -53,7 +53,7 @@ describe('bem study: cells merged against one serial solve', () => {
     const merged = mergeBemCells(serialStudy, inIndexOrder(cells, await runAll(serialStudy, c, cells)));
     expect([...merged.keys()]).toEqual(['barge_T2']);
     const db = merged.get('barge_T2')!;
-    const body = c.conditions.get(conditionKey('barge', 2))!.body;
+    const body = c.conditions.get(bemConditionKey('barge', 2))!.body;
     const serial = solveBem([body], { periods: [3.5, 6, 9], headings: [Math.PI, (135 * Math.PI) / 180], meanDrift: true, frequencyLimits: true });
     expect(db.addedMassZeroFrequencyFlat).not.toBeNull();
     expect(db.meanDriftData).not.toBeNull();
@@ -81,7 +81,7 @@ describe('bem study: cells merged against one serial solve', () => {
     const c = await bemStudy.load(study, fileContext());
     const cells = cellsOf(study);
     const db = mergeBemCells(study, inIndexOrder(cells, await runAll(study, c, cells))).get('box')!;
-    const body = c.conditions.get(conditionKey('box', null))!.body;
+    const body = c.conditions.get(bemConditionKey('box', null))!.body;
     const options = { headings: [Math.PI], depth: 500 };
     const serial = solveBem([body], { ...options, periods: [3, 5] });
     expect(bytesOf(databaseData(db)).equals(bytesOf(databaseData(serial)))).toBe(true);
@@ -152,6 +152,21 @@ describe('bem study: hulls × drafts', () => {
     expect(c33('box_T1p5')).toBeCloseTo(1000 * 9.81 * 40, 4);
     expect(c33('barge_T1')).toBeCloseTo(1000 * 9.81 * 42 * 8, 3);
     expect(merged['box/box_T1.hst']).not.toEqual(merged['box/box_T1p5.hst']); // C44, C55 change with the draft
+  });
+});
+
+describe('bem study: defaults', () => {
+  it('meshes a spec hull without a draft axis at its design draft (ρ∇ = the ship\'s mass) with panels of LOA / 20', async () => {
+    const study = bemStudyOf({ period: [6] }, { hulls: { barge: { spec: BARGE } }, headings: [180] });
+    const c = await bemStudy.load(study, fileContext());
+    const condition = c.conditions.get(bemConditionKey('barge', null))!;
+    const ship = new Ship(parseShipSpec(readFileSync(join(root, BARGE), 'utf8')));
+    const fc = ship.floatingCondition();
+    expect(condition.draft).toBe(fc.draft);
+    expect(Math.abs(condition.displacement / fc.mass - 1)).toBeLessThan(1e-9);
+    expect(condition.body.mesh.panelCount).toBe(meshFromHull(ship, { draft: fc.draft, panelSize: 2.1 }).panelCount); // 42 m / 20
+    expect(condition.body.mesh.panelCount).not.toBe(meshFromHull(ship, { draft: fc.draft, panelSize: 2.5 }).panelCount);
+    expect(bemDatabaseStem('barge', null)).toBe('barge');
   });
 });
 
