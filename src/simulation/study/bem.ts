@@ -57,6 +57,7 @@ function runBemCell(c: BemCase, cell: StudyCell, onProgress?: (fraction: number)
   const condition = c.conditions.get(bemConditionKey(hull, draft));
   const index = s.periods.indexOf(cell.values.period as number);
   if (!condition || index < 0) throw invalid('cell', `cell ${cell.index} (hull ${hull}, draft ${draft}, period ${cell.values.period}) is not a cell of this study.`);
+  const limits = s.frequencyLimits && index === 0;
   const db = solveBem([condition.body], {
     periods: s.periods,
     claimPeriod: (i) => i === index,
@@ -66,9 +67,10 @@ function runBemCell(c: BemCase, cell: StudyCell, onProgress?: (fraction: number)
     g: s.g,
     irregularFrequencyRemoval: s.irregularFrequencyRemoval,
     meanDrift: s.meanDrift,
-    frequencyLimits: s.frequencyLimits && index === 0,
+    frequencyLimits: limits,
     onWarning: c.onWarning,
-    ...(onProgress && { onProgress: (done: number, total: number) => onProgress(done / total) }),
+    // the steps of a claimPeriod solve: setup, the cell's period, the limits (the solver's total counts every period)
+    ...(onProgress && { onProgress: (done: number) => onProgress(Math.min(1, done / (limits ? 3 : 2))) }),
   });
   const data = databaseData(db);
   const values: Record<string, number> = { panels: condition.body.mesh.panelCount, 'displacement [kg]': condition.displacement };

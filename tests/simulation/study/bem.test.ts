@@ -47,10 +47,19 @@ const serialStudy = bemStudyOf({ draft: [2], period: [6, 3.5, 9] }, {
 });
 
 describe('bem study: cells merged against one serial solve', () => {
-  it('merges the cells of one hull and draft into the serial solveBem database bit for bit (limits, mean drift, WAMIT text)', async () => {
+  it('merges the cells of one hull and draft into the serial solveBem database bit for bit (limits, mean drift, WAMIT text), each cell\'s progress rising to 1', async () => {
     const c = await bemStudy.load(serialStudy, fileContext());
     const cells = cellsOf(serialStudy);
-    const merged = mergeBemCells(serialStudy, inIndexOrder(cells, await runAll(serialStudy, c, cells)));
+    const outputs = new Map<number, CellOutput>();
+    for (const cell of cells) {
+      const fractions: number[] = [];
+      outputs.set(cell.index, await bemStudy.run(c, cell, serialStudy, (f) => fractions.push(f)));
+      // progress rises to 1 over the cell's steps (setup, its period, the limits on the shortest period's cell)
+      expect(fractions.length).toBe(cell.values.period === 3.5 ? 3 : 2);
+      expect(fractions.at(-1)).toBe(1);
+      expect(fractions.every((f, i) => i === 0 || f > fractions[i - 1]!)).toBe(true);
+    }
+    const merged = mergeBemCells(serialStudy, inIndexOrder(cells, outputs));
     expect([...merged.keys()]).toEqual(['barge_T2']);
     const db = merged.get('barge_T2')!;
     const body = c.conditions.get(bemConditionKey('barge', 2))!.body;
