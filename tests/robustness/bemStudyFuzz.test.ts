@@ -11,16 +11,12 @@ import { decodeDatabaseData } from '../../src/simulation/study/bemPayload.js';
 import { VesselHydroError } from '../../src/errors.js';
 import type { Study } from '../../src/simulation/study/kind.js';
 import { bemStudyOf, cellsOf, fileContext } from '../simulation/study/bemHelpers.js';
+import { seeded } from '../helpers/fuzz.js';
 
+/** Uniform numbers in [0, 1) from the shared seeded PRNG (mulberry32). */
 function rng(seed: number): () => number {
-  let s = seed >>> 0;
-  return () => {
-    s = (s + 0x6d2b79f5) >>> 0;
-    let t = s;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
+  const next = seeded(seed);
+  return () => next(2 ** 32) / 2 ** 32;
 }
 
 const ODD: unknown[] = [-1, 0, 0.3, 1, 2.5, 3.9, 4, 4.5, 7, 180, 1e300, Number.NaN, Infinity, -Infinity, 'infinite', 'x', '', null, true, false, [], [1, 2, 3], [0, 90], {}, { a: 1 }];
