@@ -304,6 +304,14 @@ function meshCondition(name: string, block: BemHullBlock, source: { read: MeshRe
   return bodyAt(name, mesh, draft, block.kg, block.gyration, settings);
 }
 
+/** Throws unless the hull's keel is above the seabed (a mesh hull at its own draft is not checked by the axis). */
+function checkSeabed(condition: BemCondition, depth: number, field: string): void {
+  const v = condition.body.mesh.vertices;
+  let keel = Infinity;
+  for (let i = 2; i < v.length; i += 3) keel = Math.min(keel, v[i]!);
+  if (!(keel > -depth)) throw invalid(field, `hull "${condition.hull}" at draft ${condition.draft} m reaches z = ${keel} m, at or below the seabed (case.depth = ${depth} m).`);
+}
+
 /** Reads a hull's file. */
 async function readSource(name: string, block: BemHullBlock, context: StudyLoadContext): Promise<HullSource> {
   const key = block.spec !== undefined ? 'spec' : 'mesh';
@@ -340,7 +348,9 @@ export async function loadBemCase(study: Study, context: StudyLoadContext): Prom
     settings.drafts.forEach((draft, i) => {
       const field = draft === null ? `case.hulls.${name}` : `axes.draft[${i}]`;
       try {
-        conditions.set(bemConditionKey(name, draft), 'ship' in source ? specCondition(name, block, source.ship, draft, settings, field, context.onWarning) : meshCondition(name, block, source, draft, settings, field));
+        const condition = 'ship' in source ? specCondition(name, block, source.ship, draft, settings, field, context.onWarning) : meshCondition(name, block, source, draft, settings, field);
+        checkSeabed(condition, settings.depth, field);
+        conditions.set(bemConditionKey(name, draft), condition);
       } catch (e) {
         if (!(e instanceof VesselHydroError) || e.code === 'study.invalid') throw e;
         throw invalid(field, `hull "${name}"${draft === null ? '' : ` at draft ${draft} m`}: ${e.message} [${e.code}]`, { cause: e });

@@ -254,6 +254,7 @@ describe('bem study: bad case blocks', () => {
     ['a missing spec file', (s) => ((s.case.hulls as Record<string, Record<string, unknown>>).barge!.spec = 'nowhere.json'), 'case.hulls.barge.spec', {}],
     ['a draft above the hull\'s depth (4 m)', (s) => (s.axes.draft = [4.5]), 'axes.draft[0]', {}],
     ['a draft above the top of the mesh (3 m)', (s) => (s.axes = { hull: ['box'], draft: [3.5], period: [5] }), 'axes.draft[0]', {}],
+    ['a mesh hull at its own draft (2 m) below the seabed', (s) => { s.axes = { period: [5] }; s.case.hulls = { box: { mesh: BOX } }; s.case.depth = 1.8; }, 'case.hulls.box', {}],
     ['a corrupt mesh file', (s) => ((s.case.hulls as Record<string, Record<string, unknown>>).box!.mesh = 'bad.gdf'), 'case.hulls.box.mesh', { 'bad.gdf': 'title\n1 9.81\n0 0\n2\n0 0 -1\n1 0 -1\n' }],
   ];
   for (const [what, mutate, field, files] of loadCases) {
