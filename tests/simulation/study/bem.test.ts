@@ -19,6 +19,7 @@ import { Ship } from '../../../src/ship/Ship.js';
 import { Environment } from '../../../src/environment/environment.js';
 import { parseShipSpec } from '../../../src/io/shipSpec.js';
 import { writeWamit } from '../../../src/io/wamitWrite.js';
+import { parseGdf } from '../../../src/io/mesh.js';
 import { readCapytaineDataset } from '../../../src/io/capytaine.js';
 import { VesselHydroError } from '../../../src/errors.js';
 
@@ -176,6 +177,38 @@ describe('bem study: defaults', () => {
     expect(condition.body.mesh.panelCount).toBe(meshFromHull(ship, { draft: fc.draft, panelSize: 2.1 }).panelCount); // 42 m / 20
     expect(condition.body.mesh.panelCount).not.toBe(meshFromHull(ship, { draft: fc.draft, panelSize: 2.5 }).panelCount);
     expect(bemDatabaseStem('barge', null)).toBe('barge');
+  });
+});
+
+/** The box of box.gdf as an ASCII STL (two triangles per panel), whole: 1 m above the waterline too. */
+function boxStl(): string {
+  const mesh = parseGdf(readFileSync(join(root, BOX), 'utf8'), { offset: [0, 0, -1] }); // read wholly under water, then put back
+  const v = (i: number): string => `vertex ${mesh.vertices[3 * i]} ${mesh.vertices[3 * i + 1]} ${mesh.vertices[3 * i + 2]! + 1}`;
+  const facets: string[] = [];
+  for (let p = 0; p < mesh.panelCount; p++) {
+    const [a, b, c, d] = Array.from(mesh.panels.subarray(4 * p, 4 * p + 4));
+    for (const tri of [[a, b, c], [a, c, d]]) facets.push(`facet normal 0 0 0\nouter loop\n${tri.map((i) => v(i!)).join('\n')}\nendloop\nendfacet`);
+  }
+  return `solid box\n${facets.join('\n')}\nendsolid box\n`;
+}
+
+describe('bem study: other hulls and mesh formats', () => {
+  it('takes a curved spec hull (the PSV) and an STL of the whole box to each draft: ρ∇ from the offsets table and ρ·L·B·T', async () => {
+    const drafts = [2.5, 5, 6.2];
+    const study = bemStudyOf({ draft: drafts, period: [8] }, { hulls: { psv: { spec: 'specs/psv.json', panelSize: 2 } }, headings: [180] });
+    const c = await bemStudy.load(study, fileContext());
+    const psv = new Ship(parseShipSpec(readFileSync(join(root, 'specs/psv.json'), 'utf8')));
+    for (const draft of drafts) {
+      const ship = c.conditions.get(bemConditionKey('psv', draft))!;
+      expect(Math.abs(ship.displacement / hullHydrostatics(psv.structure.hull, draft).displacement - 1)).toBeLessThan(1e-6);
+    }
+    const boxStudy = bemStudyOf({ draft: [1.5, 2.5], period: [8] }, { hulls: { box: { mesh: 'box.stl' } }, headings: [180] });
+    const box = await bemStudy.load(boxStudy, fileContext({ 'box.stl': boxStl() }));
+    for (const draft of [1.5, 2.5]) {
+      const condition = box.conditions.get(bemConditionKey('box', draft))!;
+      expect(Math.abs(condition.displacement / (1025 * 40 * draft) - 1)).toBeLessThan(1e-12);
+      expect(condition.body.mesh.panelCount).toBe(2 * (draft === 1.5 ? 38 : 52)); // two triangles per panel of the .gdf's
+    }
   });
 });
 
