@@ -14,6 +14,7 @@ import { bemStudyOf, cellsOf, fileContext } from './bemHelpers.js';
 import { databaseData, type DatabaseData } from '../../../src/hydro/databaseParts.js';
 import { solveBem } from '../../../src/hydro/bem/solver.js';
 import { meshFromHull } from '../../../src/hydro/mesh/fromHull.js';
+import { bodiesExtent, deepWaterDepth } from '../../../src/hydro/bem/deepWater.js';
 import { hullHydrostatics } from '../../../src/ship/hydrostatics.js';
 import { Ship } from '../../../src/ship/Ship.js';
 import { Environment } from '../../../src/environment/environment.js';
@@ -92,6 +93,8 @@ describe('bem study: cells merged against one serial solve', () => {
     const cells = cellsOf(study);
     const db = mergeBemCells(study, inIndexOrder(cells, await runAll(study, c, cells))).get('box')!;
     const body = c.conditions.get(bemConditionKey('box', null))!.body;
+    const extent = bodiesExtent([body.mesh]);
+    expect([deepWaterDepth(3, 9.81, extent), deepWaterDepth(5, 9.81, extent)].map(Math.round)).toEqual([379, 749]);
     const options = { headings: [Math.PI], depth: 500 };
     const serial = solveBem([body], { ...options, periods: [3, 5] });
     expect(bytesOf(databaseData(db)).equals(bytesOf(databaseData(serial)))).toBe(true);
@@ -210,6 +213,23 @@ describe('bem study: other hulls and mesh formats', () => {
       expect(condition.body.mesh.panelCount).toBe(2 * (draft === 1.5 ? 38 : 52)); // two triangles per panel of the .gdf's
     }
   });
+});
+
+describe('bem study: merge of incomplete or corrupt cells', () => {
+  it('names a hull and draft that lacks a period (study.incomplete) and a cell without a part (study.corrupt-payload)', async () => {
+    const study = bemStudyOf({ draft: [1.5], period: [4, 6] }, { hulls: { box: { mesh: BOX } }, headings: [180] });
+    const cells = cellsOf(study);
+    const outputs = await runAll(study, await bemStudy.load(study, fileContext()), cells);
+    const all = inIndexOrder(cells, outputs);
+    expect([...mergeBemCells(study, all).keys()]).toEqual(['box_T1p5']);
+    const missing = await errorOf(() => mergeBemCells(study, all.slice(1)));
+    expect([missing.code, missing.field]).toEqual(['study.incomplete', 'cells']);
+    expect(missing.message).toContain('period 4 s');
+    const bare = await errorOf(() => mergeBemCells(study, [all[0]!, { cell: all[1]!.cell, output: { values: all[1]!.output.values } }]));
+    expect(bare.code).toBe('study.corrupt-payload');
+    const cut = await errorOf(() => mergeBemCells(study, [all[0]!, { cell: all[1]!.cell, output: { ...all[1]!.output, payload: all[1]!.output.payload!.subarray(0, 100) } }]));
+    expect(cut.code).toBe('study.corrupt-payload');
+  }, 30_000);
 });
 
 describe('bem study: payload', () => {
