@@ -275,11 +275,21 @@ function bodyAt(name: string, mesh: PanelMesh, draft: number, kg: number | undef
   return { hull: name, draft, body, displacement };
 }
 
+/** The spec's design floating condition (its draft and KG), or a `study.invalid` error saying what to give instead. */
+function designCondition(name: string, ship: Ship): { draft: number; kg: number } {
+  try {
+    return ship.floatingCondition();
+  } catch (e) {
+    if (!(e instanceof VesselHydroError)) throw e;
+    throw invalid(`case.hulls.${name}.kg`, `the spec's design floating condition, whose KG (and draft without a draft axis) the hull takes, fails: ${e.message} [${e.code}]; give \`kg\` and a \`draft\` axis.`, { cause: e });
+  }
+}
+
 /** A spec hull at `draftInput` (null: its design draft). */
 function specCondition(name: string, block: BemHullBlock, ship: Ship, draftInput: number | null, settings: BemSettings, field: string, onWarning: WarningHandler): BemCondition {
   const hull = ship.structure.hull;
   if (draftInput !== null && draftInput > hull.depth) throw invalid(field, `draft ${draftInput} m of hull "${name}" is above its depth (${hull.depth} m): the deck would be under water.`);
-  const design = block.kg === undefined || block.gyration === undefined || draftInput === null ? ship.floatingCondition() : null;
+  const design = block.kg === undefined || draftInput === null ? designCondition(name, ship) : null;
   const draft = draftInput ?? design!.draft;
   const panelSize = block.panelSize ?? Math.max(0.2, Math.round((hull.loa / 20) * 10) / 10);
   const mesh = meshFromHull(ship, { draft, panelSize, name, onWarning });

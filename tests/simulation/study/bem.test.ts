@@ -169,6 +169,12 @@ describe('bem study: hulls × drafts', () => {
 });
 
 describe('bem study: defaults', () => {
+  it('takes a spec whose weight model sinks it when the case gives its kg', async () => {
+    const study = bemStudyOf({ draft: [2], period: [6] }, { hulls: { barge: { spec: 'heavy.json', kg: 2 } }, headings: [180] });
+    const c = await bemStudy.load(study, fileContext({ 'heavy.json': heavyBarge() }));
+    expect(c.conditions.get(bemConditionKey('barge', 2))!.body.centerOfGravity![2]).toBe(0);
+  });
+
   it('meshes a spec hull without a draft axis at its design draft (ρ∇ = the ship\'s mass) with panels of LOA / 20', async () => {
     const study = bemStudyOf({ period: [6] }, { hulls: { barge: { spec: BARGE } }, headings: [180] });
     const c = await bemStudy.load(study, fileContext());
@@ -261,6 +267,13 @@ describe('bem study: payload', () => {
   });
 });
 
+/** The barge with a main deck 1000 times too dense: its weight model sinks it (no design floating condition). */
+function heavyBarge(): string {
+  const spec = JSON.parse(readFileSync(join(root, BARGE), 'utf8')) as { structure: { decks: { MainDeck: { density: number } } } };
+  spec.structure.decks.MainDeck.density *= 1000;
+  return JSON.stringify(spec);
+}
+
 /** The error `fn` throws (awaited). */
 async function errorOf(fn: () => unknown): Promise<VesselHydroError> {
   try {
@@ -308,6 +321,7 @@ describe('bem study: bad case blocks', () => {
     ['a draft above the hull\'s depth (4 m)', (s) => (s.axes.draft = [4.5]), 'axes.draft[0]', {}],
     ['a draft above the top of the mesh (3 m)', (s) => (s.axes = { hull: ['box'], draft: [3.5], period: [5] }), 'axes.draft[0]', {}],
     ['a mesh hull at its own draft (2 m) below the seabed', (s) => { s.axes = { period: [5] }; s.case.hulls = { box: { mesh: BOX } }; s.case.depth = 1.8; }, 'case.hulls.box', {}],
+    ['a spec that sinks by its weight model, without kg', (s) => ((s.case.hulls as Record<string, Record<string, unknown>>).barge!.spec = 'heavy.json'), 'case.hulls.barge.kg', { 'heavy.json': heavyBarge() }],
     ['a corrupt mesh file', (s) => ((s.case.hulls as Record<string, Record<string, unknown>>).box!.mesh = 'bad.gdf'), 'case.hulls.box.mesh', { 'bad.gdf': 'title\n1 9.81\n0 0\n2\n0 0 -1\n1 0 -1\n' }],
   ];
   for (const [what, mutate, field, files] of loadCases) {
