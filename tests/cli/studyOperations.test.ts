@@ -9,8 +9,9 @@ import { join, resolve } from 'node:path';
 import { cellSeed } from '../../src/index.js';
 import { operationCase } from '../../examples/operations/case.js';
 import { runStudyCell } from '../../examples/operations/studyRun.js';
-import { ALLOWED_HAWSER_TENSION } from '../../examples/operations/node.js';
-import { DEFAULT_SETTINGS } from '../../examples/operations/settings.js';
+import { allowedTension } from '../../examples/operations/study.js';
+import { HAWSER_BREAKING_LOAD } from '../../examples/imported/offloadingState.js';
+import { DEFAULT_SETTINGS, SAFETY_FACTOR } from '../../examples/operations/settings.js';
 import { operationTexts } from '../examples/helpers.js';
 import { buildCommand, runBuilt } from './builtCommand.js';
 
@@ -46,7 +47,7 @@ describe('the operations study kind', () => {
       expect(row.slice(0, 5)).toEqual([i, hs, 9, 180, cellSeed(3, i)]);
       expect(row[5]).toBe(page.maxHawserTension);
       expect(row[6]).toBe(page.maxFenderLoad);
-      expect(row[7]).toBe(page.maxHawserTension <= ALLOWED_HAWSER_TENSION ? 1 : 0);
+      expect(row[7]).toBe(page.maxHawserTension <= allowedTension(HAWSER_BREAKING_LOAD, SAFETY_FACTOR) ? 1 : 0);
       expect(page.maxHawserTension).toBeGreaterThan(0);
     });
   }, 300_000);
