@@ -5,7 +5,8 @@
  * {@link studyColumnRoles}, docs/studies/table.md). A bad file is one `study.bad-table` error with the file, the line
  * (CSV) or the column, and the reason.
  */
-import { parquetMetadata, parquetRead, type FileMetaData, type SchemaElement } from 'hyparquet/src/index.js';
+import { parquetMetadata, type FileMetaData, type SchemaElement } from 'hyparquet/src/index.js';
+import { parquetReadAsync } from 'hyparquet/src/read.js';
 import { VesselHydroError } from '../../errors.js';
 import type { StudyColumn } from './kind.js';
 import { STUDY_COLUMNS_KEY, STUDY_METADATA_KEY, type StudyTable, type StudyTableMetadata } from './table.js';
@@ -154,34 +155,69 @@ async function readParquet(bytes: Uint8Array, fileName: string): Promise<StudyTa
   const kv = new Map((meta.key_value_metadata ?? []).map((k) => [k.key, k.value]));
   const metadata = kv.has(STUDY_METADATA_KEY) ? parseMetadata(kv.get(STUDY_METADATA_KEY), fileName) : undefined;
   const stored = kv.has(STUDY_COLUMNS_KEY) ? parseJson(kv.get(STUDY_COLUMNS_KEY), STUDY_COLUMNS_KEY, fileName) : undefined;
-  const filled = raw.map(() => 0);
-  const index = new Map(raw.map((c, i) => [c.name, i]));
-  // hyparquet calls onChunk inside its own promise callbacks: a throw there would be an unhandled rejection.
-  let problem: VesselHydroError | undefined;
-  try {
-    await parquetRead({
-      file: buffer,
-      metadata: meta,
-      onChunk: ({ columnName, columnData, rowStart, rowEnd }) => {
-        const i = index.get(columnName);
-        if (i === undefined || problem) return;
-        if (rowStart < 0 || rowEnd > rows || rowEnd - rowStart !== columnData.length) {
-          problem = bad(fileName, `rows ${rowStart + 1}–${rowEnd} lie outside the file's ${rows} rows.`, { column: columnName });
-          return;
-        }
-        problem = storeValues(raw[i]!, columnData as ArrayLike<unknown>, rowStart, fileName);
-        filled[i]! += columnData.length;
-      },
+  checkChunks(meta, raw, fileName, bytes.length);
+  await readChunks(buffer, meta, raw, fileName);
+  return assemble(raw, rows, fileName, metadata, stored);
+}
+
+/**
+ * Checks the footer's row groups before any read starts (hyparquet starts every column chunk's read at once, and a
+ * chunk it cannot place would fail unobserved): each group has one chunk per column, in the schema's order, within
+ * the file, and the groups' rows add up to the file's.
+ */
+function checkChunks(meta: FileMetaData, raw: RawColumn[], fileName: string, fileLength: number): void {
+  let total = 0;
+  for (const group of meta.row_groups) {
+    const rows = Number(group.num_rows);
+    if (!Number.isSafeInteger(rows) || rows < 0) throw bad(fileName, `a row group of ${String(group.num_rows)} rows.`);
+    total += rows;
+    if (group.columns.length !== raw.length) throw bad(fileName, `a row group has ${group.columns.length} column chunks for ${raw.length} columns.`);
+    group.columns.forEach((chunk, i) => {
+      const m = chunk.meta_data;
+      const path = m?.path_in_schema ?? [];
+      if (!m || path.length !== 1 || path[0] !== raw[i]!.name) throw bad(fileName, 'a column chunk does not match the schema.', { column: raw[i]!.name });
+      const startByte = Number(m.dictionary_page_offset ?? m.data_page_offset);
+      const endByte = startByte + Number(m.total_compressed_size);
+      if (!(startByte >= 4 && endByte <= fileLength && endByte > startByte)) throw bad(fileName, `a column chunk lies outside the file's ${fileLength} bytes; the file may be truncated.`, { column: raw[i]!.name });
     });
+  }
+  if (total !== Number(meta.num_rows)) throw bad(fileName, `the row groups hold ${total} rows, the footer ${String(meta.num_rows)}.`);
+}
+
+/** Reads every chunk into `raw` (all reads observed, the first failure reported as a `study.bad-table` error). */
+async function readChunks(buffer: ArrayBuffer, meta: FileMetaData, raw: RawColumn[], fileName: string): Promise<void> {
+  const rows = Number(meta.num_rows);
+  let groups: ReturnType<typeof parquetReadAsync>;
+  try {
+    groups = parquetReadAsync({ file: buffer, metadata: meta });
   } catch (e) {
-    if (e instanceof VesselHydroError) throw e;
+    throw bad(fileName, `the Parquet data cannot be read (${e instanceof Error ? e.message : String(e)}); the file may be corrupt.`, { cause: e });
+  }
+  const columns = groups.flatMap((g) => g.asyncColumns.map((c) => ({ group: g, column: c })));
+  const settled = await Promise.allSettled(columns.map((c) => c.column.data));
+  const failed = settled.find((r): r is PromiseRejectedResult => r.status === 'rejected');
+  if (failed) {
+    const e: unknown = failed.reason;
     throw bad(fileName, `the Parquet data cannot be read (${e instanceof Error ? e.message : String(e)}); the file may be truncated or corrupt.`, { cause: e });
   }
-  if (problem) throw problem;
+  const index = new Map(raw.map((c, i) => [c.name, i]));
+  const filled = raw.map(() => 0);
+  columns.forEach(({ group, column }, k) => {
+    const i = index.get(column.pathInSchema[0] ?? '');
+    const pages = (settled[k] as PromiseFulfilledResult<Awaited<typeof column.data>>).value;
+    if (i === undefined || column.pathInSchema.length !== 1) throw bad(fileName, 'a column chunk does not match the schema.', { column: column.pathInSchema.join('.') });
+    let at = group.groupStart + pages.skipped;
+    for (const values of pages.data) {
+      if (at + values.length > group.groupStart + group.groupRows) throw bad(fileName, `a row group holds more values than its ${group.groupRows} rows.`, { column: raw[i]!.name });
+      const problem = storeValues(raw[i]!, values as ArrayLike<unknown>, at, fileName);
+      if (problem) throw problem;
+      at += values.length;
+      filled[i]! += values.length;
+    }
+  });
   raw.forEach((c, i) => {
     if (filled[i] !== rows) throw bad(fileName, `${filled[i]} of the footer's ${rows} rows could be read.`, { column: c.name });
   });
-  return assemble(raw, rows, fileName, metadata, stored);
 }
 
 /** The file's top-level columns, each a flat number or name column (nested, list and other types are refused). */
