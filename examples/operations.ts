@@ -18,6 +18,7 @@ import { linearPrediction, linearRaos, meanOffset, type LinearPrediction } from 
 import { describePhysicsTiming, PhysicsTimer } from './operations/physicsTiming.js';
 import { operationScenario } from './operations/scenario.js';
 import { OperabilityPanel } from './operations/operabilityPanel.js';
+import { StudyFilePanel } from './operations/studyFilePanel.js';
 import { OperationsScene } from './operations/scene.js';
 import { StatisticsPanel } from './operations/statisticsPanel.js';
 import './operations/operations.css';
@@ -66,6 +67,7 @@ let prediction: LinearPrediction | undefined;
 let settings: OperationSettings | undefined;
 const table = new StatisticsPanel();
 let operability: OperabilityPanel | undefined;
+let studyFile: StudyFilePanel | undefined;
 let status: { case: (t: string) => void; physics: (t: string) => void; run: (t: string) => void } | undefined;
 const tableDue = everySeconds(0.5);
 const statusDue = everySeconds(0.5);
@@ -237,7 +239,8 @@ void createCasePage<Params>({
   ],
   panels: () => {
     operability = new OperabilityPanel(() => settings);
-    return { right: [table.panel.root, operability.element], rightClass: 'ops-right' };
+    studyFile = new StudyFilePanel();
+    return { right: [table.panel.root, operability.element, studyFile.element], rightClass: 'ops-right' };
   },
   build,
   frame,
@@ -271,5 +274,7 @@ void createCasePage<Params>({
     runOperability: (duration: number, grid?: { hs?: number[]; tp?: number[]; headingsDeg?: number[] }) => operability!.run(duration, grid),
     /** Cancels a running study. */
     cancelOperability: () => operability?.cancel(),
+    /** The study results file opened in the page ("Open study results…") and its go / no-go table as drawn. */
+    studyFile: () => studyFile?.state() ?? null,
   }),
 });
