@@ -27,7 +27,7 @@ export function fixtureTable(): StudyTable {
     tpColumn[r] = tp[r % 2]!;
     seed[r] = (2654435761 * (r + 1)) % 4294967296;
     tension[r] = 1.2e6 + 12345.678 * r;
-    go[r] = tension[r]! < 1.24e6 ? 1 : 0;
+    go[r] = r === 3 || r === 6 ? 0 : 1; // no go at (FPSO, 2.5 m, 10 s) and (barge, 2.5 m, 8 s)
   }
   return {
     columns: [

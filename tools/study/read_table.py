@@ -51,6 +51,18 @@ def read_duckdb(path):
     return columns(rel.columns, rel.types, [[r[i] for r in rows] for i in range(len(rel.columns))])
 
 
+def worst_case(path):
+    """The go / no-go table over Hs x Tp, every other axis at its worst case (min of go), as pandas, polars and DuckDB
+    compute it with the snippets of docs/studies/table.md: {reader: [[hs, tp, go], ...]} sorted by hs, tp."""
+    df = pd.read_parquet(path)
+    by_pandas = df.groupby(["hs [m]", "tp [s]"])["go"].min().unstack()
+    pandas_rows = [[hs, tp, by_pandas.loc[hs, tp]] for hs in by_pandas.index for tp in by_pandas.columns]
+    by_polars = pl.read_parquet(path).group_by("hs [m]", "tp [s]").agg(pl.col("go").min()).sort("hs [m]", "tp [s]")
+    polars_rows = by_polars.rows()
+    duckdb_rows = duckdb.sql(f"""SELECT "hs [m]", "tp [s]", min(go) AS go FROM '{path}' GROUP BY ALL ORDER BY ALL""").fetchall()
+    return {name: [[float(x) for x in row] for row in rows] for name, rows in (("pandas", pandas_rows), ("polars", polars_rows), ("duckdb", duckdb_rows))}
+
+
 def main():
     out = {
         "versions": {"pandas": pd.__version__, "pyarrow": pyarrow.__version__, "polars": pl.__version__, "duckdb": duckdb.__version__},
@@ -66,6 +78,7 @@ def main():
             entry["metadata"] = {k.decode(): json.loads(v.decode()) for k, v in meta.items() if k.startswith(b"vessel-hydro")}
             entry["pyarrow_schema"] = [f"{f.name}: {f.type}{'' if f.nullable else ' not null'}" for f in pq.read_schema(path)]
         out["files"][name] = entry
+    out["worst_case"] = worst_case(f"{DIR}/ours.parquet")
     with open(f"{DIR}/read-table.json", "w") as f:
         json.dump(out, f, indent=1, ensure_ascii=False)
         f.write("\n")

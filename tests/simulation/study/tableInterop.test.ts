@@ -18,6 +18,7 @@ interface Seen {
 }
 const read = JSON.parse(readFileSync(resolve(dir, 'read-table.json'), 'utf8')) as {
   versions: Record<string, string>;
+  worst_case: Record<string, number[][]>;
   files: Record<string, Record<string, Record<string, Seen>> & { metadata?: Record<string, unknown>; pyarrow_schema?: string[] }>;
 };
 
@@ -70,6 +71,18 @@ describe('the study table in pandas, polars and DuckDB (tools/study/read_table.p
     expect(entry.pyarrow_schema).toEqual(table.columns.map((c) => `${c.name}: ${c.type === 'number' ? 'double' : 'string'} not null`));
     expect(entry.metadata!['vessel-hydro.study']).toEqual(table.metadata);
     expect(entry.metadata!['vessel-hydro.columns']).toEqual(table.columns);
+  });
+
+  it('the docs\' worst-case snippets (pandas groupby, polars group_by, DuckDB GROUP BY) give min(go) over hull and heading', () => {
+    const column = (name: string) => table.data[table.columns.findIndex((c) => c.name === name)] as Float64Array;
+    const want: number[][] = [];
+    for (const hs of [1.5, 2.5]) for (const tp of [8, 10]) {
+      let go = 1;
+      for (let r = 0; r < table.rows; r++) if (column('hs [m]')[r] === hs && column('tp [s]')[r] === tp) go = Math.min(go, column('go')[r]!);
+      want.push([hs, tp, go]);
+    }
+    expect(want.map((w) => w[2])).toEqual([1, 1, 0, 0]);
+    for (const reader of ['pandas', 'polars', 'duckdb']) expect(read.worst_case[reader], reader).toEqual(want);
   });
 
   for (const file of ['pandas.parquet', 'pandas.csv']) {
