@@ -63,6 +63,16 @@ def worst_case(path):
     return {name: [[float(x) for x in row] for row in rows] for name, rows in (("pandas", pandas_rows), ("polars", polars_rows), ("duckdb", duckdb_rows))}
 
 
+def other_spellings():
+    """What polars and DuckDB make of JavaScript's own spellings (Infinity, -Infinity) and of lower-case nan: the
+    column types they infer, for docs/studies/table.md's reason to write NaN, inf and -inf."""
+    path = "/tmp/vessel-hydro-spellings.csv"
+    with open(path, "w") as f:
+        f.write("a,infinity,nan\n1,Infinity,nan\n2,-Infinity,nan\n")
+    rel = duckdb.sql(f"SELECT * FROM read_csv('{path}')")
+    return {"polars": {k: str(v) for k, v in pl.read_csv(path).schema.items()}, "duckdb": dict(zip(rel.columns, map(str, rel.types)))}
+
+
 def main():
     out = {
         "versions": {"pandas": pd.__version__, "pyarrow": pyarrow.__version__, "polars": pl.__version__, "duckdb": duckdb.__version__},
@@ -74,11 +84,12 @@ def main():
         if name.endswith(".csv"):
             entry["pandas_default_precision"] = columns(*(lambda df: (list(df.columns), list(df.dtypes), [df[c].tolist() for c in df.columns]))(pd.read_csv(path)))
         if name.endswith(".parquet"):
-            meta = pq.read_metadata(path).metadata or {}
-            entry["metadata"] = {k.decode(): json.loads(v.decode()) for k, v in meta.items() if k.startswith(b"vessel-hydro")}
+            study = json.loads(pq.read_metadata(path).metadata[b"vessel-hydro.study"])
+            entry["metadata"] = {"vessel-hydro.study": study, "vessel-hydro.columns": json.loads(pq.read_metadata(path).metadata[b"vessel-hydro.columns"])}
             entry["pyarrow_schema"] = [f"{f.name}: {f.type}{'' if f.nullable else ' not null'}" for f in pq.read_schema(path)]
         out["files"][name] = entry
     out["worst_case"] = worst_case(f"{DIR}/ours.parquet")
+    out["other_spellings"] = other_spellings()
     with open(f"{DIR}/read-table.json", "w") as f:
         json.dump(out, f, indent=1, ensure_ascii=False)
         f.write("\n")

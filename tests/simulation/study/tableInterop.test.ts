@@ -19,6 +19,7 @@ interface Seen {
 const read = JSON.parse(readFileSync(resolve(dir, 'read-table.json'), 'utf8')) as {
   versions: Record<string, string>;
   worst_case: Record<string, number[][]>;
+  other_spellings: Record<string, Record<string, string>>;
   files: Record<string, Record<string, Record<string, Seen>> & { metadata?: Record<string, unknown>; pyarrow_schema?: string[] }>;
 };
 
@@ -64,6 +65,17 @@ describe('the study table in pandas, polars and DuckDB (tools/study/read_table.p
     const heave = read.files['ours.csv']!.pandas_default_precision!['barge.heave max [m]']!.values;
     expect(fromHex(heave[0]!)).not.toBe(0.1 + 0.2);
     expect(fromHex(heave[0]!)).toBe(0.3);
+  });
+
+  it('JavaScript\'s Infinity is text to polars and a date to DuckDB, nan text to polars (why the CSV writes NaN, inf, -inf)', () => {
+    expect(read.other_spellings).toEqual({ polars: { a: 'Int64', infinity: 'String', nan: 'String' }, duckdb: { a: 'BIGINT', infinity: 'DATE', nan: 'DOUBLE' } });
+  });
+
+  it('docs/studies/table.md names the versions the check ran with', () => {
+    const doc = readFileSync(resolve(import.meta.dirname, '../../../docs/studies/table.md'), 'utf8');
+    const v = read.versions;
+    expect(doc).toContain(`pandas ${v.pandas}, pyarrow ${v.pyarrow}, polars ${v.polars} and DuckDB ${v.duckdb}`);
+    expect(readFileSync(resolve(dir, 'README.md'), 'utf8')).toContain(`pandas ${v.pandas}, pyarrow ${v.pyarrow}, polars ${v.polars} and DuckDB ${v.duckdb}`);
   });
 
   it('pyarrow sees DOUBLE and STRING columns, not null, and our two key-value metadata entries', () => {
