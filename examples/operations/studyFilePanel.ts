@@ -212,7 +212,7 @@ export class StudyFilePanel {
     const table = element('table', '', 'ops-grid');
     table.dataset.testid = 'study-go-table';
     const held = this.axes.filter((a) => a !== t.rowAxis && a !== t.columnAxis).map((a) => `${a.label} ${a.column in s.fixed ? `= ${String(s.fixed[a.column])}${a.unit ? ` ${a.unit}` : ''}` : 'worst case'}`);
-    const criterion = s.criterion?.kind === 'limit' ? `${s.criterion.column} ≤ ${s.criterion.limit}${columnUnit(s.criterion.column) ? ` ${columnUnit(s.criterion.column)}` : ''} (largest value shown)` : 'go column';
+    const criterion = s.criterion?.kind === 'limit' ? `${s.criterion.column} ≤ ${s.criterion.limit}${columnUnit(s.criterion.column) ? ` ${columnUnit(s.criterion.column)}` : ''} (largest value${columnUnit(s.criterion.column) ? ` in ${columnUnit(s.criterion.column)}` : ''} shown)` : 'go column';
     table.createCaption().textContent = `${criterion}${held.length ? `; ${held.join(', ')}` : ''}`;
     const head = table.createTHead().insertRow();
     head.appendChild(element('th', t.columnAxis ? `${t.rowAxis.label} \\ ${t.columnAxis.label}${t.columnAxis.unit ? ` [${t.columnAxis.unit}]` : ''}` : t.rowAxis.label));

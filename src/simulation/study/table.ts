@@ -10,18 +10,28 @@ import type { StudyColumn } from './kind.js';
 
 /** What the table records of its study (Parquet key-value metadata `vessel-hydro.study`; CSV: none). */
 export interface StudyTableMetadata {
+  /** The study's name. */
   name: string;
+  /** Its kind (`'time-domain'`, `'bem'`). */
   kind: string;
+  /** The study seed (integer ≥ 0). */
   seed: number;
+  /** The digest of the study's content (hex). */
   digest: string;
-  /** The axes with their values and units, in the study's order. */
+  /**
+   * The axes with their values and units, in the study's order: axis name (`hs`), column name (`hs [m]`), unit ('m',
+   * '' for none) and the values in grid order.
+   */
   axes: { name: string; column: string; unit: string; values: (number | string)[] }[];
 }
 
 /** A results table: columns and their data (numbers as Float64Array, names as string arrays), `rows` long. */
 export interface StudyTable {
+  /** The columns in table order: axes (`cell`, the study's axes, `seed`), values, then an optional `go`. */
   columns: StudyColumn[];
+  /** One array per column: a Float64Array for a 'number' column (values in the column's unit), strings for 'name'. */
   data: (Float64Array | string[])[];
+  /** Number of rows (cells). */
   rows: number;
   /** The study's description, when the file carries it (Parquet written by us). */
   metadata?: StudyTableMetadata;
