@@ -78,6 +78,17 @@ describe('writeStudyCsv / writeStudyParquet → readStudyTable', () => {
     expectSameTable(await readStudyTable(text(csv), 'awkward.csv'), table);
   });
 
+  it('a CSV saved with CRLF line ends and a byte-order mark (a spreadsheet) reads the same; Parquet is found by its magic, not its name', async () => {
+    const table = fixtureTable();
+    const { metadata: _, ...plain } = table;
+    const crlf = `\ufeff${writeStudyCsv(table).replace(/\n/g, '\r\n')}`;
+    expectSameTable(await readStudyTable(text(crlf), 'excel.csv'), plain);
+    const e = await thrown(text(crlf.replace('"barge",2.5,10', '"barge",2.5')), 'excel.csv');
+    expect(e.line).toBe(9);
+    const named = await readStudyTable(writeStudyParquet(table), 'results.csv');
+    expect(named.metadata).toEqual(table.metadata);
+  });
+
   it('the Parquet round trip is exact, with roles and study metadata from the key-value metadata', async () => {
     for (const table of [awkwardTable(), fixtureTable()]) {
       const back = await readStudyTable(writeStudyParquet(table), 'table.parquet');
