@@ -2,7 +2,8 @@
 // under the site's CSP, opens a merged study table written here with writeStudyParquet (with a go column and two
 // cells missing) and with writeStudyCsv (no go column: a value and a limit), and draws the go / no-go table whose
 // cells this test recomputes by brute force over the rows it wrote; a truncated Parquet file is refused with a
-// message naming it and the previous table stays. Screenshots at 1400×900 and 1280×800.
+// message naming it and the previous table stays, as after a hostile name and content, a text named .parquet and
+// a file of another type. Screenshots at 1400×900 and 1280×800.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
@@ -172,6 +173,20 @@ describe('operations.html: Open study results…', () => {
     expect(state.fileName).toBe('study.csv');
     expect(await drawn(page)).toEqual(before);
     writeFileSync(resolve(shotsDir, 'operations-study-file-error.png'), await page.screenshot());
+  });
+
+  it('a hostile file name and content are shown as text and refused; a .parquet that is text is refused', async () => {
+    const before = await drawn(page);
+    const evil = '<img src=x onerror="window.__xss=1">.csv';
+    const state = await upload(page, evil, new TextEncoder().encode('<script>window.__xss = 2</script>\n<img src=x onerror="window.__xss=3">\n'));
+    expect(state.error.startsWith(`${evil}, line 2: a quote inside an unquoted field`)).toBe(true);
+    const message = page.locator('[data-testid="study-file-message"]');
+    expect(await message.evaluate((el) => el.children.length)).toBe(0);
+    expect(await page.locator('img[src="x"]').count()).toBe(0);
+    expect(await page.evaluate(() => (window as unknown as { __xss?: number }).__xss)).toBeUndefined();
+    expect((await upload(page, 'text.parquet', new TextEncoder().encode('hs [m],go\n1,1\n'))).error).toMatch(/^text\.parquet: not a Parquet file/);
+    expect((await upload(page, 'payload.exe', new Uint8Array([0x4d, 0x5a]))).error).toMatch(/^payload\.exe: not an accepted file type/);
+    expect(await drawn(page)).toEqual(before);
     expect(problems).toEqual([]);
   });
 });

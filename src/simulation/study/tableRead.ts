@@ -23,12 +23,14 @@ function bad(fileName: string, reason: string, where: { line?: number; column?: 
 
 /**
  * Reads a results table from the bytes of a `.parquet` or `.csv` file. Parquet is recognised by its `PAR1` magic
- * (whatever the name), anything else is read as UTF-8 CSV. Numbers come back bit for bit as written (NaN, ±∞ and −0
+ * (whatever the name), anything else is read as UTF-8 CSV (but a file named `.parquet` without the magic is refused). Numbers come back bit for bit as written (NaN, ±∞ and −0
  * included); `go` cells must be 0, 1 or NaN. Throws a `study.bad-table` error naming `fileName`, the line or the
  * column, and what is wrong (a truncated file, a ragged row, a word in a number column, …).
  */
 export async function readStudyTable(bytes: Uint8Array, fileName: string): Promise<StudyTable> {
-  const table = isParquet(bytes) ? await readParquet(bytes, fileName) : readCsv(bytes, fileName);
+  const parquet = isParquet(bytes);
+  if (!parquet && /\.parquet$/i.test(fileName)) throw bad(fileName, 'not a Parquet file: it does not start with the PAR1 magic (a damaged file, or another format named .parquet).');
+  const table = parquet ? await readParquet(bytes, fileName) : readCsv(bytes, fileName);
   checkGo(table, fileName);
   return table;
 }

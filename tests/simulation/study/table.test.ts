@@ -187,6 +187,7 @@ describe('bad files are study.bad-table errors with the file and the line or col
     expect((await thrown(text(csv.replace('tp [s]', '')), 'noname.csv')).message).toContain('a column has no name');
     expect((await thrown(text(''), 'empty.csv')).message).toContain('the file is empty');
     expect((await thrown(new Uint8Array([0x00, 0xff, 0xfe, 0x01]), 'binary.csv')).message).toContain('neither a Parquet file');
+    expect((await thrown(text(csv), 'text.parquet')).message).toBe('text.parquet: not a Parquet file: it does not start with the PAR1 magic (a damaged file, or another format named .parquet).');
     expect((await thrown(text(csv.replace(/,1\n/, ',2\n')), 'go.csv')).field).toBe('go');
   });
 
