@@ -213,7 +213,8 @@ export class StudyFilePanel {
     table.dataset.testid = 'study-go-table';
     const held = this.axes.filter((a) => a !== t.rowAxis && a !== t.columnAxis).map((a) => `${a.label} ${a.column in s.fixed ? `= ${String(s.fixed[a.column])}${a.unit ? ` ${a.unit}` : ''}` : 'worst case'}`);
     const criterion = s.criterion?.kind === 'limit' ? `${s.criterion.column} ≤ ${s.criterion.limit}${columnUnit(s.criterion.column) ? ` ${columnUnit(s.criterion.column)}` : ''} (largest value${columnUnit(s.criterion.column) ? ` in ${columnUnit(s.criterion.column)}` : ''} shown)` : 'go column';
-    table.createCaption().textContent = `${criterion}${held.length ? `; ${held.join(', ')}` : ''}`;
+    const caption = element('div', `${criterion}${held.length ? `; ${held.join(', ')}` : ''}`, 'ops-note');
+    caption.dataset.testid = 'study-go-caption';
     const head = table.createTHead().insertRow();
     head.appendChild(element('th', t.columnAxis ? `${t.rowAxis.label} \\ ${t.columnAxis.label}${t.columnAxis.unit ? ` [${t.columnAxis.unit}]` : ''}` : t.rowAxis.label));
     for (const v of t.columnAxis ? t.columnValues : ['']) head.appendChild(element('th', String(v)));
@@ -233,6 +234,6 @@ export class StudyFilePanel {
         td.title = `${c.present} of ${c.covered} cells in the file, ${c.noGo} no go`;
       });
     }
-    this.grid.replaceChildren(table);
+    this.grid.replaceChildren(caption, table);
   }
 }
