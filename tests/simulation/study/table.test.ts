@@ -78,6 +78,17 @@ describe('writeStudyCsv / writeStudyParquet → readStudyTable', () => {
     expectSameTable(await readStudyTable(text(csv), 'awkward.csv'), table);
   });
 
+  it('a CSV saved with CRLF line ends and a byte-order mark (a spreadsheet) reads the same; Parquet is found by its magic, not its name', async () => {
+    const table = fixtureTable();
+    const { metadata: _, ...plain } = table;
+    const crlf = `\ufeff${writeStudyCsv(table).replace(/\n/g, '\r\n')}`;
+    expectSameTable(await readStudyTable(text(crlf), 'excel.csv'), plain);
+    const e = await thrown(text(crlf.replace('"barge",2.5,10', '"barge",2.5')), 'excel.csv');
+    expect(e.line).toBe(9);
+    const named = await readStudyTable(writeStudyParquet(table), 'results.csv');
+    expect(named.metadata).toEqual(table.metadata);
+  });
+
   it('the Parquet round trip is exact, with roles and study metadata from the key-value metadata', async () => {
     for (const table of [awkwardTable(), fixtureTable()]) {
       const back = await readStudyTable(writeStudyParquet(table), 'table.parquet');
@@ -176,6 +187,7 @@ describe('bad files are study.bad-table errors with the file and the line or col
     expect((await thrown(text(csv.replace('tp [s]', '')), 'noname.csv')).message).toContain('a column has no name');
     expect((await thrown(text(''), 'empty.csv')).message).toContain('the file is empty');
     expect((await thrown(new Uint8Array([0x00, 0xff, 0xfe, 0x01]), 'binary.csv')).message).toContain('neither a Parquet file');
+    expect((await thrown(text(csv), 'text.parquet')).message).toBe('text.parquet: not a Parquet file: it does not start with the PAR1 magic (a damaged file, or another format named .parquet).');
     expect((await thrown(text(csv.replace(/,1\n/, ',2\n')), 'go.csv')).field).toBe('go');
   });
 

@@ -18,6 +18,8 @@ interface Seen {
 }
 const read = JSON.parse(readFileSync(resolve(dir, 'read-table.json'), 'utf8')) as {
   versions: Record<string, string>;
+  worst_case: Record<string, number[][]>;
+  other_spellings: Record<string, Record<string, string>>;
   files: Record<string, Record<string, Record<string, Seen>> & { metadata?: Record<string, unknown>; pyarrow_schema?: string[] }>;
 };
 
@@ -65,11 +67,34 @@ describe('the study table in pandas, polars and DuckDB (tools/study/read_table.p
     expect(fromHex(heave[0]!)).toBe(0.3);
   });
 
+  it('JavaScript\'s Infinity is text to polars and a date to DuckDB, nan text to polars (why the CSV writes NaN, inf, -inf)', () => {
+    expect(read.other_spellings).toEqual({ polars: { a: 'Int64', infinity: 'String', nan: 'String' }, duckdb: { a: 'BIGINT', infinity: 'DATE', nan: 'DOUBLE' } });
+  });
+
+  it('docs/studies/table.md names the versions the check ran with', () => {
+    const doc = readFileSync(resolve(import.meta.dirname, '../../../docs/studies/table.md'), 'utf8');
+    const v = read.versions;
+    expect(doc).toContain(`pandas ${v.pandas}, pyarrow ${v.pyarrow}, polars ${v.polars} and DuckDB ${v.duckdb}`);
+    expect(readFileSync(resolve(dir, 'README.md'), 'utf8')).toContain(`pandas ${v.pandas}, pyarrow ${v.pyarrow}, polars ${v.polars} and DuckDB ${v.duckdb}`);
+  });
+
   it('pyarrow sees DOUBLE and STRING columns, not null, and our two key-value metadata entries', () => {
     const entry = read.files['ours.parquet']!;
     expect(entry.pyarrow_schema).toEqual(table.columns.map((c) => `${c.name}: ${c.type === 'number' ? 'double' : 'string'} not null`));
     expect(entry.metadata!['vessel-hydro.study']).toEqual(table.metadata);
     expect(entry.metadata!['vessel-hydro.columns']).toEqual(table.columns);
+  });
+
+  it('the docs\' worst-case snippets (pandas groupby, polars group_by, DuckDB GROUP BY) give min(go) over hull and heading', () => {
+    const column = (name: string) => table.data[table.columns.findIndex((c) => c.name === name)] as Float64Array;
+    const want: number[][] = [];
+    for (const hs of [1.5, 2.5]) for (const tp of [8, 10]) {
+      let go = 1;
+      for (let r = 0; r < table.rows; r++) if (column('hs [m]')[r] === hs && column('tp [s]')[r] === tp) go = Math.min(go, column('go')[r]!);
+      want.push([hs, tp, go]);
+    }
+    expect(want.map((w) => w[2])).toEqual([1, 1, 0, 0]);
+    for (const reader of ['pandas', 'polars', 'duckdb']) expect(read.worst_case[reader], reader).toEqual(want);
   });
 
   for (const file of ['pandas.parquet', 'pandas.csv']) {
