@@ -204,7 +204,9 @@ export function studyCells(study: Pick<Study, 'axes' | 'seed'>): StudyCell[] {
 
 /** A shard: `index` of `count` (0-based: shards 0 … count − 1). */
 export interface Shard {
+  /** This shard's number, 0 … count − 1. */
   index: number;
+  /** Number of shards the study is split into (≥ 1). */
   count: number;
 }
 
