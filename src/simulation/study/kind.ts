@@ -93,8 +93,12 @@ export interface StudyKind<Case = unknown> {
    * `study.invalid` error naming it, e.g. `case.sea.gamma`), so that a bad study fails before any run.
    */
   check(study: Study): void;
-  /** The result columns of every cell (role 'value' and 'go'), in table order. */
-  columns(study: Study): StudyColumn[];
+  /**
+   * The result columns of every cell (role 'value' and 'go'), in table order. `c` is the loaded case, for a kind whose
+   * columns are named after what its files hold (the time-domain kind's channels carry the database's body names):
+   * such a kind may need it, and says so with a `study.invalid` error when it is not given.
+   */
+  columns(study: Study, c?: Case): StudyColumn[];
   /** Builds the case once per worker (reads its files, fits what every cell shares). */
   load(study: Study, context: StudyLoadContext): Promise<Case>;
   /** Runs one cell of the case; deterministic in (study, cell). */
