@@ -43,7 +43,7 @@ export interface TimeDomainCase {
   readonly database: HydroDatabase;
   /** Rigid-body mass matrix of every body (6N×6N) [kg, kg·m, kg·m²]. */
   readonly mass: Matrix;
-  /** External damping Bᴱ: the database's plus the viscous roll damping (6N×6N) [N·s/m, N·m·s/rad]. */
+  /** External damping Bᴱ: the database's plus the case's fractions of critical (6N×6N) [N·s/m, N·m·s/rad]. */
   readonly externalDamping: Matrix;
   /** External stiffness Cᴱ of the database (a WAMIT `.frc`/`.mmx`), or null. */
   readonly externalStiffness: Matrix | null;
@@ -125,7 +125,7 @@ export const timeDomainStudy: StudyKind<TimeDomainCase> = Object.freeze({
 
 /**
  * Reads the database of `study` through `context` and builds what every cell shares: masses, external damping (the
- * database's plus `rollDamping` of critical in roll, with the moorings' stiffness at rest), the state-space radiation
+ * database's plus the case's fractions of critical damping, with the moorings' stiffness at rest), the state-space radiation
  * memory (fitted once), the channels.
  * @throws VesselHydroError `study.invalid` for a bad study, a database without the masses or drift it needs, a line on
  *   an unknown body or out of reach at rest, or a channel or criterion column that does not exist; the database
@@ -161,7 +161,7 @@ export async function loadTimeDomainCase(study: Study, context: StudyLoadContext
     spec,
     database,
     mass,
-    externalDamping: dampingOf(database, mass, spec.rollDamping, sumMatrices(stiffness, mooringStiffness)),
+    externalDamping: dampingOf(database, mass, spec.damping, sumMatrices(stiffness, mooringStiffness)),
     externalStiffness: stiffness,
     radiation: spec.memory === 'state-space' ? fitRadiationStateSpace(database, { onWarning: context.onWarning }) : null,
     drift,
@@ -219,9 +219,9 @@ function sumMatrices(a: Matrix | null, b: Matrix | undefined): Matrix | undefine
   return a.map((row, i) => row.map((v, j) => v + b[i]![j]!));
 }
 
-/** The database's external damping plus `fraction` of critical in every body's roll. */
-function dampingOf(db: HydroDatabase, mass: Matrix, fraction: number, stiffness: Matrix | undefined): Matrix {
-  const percent = Array.from({ length: db.dofCount }, (_, dof) => (dof % 6 === 3 ? 100 * fraction : 0));
+/** The database's external damping plus `fractions` of critical in each DOF of every body (criticalDampingMatrix). */
+function dampingOf(db: HydroDatabase, mass: Matrix, fractions: TimeDomainSpec['damping'], stiffness: Matrix | undefined): Matrix {
+  const percent = Array.from({ length: db.dofCount }, (_, dof) => 100 * fractions[dof % 6]!);
   return sumMatrices(db.forceMatrices?.externalDamping ?? null, criticalDampingMatrix(db, mass, percent, stiffness))!;
 }
 

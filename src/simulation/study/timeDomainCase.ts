@@ -70,8 +70,8 @@ export interface TimeDomainSpec {
   waterDepth: number;
   /** Acceleration of gravity [m/s²]. */
   g: number;
-  /** Viscous roll damping of every body, fraction of critical [-]. */
-  rollDamping: number;
+  /** Linear viscous damping of every body per DOF (surge … yaw), fraction of critical [-]. */
+  damping: [number, number, number, number, number, number];
   /** Radiation memory. */
   memory: 'state-space' | 'convolution';
   /** Integration step [s]. */
@@ -182,7 +182,7 @@ function show(v: unknown): string {
   return typeof v;
 }
 
-const CASE_FIELDS = ['database', 'mass', 'waterDepth', 'g', 'rollDamping', 'memory', 'timeStep', 'ramp', 'transient', 'duration', 'sea', 'mooring', 'drift'];
+const CASE_FIELDS = ['database', 'mass', 'waterDepth', 'g', 'damping', 'memory', 'timeStep', 'ramp', 'transient', 'duration', 'sea', 'mooring', 'drift'];
 const SEA_FIELDS = ['spectrum', 'components', ...SEA_PARAMETERS];
 const MASS_FIELDS = ['mass', 'cog', 'radiiOfGyration'];
 const LINE_FIELDS = ['name', 'body', 'fairlead', 'anchor', 'length', 'weight', 'stiffness', 'breakingLoad'];
@@ -215,7 +215,7 @@ export function readTimeDomainSpec(study: Study): TimeDomainSpec {
     mass: readMass(study, c),
     waterDepth,
     g: c.number('g', 9.81, 'an acceleration > 0 in m/s²', 0, 100, true),
-    rollDamping: c.number('rollDamping', 0.05, 'a fraction of critical damping between 0 and 1 (0.05 = 5 %)', 0, 1),
+    damping: readDamping(study, c),
     memory: c.choice('memory', 'state-space', ['state-space', 'convolution'] as const),
     timeStep,
     ramp,
@@ -227,6 +227,17 @@ export function readTimeDomainSpec(study: Study): TimeDomainSpec {
     ...readStatistics(study),
     criteria: readCriteria(study),
   };
+}
+
+/** The DOF names of the damping block, in DOF order. */
+const DOFS = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'] as const;
+
+/** Fraction of critical damping in roll when the study gives none (viscous roll damping of a ship-shaped hull). */
+export const DEFAULT_ROLL_DAMPING = 0.05;
+
+function readDamping(study: Study, c: Fields): TimeDomainSpec['damping'] {
+  const f: Fields = new Fields(study, 'case.damping', c.block('damping') ?? {}, DOFS);
+  return DOFS.map((dof) => f.number(dof, dof === 'roll' ? DEFAULT_ROLL_DAMPING : 0, 'a fraction of critical damping from 0 to 1 (0.05 = 5 %)', 0, 1)) as TimeDomainSpec['damping'];
 }
 
 function readMass(study: Study, c: Fields): TimeDomainBodyMass[] | null {

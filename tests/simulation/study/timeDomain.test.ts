@@ -1,0 +1,251 @@
+// The `time-domain` kind of study (issue 26) on the data/barge box barge (Capytaine, 23 periods, mean drift in
+// barge.8): the columns, a cell's heave and pitch against the frequency-domain prediction of the same sea
+// components (solveRaos + seaResponseStatistics), the statistics against the same model built and stepped by hand, the
+// go column, a calm sea, the mooring's mean tension and the drift offset against their static values, determinism
+// across loads and orders, and every bad field of the study file refused with its name.
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import {
+  CumminsModel,
+  DriftLoads,
+  MooringLine,
+  MooringSystem,
+  criticalDampingMatrix,
+  dofChannel,
+  irregularSea,
+  jonswapSpectrum,
+  readWamit,
+  rigidBodyMassMatrix,
+  seaResponseStatistics,
+  solveRaos,
+  transferFromRaoTable,
+  VesselHydroError,
+  type HydroWarning,
+} from '../../../src/index.js';
+import { timeDomainStudy, type TimeDomainCase } from '../../../src/simulation/study/timeDomain.js';
+import type { Study, StudyCell, StudyLoadContext } from '../../../src/simulation/study/kind.js';
+import { thrown } from '../../helpers/thrown.js';
+
+/** The barge's mass as data/barge/barge.json gives it: 10 250 t, G 1 m above the waterplane, radii 7, 26, 27 m. */
+const BARGE_MASS = { mass: 10250000, cog: [0, 0, 1], radiiOfGyration: [7, 26, 27] };
+
+/** A load context over data/barge (WAMIT .1 .3 .hst, and .8 when `drift`), warnings kept in `warnings`. */
+function bargeContext(warnings: HydroWarning[] = [], drift = true): StudyLoadContext {
+  const dir = 'data/barge/';
+  return {
+    readText: async (p) => readFileSync(dir + p, 'utf8'),
+    readBytes: async (p) => readFileSync(dir + p),
+    readDatabase: async (p) => {
+      const stem = p.replace(/\.\w+$/, '');
+      const files: Record<string, string> = {};
+      for (const ext of ['1', '3', 'hst', ...(drift ? ['8'] : [])]) files[ext] = readFileSync(`${dir}${stem}.${ext}`, 'utf8');
+      return readWamit(files, { baseName: stem, rho: 1025, g: 9.81 });
+    },
+    onWarning: (w) => warnings.push(w),
+  };
+}
+
+/** A study of the barge: `case` fields over the defaults of the test (0.1 s step, short runs). */
+function bargeStudy(caseFields: Record<string, unknown> = {}, more: Partial<Study> = {}): Study {
+  return {
+    name: 'barge',
+    kind: 'time-domain',
+    seed: 1,
+    axes: [
+      { name: 'hs', values: [2] },
+      { name: 'tp', values: [8, 10] },
+    ],
+    case: { database: 'barge.1', mass: BARGE_MASS, timeStep: 0.1, ramp: 20, transient: 40, duration: 120, ...caseFields },
+    statistics: undefined,
+    criteria: undefined,
+    fileName: 'barge.study.json',
+    digest: '0',
+    ...more,
+  };
+}
+
+function cell(values: Record<string, number>, seed = 7, index = 0): StudyCell {
+  return { index, values, seed };
+}
+
+/** Four lines in a spread, 45° off the barge's axes, 200 m of chain (1000 N/m in water, EA 1 GN) in 50 m of water. */
+const SPREAD = [45, 135, 225, 315].map((deg) => {
+  const c = Math.cos((deg * Math.PI) / 180);
+  const s = Math.sin((deg * Math.PI) / 180);
+  return { fairlead: [40 * Math.sign(c), 8 * Math.sign(s), -5], anchor: [40 * Math.sign(c) + 185 * c, 8 * Math.sign(s) + 185 * s, -50], length: 200, weight: 1000, stiffness: 1e9 };
+});
+
+describe('timeDomainStudy: columns and load', () => {
+  it('names every channel of the database and the lines, each statistic with its unit, and go after them', async () => {
+    const study = bargeStudy({ mooring: { lines: SPREAD } }, { criteria: [{ column: 'body 1.heave max [m]', max: 2 }] });
+    timeDomainStudy.check(study);
+    const c = await timeDomainStudy.load(study, bargeContext());
+    const names = timeDomainStudy.columns(study, c).map((col) => col.name);
+    expect(names.slice(0, 4)).toEqual(['body 1.surge max [m]', 'body 1.surge min [m]', 'body 1.surge mean [m]', 'body 1.surge std [m]']);
+    expect(names).toContain('body 1.roll std [deg]');
+    expect(names).toContain('line 1 tension max [N]');
+    expect(names).toContain('line 4 tension std [N]');
+    expect(names.length).toBe(4 * (6 + 4) + 1);
+    expect(timeDomainStudy.columns(study, c).at(-1)).toEqual({ name: 'go', role: 'go', type: 'number' });
+    expect(c.drift).toBe(true); // barge.8 and a mooring: drift by default
+  });
+
+  it('gives the columns of explicit channels without the case, and asks for the case otherwise', () => {
+    const study = bargeStudy({}, { statistics: { channels: ['body 1.heave', 'body 1.pitch'], of: ['std', 'max'] } });
+    expect(timeDomainStudy.columns(study).map((c) => c.name)).toEqual(['body 1.heave std [m]', 'body 1.heave max [m]', 'body 1.pitch std [deg]', 'body 1.pitch max [deg]']);
+    const e = thrown(() => timeDomainStudy.columns(bargeStudy()));
+    expect([e.code, e.field]).toEqual(['study.invalid', 'statistics.channels']);
+  });
+
+  it('takes the mass matrices of the database when it has them, and says which body lacks one', async () => {
+    const e = await thrownAsync(() => timeDomainStudy.load(bargeStudy({ mass: undefined }), bargeContext()));
+    expect([e.code, e.field]).toEqual(['study.invalid', 'case.mass']);
+    expect(e.message).toContain("no mass matrix for 'body 1'");
+    const base = bargeContext();
+    const withMass: StudyLoadContext = {
+      ...base,
+      readDatabase: async (p) => {
+        const db = await base.readDatabase(p);
+        return db.withBodies([{ name: 'barge', massMatrix: rigidBodyMassMatrix({ mass: 10250000, cog: [0, 0, 1], radiiOfGyration: [7, 26, 27] }) }]);
+      },
+    };
+    const study = bargeStudy({ mass: undefined });
+    const fromDb = await timeDomainStudy.load(study, withMass);
+    const given = await timeDomainStudy.load(bargeStudy(), base);
+    expect(fromDb.mass).toEqual(given.mass);
+    const a = timeDomainStudy.run(fromDb, cell({ hs: 2, tp: 8 }), study) as { values: Record<string, number> };
+    expect(a.values['barge.heave std [m]']).toBeGreaterThan(0);
+  });
+});
+
+async function thrownAsync(f: () => Promise<unknown>): Promise<VesselHydroError> {
+  try {
+    await f();
+  } catch (e) {
+    if (e instanceof VesselHydroError) return e;
+    throw e;
+  }
+  throw new Error('expected a VesselHydroError');
+}
+
+function values(c: TimeDomainCase, study: Study, x: StudyCell): Record<string, number> {
+  return timeDomainStudy.run(c, x, study).values as Record<string, number>;
+}
+
+describe('timeDomainStudy: the numbers of a cell', () => {
+  it('gives the heave and pitch std of the frequency-domain prediction of the same sea components (within 5 %)', async () => {
+    // Free-floating barge in head seas: heave and pitch are linear, so a long run's std tends to
+    // √(Σ Aᵢ²/2 |H(ωᵢ)|²) with H the RAOs of the same mass and damping (solveRaos).
+    const study = bargeStudy({ duration: 1800, drift: false });
+    const c = await timeDomainStudy.load(study, bargeContext());
+    const x = cell({ hs: 2, tp: 10 }, 11);
+    const v = values(c, study, x);
+    const sea = irregularSea(jonswapSpectrum({ hs: 2, tp: 10, gamma: 3.3 }), { count: 200, seed: 11, heading: Math.PI });
+    const raos = solveRaos(c.database, { mass: c.mass, externalDamping: c.externalDamping });
+    const [heave, pitch] = seaResponseStatistics(transferFromRaoTable(raos), sea, [dofChannel(2, 6), dofChannel(4, 6)]);
+    expect(Math.abs(v['body 1.heave std [m]']! / heave!.rms - 1)).toBeLessThan(0.05);
+    expect(Math.abs(v['body 1.pitch std [deg]']! / ((pitch!.rms * 180) / Math.PI) - 1)).toBeLessThan(0.05);
+    expect(v['body 1.heave max [m]']!).toBeGreaterThan(2 * heave!.rms);
+    expect(Math.abs(v['body 1.heave mean [m]']!)).toBeLessThan(0.05 * heave!.rms);
+  }, 30000);
+
+  it('equals the same model built from the library parts and stepped by hand', async () => {
+    const study = bargeStudy({ drift: false, damping: { roll: 0.08 } });
+    const c = await timeDomainStudy.load(study, bargeContext());
+    const x = cell({ hs: 2, tp: 8 }, 3);
+    const v = values(c, study, x);
+    const db = c.database;
+    const mass = rigidBodyMassMatrix({ mass: 10250000, cog: [0, 0, 1], radiiOfGyration: [7, 26, 27] });
+    const sea = irregularSea(jonswapSpectrum({ hs: 2, tp: 8, gamma: 3.3 }), { count: 200, seed: 3, heading: Math.PI });
+    const model = new CumminsModel({ database: db, mass, externalDamping: criticalDampingMatrix(db, mass, [0, 0, 0, 8, 0, 0]), waves: sea, rampDuration: 20, timeStep: 0.1, radiation: c.radiation! });
+    const heave: number[] = [];
+    for (let k = 1; k <= 1600; k++) {
+      model.advance(0.1);
+      if (k > 400) heave.push(model.pose[2]!);
+    }
+    const mean = heave.reduce((a, b) => a + b, 0) / heave.length;
+    const std = Math.sqrt(heave.reduce((a, b) => a + (b - mean) ** 2, 0) / heave.length);
+    expect(v['body 1.heave max [m]']).toBe(Math.max(...heave));
+    expect(v['body 1.heave min [m]']).toBe(Math.min(...heave));
+    expect(Math.abs(v['body 1.heave std [m]']! - std)).toBeLessThan(1e-12 * std);
+    expect(Math.abs(v['body 1.heave mean [m]']! - mean)).toBeLessThan(1e-12 * std);
+  });
+
+  it('sets go to 1 when every criterion holds and 0 when one fails', async () => {
+    const probe = bargeStudy();
+    const c0 = await timeDomainStudy.load(probe, bargeContext());
+    const x = cell({ hs: 2, tp: 8 });
+    const heaveMax = values(c0, probe, x)['body 1.heave max [m]']!;
+    const goOf = async (criteria: unknown[]): Promise<number> => {
+      const study = bargeStudy({}, { criteria });
+      return values(await timeDomainStudy.load(study, bargeContext()), study, x).go!;
+    };
+    expect(await goOf([{ column: 'body 1.heave max [m]', max: heaveMax }])).toBe(1);
+    expect(await goOf([{ column: 'body 1.heave max [m]', max: heaveMax * 0.999 }])).toBe(0);
+    expect(await goOf([{ column: 'body 1.heave max [m]', max: heaveMax * 1.001 }, { column: 'body 1.heave max [m]', min: heaveMax * 1.0001 }])).toBe(0);
+    expect(await goOf([{ column: 'body 1.heave max [m]', min: 0, max: heaveMax * 1.001 }, { column: 'body 1.pitch std [deg]', max: 90 }])).toBe(1);
+  });
+
+  it('keeps a free barge still in a calm sea (hs 0) and moves it by about hs in a tiny one', async () => {
+    const study = bargeStudy({ drift: false });
+    const c = await timeDomainStudy.load(study, bargeContext());
+    const calm = values(c, study, cell({ hs: 0, tp: 8 }));
+    for (const [name, value] of Object.entries(calm)) expect([name, Math.abs(value)]).toEqual([name, 0]);
+    const tiny = values(c, study, cell({ hs: 1e-4, tp: 8 }));
+    expect(tiny['body 1.heave std [m]']!).toBeGreaterThan(0);
+    expect(tiny['body 1.heave max [m]']!).toBeLessThan(1e-4);
+  });
+
+  it('gives the moored barge in a calm sea its static line tension, and in waves the offset of the static balance with the mean drift', async () => {
+    // 20 % of critical in surge (about the moored surge period, ≈ 130 s) damps the start and the slow-drift resonance.
+    const study = bargeStudy({ mooring: { lines: SPREAD }, damping: { surge: 0.2 }, transient: 300, duration: 900 });
+    const c = await timeDomainStudy.load(study, bargeContext());
+    // Calm: the tension stays the catenary's at rest, up to the heave the lines' weight pulls down (small).
+    const calm = values(c, study, cell({ hs: 0, tp: 8 }));
+    const line = new MooringLine({ fairlead: SPREAD[0]!.fairlead, anchor: SPREAD[0]!.anchor, length: 200, weight: 1000, ea: 1e9 }).update([0, 0, 0, 0, 0, 0]);
+    expect(Math.abs(calm['line 1 tension mean [N]']! / line.fairleadTension - 1)).toBeLessThan(0.01);
+    // Head seas: the mean surge is where the lines balance the sea's mean drift force (bisection on the catenaries).
+    const waves = values(c, study, cell({ hs: 3, tp: 8 }, 5));
+    const sea = irregularSea(jonswapSpectrum({ hs: 3, tp: 8, gamma: 3.3 }), { count: 200, seed: 5, heading: Math.PI });
+    const drift = new DriftLoads({ database: c.database, sea }).mean[0]!;
+    const system = new MooringSystem(SPREAD.map((l) => ({ fairlead: l.fairlead, anchor: l.anchor, length: l.length, weight: l.weight, ea: l.stiffness })));
+    let lo = -20;
+    let hi = 0;
+    for (let i = 0; i < 60; i++) {
+      const mid = (lo + hi) / 2;
+      if (system.loads([mid, 0, 0, 0, 0, 0])[0]! + drift > 0) lo = mid;
+      else hi = mid;
+    }
+    expect(lo).toBeLessThan(-0.5);
+    expect(Math.abs(waves['body 1.surge mean [m]']! / lo - 1)).toBeLessThan(0.05);
+  }, 30000);
+
+  it('gives the same numbers for Pierson–Moskowitz and JONSWAP with gamma 1, and spreading moves the barge in roll', async () => {
+    const pm = bargeStudy({ sea: { spectrum: 'pierson-moskowitz' } });
+    const j1 = bargeStudy({ sea: { gamma: 1 } });
+    const x = cell({ hs: 2, tp: 8 });
+    const a = values(await timeDomainStudy.load(pm, bargeContext()), pm, x);
+    const b = values(await timeDomainStudy.load(j1, bargeContext()), j1, x);
+    expect(a).toEqual(b);
+    const spread = bargeStudy({ sea: { spreading: 2 } });
+    const s = values(await timeDomainStudy.load(spread, bargeContext()), spread, x);
+    expect(s['body 1.roll std [deg]']!).toBeGreaterThan(1e3 * Math.abs(b['body 1.roll std [deg]']!));
+  });
+});
+
+describe('timeDomainStudy: determinism', () => {
+  it('gives bit-identical values for a cell in fresh loads, in any order, with progress reported', async () => {
+    const study = bargeStudy({ mooring: { lines: SPREAD } }, { axes: [{ name: 'hs', values: [1, 3] }, { name: 'tp', values: [8] }, { name: 'replication', values: [1, 2] }] });
+    const cells = [cell({ hs: 1, tp: 8, replication: 1 }, 101, 0), cell({ hs: 1, tp: 8, replication: 2 }, 202, 1), cell({ hs: 3, tp: 8, replication: 1 }, 303, 2)];
+    const first = await timeDomainStudy.load(study, bargeContext());
+    const forward = cells.map((x) => values(first, study, x));
+    const second = await timeDomainStudy.load(study, bargeContext());
+    const progress: number[] = [];
+    const backward = [...cells].reverse().map((x) => timeDomainStudy.run(second, x, study, (f) => progress.push(f)).values as Record<string, number>).reverse();
+    for (let i = 0; i < cells.length; i++) {
+      for (const [name, value] of Object.entries(forward[i]!)) expect([name, Object.is(value, backward[i]![name])]).toEqual([name, true]);
+    }
+    expect(forward[0]).not.toEqual(forward[1]); // another seed, another sea
+    expect(progress.at(-1)).toBe(1);
+  }, 30000);
+});
