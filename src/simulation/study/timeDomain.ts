@@ -21,6 +21,7 @@ import { CouplingLoads } from '../../mooring/couplings.js';
 import { MooringError } from '../../mooring/errors.js';
 import { MooringSystem } from '../../mooring/system.js';
 import { CumminsModel } from '../../motion/cummins/model.js';
+import type { CumminsModelOptions } from '../../motion/cummins/options.js';
 import type { LoadFunction } from '../../motion/model.js';
 import { fitRadiationStateSpace } from '../../motion/radiation/fit.js';
 import type { RadiationStateSpace } from '../../motion/radiation/stateSpace.js';
@@ -172,6 +173,8 @@ export async function loadTimeDomainCase(study: Study, context: StudyLoadContext
     onWarning: context.onWarning,
   };
   timeDomainStudy.columns(study, c);
+  // A model in calm water checks what the cells' models will be built from (masses, database, memory) before any run.
+  new CumminsModel(modelOptions(c, []));
   return c;
 }
 
@@ -267,6 +270,23 @@ export function timeDomainSea(c: TimeDomainCase, cell: StudyCell): IrregularSea 
   });
 }
 
+/** The options of the model of a cell of `c` with `loads` in `sea` (calm water without). */
+function modelOptions(c: TimeDomainCase, loads: readonly LoadFunction[], sea?: IrregularSea): CumminsModelOptions {
+  return {
+    database: c.database,
+    mass: c.mass,
+    externalDamping: c.externalDamping,
+    ...(c.externalStiffness ? { externalStiffness: c.externalStiffness } : {}),
+    memory: c.spec.memory,
+    ...(sea ? { waves: sea } : {}),
+    loads,
+    rampDuration: c.spec.ramp,
+    timeStep: c.spec.timeStep,
+    onWarning: c.onWarning,
+    ...(c.radiation ? { radiation: c.radiation } : {}),
+  };
+}
+
 /**
  * The scenario of one cell: a fresh model, fresh mooring lines and drift loads on the cell's sea, channels sampled at
  * every step (motions from rest, rotations in deg, line tensions at the step's poses).
@@ -278,19 +298,7 @@ export function timeDomainScenario(c: TimeDomainCase, cell: StudyCell): Scenario
   const loads: LoadFunction[] = [];
   if (coupling) loads.push(coupling.addLoads);
   if (c.drift) loads.push(new DriftLoads({ database, sea, rampDuration: spec.ramp, onWarning: c.onWarning }).addLoads);
-  const model = new CumminsModel({
-    database,
-    mass: c.mass,
-    externalDamping: c.externalDamping,
-    ...(c.externalStiffness ? { externalStiffness: c.externalStiffness } : {}),
-    memory: spec.memory,
-    waves: sea,
-    loads,
-    rampDuration: spec.ramp,
-    timeStep: spec.timeStep,
-    onWarning: c.onWarning,
-    ...(c.radiation ? { radiation: c.radiation } : {}),
-  });
+  const model = new CumminsModel(modelOptions(c, loads, sea));
   const rest = restPoses(database);
   const n = database.dofCount;
   const toDeg = 180 / Math.PI;

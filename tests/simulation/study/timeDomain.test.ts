@@ -14,6 +14,7 @@ import {
   dofChannel,
   irregularSea,
   jonswapSpectrum,
+  readCapytaineDataset,
   readWamit,
   rigidBodyMassMatrix,
   seaResponseStatistics,
@@ -22,7 +23,7 @@ import {
   VesselHydroError,
   type HydroWarning,
 } from '../../../src/index.js';
-import { timeDomainStudy, type TimeDomainCase } from '../../../src/simulation/study/timeDomain.js';
+import { runTimeDomainCell, timeDomainStudy, type TimeDomainCase } from '../../../src/simulation/study/timeDomain.js';
 import type { Study, StudyCell, StudyLoadContext } from '../../../src/simulation/study/kind.js';
 import { thrown } from '../../helpers/thrown.js';
 
@@ -113,8 +114,7 @@ describe('timeDomainStudy: columns and load', () => {
     const fromDb = await timeDomainStudy.load(study, withMass);
     const given = await timeDomainStudy.load(bargeStudy(), base);
     expect(fromDb.mass).toEqual(given.mass);
-    const a = timeDomainStudy.run(fromDb, cell({ hs: 2, tp: 8 }), study) as { values: Record<string, number> };
-    expect(a.values['barge.heave std [m]']).toBeGreaterThan(0);
+    expect(values(fromDb, study, cell({ hs: 2, tp: 8 }))['barge.heave std [m]']).toBeGreaterThan(0);
   });
 });
 
@@ -129,7 +129,7 @@ async function thrownAsync(f: () => Promise<unknown>): Promise<VesselHydroError>
 }
 
 function values(c: TimeDomainCase, study: Study, x: StudyCell): Record<string, number> {
-  return timeDomainStudy.run(c, x, study).values as Record<string, number>;
+  return runTimeDomainCell(c, x, study).values as Record<string, number>;
 }
 
 describe('timeDomainStudy: the numbers of a cell', () => {
@@ -241,11 +241,125 @@ describe('timeDomainStudy: determinism', () => {
     const forward = cells.map((x) => values(first, study, x));
     const second = await timeDomainStudy.load(study, bargeContext());
     const progress: number[] = [];
-    const backward = [...cells].reverse().map((x) => timeDomainStudy.run(second, x, study, (f) => progress.push(f)).values as Record<string, number>).reverse();
+    const backward = [...cells].reverse().map((x) => runTimeDomainCell(second, x, study, (f) => progress.push(f)).values as Record<string, number>).reverse();
     for (let i = 0; i < cells.length; i++) {
       for (const [name, value] of Object.entries(forward[i]!)) expect([name, Object.is(value, backward[i]![name])]).toEqual([name, true]);
     }
     expect(forward[0]).not.toEqual(forward[1]); // another seed, another sea
     expect(progress.at(-1)).toBe(1);
   }, 30000);
+});
+
+describe('timeDomainStudy: bad study files', () => {
+  const cases: [string, Partial<Study> | Record<string, unknown>, string][] = [
+    ['no database', { database: undefined }, 'case.database'],
+    ['an unknown case field', { tiemStep: 0.1 }, 'case.tiemStep'],
+    ['a zero step', { timeStep: 0 }, 'case.timeStep'],
+    ['a step in ms', { timeStep: 50 }, 'case.timeStep'],
+    ['a negative transient', { transient: -1 }, 'case.transient'],
+    ['a ramp longer than the transient', { ramp: 50 }, 'case.ramp'],
+    ['a zero duration', { duration: 0 }, 'case.duration'],
+    ['a duration of a few steps', { duration: 0.5 }, 'case.duration'],
+    ['a text depth', { waterDepth: 'deep' }, 'case.waterDepth'],
+    ['a negative depth', { waterDepth: -50 }, 'case.waterDepth'],
+    ['a zero g', { g: 0 }, 'case.g'],
+    ['roll damping in percent', { damping: { roll: 5 } }, 'case.damping.roll'],
+    ['an unknown DOF', { damping: { rol: 0.05 } }, 'case.damping.rol'],
+    ['an unknown memory', { memory: 'fft' }, 'case.memory'],
+    ['drift as text', { drift: 'yes' }, 'case.drift'],
+    ['an empty mass list', { mass: [] }, 'case.mass'],
+    ['a mass in t as text', { mass: { ...BARGE_MASS, mass: '10250 t' } }, 'case.mass.mass'],
+    ['a mass without radii', { mass: { mass: 1e7, cog: [0, 0, 0] } }, 'case.mass.radiiOfGyration'],
+    ['a zero radius', { mass: [{ ...BARGE_MASS, radiiOfGyration: [0, 26, 27] }] }, 'case.mass[0].radiiOfGyration'],
+    ['a cog of two numbers', { mass: { ...BARGE_MASS, cog: [0, 1] } }, 'case.mass.cog'],
+    ['an unknown spectrum', { sea: { spectrum: 'bretschneider' } }, 'case.sea.spectrum'],
+    ['gamma below 1', { sea: { gamma: 0.5 } }, 'case.sea.gamma'],
+    ['gamma with Pierson–Moskowitz', { sea: { spectrum: 'pierson-moskowitz', gamma: 2 } }, 'case.sea.gamma'],
+    ['hs also an axis', { sea: { hs: 2 } }, 'case.sea.hs'],
+    ['a fractional component count', { sea: { components: 10.5 } }, 'case.sea.components'],
+    ['a negative spreading', { sea: { spreading: -1 } }, 'case.sea.spreading'],
+    ['an unknown sea field', { sea: { heigth: 2 } }, 'case.sea.heigth'],
+    ['lines not a list', { mooring: { lines: SPREAD[0] } }, 'case.mooring.lines'],
+    ['a line without length', { mooring: { lines: [{ ...SPREAD[0], length: undefined }] } }, 'case.mooring.lines[0].length'],
+    ['a line of negative weight', { mooring: { lines: [{ ...SPREAD[0], weight: -1 }] } }, 'case.mooring.lines[0].weight'],
+    ['a line anchor of text', { mooring: { lines: [{ ...SPREAD[0], anchor: 'seabed' }] } }, 'case.mooring.lines[0].anchor'],
+    ['two lines of one name', { mooring: { lines: [{ ...SPREAD[0], name: 'a' }, { ...SPREAD[1], name: 'a' }] } }, 'case.mooring.lines[1].name'],
+    ['a line on body −1', { mooring: { lines: [{ ...SPREAD[0], body: -1 }] } }, 'case.mooring.lines[0].body'],
+    ['statistics not an object', { statistics: ['max'] }, 'statistics'],
+    ['an unknown statistic', { statistics: { of: ['max', 'p99'] } }, 'statistics.of'],
+    ['a statistic twice', { statistics: { of: ['max', 'max'] } }, 'statistics.of'],
+    ['an empty channel list', { statistics: { channels: [] } }, 'statistics.channels'],
+    ['criteria not a list', { criteria: { column: 'go', max: 1 } }, 'criteria'],
+    ['a criterion without limit', { criteria: [{ column: 'body 1.heave max [m]' }] }, 'criteria[0].max'],
+    ['a criterion min above max', { criteria: [{ column: 'body 1.heave max [m]', min: 3, max: 2 }] }, 'criteria[0].min'],
+    ['a criterion of an unknown field', { criteria: [{ column: 'body 1.heave max [m]', below: 2 }] }, 'criteria[0].below'],
+    ['a negative hs axis value', { axes: [{ name: 'hs', values: [2, -1] }, { name: 'tp', values: [8] }] }, 'axes.hs'],
+    ['a zero tp axis value', { axes: [{ name: 'hs', values: [2] }, { name: 'tp', values: [0] }] }, 'axes.tp'],
+    ['no tp at all', { axes: [{ name: 'hs', values: [2] }] }, 'case.sea.tp'],
+  ];
+  const STUDY_KEYS = ['statistics', 'criteria', 'axes'];
+  for (const [title, change, field] of cases) {
+    it(`refuses ${title} naming ${field}`, () => {
+      const study = bargeStudy();
+      const caseFields = { ...study.case } as Record<string, unknown>;
+      const more: Record<string, unknown> = {};
+      for (const [k, v] of Object.entries(change)) (STUDY_KEYS.includes(k) ? more : caseFields)[k] = v;
+      const e = thrown(() => timeDomainStudy.check({ ...study, ...more, case: caseFields }));
+      expect([e.code, e.field]).toEqual(['study.invalid', field]);
+      expect(e.message).toContain(field);
+      expect(e.fileName).toBe('barge.study.json');
+    });
+  }
+
+  it('refuses at load a drift the database lacks, a line on an unknown body, a line out of reach, an unknown channel or criterion column', async () => {
+    const failures: [Record<string, unknown>, Partial<Study>, string, boolean][] = [
+      [{ drift: true }, {}, 'case.drift', false],
+      [{ mass: [BARGE_MASS, BARGE_MASS] }, {}, 'case.mass', true],
+      [{ mooring: { lines: [{ ...SPREAD[0], body: 'tug' }] } }, {}, 'case.mooring.lines[0].body', true],
+      [{ mooring: { lines: [{ ...SPREAD[0], length: 50, stiffness: undefined }] } }, {}, 'case.mooring.lines', true],
+      [{}, { statistics: { channels: ['barge.heave'] } }, 'statistics.channels[0]', true],
+      [{}, { criteria: [{ column: 'body 1.heave max [cm]', max: 200 }] }, 'criteria[0].column', true],
+    ];
+    for (const [caseFields, more, field, drift] of failures) {
+      const e = await thrownAsync(() => timeDomainStudy.load(bargeStudy(caseFields, more), bargeContext([], drift)));
+      expect([e.code, e.field]).toEqual(['study.invalid', field]);
+    }
+  });
+
+  it('warns of drift on an unmoored body', async () => {
+    const warnings: HydroWarning[] = [];
+    await timeDomainStudy.load(bargeStudy({ drift: true, memory: 'convolution' }), bargeContext(warnings));
+    expect(warnings.map((w) => w.code)).toContain('study.drift-unmoored');
+  });
+});
+
+describe('timeDomainStudy: several bodies', () => {
+  it('runs the side-by-side ships of data/side-by-side-lid (masses from its .mmx), the channels of each body under its name', async () => {
+    const dir = 'data/side-by-side-lid/';
+    const context: StudyLoadContext = {
+      ...bargeContext(),
+      readDatabase: async () => {
+        const files: Record<string, string> = {};
+        for (const ext of ['1', '3', 'hst', 'mmx']) files[ext] = readFileSync(`${dir}side-by-side-lid.${ext}`, 'utf8');
+        return readWamit(files, { baseName: 'side-by-side-lid', rho: 1025, g: 9.81 });
+      },
+    };
+    const study = bargeStudy({ database: 'side-by-side-lid.1', mass: undefined, memory: 'convolution', duration: 60 }, { statistics: { of: ['std'] } });
+    const c = await timeDomainStudy.load(study, context);
+    const names = c.database.bodies.map((b) => b.name);
+    expect(names.length).toBe(2);
+    const v = values(c, study, cell({ hs: 2, tp: 10 }));
+    expect(Object.keys(v)).toEqual(names.flatMap((b) => ['surge [m]', 'sway [m]', 'heave [m]', 'roll [deg]', 'pitch [deg]', 'yaw [deg]'].map((d) => `${b}.${d.replace(' ', ' std ')}`)));
+    // Ships of 300 m and more heave less than the waves (std hs / 4 = 0.5 m) at Tp 10 s, but they heave.
+    for (const b of names) expect([b, v[`${b}.heave std [m]`]! > 0.01, v[`${b}.heave std [m]`]! < 0.5]).toEqual([b, true, true]);
+  }, 30000);
+
+  it('refuses at load, before any run, a database whose 3 periods give no radiation memory', async () => {
+    const bytes = readFileSync('tests/fixtures/capytaine-nc/two-bodies.nc');
+    const context: StudyLoadContext = { ...bargeContext(), readDatabase: async () => readCapytaineDataset(bytes, { fileName: 'two-bodies.nc' }) };
+    const study = bargeStudy({ database: 'two-bodies.nc', mass: undefined, waterDepth: 30, memory: 'convolution', drift: false });
+    const e = await thrownAsync(() => timeDomainStudy.load(study, context));
+    expect(e.code).toMatch(/^cummins\./);
+    expect(e.message).toContain('3 wave periods');
+  });
 });
