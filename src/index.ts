@@ -461,6 +461,23 @@ export {
   StreamingStatistics,
   type StreamingStatisticsOptions,
 } from './simulation/streamingStatistics.js';
+export {
+  loadTimeDomainCase,
+  runTimeDomainCell,
+  type TimeDomainCase,
+  timeDomainScenario,
+  timeDomainSea,
+  timeDomainStudy,
+} from './simulation/study/timeDomain.js';
+export {
+  DEFAULT_ROLL_DAMPING,
+  TIME_DOMAIN_STATISTICS,
+  type TimeDomainBodyMass,
+  type TimeDomainCriterion,
+  type TimeDomainLine,
+  type TimeDomainSpec,
+  type TimeDomainStatistic,
+} from './simulation/study/timeDomainCase.js';
 
 // --- twin: measurements (records, CSV reader, live stream), sea-state estimation, model against measurement ---
 export {

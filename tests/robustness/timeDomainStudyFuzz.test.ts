@@ -5,8 +5,7 @@
 // for a short time on data/barge, so the whole set stays within a few seconds.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { readWamit, VesselHydroError } from '../../src/index.js';
-import { runTimeDomainCell, timeDomainStudy } from '../../src/simulation/study/timeDomain.js';
+import { readWamit, runTimeDomainCell, timeDomainStudy, VesselHydroError } from '../../src/index.js';
 import type { Study, StudyLoadContext } from '../../src/simulation/study/kind.js';
 import { seeded } from '../helpers/fuzz.js';
 

@@ -31,8 +31,6 @@ import type { ChannelSummary } from '../streamingStatistics.js';
 import type { CellOutput, Study, StudyAxisInfo, StudyCell, StudyColumn, StudyKind, StudyLoadContext } from './kind.js';
 import { checkSeaAxis, invalid, readTimeDomainSpec, SEA_PARAMETERS, type SeaParameter, type TimeDomainSpec } from './timeDomainCase.js';
 
-export { TIME_DOMAIN_STATISTICS, type TimeDomainSpec, type TimeDomainStatistic } from './timeDomainCase.js';
-
 /** The units of the six motion channels of a body: displacements [m], rotations [deg]. */
 const MOTION_UNITS = ['m', 'm', 'm', 'deg', 'deg', 'deg'] as const;
 

@@ -22,8 +22,10 @@ import {
   transferFromRaoTable,
   VesselHydroError,
   type HydroWarning,
+  runTimeDomainCell,
+  timeDomainStudy,
+  type TimeDomainCase,
 } from '../../../src/index.js';
-import { runTimeDomainCell, timeDomainStudy, type TimeDomainCase } from '../../../src/simulation/study/timeDomain.js';
 import type { Study, StudyCell, StudyLoadContext } from '../../../src/simulation/study/kind.js';
 import { thrown } from '../../helpers/thrown.js';
 
