@@ -25,7 +25,9 @@ import {
   runTimeDomainCell,
   timeDomainStudy,
   type TimeDomainCase,
+  DEFAULT_ROLL_DAMPING,
 } from '../../../src/index.js';
+import { readTimeDomainSpec } from '../../../src/simulation/study/timeDomainCase.js';
 import type { Study, StudyCell, StudyLoadContext } from '../../../src/simulation/study/kind.js';
 import { thrown } from '../../helpers/thrown.js';
 
@@ -364,4 +366,47 @@ describe('timeDomainStudy: several bodies', () => {
     expect(e.code).toMatch(/^cummins\./);
     expect(e.message).toContain('3 wave periods');
   });
+});
+
+describe('timeDomainStudy: docs/studies/time-domain.md', () => {
+  const doc = readFileSync('docs/studies/time-domain.md', 'utf8');
+
+  it('states the defaults the kind has', () => {
+    const spec = readTimeDomainSpec(bargeStudy({ timeStep: undefined, ramp: undefined, transient: undefined, duration: undefined }));
+    const documented = (field: string): string => {
+      const row = new RegExp(`^\\| \`${field.replace('.', '\\.')}\` \\| ([^|]+) \\|`, 'm').exec(doc);
+      expect(row, field).not.toBeNull();
+      return row![1]!.trim();
+    };
+    const numbers: [string, number][] = [
+      ['timeStep', spec.timeStep], ['ramp', spec.ramp], ['transient', spec.transient], ['duration', spec.duration], ['g', spec.g],
+      ['sea.components', spec.sea.components], ['sea.heading', spec.sea.heading!], ['sea.gamma', spec.sea.gamma!], ['sea.spreading', spec.sea.spreading!],
+    ];
+    for (const [field, value] of numbers) expect([field, Number(documented(field))]).toEqual([field, value]);
+    expect(documented('damping')).toBe(`\`{ roll: ${DEFAULT_ROLL_DAMPING} }\``);
+    expect(spec.damping).toEqual([0, 0, 0, 0.05, 0, 0]);
+    expect(documented('memory')).toBe(`\`'${spec.memory}'\``);
+    expect([documented('waterDepth'), spec.waterDepth]).toEqual(["`'infinite'`", Infinity]);
+    expect(documented('sea.spectrum')).toBe(`\`'${spec.sea.spectrum}'\``);
+  });
+
+  it('has a complete study file that loads, has the columns listed, and runs', async () => {
+    const file = JSON.parse(/```json\n([\s\S]*?)```/.exec(doc)![1]!) as Record<string, unknown> & { axes: Record<string, number[] | number>; case: Record<string, unknown> };
+    const axes = Object.entries(file.axes).map(([name, v]) => (name === 'replications' ? { name: 'replication', values: Array.from({ length: v as number }, (_, i) => i + 1) } : { name, values: v as number[] }));
+    expect(axes.reduce((n, a) => n * a.values.length, 1)).toBe(54);
+    const study: Study = { name: file.name as string, kind: file.kind as string, seed: file.seed as number, axes, case: file.case, statistics: file.statistics, criteria: file.criteria, fileName: 'docs/studies/barge-operability.json', digest: '0' };
+    timeDomainStudy.check(study);
+    const root = bargeContext();
+    const context: StudyLoadContext = { ...root, readDatabase: async (p) => root.readDatabase(p.replace('../../data/barge/', '')) };
+    expect(file.case.database).toBe('../../data/barge/barge.1');
+    const c = await timeDomainStudy.load(study, context);
+    const listed = /after the machinery's own \(index, axes, seed\):\n\n```\n([\s\S]*?)```/.exec(doc)![1]!.split(',').map((s) => s.trim());
+    expect(timeDomainStudy.columns(study, c).map((col) => col.name)).toEqual(listed);
+    expect(c.drift).toBe(true);
+    const short = { ...study, case: { ...study.case, timeStep: 0.1, transient: 40, duration: 60 } };
+    const v = values(await timeDomainStudy.load(short, context), short, cell({ hs: 2, tp: 10, heading: 225, replication: 1 }));
+    expect(Object.keys(v)).toEqual(listed);
+    expect(v['bow port tension min [N]']!).toBeGreaterThan(0);
+    expect([0, 1]).toContain(v.go);
+  }, 30000);
 });
