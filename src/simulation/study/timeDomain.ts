@@ -6,6 +6,7 @@
  * every body motion and line tension, and a go / no-go column from the study's criteria. The study file's blocks are
  * read by `timeDomainCase.ts` and documented in docs/studies/time-domain.md.
  */
+import { VesselHydroError } from '../../errors.js';
 import type { WarningHandler } from '../../warnings.js';
 import type { Channel } from '../../channel.js';
 import type { Matrix } from '../../math/matrix.js';
@@ -29,6 +30,7 @@ import { runTimeDomain } from '../runTimeDomain.js';
 import { Scenario } from '../scenario.js';
 import type { ChannelSummary } from '../streamingStatistics.js';
 import type { CellOutput, Study, StudyAxisInfo, StudyCell, StudyColumn, StudyKind, StudyLoadContext } from './kind.js';
+import { mooredEquilibrium } from './timeDomainEquilibrium.js';
 import { checkSeaAxis, invalid, readTimeDomainSpec, SEA_PARAMETERS, type SeaParameter, type TimeDomainSpec } from './timeDomainCase.js';
 
 /** The units of the six motion channels of a body: displacements [m], rotations [deg]. */
@@ -52,6 +54,8 @@ export interface TimeDomainCase {
   readonly drift: boolean;
   /** The body index of each mooring line. */
   readonly lineBodies: readonly number[];
+  /** Earth-frame poses the cells start from (6N): the static equilibrium of the lines, or the rest poses without lines. */
+  readonly start: Float64Array;
   /** Every channel of a run: each body's six motions, then each line's tension. */
   readonly channels: readonly Channel[];
   /** Indices into {@link channels} of the channels the statistics give, in column order. */
@@ -124,7 +128,7 @@ export const timeDomainStudy: StudyKind<TimeDomainCase> = Object.freeze({
 
 /**
  * Reads the database of `study` through `context` and builds what every cell shares: masses, external damping (the
- * database's plus the case's fractions of critical damping, with the moorings' stiffness at rest), the state-space radiation
+ * database's plus the case's fractions of critical damping, with the moorings' stiffness at their static equilibrium), the state-space radiation
  * memory (fitted once), the channels.
  * @throws VesselHydroError `study.invalid` for a bad study, a database without the masses or drift it needs, a line on
  *   an unknown body or out of reach at rest, or a channel or criterion column that does not exist; the database
@@ -140,14 +144,18 @@ export async function loadTimeDomainCase(study: Study, context: StudyLoadContext
   const coupling = couplingOf(spec, lineBodies, database.bodyCount);
   const stiffness = database.forceMatrices?.externalStiffness ?? null;
   let mooringStiffness: Matrix | undefined;
+  let start = rest;
   if (coupling) {
     try {
       coupling.update(rest);
-      mooringStiffness = coupling.stiffness(rest);
     } catch (error) {
       if (!(error instanceof MooringError)) throw error;
       throw invalid(study, 'case.mooring.lines', `cannot be solved at rest (${error.message}); check the fairleads (body frame), anchors (earth frame) and lengths in m.`);
     }
+    const found = equilibriumOf(sumMatrices(database.restoring, stiffness ?? undefined)!, coupling, rest);
+    if (!found) throw invalid(study, 'case.mooring.lines', 'hold the bodies in no static equilibrium (Newton\'s method on the restoring and the lines\' stiffness does not settle): check their lengths, weights and anchors.');
+    start = found;
+    mooringStiffness = coupling.stiffness(start);
   }
   if (spec.drift === true && !database.hasMeanDrift) throw invalid(study, 'case.drift', `is true but ${spec.database} has no mean drift coefficients (a WAMIT .8 or .9, or a solver's drift): remove it or give a database with drift.`);
   const drift = spec.drift ?? (database.hasMeanDrift && spec.lines.length > 0);
@@ -165,6 +173,7 @@ export async function loadTimeDomainCase(study: Study, context: StudyLoadContext
     radiation: spec.memory === 'state-space' ? fitRadiationStateSpace(database, { onWarning: context.onWarning }) : null,
     drift,
     lineBodies,
+    start,
     channels,
     selected,
     environment: new Environment({ g: spec.g, depth: spec.waterDepth }),
@@ -282,7 +291,18 @@ function modelOptions(c: TimeDomainCase, loads: readonly LoadFunction[], sea?: I
     timeStep: c.spec.timeStep,
     onWarning: c.onWarning,
     ...(c.radiation ? { radiation: c.radiation } : {}),
+    ...(c.lineBodies.length > 0 ? { initialState: { pose: c.start } } : {}),
   };
+}
+
+/** {@link mooredEquilibrium}, null also when the lines cannot be solved on the way or the system is singular. */
+function equilibriumOf(restoring: Matrix, coupling: CouplingLoads, rest: Float64Array): Float64Array | null {
+  try {
+    return mooredEquilibrium(restoring, coupling, rest);
+  } catch (error) {
+    if (error instanceof VesselHydroError) return null;
+    throw error;
+  }
 }
 
 /**

@@ -224,6 +224,27 @@ describe('timeDomainStudy: the numbers of a cell', () => {
     expect(Math.abs(waves['body 1.surge mean [m]']! / lo - 1)).toBeLessThan(0.05);
   }, 30000);
 
+  it('starts a moored barge at the static balance of its lines and the hydrostatics, so a calm sea stays still', async () => {
+    // The spread with its bow port line 5 m shorter: it pulls the barge towards its anchor, down and over; released
+    // from rest the barge would swing about that offset.
+    const lines = [{ ...SPREAD[0]!, length: 195 }, ...SPREAD.slice(1)];
+    const study = bargeStudy({ mooring: { lines }, duration: 60 });
+    const c = await timeDomainStudy.load(study, bargeContext());
+    const x = Array.from(c.start);
+    expect(x[0]!).toBeGreaterThan(0.1);
+    expect(x[1]!).toBeGreaterThan(0.1);
+    // The balance, checked with the lines and the database's restoring: line loads = C·x in every DOF.
+    const loads = new MooringSystem(lines.map((l) => ({ fairlead: l.fairlead, anchor: l.anchor, length: l.length, weight: l.weight, ea: l.stiffness }))).loads(c.start);
+    const restoring = c.database.restoring.map((row) => row.reduce((sum, v, j) => sum + v * x[j]!, 0));
+    expect(-loads[2]!).toBeGreaterThan(1e5);
+    for (const dof of [0, 1, 2, 3, 4, 5]) expect([dof, Math.abs(loads[dof]! - restoring[dof]!) < 1e-6 * -loads[2]! * (dof < 3 ? 1 : 100)]).toEqual([dof, true]);
+    const calm = values(c, study, cell({ hs: 0, tp: 8 }));
+    expect(calm['body 1.surge mean [m]']).toBeCloseTo(x[0]!, 6);
+    expect(calm['body 1.heave mean [m]']).toBeCloseTo(x[2]!, 6);
+    for (const name of ['body 1.surge std [m]', 'body 1.sway std [m]', 'body 1.heave std [m]', 'body 1.roll std [deg]', 'body 1.pitch std [deg]']) expect([name, calm[name]! < 1e-6]).toEqual([name, true]);
+    expect(calm['line 1 tension std [N]']! / calm['line 1 tension mean [N]']!).toBeLessThan(1e-6);
+  });
+
   it('gives the same numbers for Pierson–Moskowitz and JONSWAP with gamma 1, and spreading moves the barge in roll', async () => {
     const pm = bargeStudy({ sea: { spectrum: 'pierson-moskowitz' } });
     const j1 = bargeStudy({ sea: { gamma: 1 } });
