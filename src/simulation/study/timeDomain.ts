@@ -141,7 +141,7 @@ export async function loadTimeDomainCase(study: Study, context: StudyLoadContext
   const mass = massOf(study, spec, database);
   const lineBodies = spec.lines.map((line, i) => bodyIndex(study, database, line.body, i));
   const rest = restPoses(database);
-  const coupling = couplingOf(spec, lineBodies, database.bodyCount);
+  const coupling = couplingOf(spec, lineBodies, database.bodyCount, context.onWarning);
   const stiffness = database.forceMatrices?.externalStiffness ?? null;
   let mooringStiffness: Matrix | undefined;
   let start = rest;
@@ -211,13 +211,13 @@ function restPoses(db: HydroDatabase): Float64Array {
 }
 
 /** Fresh mooring lines of the case (each run has its own: they keep warm starts and broken flags), or null. */
-function couplingOf(spec: TimeDomainSpec, lineBodies: readonly number[], bodyCount: number): CouplingLoads | null {
+function couplingOf(spec: TimeDomainSpec, lineBodies: readonly number[], bodyCount: number, onWarning: WarningHandler): CouplingLoads | null {
   if (spec.lines.length === 0) return null;
   const mooring = [];
   for (let body = 0; body < bodyCount; body++) {
     const lines = spec.lines.filter((_, i) => lineBodies[i] === body);
     if (lines.length === 0) continue;
-    mooring.push({ body, system: new MooringSystem(lines.map((l) => ({ fairlead: l.fairlead, anchor: l.anchor, length: l.length, weight: l.weight, ea: l.stiffness })), { names: lines.map((l) => l.name), breakingLoad: lines.map((l) => l.breakingLoad) }) });
+    mooring.push({ body, system: new MooringSystem(lines.map((l) => ({ fairlead: l.fairlead, anchor: l.anchor, length: l.length, weight: l.weight, ea: l.stiffness })), { names: lines.map((l) => l.name), breakingLoad: lines.map((l) => l.breakingLoad), onWarning }) });
   }
   return new CouplingLoads({ bodyCount, mooring });
 }
@@ -312,7 +312,7 @@ function equilibriumOf(restoring: Matrix, coupling: CouplingLoads, rest: Float64
 export function timeDomainScenario(c: TimeDomainCase, cell: StudyCell): Scenario {
   const { spec, database } = c;
   const sea = timeDomainSea(c, cell);
-  const coupling = couplingOf(spec, c.lineBodies, database.bodyCount);
+  const coupling = couplingOf(spec, c.lineBodies, database.bodyCount, c.onWarning);
   const loads: LoadFunction[] = [];
   if (coupling) loads.push(coupling.addLoads);
   if (c.drift) loads.push(new DriftLoads({ database, sea, rampDuration: spec.ramp, onWarning: c.onWarning }).addLoads);

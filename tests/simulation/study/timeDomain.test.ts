@@ -245,6 +245,21 @@ describe('timeDomainStudy: the numbers of a cell', () => {
     expect(calm['line 1 tension std [N]']! / calm['line 1 tension mean [N]']!).toBeLessThan(1e-6);
   });
 
+  it('breaks a line above its breaking load: it carries nothing from then on, and the warning reaches the context', async () => {
+    const line = new MooringLine({ fairlead: SPREAD[0]!.fairlead, anchor: SPREAD[0]!.anchor, length: 200, weight: 1000, ea: 1e9 }).update([0, 0, 0, 0, 0, 0]);
+    const lines = [{ ...SPREAD[0]!, breakingLoad: 1.2 * line.fairleadTension }, ...SPREAD.slice(1)];
+    const warnings: HydroWarning[] = [];
+    const study = bargeStudy({ mooring: { lines }, damping: { surge: 0.2 }, transient: 40, duration: 300 });
+    const c = await timeDomainStudy.load(study, bargeContext(warnings));
+    expect(warnings.filter((w) => w.code === 'mooring.line-broken')).toEqual([]);
+    const v = values(c, study, cell({ hs: 3, tp: 8 }, 5));
+    expect(warnings.filter((w) => w.code === 'mooring.line-broken').length).toBe(1);
+    expect(warnings.find((w) => w.code === 'mooring.line-broken')!.message).toContain('line 1 broke');
+    expect(v['line 1 tension min [N]']).toBe(0);
+    expect(v['line 1 tension max [N]']!).toBeLessThanOrEqual(1.2 * line.fairleadTension);
+    expect(v['line 2 tension min [N]']!).toBeGreaterThan(0);
+  });
+
   it('gives the same numbers for Pierson–Moskowitz and JONSWAP with gamma 1, and spreading moves the barge in roll', async () => {
     const pm = bargeStudy({ sea: { spectrum: 'pierson-moskowitz' } });
     const j1 = bargeStudy({ sea: { gamma: 1 } });
