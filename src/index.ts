@@ -471,6 +471,7 @@ export {
 } from './simulation/study/timeDomain.js';
 export {
   DEFAULT_ROLL_DAMPING,
+  DEFAULT_TIME_DOMAIN_STATISTICS,
   TIME_DOMAIN_STATISTICS,
   type TimeDomainBodyMass,
   type TimeDomainCriterion,

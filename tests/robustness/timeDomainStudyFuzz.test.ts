@@ -83,7 +83,7 @@ describe('time-domain study files, mutated', () => {
     for (let k = 0; k < 200; k++) {
       let study = baseStudy();
       for (let m = 1 + pick(3); m > 0; m--) {
-        const valid = [0.5, 3, 180, 'convolution', 'pierson-moskowitz', false, 'line 2', ['mean'], 'body 1.heave std [m]'];
+        const valid = [0.5, 3, 180, 'convolution', 'pierson-moskowitz', false, 'line 2', ['mean'], ['mpm', 'max'], 'body 1.heave std [m]'];
         study = mutate(study, FIELDS[pick(FIELDS.length)]!, pick(3) === 0 ? valid[pick(valid.length)] : hostile[pick(hostile.length)]);
       }
       try {

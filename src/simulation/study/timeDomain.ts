@@ -28,10 +28,12 @@ import { fitRadiationStateSpace } from '../../motion/radiation/fit.js';
 import type { RadiationStateSpace } from '../../motion/radiation/stateSpace.js';
 import { runTimeDomain } from '../runTimeDomain.js';
 import { Scenario } from '../scenario.js';
-import type { ChannelSummary } from '../streamingStatistics.js';
+import type { Sink } from '../sink.js';
+import { StreamingStatistics, type ChannelSummary } from '../streamingStatistics.js';
+import { mostProbableMaximum } from '../../motion/rao/spectralStatistics.js';
 import type { CellOutput, Study, StudyAxisInfo, StudyCell, StudyColumn, StudyKind, StudyLoadContext } from './kind.js';
 import { mooredEquilibrium } from './timeDomainEquilibrium.js';
-import { checkSeaAxis, invalid, readTimeDomainSpec, SEA_PARAMETERS, type SeaParameter, type TimeDomainSpec } from './timeDomainCase.js';
+import { checkSeaAxis, invalid, readTimeDomainSpec, SEA_PARAMETERS, type SeaParameter, type TimeDomainSpec, type TimeDomainStatistic } from './timeDomainCase.js';
 
 /** The units of the six motion channels of a body: displacements [m], rotations [deg]. */
 const MOTION_UNITS = ['m', 'm', 'm', 'deg', 'deg', 'deg'] as const;
@@ -335,9 +337,47 @@ export function timeDomainScenario(c: TimeDomainCase, cell: StudyCell): Scenario
   });
 }
 
-/** The value of statistic `stat` of a channel summary. */
-function statisticOf(summary: ChannelSummary, stat: TimeDomainSpec['statistics'][number]): number {
-  return summary[stat];
+/**
+ * Streaming statistics of the channels' rates of change, from the finite differences of consecutive samples (the
+ * σ of ẋ behind the zero-crossing period Tz = 2π σ_x / σ_ẋ, Rice 1944). Allocates nothing per sample.
+ */
+class RateStatistics implements Sink {
+  readonly rates: StreamingStatistics;
+  private readonly previous: Float64Array;
+  private readonly rate: Float64Array;
+  private previousTime = NaN;
+
+  constructor(channelCount: number, from: number) {
+    this.rates = new StreamingStatistics({ channelCount, from });
+    this.previous = new Float64Array(channelCount);
+    this.rate = new Float64Array(channelCount);
+  }
+
+  record(time: number, values: ArrayLike<number>): void {
+    const dt = time - this.previousTime;
+    if (dt > 0) {
+      for (let k = 0; k < this.rate.length; k++) this.rate[k] = (values[k]! - this.previous[k]!) / dt;
+      this.rates.record(time, this.rate);
+    }
+    for (let k = 0; k < this.rate.length; k++) this.previous[k] = values[k]!;
+    this.previousTime = time;
+  }
+
+  clear(): void {
+    this.rates.clear();
+    this.previousTime = NaN;
+  }
+}
+
+/**
+ * Statistic `stat` of channel `i`: its summary's, or for `mpm` the most probable maximum of the duration D,
+ * mean + σ √(2 ln(D/Tz)) with Tz = 2π σ/σ_ẋ (narrow-banded Gaussian, Rayleigh maxima: Ochi 1998 eq. 8.27,
+ * DNV-RP-C205 (2021) eq. 3.5.10.2; the mean when fewer than one cycle fits).
+ */
+function statisticOf(summary: ChannelSummary, stat: TimeDomainStatistic, rates: RateStatistics | null, i: number, duration: number): number {
+  if (stat !== 'mpm') return summary[stat];
+  const rateStd = rates!.rates.std(i);
+  return summary.mean + mostProbableMaximum(summary.std * summary.std, rateStd * rateStd, duration);
 }
 
 /**
@@ -345,12 +385,15 @@ function statisticOf(summary: ChannelSummary, stat: TimeDomainSpec['statistics']
  * the transient, and `go` (1 when every criterion holds, else 0; a NaN value fails its criterion).
  */
 export function runTimeDomainCell(c: TimeDomainCase, cell: StudyCell, _study: Study, onProgress?: (fraction: number) => void): CellOutput {
+  const { spec } = c;
   const scenario = timeDomainScenario(c, cell);
-  const result = runTimeDomain(scenario, { transient: c.spec.transient, duration: c.spec.duration, ...(onProgress ? { onProgress } : {}) });
+  const rates = spec.statistics.includes('mpm') ? new RateStatistics(c.channels.length, scenario.time + spec.transient) : null;
+  if (rates) scenario.addSink(rates);
+  const result = runTimeDomain(scenario, { transient: spec.transient, duration: spec.duration, ...(onProgress ? { onProgress } : {}) });
   const values: Record<string, number> = {};
   for (const i of c.selected) {
     const channel = c.channels[i]!;
-    for (const stat of c.spec.statistics) values[`${channel.name} ${stat} [${channel.unit}]`] = statisticOf(result.statistics[i]!, stat);
+    for (const stat of spec.statistics) values[`${channel.name} ${stat} [${channel.unit}]`] = statisticOf(result.statistics[i]!, stat, rates, i, spec.duration);
   }
   if (c.spec.criteria.length > 0) values.go = c.spec.criteria.every((k) => values[k.column]! >= k.min && values[k.column]! <= k.max) ? 1 : 0;
   return { values };

@@ -8,10 +8,16 @@
 import { VesselHydroError } from '../../errors.js';
 import type { Study } from './kind.js';
 
-/** The statistics a time-domain study can give of each channel (the channel's unit). */
-export const TIME_DOMAIN_STATISTICS = ['max', 'min', 'mean', 'std'] as const;
+/**
+ * The statistics a time-domain study can give of each channel (the channel's unit): the largest and smallest sample,
+ * the mean, the population standard deviation, and the most probable maximum of the duration (`mpm`).
+ */
+export const TIME_DOMAIN_STATISTICS = ['max', 'min', 'mean', 'std', 'mpm'] as const;
 
-/** One statistic of a channel over a cell's run: largest, smallest sample, mean, population standard deviation. */
+/** The statistics of each channel when the study names none. */
+export const DEFAULT_TIME_DOMAIN_STATISTICS: readonly TimeDomainStatistic[] = ['max', 'min', 'mean', 'std'];
+
+/** One of {@link TIME_DOMAIN_STATISTICS}. */
 export type TimeDomainStatistic = (typeof TIME_DOMAIN_STATISTICS)[number];
 
 /** The sea-state parameters that may be an axis of the study or a field of `case.sea`. */
@@ -325,7 +331,7 @@ function readLines(study: Study, c: Fields): TimeDomainLine[] {
 
 function readStatistics(study: Study): Pick<TimeDomainSpec, 'channels' | 'statistics'> {
   const s = study.statistics;
-  if (s === undefined || s === null) return { channels: null, statistics: [...TIME_DOMAIN_STATISTICS] };
+  if (s === undefined || s === null) return { channels: null, statistics: [...DEFAULT_TIME_DOMAIN_STATISTICS] };
   if (!isRecord(s)) throw invalid(study, 'statistics', `must be an object { channels, of }, got ${show(s)}.`);
   const f: Fields = new Fields(study, 'statistics', s, ['channels', 'of']);
   const channels = f.raw('channels');
@@ -333,7 +339,7 @@ function readStatistics(study: Study): Pick<TimeDomainSpec, 'channels' | 'statis
     f.fail('channels', `must be a non-empty list of channel names (e.g. 'barge.heave', 'line 1 tension'), got ${show(channels)}.`);
   }
   if (channels !== undefined && new Set(channels as string[]).size !== (channels as string[]).length) f.fail('channels', 'names a channel twice.');
-  const of = f.raw('of') ?? [...TIME_DOMAIN_STATISTICS];
+  const of = f.raw('of') ?? [...DEFAULT_TIME_DOMAIN_STATISTICS];
   if (!Array.isArray(of) || of.length === 0 || !of.every((x) => (TIME_DOMAIN_STATISTICS as readonly unknown[]).includes(x)) || new Set(of).size !== of.length) {
     f.fail('of', `must be a list of distinct statistics among ${TIME_DOMAIN_STATISTICS.join(', ')}, got ${Array.isArray(of) ? `[${of.map(show).join(', ')}]` : show(of)}.`);
   }

@@ -137,16 +137,22 @@ function values(c: TimeDomainCase, study: Study, x: StudyCell): Record<string, n
 }
 
 describe('timeDomainStudy: the numbers of a cell', () => {
-  it('gives the heave and pitch std of the frequency-domain prediction of the same sea components (within 5 %)', async () => {
+  it('gives the heave and pitch std and most probable maximum of the frequency-domain prediction of the same sea components (within 5 %)', async () => {
     // Free-floating barge in head seas: heave and pitch are linear, so a long run's std tends to
     // √(Σ Aᵢ²/2 |H(ωᵢ)|²) with H the RAOs of the same mass and damping (solveRaos).
-    const study = bargeStudy({ duration: 1800, drift: false });
+    const study = bargeStudy({ duration: 1800, drift: false }, { statistics: { of: ['max', 'min', 'mean', 'std', 'mpm'] } });
     const c = await timeDomainStudy.load(study, bargeContext());
     const x = cell({ hs: 2, tp: 10 }, 11);
     const v = values(c, study, x);
     const sea = irregularSea(jonswapSpectrum({ hs: 2, tp: 10, gamma: 3.3 }), { count: 200, seed: 11, heading: Math.PI });
     const raos = solveRaos(c.database, { mass: c.mass, externalDamping: c.externalDamping });
-    const [heave, pitch] = seaResponseStatistics(transferFromRaoTable(raos), sea, [dofChannel(2, 6), dofChannel(4, 6)]);
+    const [heave, pitch] = seaResponseStatistics(transferFromRaoTable(raos), sea, [dofChannel(2, 6), dofChannel(4, 6)], { durationS: 1800 });
+    // The most probable maximum of the 30 minutes from the run's own σ and zero-crossing period, and from the moments.
+    expect(Math.abs(v['body 1.heave mpm [m]']! / heave!.mostProbableMaximum - 1)).toBeLessThan(0.05);
+    expect(Math.abs(v['body 1.pitch mpm [deg]']! / ((pitch!.mostProbableMaximum * 180) / Math.PI) - 1)).toBeLessThan(0.05);
+    // Its zero-crossing period, Tz = D / exp((mpm − mean)² / 2σ²), against 2π√(m0/m2) of the same components.
+    const lift = (v['body 1.heave mpm [m]']! - v['body 1.heave mean [m]']!) / v['body 1.heave std [m]']!;
+    expect(Math.abs(1800 / Math.exp((lift * lift) / 2) / heave!.zeroCrossingPeriod - 1)).toBeLessThan(0.03);
     expect(Math.abs(v['body 1.heave std [m]']! / heave!.rms - 1)).toBeLessThan(0.05);
     expect(Math.abs(v['body 1.pitch std [deg]']! / ((pitch!.rms * 180) / Math.PI) - 1)).toBeLessThan(0.05);
     expect(v['body 1.heave max [m]']!).toBeGreaterThan(2 * heave!.rms);
