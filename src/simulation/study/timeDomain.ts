@@ -155,8 +155,11 @@ export async function loadTimeDomainCase(study: Study, context: StudyLoadContext
       throw invalid(study, 'case.mooring.lines', `cannot be solved at rest (${error.message}); check the fairleads (body frame), anchors (earth frame) and lengths in m.`);
     }
     const found = equilibriumOf(sumMatrices(database.restoring, stiffness ?? undefined)!, coupling, rest);
-    if (!found) throw invalid(study, 'case.mooring.lines', 'hold the bodies in no static equilibrium (Newton\'s method on the restoring and the lines\' stiffness does not settle): check their lengths, weights and anchors.');
-    start = found;
+    if (found) start = found;
+    else {
+      context.onWarning({ code: 'study.no-equilibrium', message: `${study.fileName}: the lines of case.mooring hold the bodies in no static equilibrium near their rest positions (a single line, or lines that all pull one way, balance only where they hang slack); the cells start at rest and the bodies move under the lines' pull.` });
+      coupling.update(rest);
+    }
     mooringStiffness = coupling.stiffness(start);
   }
   if (spec.drift === true && !database.hasMeanDrift) throw invalid(study, 'case.drift', `is true but ${spec.database} has no mean drift coefficients (a WAMIT .8 or .9, or a solver's drift): remove it or give a database with drift.`);

@@ -7,8 +7,8 @@ import type { Matrix, ReadonlyMatrix } from '../../math/matrix.js';
 import { solveRealSystem } from '../../math/lu.js';
 import type { CouplingLoads } from '../../mooring/couplings.js';
 
-/** Newton iterations before the search gives up. */
-const MAX_ITERATIONS = 50;
+/** Newton iterations before the search gives up (at MAX_STEP each, enough to walk a body 1 km to where a single line hangs slack). */
+const MAX_ITERATIONS = 500;
 /** Largest step of a Newton iteration: translations [m], rotations [rad] (a far guess must not throw a line out of reach). */
 const MAX_STEP = { translation: 2, rotation: 0.02 };
 /** A Newton step below this ends the search: translations [m], rotations [rad] × 100 (the catenary solves, to about 1e-7 m, set the floor). */

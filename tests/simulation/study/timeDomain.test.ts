@@ -251,6 +251,30 @@ describe('timeDomainStudy: the numbers of a cell', () => {
     expect(calm['line 1 tension std [N]']! / calm['line 1 tension mean [N]']!).toBeLessThan(1e-6);
   });
 
+  it('starts a barge on a single line where the line hangs slack, 30 m towards its anchor, and keeps it there', async () => {
+    const study = bargeStudy({ mooring: { lines: [SPREAD[0]] }, duration: 60 });
+    const warnings: HydroWarning[] = [];
+    const c = await timeDomainStudy.load(study, bargeContext(warnings));
+    expect(warnings.map((w) => w.code)).not.toContain('study.no-equilibrium');
+    // Nothing else holds the barge horizontally: it balances where the chain's horizontal tension vanishes, its
+    // fairlead (length − depth) = 200 − 45 m from the anchor horizontally, along the 45° line to it.
+    const line = new MooringLine({ fairlead: SPREAD[0]!.fairlead, anchor: SPREAD[0]!.anchor, length: 200, weight: 1000, ea: 1e9 }).update(c.start);
+    expect(line.catenary.fairleadHorizontal).toBeLessThan(1);
+    expect(Math.abs(c.start[0]! - c.start[1]!)).toBeLessThan(0.5);
+    expect(Math.hypot(c.start[0]!, c.start[1]!)).toBeGreaterThan(185 - 155 - 1);
+    const calm = values(c, study, cell({ hs: 0, tp: 8 }));
+    expect(calm['body 1.surge std [m]']!).toBeLessThan(1e-3);
+  });
+
+  it('warns and starts at rest when the equilibrium is beyond the search (a single line in 2 km of water, slack 1.2 km away)', async () => {
+    const warnings: HydroWarning[] = [];
+    // Anchor 2 km ahead and 2 km down, 2830 m of chain: it hangs slack only 835 m from the anchor horizontally.
+    const deep = [{ fairlead: [40, 0, -5], anchor: [2040, 0, -2000], length: 2830, weight: 1000, stiffness: 1e10 }];
+    const c = await timeDomainStudy.load(bargeStudy({ mooring: { lines: deep } }), bargeContext(warnings));
+    expect(warnings.map((w) => w.code)).toContain('study.no-equilibrium');
+    expect(Array.from(c.start)).toEqual([0, 0, 0, 0, 0, 0]);
+  });
+
   it('breaks a line above its breaking load: it carries nothing from then on, and the warning reaches the context', async () => {
     const line = new MooringLine({ fairlead: SPREAD[0]!.fairlead, anchor: SPREAD[0]!.anchor, length: 200, weight: 1000, ea: 1e9 }).update([0, 0, 0, 0, 0, 0]);
     const lines = [{ ...SPREAD[0]!, breakingLoad: 1.2 * line.fairleadTension }, ...SPREAD.slice(1)];
@@ -390,12 +414,17 @@ describe('timeDomainStudy: several bodies', () => {
         return readWamit(files, { baseName: 'side-by-side-lid', rho: 1025, g: 9.81 });
       },
     };
-    const study = bargeStudy({ database: 'side-by-side-lid.1', mass: undefined, memory: 'convolution', duration: 60 }, { statistics: { of: ['std'] } });
-    const c = await timeDomainStudy.load(study, context);
+    // Two lines on the second ship, fore and aft along x from its origin (the first ship floats free).
+    const lines = [1, -1].map((side) => ({ body: 'body 2', fairlead: [side * 100, 0, -10], anchor: [side * 400, 0, -100], length: 330, weight: 1000, stiffness: 1e9 }));
+    const study = bargeStudy({ database: 'side-by-side-lid.1', mass: undefined, memory: 'convolution', duration: 60, mooring: { lines } }, { statistics: { of: ['std'] } });
+    const warnings: HydroWarning[] = [];
+    const c = await timeDomainStudy.load(study, { ...context, onWarning: (w) => warnings.push(w) });
+    expect(warnings.map((w) => w.code)).not.toContain('study.no-equilibrium');
     const names = c.database.bodies.map((b) => b.name);
     expect(names.length).toBe(2);
+    expect(c.lineBodies).toEqual([1, 1]);
     const v = values(c, study, cell({ hs: 2, tp: 10 }));
-    expect(Object.keys(v)).toEqual(names.flatMap((b) => ['surge [m]', 'sway [m]', 'heave [m]', 'roll [deg]', 'pitch [deg]', 'yaw [deg]'].map((d) => `${b}.${d.replace(' ', ' std ')}`)));
+    expect(Object.keys(v)).toEqual([...names.flatMap((b) => ['surge [m]', 'sway [m]', 'heave [m]', 'roll [deg]', 'pitch [deg]', 'yaw [deg]'].map((d) => `${b}.${d.replace(' ', ' std ')}`)), 'line 1 tension std [N]', 'line 2 tension std [N]']);
     // Ships of 300 m and more heave less than the waves (std hs / 4 = 0.5 m) at Tp 10 s, but they heave.
     for (const b of names) expect([b, v[`${b}.heave std [m]`]! > 0.01, v[`${b}.heave std [m]`]! < 0.5]).toEqual([b, true, true]);
   }, 30000);
