@@ -14,6 +14,7 @@ import {
   dofChannel,
   irregularSea,
   jonswapSpectrum,
+  readBemio,
   readCapytaineDataset,
   readWamit,
   rigidBodyMassMatrix,
@@ -428,6 +429,14 @@ describe('timeDomainStudy: several bodies', () => {
     // Ships of 300 m and more heave less than the waves (std hs / 4 = 0.5 m) at Tp 10 s, but they heave.
     for (const b of names) expect([b, v[`${b}.heave std [m]`]! > 0.01, v[`${b}.heave std [m]`]! < 0.5]).toEqual([b, true, true]);
   }, 30000);
+
+  it("asks for the mass of a WEC-Sim BEMIO file's body by its name (the file has no mass matrix)", async () => {
+    const bytes = readFileSync('tests/fixtures/bemio/wavestar.h5');
+    const context: StudyLoadContext = { ...bargeContext(), readDatabase: async () => readBemio(bytes, { fileName: 'wavestar.h5' }) };
+    const e = await thrownAsync(() => timeDomainStudy.load(bargeStudy({ database: 'wavestar.h5', mass: undefined }), context));
+    expect([e.code, e.field]).toEqual(['study.invalid', 'case.mass']);
+    expect(e.message).toContain("wavestar.h5 has no mass matrix for 'Float'");
+  });
 
   it('refuses at load, before any run, a database whose 3 periods give no radiation memory', async () => {
     const bytes = readFileSync('tests/fixtures/capytaine-nc/two-bodies.nc');
