@@ -129,9 +129,9 @@ export const timeDomainStudy: StudyKind<TimeDomainCase> = Object.freeze({
 });
 
 /**
- * Reads the database of `study` through `context` and builds what every cell shares: masses, external damping (the
- * database's plus the case's fractions of critical damping, with the moorings' stiffness at their static equilibrium), the state-space radiation
- * memory (fitted once), the channels.
+ * Reads the database of `study` through `context` and builds what every cell shares: masses, the start poses
+ * (the lines' static equilibrium), external damping (the database's plus the case's fractions of critical damping,
+ * with the lines' stiffness at the start), the state-space radiation memory (fitted once), the channels.
  * @throws VesselHydroError `study.invalid` for a bad study, a database without the masses or drift it needs, a line on
  *   an unknown body or out of reach at rest, or a channel or criterion column that does not exist; the database
  *   reader's and the fit's errors
@@ -142,26 +142,8 @@ export async function loadTimeDomainCase(study: Study, context: StudyLoadContext
   const database = await context.readDatabase(spec.database);
   const mass = massOf(study, spec, database);
   const lineBodies = spec.lines.map((line, i) => bodyIndex(study, database, line.body, i));
-  const rest = restPoses(database);
-  const coupling = couplingOf(spec, lineBodies, database.bodyCount, context.onWarning);
   const stiffness = database.forceMatrices?.externalStiffness ?? null;
-  let mooringStiffness: Matrix | undefined;
-  let start = rest;
-  if (coupling) {
-    try {
-      coupling.update(rest);
-    } catch (error) {
-      if (!(error instanceof MooringError)) throw error;
-      throw invalid(study, 'case.mooring.lines', `cannot be solved at rest (${error.message}); check the fairleads (body frame), anchors (earth frame) and lengths in m.`);
-    }
-    const found = equilibriumOf(sumMatrices(database.restoring, stiffness ?? undefined)!, coupling, rest);
-    if (found) start = found;
-    else {
-      context.onWarning({ code: 'study.no-equilibrium', message: `${study.fileName}: the lines of case.mooring hold the bodies in no static equilibrium near their rest positions (a single line, or lines that all pull one way, balance only where they hang slack); the cells start at rest and the bodies move under the lines' pull.` });
-      coupling.update(rest);
-    }
-    mooringStiffness = coupling.stiffness(start);
-  }
+  const { start, mooringStiffness } = mooringStart(study, spec, database, lineBodies, stiffness, context.onWarning);
   if (spec.drift === true && !database.hasMeanDrift) throw invalid(study, 'case.drift', `is true but ${spec.database} has no mean drift coefficients (a WAMIT .8 or .9, or a solver's drift): remove it or give a database with drift.`);
   const drift = spec.drift ?? (database.hasMeanDrift && spec.lines.length > 0);
   if (drift && spec.lines.length === 0) {
@@ -188,6 +170,30 @@ export async function loadTimeDomainCase(study: Study, context: StudyLoadContext
   // A model in calm water checks what the cells' models will be built from (masses, database, memory) before any run.
   new CumminsModel(modelOptions(c, []));
   return c;
+}
+
+/**
+ * Where the cells start — the static equilibrium of the lines ({@link mooredEquilibrium}), else (with the warning
+ * `study.no-equilibrium`) the rest poses — and the lines' stiffness there (undefined without lines).
+ * @throws VesselHydroError `study.invalid` on `case.mooring.lines` for lines that cannot be solved at rest
+ */
+function mooringStart(study: Study, spec: TimeDomainSpec, database: HydroDatabase, lineBodies: readonly number[], stiffness: Matrix | null, onWarning: WarningHandler): { start: Float64Array; mooringStiffness: Matrix | undefined } {
+  const rest = restPoses(database);
+  const coupling = couplingOf(spec, lineBodies, database.bodyCount, onWarning);
+  if (!coupling) return { start: rest, mooringStiffness: undefined };
+  try {
+    coupling.update(rest);
+  } catch (error) {
+    if (!(error instanceof MooringError)) throw error;
+    throw invalid(study, 'case.mooring.lines', `cannot be solved at rest (${error.message}); check the fairleads (body frame), anchors (earth frame) and lengths in m.`);
+  }
+  const found = equilibriumOf(sumMatrices(database.restoring, stiffness ?? undefined)!, coupling, rest);
+  if (!found) {
+    onWarning({ code: 'study.no-equilibrium', message: `${study.fileName}: the lines of case.mooring hold the bodies in no static equilibrium the search reaches from their rest positions (a single line, or lines that all pull one way, balance only where they hang slack); the cells start at rest and the bodies move under the lines' pull.` });
+    coupling.update(rest);
+  }
+  const start = found ?? rest;
+  return { start, mooringStiffness: coupling.stiffness(start) };
 }
 
 /** Mass matrices from the study file (rigidBodyMassMatrix of each body) or from the database's bodies. */
