@@ -288,8 +288,20 @@ export function timeDomainSea(c: TimeDomainCase, cell: StudyCell): IrregularSea 
   });
 }
 
-/** The options of the model of a cell of `c` with `loads` in `sea` (calm water without). */
+/**
+ * Warnings a CumminsModel gives when it is built, from the database alone: the calm-water model of the load reports
+ * them, the cells' models (built from the same database and memory) do not repeat them.
+ */
+const CONSTRUCTION_WARNINGS: ReadonlySet<string> = new Set(['cummins.negative-damping', 'cummins.fit-tolerance']);
+
+/**
+ * The options of the model of a cell of `c` with `loads` in `sea`, or (no sea) of the load's calm-water model, which
+ * alone reports the {@link CONSTRUCTION_WARNINGS}.
+ */
 function modelOptions(c: TimeDomainCase, loads: readonly LoadFunction[], sea?: IrregularSea): CumminsModelOptions {
+  const onWarning: WarningHandler = !sea ? c.onWarning : (w) => {
+    if (!CONSTRUCTION_WARNINGS.has(w.code)) c.onWarning(w);
+  };
   return {
     database: c.database,
     mass: c.mass,
@@ -300,7 +312,7 @@ function modelOptions(c: TimeDomainCase, loads: readonly LoadFunction[], sea?: I
     loads,
     rampDuration: c.spec.ramp,
     timeStep: c.spec.timeStep,
-    onWarning: c.onWarning,
+    onWarning,
     ...(c.radiation ? { radiation: c.radiation } : {}),
     ...(c.lineBodies.length > 0 ? { initialState: { pose: c.start } } : {}),
   };

@@ -252,6 +252,20 @@ describe('timeDomainStudy: the numbers of a cell', () => {
     expect(calm['line 1 tension std [N]']! / calm['line 1 tension mean [N]']!).toBeLessThan(1e-6);
   });
 
+  it("reports the database's warnings once at load, not again for every cell; a cell's own warnings reach the context", async () => {
+    const warnings: HydroWarning[] = [];
+    const study = bargeStudy({ drift: false });
+    const c = await timeDomainStudy.load(study, bargeContext(warnings));
+    const atLoad = warnings.map((w) => w.code);
+    expect(atLoad).toContain('cummins.negative-damping'); // barge.1's heave and pitch damping below zero at 2 periods
+    warnings.length = 0;
+    values(c, study, cell({ hs: 2, tp: 6 }));
+    values(c, study, cell({ hs: 2, tp: 6 }, 8, 1));
+    expect(warnings.filter((w) => w.code === 'cummins.negative-damping' || w.code === 'cummins.fit-tolerance')).toEqual([]);
+    // Tp 6 s puts components beyond the table's shortest period (3 s): each cell's model says so once.
+    expect(warnings.filter((w) => w.code === 'cummins.period-extrapolated').length).toBe(2);
+  });
+
   it('starts a barge on a single line where the line hangs slack, 30 m towards its anchor, and keeps it there', async () => {
     const study = bargeStudy({ mooring: { lines: [SPREAD[0]] }, duration: 60 });
     const warnings: HydroWarning[] = [];
