@@ -496,6 +496,24 @@ export { readStudyTable, studyColumnRoles } from './simulation/study/tableRead.j
 export { bemDatabaseStem, bemStudy, mergeBemCells } from './simulation/study/bem.js';
 export { type BemCase, type BemCondition, bemConditionKey, type BemHullBlock, type BemSettings } from './simulation/study/bemCase.js';
 export { BEM_PAYLOAD_VERSION, decodeDatabaseData, encodeDatabaseData } from './simulation/study/bemPayload.js';
+export {
+  loadTimeDomainCase,
+  runTimeDomainCell,
+  type TimeDomainCase,
+  timeDomainScenario,
+  timeDomainSea,
+  timeDomainStudy,
+} from './simulation/study/timeDomain.js';
+export {
+  DEFAULT_ROLL_DAMPING,
+  DEFAULT_TIME_DOMAIN_STATISTICS,
+  TIME_DOMAIN_STATISTICS,
+  type TimeDomainBodyMass,
+  type TimeDomainCriterion,
+  type TimeDomainLine,
+  type TimeDomainSpec,
+  type TimeDomainStatistic,
+} from './simulation/study/timeDomainCase.js';
 
 // --- twin: measurements (records, CSV reader, live stream), sea-state estimation, model against measurement ---
 export {
