@@ -3,7 +3,7 @@
  * study's run time). The built `vessel-hydro` command runs a 100-cell time-domain study of the moored barge
  * (data/barge, 4 catenary lines, state-space radiation memory, 5 Hs × 5 Tp × 4 replications, each cell 3 h of
  * simulated time at Δt = 0.05 s) once as one shard and once as four shards one after the other, each with one worker
- * thread (so that the cells' own times are not changed by sharing the cores), and merges each to Parquet.
+ * thread, the two sequences side by side (one core each on this 2-core machine), and merges each to Parquet.
  *
  * The cells' run time is the sum of their own times (each cell file records it). The overhead of a run is its wall
  * time plus the merge's minus the cells' time: process start, reading the study and the folder, starting the workers,
@@ -11,7 +11,7 @@
  * the overhead as a fraction of the cells' run time, for one shard and for four.
  */
 import { afterAll, bench, describe } from 'vitest';
-import { spawnSync } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import { readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { buildCommand } from '../tests/cli/builtCommand.js';
@@ -48,6 +48,17 @@ function timed(scratch: string, args: string[]): number {
   return (performance.now() - t0) / 1000;
 }
 
+/** Wall time [s] of the built command with `args` in `scratch`, asynchronously; rejects when it fails. */
+function timedAsync(scratch: string, args: string[]): Promise<number> {
+  const t0 = performance.now();
+  return new Promise((ok, fail) => {
+    const child = spawn(process.execPath, [join(scratch, 'bin', 'vessel-hydro.mjs'), ...args], { cwd: scratch });
+    let stderr = '';
+    child.stderr.on('data', (d: Buffer) => (stderr += d.toString()));
+    child.on('close', (status) => (status === 0 ? ok((performance.now() - t0) / 1000) : fail(new Error(stderr))));
+  });
+}
+
 /** Sum of the cells' own run times [s] in a study folder. */
 function cellSeconds(dir: string): number {
   return readdirSync(join(dir, 'cells')).filter((f) => f.endsWith('.json')).reduce((s, f) => s + (JSON.parse(readFileSync(join(dir, 'cells', f), 'utf8')) as { elapsedMs: number }).elapsedMs / 1000, 0);
@@ -56,14 +67,17 @@ function cellSeconds(dir: string): number {
 describe('study sharding overhead (100 cells of 3 h, built command)', () => {
   bench(
     '1 shard and 4 shards of the same study, merged',
-    () => {
+    async () => {
       const scratch = buildCommand('vessel-hydro-study-bench-');
       try {
         writeStudy(scratch);
-        const one = timed(scratch, ['study', 'run', 'study.json', '--out', 'one', '--workers', '1']);
+        const shards = async (): Promise<number> => {
+          let four = 0;
+          for (let i = 0; i < 4; i++) four += await timedAsync(scratch, ['study', 'run', 'study.json', '--shard', `${i}/4`, '--out', 'four', '--workers', '1']);
+          return four;
+        };
+        const [one, four] = await Promise.all([timedAsync(scratch, ['study', 'run', 'study.json', '--out', 'one', '--workers', '1']), shards()]);
         const oneMerge = timed(scratch, ['study', 'merge', 'one', '--out', 'one.parquet']);
-        let four = 0;
-        for (let i = 0; i < 4; i++) four += timed(scratch, ['study', 'run', 'study.json', '--shard', `${i}/4`, '--out', 'four', '--workers', '1']);
         const fourMerge = timed(scratch, ['study', 'merge', 'four', '--out', 'four.parquet']);
         const same = readFileSync(join(scratch, 'one.parquet')).equals(readFileSync(join(scratch, 'four.parquet')));
         for (const [label, wall, merge, dir] of [['1 shard', one, oneMerge, 'one'], ['4 shards', four, fourMerge, 'four']] as const) {
