@@ -2,6 +2,7 @@
  * Command-line arguments of `vessel-hydro bem`: ranges `start:stop:step` or comma lists of numbers, vectors
  * `x,y,z`, and the options of the panel-method run. Pure (no file or process access), so it is tested directly.
  */
+import { parseArgs, type ParseArgsConfig } from 'node:util';
 import { VesselHydroError } from '../src/index.js';
 
 /** One body of `vessel-hydro bem`: its mesh file and the per-body options (given once per mesh, in mesh order). */
@@ -272,3 +273,16 @@ export function parseMatrixText(text: string, fileName: string, size: number): n
 
 // The split of periods over workers is shared with the hull-to-motions page (src/hydro/databaseParts.ts).
 export { splitInterleaved } from '../src/index.js';
+
+/**
+ * `node:util` parseArgs of `argv` with `options` and positional arguments; its errors ("Unknown option '--x'",
+ * "Option '--out <value>' argument missing") become the command's `bad(message, field)` error naming the option.
+ */
+export function parseOptions<T extends NonNullable<ParseArgsConfig['options']>>(argv: readonly string[], options: T, bad: (message: string, field: string) => Error): ReturnType<typeof parseArgs<{ args: string[]; options: T; allowPositionals: true }>> {
+  try {
+    return parseArgs({ args: [...argv], options, allowPositionals: true });
+  } catch (e) {
+    const option = /'(--[\w-]+)/.exec(e instanceof Error ? e.message : '')?.[1] ?? 'option';
+    throw bad(`${/argument missing/.test(String(e)) ? `${option} needs a value` : `unknown option ${option}`}.`, option.replace(/^--/, ''));
+  }
+}

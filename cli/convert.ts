@@ -9,8 +9,8 @@
  */
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { basename, dirname, extname, join } from 'node:path';
-import { parseArgs } from 'node:util';
 import { blockDiagonal, RaoTable, readBemio, readCapytaineDataset, writeCapytaineDataset, readNemoh, readWamit, solveRaos, VesselHydroError, writeBemio, writeOrcaflexVesselType, writeWamit, type HydroDatabase, type WamitFiles, type WarningHandler } from '../src/index.js';
+import { parseOptions } from './args.js';
 import { readInput } from './bodies.js';
 import { describeError, type CliStreams } from './main.js';
 
@@ -83,8 +83,8 @@ export const WRITERS: Readonly<Record<string, Writer>> = {
   yml: (db, path, options) => ({ [path]: writeOrcaflexVesselType(db, orcaflexRaos(db, path), { name: basename(path, extname(path)), onWarning: options.onWarning }) }),
 };
 
-/** The format key of a file: its extension without the dot, lower case. */
-function formatOf(path: string): string {
+/** The format key of a file: its extension without the dot, lower case (the key of READERS, WRITERS and the study's table writers). */
+export function formatOf(path: string): string {
   return extname(path).slice(1).toLowerCase();
 }
 
@@ -112,20 +112,9 @@ function bad(message: string, field: string): VesselHydroError {
   return new VesselHydroError('cli.bad-argument', `vessel-hydro convert: ${message}`, { field });
 }
 
-/** `--rho` / `--g` and the positional arguments (node:util parseArgs), its errors as `cli.bad-argument` naming the option. */
-function optionsOf(argv: readonly string[]): { values: { rho?: string; g?: string }; positionals: string[] } {
-  try {
-    return parseArgs({ args: [...argv], options: { rho: { type: 'string' }, g: { type: 'string' } }, allowPositionals: true });
-  } catch (e) {
-    // Node's messages: "Unknown option '--x'. …", "Option '--rho <value>' argument missing"
-    const option = /'(--[\w-]+)/.exec(e instanceof Error ? e.message : '')?.[1] ?? 'option';
-    throw bad(`${/argument missing/.test(String(e)) ? `${option} needs a value` : `unknown option ${option}`}.`, option.replace(/^--/, ''));
-  }
-}
-
 /** The arguments of `convert`: input, output, ρ and g. @throws VesselHydroError `cli.bad-argument` naming the option */
 export function parseConvertArguments(argv: readonly string[]): { input: string; output: string; rho: number; g: number } {
-  const parsed = optionsOf(argv);
+  const parsed = parseOptions(argv, { rho: { type: 'string' }, g: { type: 'string' } }, bad);
   const values = new Map<string, number>();
   for (const key of ['rho', 'g'] as const) {
     const text = parsed.values[key];

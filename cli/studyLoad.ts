@@ -3,13 +3,12 @@
  * one, or a kind module of the user's: `kind: ./my-kind.mjs`, whose default export is a `StudyKind`), the parsed and
  * checked study, and the load context that reads the case's files relative to the study file.
  */
-import { readFile } from 'node:fs/promises';
 import { basename, dirname, isAbsolute, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { parse as parseYaml } from 'yaml';
 import { parseStudy, STUDY_KINDS, VesselHydroError, type Study, type StudyKind, type StudyLoadContext, type WarningHandler } from '../src/index.js';
 import { readInput } from './bodies.js';
-import { READERS } from './convert.js';
+import { formatOf, READERS } from './convert.js';
 
 /** A loaded study: the study, its kind, and the kind module's absolute path for a user kind (else undefined). */
 export interface LoadedStudy {
@@ -69,19 +68,12 @@ export function loadContext(path: string, onWarning: WarningHandler): StudyLoadC
   const folder = dirname(path);
   const at = (file: string): string => (isAbsolute(file) ? file : resolve(folder, file));
   const options = { rho: 1025, g: 9.81, onWarning };
-  const read = async (file: string): Promise<Buffer> => {
-    try {
-      return await readFile(at(file));
-    } catch (e) {
-      throw new VesselHydroError('cli.file', `cannot read ${file}, named by the study (${e instanceof Error ? e.message.replace(/, \w+ '.*'$/, '') : String(e)}).`, { fileName: at(file), cause: e });
-    }
-  };
+  const read = (file: string): Buffer => readInput(at(file), `file ${file} the study names`);
   return {
-    readText: async (file) => (await read(file)).toString('utf8'),
-    readBytes: async (file) => new Uint8Array(await read(file)),
+    readText: async (file) => read(file).toString('utf8'),
+    readBytes: async (file) => new Uint8Array(read(file)),
     readDatabase: async (file) => {
-      const format = file.replace(/^.*\./, '').toLowerCase();
-      const reader = READERS[format];
+      const reader = READERS[formatOf(file)];
       if (!reader) throw new VesselHydroError('study.invalid', `cannot read the database "${basename(file)}": the formats are ${Object.keys(READERS).map((k) => `.${k}`).join(' ')}.`, { fileName: at(file) });
       return reader(at(file), options);
     },

@@ -6,7 +6,6 @@
  */
 import { mkdirSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
-import { parseArgs } from 'node:util';
 import {
   axisColumns,
   cellCount,
@@ -22,10 +21,12 @@ import {
   type StudyKind,
   type StudyTable,
 } from '../src/index.js';
+import { parseOptions } from './args.js';
+import { formatOf } from './convert.js';
 import { describeError, type CliStreams } from './main.js';
 import { formatDuration } from './progress.js';
 import { importKind } from './studyLoad.js';
-import { CellStore, readStoredStudy, writeAtomic, type StoredCell } from './studyStore.js';
+import { CellStore, describeCell, readStoredStudy, writeAtomic, type StoredCell } from './studyStore.js';
 
 /** Table writers by extension. */
 const TABLE_WRITERS: Readonly<Record<string, (table: StudyTable) => string | Uint8Array>> = {
@@ -46,27 +47,15 @@ function bad(message: string, field: string): VesselHydroError {
 
 /** The arguments of `study merge`. @throws VesselHydroError `cli.bad-argument` */
 export function parseStudyMergeArguments(argv: readonly string[]): StudyMergeArguments {
-  let parsed;
-  try {
-    parsed = parseArgs({ args: [...argv], options: { out: { type: 'string', multiple: true }, partial: { type: 'boolean' } }, allowPositionals: true });
-  } catch (e) {
-    const option = /'(--[\w-]+)/.exec(e instanceof Error ? e.message : '')?.[1] ?? 'option';
-    throw bad(`${/argument missing/.test(String(e)) ? `${option} needs a value` : `unknown option ${option}`}.`, option.replace(/^--/, ''));
-  }
+  const parsed = parseOptions(argv, { out: { type: 'string', multiple: true }, partial: { type: 'boolean' } }, bad);
   const { values, positionals } = parsed;
   if (positionals.length !== 1) throw bad(`give one study output folder, got ${positionals.length}.`, 'dir');
   const outs = values.out ?? [];
   if (outs.length === 0) throw bad('give the table file with --out results.parquet (or .csv; --out may be repeated).', 'out');
   for (const out of outs) {
-    const ext = out.replace(/^.*\./, '').toLowerCase();
-    if (!TABLE_WRITERS[ext]) throw bad(`cannot write "${out}": the table formats are ${Object.keys(TABLE_WRITERS).map((k) => `.${k}`).join(' ')}.`, 'out');
+    if (!TABLE_WRITERS[formatOf(out)]) throw bad(`cannot write "${out}": the table formats are ${Object.keys(TABLE_WRITERS).map((k) => `.${k}`).join(' ')}.`, 'out');
   }
   return { dir: positionals[0]!, outs, partial: values.partial ?? false };
-}
-
-/** The cell as one line: `cell 12 (hs 2, tp 10, heading 180)`. */
-function describeCell(cell: StudyCell): string {
-  return `cell ${cell.index} (${Object.entries(cell.values).map(([k, v]) => `${k} ${v}`).join(', ')})`;
 }
 
 /** The table of the stored cells: the axis columns, the kind's columns, and `error` when some cell failed. */
@@ -74,16 +63,14 @@ export function studyTable(study: Study, kind: StudyKind<unknown>, stored: reado
   const failed = stored.some((s) => s.error !== undefined);
   const columns: StudyColumn[] = [...axisColumns(study, kind), ...(stored[0]?.columns ?? []), ...(failed ? [{ name: 'error', role: 'value', type: 'name' } satisfies StudyColumn] : [])];
   const axisNames = columns.slice(1, 1 + study.axes.length);
-  const data = columns.map((column, k) => {
-    const valueOf = (s: StoredCell): number | string => {
-      if (k === 0) return s.cell.index;
-      if (k <= study.axes.length) return s.cell.values[study.axes[k - 1]!.name]!;
-      if (k === study.axes.length + 1) return s.cell.seed;
-      if (column.name === 'error' && failed && k === columns.length - 1) return s.error ?? '';
-      return s.output.values[column.name]!;
-    };
-    return column.type === 'name' ? stored.map((s) => String(valueOf(s))) : Float64Array.from(stored, (s) => valueOf(s) as number);
+  // each cell as one row by column name: its values, then its index, axis values, seed (and error)
+  const rows = stored.map((s) => {
+    const row: Record<string, number | string> = { ...s.output.values, cell: s.cell.index, seed: s.cell.seed };
+    study.axes.forEach((a, i) => (row[axisNames[i]!.name] = s.cell.values[a.name]!));
+    if (failed) row['error'] = s.error ?? '';
+    return row;
   });
+  const data = columns.map((c) => (c.type === 'name' ? rows.map((r) => String(r[c.name])) : Float64Array.from(rows, (r) => r[c.name] as number)));
   return {
     columns,
     data,
@@ -139,7 +126,7 @@ export async function runStudyMerge(argv: readonly string[], streams: CliStreams
     for (const out of args.outs) {
       const path = resolve(out);
       mkdirSync(dirname(path), { recursive: true });
-      writeAtomic(path, TABLE_WRITERS[out.replace(/^.*\./, '').toLowerCase()]!(table));
+      writeAtomic(path, TABLE_WRITERS[formatOf(out)]!(table));
       written.push(out);
     }
     if (kind.merge && missing.length === 0) {

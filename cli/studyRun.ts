@@ -5,14 +5,14 @@
  * Kubernetes, GitLab: `shardFromEnvironment`), else the whole study. Progress with the time left goes to stderr.
  */
 import { availableParallelism } from 'node:os';
-import { resolve } from 'node:path';
-import { parseArgs } from 'node:util';
+import { basename, resolve } from 'node:path';
 import { Worker } from 'node:worker_threads';
 import { cellCount, parseShard, shardCells, shardFromEnvironment, studyCells, VesselHydroError, type Shard, type StudyCell, type StudyColumn } from '../src/index.js';
+import { parseOptions } from './args.js';
 import { describeError, type CliStreams } from './main.js';
 import { ProgressPrinter } from './progress.js';
 import { loadStudy } from './studyLoad.js';
-import { CellStore, HOST, type StoredCell } from './studyStore.js';
+import { CellStore, describeCell, HOST, type StoredCell } from './studyStore.js';
 import type { StudyWorkerData, StudyWorkerMessage, StudyWorkerRequest } from './studyWorker.js';
 
 /** What `study run` asks for. */
@@ -29,13 +29,7 @@ function bad(message: string, field: string): VesselHydroError {
 
 /** The arguments of `study run`. @throws VesselHydroError `cli.bad-argument`, `study.bad-shard` */
 export function parseStudyRunArguments(argv: readonly string[]): StudyRunArguments {
-  let parsed: ReturnType<typeof parseArgs<{ args: string[]; options: { shard: { type: 'string' }; out: { type: 'string' }; workers: { type: 'string' } }; allowPositionals: true }>>;
-  try {
-    parsed = parseArgs({ args: [...argv], options: { shard: { type: 'string' }, out: { type: 'string' }, workers: { type: 'string' } }, allowPositionals: true });
-  } catch (e) {
-    const option = /'(--[\w-]+)/.exec(e instanceof Error ? e.message : '')?.[1] ?? 'option';
-    throw bad(`${/argument missing/.test(String(e)) ? `${option} needs a value` : `unknown option ${option}`}.`, option.replace(/^--/, ''));
-  }
+  const parsed = parseOptions(argv, { shard: { type: 'string' }, out: { type: 'string' }, workers: { type: 'string' } }, bad);
   const { values, positionals } = parsed;
   if (positionals.length !== 1) throw bad(`give one study file, got ${positionals.length}.`, 'study');
   if (values.out === undefined || values.out === '') throw bad('give the output folder with --out DIR (every shard of the study writes its cells there).', 'out');
@@ -153,7 +147,7 @@ export async function runStudyRun(argv: readonly string[], workerUrl: URL, strea
     for (const cell of mine) {
       const stored = store.read(cell.index, cell);
       if (!('problem' in stored)) continue;
-      if (stored.problem !== 'missing') log(`warning: ${store.fileName(cell.index)} (cell ${cell.index}) is corrupt (${stored.problem}); moved aside to ${store.setAside(cell.index).replace(/^.*[\\/]/, '')}, the cell runs again.`);
+      if (stored.problem !== 'missing') log(`warning: ${store.fileName(cell.index)} (cell ${cell.index}) is corrupt (${stored.problem}); moved aside to ${basename(store.setAside(cell.index))}, the cell runs again.`);
       todo.push(cell);
     }
     const label = `shard ${shard.index}/${shard.count}`;
@@ -171,12 +165,11 @@ export async function runStudyRun(argv: readonly string[], workerUrl: URL, strea
           log(`cell ${cell.index} failed (${m.message}); not recorded, it runs again next time.`);
           return;
         }
-        const stored: StoredCell = m.type === 'done'
-          ? { cell, columns, output: m.output, elapsedMs: m.elapsedMs, shard: `${shard.index}/${shard.count}`, host: HOST }
-          : { cell, columns, output: { values: failedValues(columns) }, error: m.message, elapsedMs: m.elapsedMs, shard: `${shard.index}/${shard.count}`, host: HOST };
+        const ran = { cell, columns, elapsedMs: m.elapsedMs, shard: `${shard.index}/${shard.count}`, host: HOST };
+        const stored: StoredCell = m.type === 'done' ? { ...ran, output: m.output } : { ...ran, output: { values: failedValues(columns) }, error: m.message };
         if (m.type === 'failed') {
           errors++;
-          log(`cell ${cell.index} (${Object.entries(cell.values).map(([k, v]) => `${k} ${v}`).join(', ')}) failed: ${m.message}; recorded with its error.`);
+          log(`${describeCell(cell)} failed: ${m.message}; recorded with its error.`);
         }
         store.write(stored);
         written++;

@@ -8,7 +8,7 @@
  */
 import { existsSync, mkdirSync, readdirSync, readFileSync, renameSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { hostname } from 'node:os';
-import { join } from 'node:path';
+import { basename, join } from 'node:path';
 import { bytesDigest, VesselHydroError, type CellOutput, type Study, type StudyCell, type StudyColumn } from '../src/index.js';
 
 /** Format tag of the files. */
@@ -93,7 +93,7 @@ export class CellStore {
       }
       return;
     }
-    const study: Study = { ...this.study, fileName: this.study.fileName.replace(/^.*[\\/]/, '') };
+    const study: Study = { ...this.study, fileName: basename(this.study.fileName) };
     writeAtomic(path, `${JSON.stringify({ format: STUDY_FORMAT, study, ...(kindModule !== undefined && { kindModule }) } satisfies StoredStudy, null, 1)}\n`);
   }
 
@@ -208,6 +208,11 @@ export function readStoredStudy(dir: string): StoredStudy {
   } catch (e) {
     throw new VesselHydroError('study.not-a-study-folder', `${path} does not read as a study (${e instanceof Error ? e.message : String(e)}).`, { fileName: path, cause: e });
   }
+}
+
+/** The cell as one line: `cell 12 (hs 2, tp 10, heading 180)`. */
+export function describeCell(cell: StudyCell): string {
+  return `cell ${cell.index} (${Object.entries(cell.values).map(([k, v]) => `${k} ${v}`).join(', ')})`;
 }
 
 /** Host name of this machine, for the cell files. */

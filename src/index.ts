@@ -466,6 +466,7 @@ export {
   shardOf,
   studyCell,
   studyCells,
+  studyInvalid,
   textDigest,
 } from './simulation/study/grid.js';
 export { STUDY_KINDS } from './simulation/study/kinds.js';

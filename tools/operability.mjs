@@ -59,20 +59,21 @@ function parseArgs(argv) {
   return options;
 }
 
+// The package aliases of vite.config.ts (`packageEntries`): the case modules import the library by name.
+const ALIAS = [
+  { find: /^vessel-hydro\/three$/, replacement: join(root, 'src/three/index.ts') },
+  { find: /^vessel-hydro$/, replacement: join(root, 'src/index.ts') },
+];
+
 /** Bundles the case modules for Node; returns the bundle's path and a cleanup. */
 async function bundle() {
   const { build } = await import('vite');
-  // The package aliases of vite.config.ts (`packageEntries`): the case modules import the library by name.
-  const alias = [
-    { find: /^vessel-hydro\/three$/, replacement: join(root, 'src/three/index.ts') },
-    { find: /^vessel-hydro$/, replacement: join(root, 'src/index.ts') },
-  ];
   const outDir = mkdtempSync(join(tmpdir(), 'vessel-hydro-operability-'));
   await build({
     configFile: false,
     root,
     logLevel: 'warn',
-    resolve: { alias },
+    resolve: { alias: ALIAS },
     build: { ssr: join(root, 'examples/operations/node.ts'), outDir, emptyOutDir: false, minify: false, rollupOptions: { output: { format: 'es', entryFileNames: 'node.mjs' } } },
   });
   return { path: join(outDir, 'node.mjs'), cleanup: () => rmSync(outDir, { recursive: true, force: true }) };
@@ -81,17 +82,13 @@ async function bundle() {
 /** Bundles examples/operations/studyKind.ts with everything it imports inlined into the one file `path`. */
 async function writeKind(path) {
   const { build } = await import('vite');
-  const alias = [
-    { find: /^vessel-hydro\/three$/, replacement: join(root, 'src/three/index.ts') },
-    { find: /^vessel-hydro$/, replacement: join(root, 'src/index.ts') },
-  ];
   const target = resolve(path);
   await build({
     configFile: false,
     root,
     // numeric's direct eval is reported for every use; errors only
     logLevel: 'error',
-    resolve: { alias },
+    resolve: { alias: ALIAS },
     ssr: { noExternal: true },
     build: { ssr: join(root, 'examples/operations/studyKind.ts'), outDir: dirname(target), emptyOutDir: false, minify: false, copyPublicDir: false, rollupOptions: { output: { format: 'es', entryFileNames: basename(target), codeSplitting: false } } },
   });

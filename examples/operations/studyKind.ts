@@ -6,7 +6,7 @@
  * its Hs, Tp and heading with the settings of the `case` block, its phases seeded by the cell's seed; it reports the
  * largest hawser tension and fender load after the transient, go when the tension stays within MBL / safety factor.
  */
-import { VesselHydroError, type CellOutput, type Study, type StudyCell, type StudyColumn, type StudyKind } from 'vessel-hydro';
+import { studyInvalid, type VesselHydroError, type CellOutput, type Study, type StudyCell, type StudyColumn, type StudyKind } from 'vessel-hydro';
 import { HAWSER_BREAKING_LOAD } from '../imported/offloadingState.js';
 import { coupledRadiation, type OperationCase } from './case.js';
 import { loadOperationCase } from './caseData.js';
@@ -25,7 +25,7 @@ const COLUMNS: StudyColumn[] = [
 ];
 
 function invalid(study: Study, field: string, message: string): VesselHydroError {
-  return new VesselHydroError('study.invalid', `${study.fileName}: ${field} ${message}`, { field, fileName: study.fileName });
+  return studyInvalid(study.fileName, field, message);
 }
 
 /** The settings and duration of the `case` block, checked field by field against the page's settings. */
@@ -48,8 +48,15 @@ function caseSettings(study: Study): { base: OperationSettings; duration: number
   return { base, duration };
 }
 
+/** A worker's loaded case: the page's case and the study's settings, read once. */
+interface LoadedOperations {
+  c: OperationCase;
+  base: OperationSettings;
+  duration: number;
+}
+
 /** The operations study kind. */
-export const operationsStudy: StudyKind<OperationCase> = {
+export const operationsStudy: StudyKind<LoadedOperations> = {
   name: 'operations',
   axes: {
     hs: { description: 'significant wave height', unit: 'm', type: 'number' },
@@ -61,13 +68,12 @@ export const operationsStudy: StudyKind<OperationCase> = {
   columns: () => COLUMNS,
   load: async (study) => {
     const c = await loadOperationCase();
-    // the state-space memory is fitted once per worker, before its first cell
-    const { base } = caseSettings(study);
-    if (base.hydro === 'coupled-lid' && base.memory === 'state-space') coupledRadiation(c);
-    return c;
-  },
-  run: (c: OperationCase, cell: StudyCell, study: Study, onProgress?: (fraction: number) => void): CellOutput => {
     const { base, duration } = caseSettings(study);
+    // the state-space memory is fitted once per worker, before its first cell
+    if (base.hydro === 'coupled-lid' && base.memory === 'state-space') coupledRadiation(c);
+    return { c, base, duration };
+  },
+  run: ({ c, base, duration }: LoadedOperations, cell: StudyCell, _study: Study, onProgress?: (fraction: number) => void): CellOutput => {
     const number = (name: string, fallback: number): number => (typeof cell.values[name] === 'number' ? (cell.values[name] as number) : fallback);
     const request = { hs: [], tp: [], headingsDeg: [], duration, base: { ...base, seed: cell.seed } };
     const r = runStudyCell(c, request, { index: cell.index, hs: number('hs', base.hs), tp: number('tp', base.tp), headingDeg: number('heading', base.headingDeg) }, onProgress ? { onProgress } : {});

@@ -18,13 +18,21 @@ export class RandomSeedError extends VesselHydroError {
   }
 }
 
-/** One step of SplitMix32 (a 32-bit variant of Steele, Lea & Flood's SplitMix64) used only for seeding. */
-function splitMix32(state: Uint32Array): number {
-  state[0] = (state[0]! + 0x9e3779b9) >>> 0;
-  let z = state[0]!;
+/**
+ * The 32-bit finaliser of MurmurHash3 (SplitMix32's output step): a bijection of 32-bit unsigned integers that mixes
+ * every input bit into every output bit.
+ * @internal also seeds the cells of a study (`cellSeed`)
+ */
+export function mix32(z: number): number {
   z = Math.imul(z ^ (z >>> 16), 0x85ebca6b) >>> 0;
   z = Math.imul(z ^ (z >>> 13), 0xc2b2ae35) >>> 0;
   return (z ^ (z >>> 16)) >>> 0;
+}
+
+/** One step of SplitMix32 (a 32-bit variant of Steele, Lea & Flood's SplitMix64) used only for seeding. */
+function splitMix32(state: Uint32Array): number {
+  state[0] = (state[0]! + 0x9e3779b9) >>> 0;
+  return mix32(state[0]!);
 }
 
 /**

@@ -14,6 +14,7 @@ import { parseGdf, parseNemohMesh, parseStl, type MeshReadOptions } from '../../
 import { parseShipSpec } from '../../io/shipSpec.js';
 import { Ship } from '../../ship/Ship.js';
 import type { WarningHandler } from '../../warnings.js';
+import { isRecord } from './grid.js';
 import type { Study, StudyLoadContext } from './kind.js';
 
 /** One hull of the case block, as written (lengths [m]). */
@@ -97,9 +98,6 @@ export function bemConditionKey(hull: string, draft: number | null): string {
   return `${hull}\u0000${draft ?? ''}`;
 }
 
-function isRecord(v: unknown): v is Record<string, unknown> {
-  return typeof v === 'object' && v !== null && !Array.isArray(v);
-}
 
 function positive(v: unknown, field: string, unit: string): number {
   if (typeof v !== 'number' || !(v > 0) || !Number.isFinite(v)) throw invalid(field, `must be a positive finite number of ${unit}, got ${JSON.stringify(v)}.`);

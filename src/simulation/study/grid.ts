@@ -7,6 +7,7 @@
  * environment variables (Slurm job arrays, Kubernetes Indexed Jobs, GitLab parallel jobs).
  */
 import { parse as parseYaml, YAMLParseError } from 'yaml';
+import { mix32 } from '../../environment/random.js';
 import { VesselHydroError } from '../../errors.js';
 import type { Study, StudyCell, StudyColumn, StudyKind } from './kind.js';
 
@@ -23,9 +24,11 @@ export interface ParseStudyOptions {
 
 const TOP_LEVEL = ['name', 'kind', 'seed', 'axes', 'case', 'statistics', 'criteria', 'description'] as const;
 
-function invalid(fileName: string, field: string, reason: string): VesselHydroError {
+/** The `study.invalid` error of field `field` (a JSON path such as `case.sea.gamma`) of study file `fileName`: `<file>: <field> <reason>`. */
+export function studyInvalid(fileName: string, field: string, reason: string): VesselHydroError {
   return new VesselHydroError('study.invalid', `${fileName}: ${field} ${reason}`, { field, fileName });
 }
+
 
 /** The study file's text as plain data: JSON when it starts with `{`, else YAML (a syntax error names the line). */
 function parseText(text: string, fileName: string): unknown {
@@ -46,24 +49,28 @@ function parseText(text: string, fileName: string): unknown {
   }
 }
 
-function isRecord(x: unknown): x is Record<string, unknown> {
+/**
+ * Whether `x` is a plain object of the study file (not an array, not null).
+ * @internal shared by the kinds' readers of the case block
+ */
+export function isRecord(x: unknown): x is Record<string, unknown> {
   return typeof x === 'object' && x !== null && !Array.isArray(x);
 }
 
 /** Values of a number axis given as `{ from, to, step }` or `{ from, to, count }` (both ends included). */
 function rangeValues(spec: Record<string, unknown>, field: string, fileName: string): number[] {
   const { from, to, step, count } = spec;
-  for (const k of Object.keys(spec)) if (!['from', 'to', 'step', 'count'].includes(k)) throw invalid(fileName, `${field}.${k}`, 'is not a range field: give { from, to, step } or { from, to, count }.');
-  if (typeof from !== 'number' || !Number.isFinite(from) || typeof to !== 'number' || !Number.isFinite(to)) throw invalid(fileName, field, 'needs finite numbers `from` and `to`.');
-  if ((step === undefined) === (count === undefined)) throw invalid(fileName, field, 'needs exactly one of `step` and `count`.');
+  for (const k of Object.keys(spec)) if (!['from', 'to', 'step', 'count'].includes(k)) throw studyInvalid(fileName, `${field}.${k}`, 'is not a range field: give { from, to, step } or { from, to, count }.');
+  if (typeof from !== 'number' || !Number.isFinite(from) || typeof to !== 'number' || !Number.isFinite(to)) throw studyInvalid(fileName, field, 'needs finite numbers `from` and `to`.');
+  if ((step === undefined) === (count === undefined)) throw studyInvalid(fileName, field, 'needs exactly one of `step` and `count`.');
   if (count !== undefined) {
-    if (typeof count !== 'number' || !Number.isInteger(count) || count < 1 || count > MAX_STUDY_CELLS) throw invalid(fileName, `${field}.count`, `must be a whole number ≥ 1, got ${JSON.stringify(count)}.`);
+    if (typeof count !== 'number' || !Number.isInteger(count) || count < 1 || count > MAX_STUDY_CELLS) throw studyInvalid(fileName, `${field}.count`, `must be a whole number ≥ 1, got ${JSON.stringify(count)}.`);
     return count === 1 ? [from] : Array.from({ length: count }, (_, i) => from + ((to - from) * i) / (count - 1));
   }
-  if (typeof step !== 'number' || !(step > 0) || !Number.isFinite(step)) throw invalid(fileName, `${field}.step`, `must be a positive number, got ${JSON.stringify(step)}.`);
-  if (to < from) throw invalid(fileName, field, `runs from ${from} down to ${to}: give to ≥ from.`);
+  if (typeof step !== 'number' || !(step > 0) || !Number.isFinite(step)) throw studyInvalid(fileName, `${field}.step`, `must be a positive number, got ${JSON.stringify(step)}.`);
+  if (to < from) throw studyInvalid(fileName, field, `runs from ${from} down to ${to}: give to ≥ from.`);
   const n = Math.floor((to - from) / step + 1e-9) + 1;
-  if (n > MAX_STUDY_CELLS) throw invalid(fileName, field, `has ${n} values, more than a study may have.`);
+  if (n > MAX_STUDY_CELLS) throw studyInvalid(fileName, field, `has ${n} values, more than a study may have.`);
   return Array.from({ length: n }, (_, i) => from + i * step);
 }
 
@@ -71,19 +78,19 @@ function rangeValues(spec: Record<string, unknown>, field: string, fileName: str
 function axisValues(name: string, raw: unknown, type: 'number' | 'name', fileName: string): (number | string)[] {
   const field = `axes.${name}`;
   if (name === 'replication' && typeof raw === 'number') {
-    if (!Number.isInteger(raw) || raw < 0 || raw > MAX_STUDY_CELLS) throw invalid(fileName, field, `must be a number of replications (a whole number ≥ 0) or a list of them, got ${raw}.`);
+    if (!Number.isInteger(raw) || raw < 0 || raw > MAX_STUDY_CELLS) throw studyInvalid(fileName, field, `must be a number of replications (a whole number ≥ 0) or a list of them, got ${raw}.`);
     return Array.from({ length: raw }, (_, i) => i + 1);
   }
   const list = isRecord(raw) ? rangeValues(raw, field, fileName) : Array.isArray(raw) ? raw : [raw];
   const values = list.map((v, i) => {
     const at = Array.isArray(raw) ? `${field}[${i}]` : field;
-    if (type === 'number' && (typeof v !== 'number' || !Number.isFinite(v))) throw invalid(fileName, at, `must be a finite number, got ${JSON.stringify(v)}.`);
-    if (type === 'name' && (typeof v !== 'string' || v === '')) throw invalid(fileName, at, `must be a name (a non-empty string), got ${JSON.stringify(v)}.`);
+    if (type === 'number' && (typeof v !== 'number' || !Number.isFinite(v))) throw studyInvalid(fileName, at, `must be a finite number, got ${JSON.stringify(v)}.`);
+    if (type === 'name' && (typeof v !== 'string' || v === '')) throw studyInvalid(fileName, at, `must be a name (a non-empty string), got ${JSON.stringify(v)}.`);
     return v as number | string;
   });
   const seen = new Set<number | string>();
   values.forEach((v, i) => {
-    if (seen.has(v)) throw invalid(fileName, `${field}[${i}]`, `repeats the value ${JSON.stringify(v)}: each value of an axis once.`);
+    if (seen.has(v)) throw studyInvalid(fileName, `${field}[${i}]`, `repeats the value ${JSON.stringify(v)}: each value of an axis once.`);
     seen.add(v);
   });
   return values;
@@ -91,7 +98,7 @@ function axisValues(name: string, raw: unknown, type: 'number' | 'name', fileNam
 
 /** The axes block: each axis known to the kind, in the file's order; unknown axes and an empty grid are errors. */
 function parseAxes(raw: unknown, kind: StudyKind<unknown>, fileName: string): Study['axes'] {
-  if (!isRecord(raw) || Object.keys(raw).length === 0) throw invalid(fileName, 'axes', `must name at least one axis (${Object.keys(kind.axes).join(', ')}), each with its values.`);
+  if (!isRecord(raw) || Object.keys(raw).length === 0) throw studyInvalid(fileName, 'axes', `must name at least one axis (${Object.keys(kind.axes).join(', ')}), each with its values.`);
   const axes = Object.entries(raw).map(([name, values]) => {
     const info = kind.axes[name];
     if (!info) throw new VesselHydroError('study.unknown-axis', `${fileName}: axes.${name} is not an axis of a ${kind.name} study; its axes are ${Object.entries(kind.axes).map(([n, a]) => `${n}${a.unit ? ` [${a.unit}]` : ''} (${a.description})`).join(', ')}.`, { field: `axes.${name}`, fileName });
@@ -100,7 +107,7 @@ function parseAxes(raw: unknown, kind: StudyKind<unknown>, fileName: string): St
   const empty = axes.find((a) => a.values.length === 0);
   if (empty) throw new VesselHydroError('study.empty-grid', `${fileName}: axes.${empty.name} has no values, so the grid has zero cells; give it at least one value.`, { field: `axes.${empty.name}`, fileName });
   const cells = axes.reduce((n, a) => n * a.values.length, 1);
-  if (cells > MAX_STUDY_CELLS) throw invalid(fileName, 'axes', `make a grid of ${cells} cells, more than the ${MAX_STUDY_CELLS} a study may have.`);
+  if (cells > MAX_STUDY_CELLS) throw studyInvalid(fileName, 'axes', `make a grid of ${cells} cells, more than the ${MAX_STUDY_CELLS} a study may have.`);
   return axes;
 }
 
@@ -109,16 +116,6 @@ function canonicalJson(value: unknown): string {
   if (Array.isArray(value)) return `[${value.map(canonicalJson).join(',')}]`;
   if (isRecord(value)) return `{${Object.keys(value).sort().filter((k) => value[k] !== undefined).map((k) => `${JSON.stringify(k)}:${canonicalJson(value[k])}`).join(',')}}`;
   return JSON.stringify(value) ?? 'null';
-}
-
-/** MurmurHash3's 32-bit finaliser: a bijection of 32-bit integers that mixes every bit into every other. */
-function fmix32(h: number): number {
-  h ^= h >>> 16;
-  h = Math.imul(h, 0x85ebca6b);
-  h ^= h >>> 13;
-  h = Math.imul(h, 0xc2b2ae35);
-  h ^= h >>> 16;
-  return h >>> 0;
 }
 
 /** A 64-bit digest of `n` 16-bit codes `code(i)` (two differently seeded 32-bit FNV-1a style hashes, finalised), as 16 hex digits. */
@@ -130,7 +127,7 @@ function digestOf(n: number, code: (i: number) => number): string {
     a = Math.imul(a ^ c, 0x01000193);
     b = Math.imul(b ^ c, 0x5bd1e995) ^ (b >>> 15);
   }
-  return fmix32(a).toString(16).padStart(8, '0') + fmix32(b ^ n).toString(16).padStart(8, '0');
+  return mix32(a).toString(16).padStart(8, '0') + mix32(b ^ n).toString(16).padStart(8, '0');
 }
 
 /** A 64-bit digest of a text (of its UTF-16 code units), as 16 hex digits: a check of content, not a cryptographic hash. */
@@ -148,7 +145,7 @@ export function bytesDigest(bytes: Uint8Array): string {
  * the two alone, so a cell draws the same random numbers whichever shard, worker or order runs it.
  */
 export function cellSeed(seed: number, index: number): number {
-  return fmix32((fmix32(seed >>> 0) + Math.imul(index >>> 0, 0x9e3779b9) + Math.floor(index / 2 ** 32)) >>> 0);
+  return mix32((mix32(seed >>> 0) + Math.imul(index >>> 0, 0x9e3779b9) + Math.floor(index / 2 ** 32)) >>> 0);
 }
 
 /**
@@ -161,16 +158,16 @@ export function cellSeed(seed: number, index: number): number {
 export function parseStudy(text: string, options: Readonly<ParseStudyOptions>): Study {
   const { fileName, kinds } = options;
   const raw = parseText(text, fileName);
-  if (!isRecord(raw)) throw invalid(fileName, '(top level)', 'must be an object with kind, axes and case.');
-  for (const key of Object.keys(raw)) if (!(TOP_LEVEL as readonly string[]).includes(key)) throw invalid(fileName, key, `is not a study field (fields: ${TOP_LEVEL.join(', ')}).`);
+  if (!isRecord(raw)) throw studyInvalid(fileName, '(top level)', 'must be an object with kind, axes and case.');
+  for (const key of Object.keys(raw)) if (!(TOP_LEVEL as readonly string[]).includes(key)) throw studyInvalid(fileName, key, `is not a study field (fields: ${TOP_LEVEL.join(', ')}).`);
   const kind = typeof raw['kind'] === 'string' ? kinds[raw['kind']] : undefined;
   if (!kind) throw new VesselHydroError('study.unknown-kind', `${fileName}: kind must be one of ${Object.keys(kinds).map((k) => `"${k}"`).join(', ')}, got ${JSON.stringify(raw['kind'])}.`, { field: 'kind', fileName });
   const seed = raw['seed'] ?? 1;
-  if (typeof seed !== 'number' || !Number.isInteger(seed) || seed < 0 || seed > 2 ** 32 - 1) throw invalid(fileName, 'seed', `must be a whole number from 0 to 2³² − 1, got ${JSON.stringify(seed)}.`);
+  if (typeof seed !== 'number' || !Number.isInteger(seed) || seed < 0 || seed > 2 ** 32 - 1) throw studyInvalid(fileName, 'seed', `must be a whole number from 0 to 2³² − 1, got ${JSON.stringify(seed)}.`);
   const name = raw['name'] ?? fileName.replace(/^.*[\\/]/, '').replace(/\.[^.]*$/, '');
-  if (typeof name !== 'string' || name === '') throw invalid(fileName, 'name', `must be a non-empty string, got ${JSON.stringify(name)}.`);
+  if (typeof name !== 'string' || name === '') throw studyInvalid(fileName, 'name', `must be a non-empty string, got ${JSON.stringify(name)}.`);
   const caseBlock = raw['case'] ?? {};
-  if (!isRecord(caseBlock)) throw invalid(fileName, 'case', 'must be an object (the case every cell runs).');
+  if (!isRecord(caseBlock)) throw studyInvalid(fileName, 'case', 'must be an object (the case every cell runs).');
   const axes = parseAxes(raw['axes'], kind, fileName);
   const content = { kind: kind.name, seed, axes, case: caseBlock, statistics: raw['statistics'], criteria: raw['criteria'] };
   const study: Study = { name, ...content, fileName, digest: textDigest(canonicalJson(content)) };

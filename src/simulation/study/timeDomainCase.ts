@@ -6,6 +6,7 @@
  * The block's fields and their defaults are documented in docs/studies/time-domain.md.
  */
 import { VesselHydroError } from '../../errors.js';
+import { isRecord, studyInvalid } from './grid.js';
 import type { Study } from './kind.js';
 
 /**
@@ -104,7 +105,7 @@ export interface TimeDomainSpec {
 
 /** The `study.invalid` error of field `field`. */
 export function invalid(study: Study, field: string, message: string): VesselHydroError {
-  return new VesselHydroError('study.invalid', `${study.fileName}: ${field} ${message}`, { field, fileName: study.fileName });
+  return studyInvalid(study.fileName, field, message);
 }
 
 /** Reads the fields of one object of the study file, refusing the ones it does not know. */
@@ -175,9 +176,6 @@ class Fields {
   }
 }
 
-function isRecord(v: unknown): v is Readonly<Record<string, unknown>> {
-  return typeof v === 'object' && v !== null && !Array.isArray(v);
-}
 
 /** A value for an error message. */
 function show(v: unknown): string {
